@@ -16,19 +16,13 @@ struct Halves {
 
 // Σ_i Σ_j N_i(a) N_j(b) C[s0 − p0 + i][s1 − p1 + j][k]: axes 0 and 1 of the control data collapsed for one row.
 fn collapse_row(row: u32, k: u32) -> Halves {
-  let ab = row_samples(row);
-  let p0 = params.degree.x;
-  let p1 = params.degree.y;
-  let i0 = spans[params.span_offset.x + ab.x] - p0;
-  let j0 = spans[params.span_offset.y + ab.y] - p1;
-  let n0 = params.basis_offset.x + ab.x * (p0 + 1u);
-  let n1 = params.basis_offset.y + ab.y * (p1 + 1u);
+  let rb = row_basis(row);
   var h = Halves(vec4<f32>(0.0), vec4<f32>(0.0));
-  for (var i = 0u; i <= p0; i++) {
-    let ni = basis[n0 + i];
-    for (var j = 0u; j <= p1; j++) {
-      let n = ni * basis[n1 + j];
-      let c = 2u * control_index(i0 + i, j0 + j, k);
+  for (var i = 0u; i <= params.degree.x; i++) {
+    let ni = basis[rb.n0 + i];
+    for (var j = 0u; j <= params.degree.y; j++) {
+      let n = ni * basis[rb.n1 + j];
+      let c = 2u * control_index(rb.i0 + i, rb.j0 + j, k);
       h.base += n * ctrl[c];
       h.disp += n * ctrl[c + 1u];
     }
@@ -67,14 +61,8 @@ fn main(
   if (!tile.valid) {
     return;
   }
-  if (lidx == 0u) {
-    tile_footprint = footprint(tile.col0);
-  }
-  let fp = workgroupUniformLoad(&tile_footprint);
-  let row_end = params.row_start + params.row_count;
-  let row = tile.row0 + lid.y;
-  let col = tile.col0 + lid.x;
-  let live = row < row_end && col < params.counts.z;
+  let fp = shared_footprint(tile, lidx);
+  let cell = cell_of(tile, lid);
   let r = params.degree.z;
   var h = Halves(vec4<f32>(0.0), vec4<f32>(0.0));
 
@@ -83,33 +71,32 @@ fn main(
       let y = e / fp.y;
       let k = e % fp.y;
       var s = Halves(vec4<f32>(0.0), vec4<f32>(0.0));
-      if (tile.row0 + y < row_end) {
+      if (in_chunk(tile.row0 + y)) {
         s = collapse_row(tile.row0 + y, fp.x + k);
       }
       stage_base[y * TILE_COLS + k] = s.base;
       stage_disp[y * TILE_COLS + k] = s.disp;
     }
     workgroupBarrier();
-    if (live) {
-      let t0 = lid.y * TILE_COLS + spans[params.span_offset.z + col] - r - fp.x;
-      let n2 = params.basis_offset.z + col * (r + 1u);
+    if (cell.live) {
+      let cb = col_basis(cell.col);
+      let t0 = lid.y * TILE_COLS + cb.k0 - fp.x;
       for (var k = 0u; k <= r; k++) {
-        let n = basis[n2 + k];
+        let n = basis[cb.n2 + k];
         h.base += n * stage_base[t0 + k];
         h.disp += n * stage_disp[t0 + k];
       }
     }
-  } else if (live) {
-    let k0 = spans[params.span_offset.z + col] - r;
-    let n2 = params.basis_offset.z + col * (r + 1u);
+  } else if (cell.live) {
+    let cb = col_basis(cell.col);
     for (var k = 0u; k <= r; k++) {
-      let n = basis[n2 + k];
-      let s = collapse_row(row, k0 + k);
+      let n = basis[cb.n2 + k];
+      let s = collapse_row(cell.row, cb.k0 + k);
       h.base += n * s.base;
       h.disp += n * s.disp;
     }
   }
-  if (live) {
-    store((row - params.row_start) * params.counts.z + col, h);
+  if (cell.live) {
+    store(cell.o, h);
   }
 }

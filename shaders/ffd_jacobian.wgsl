@@ -17,26 +17,18 @@ struct Partials {
 // Axes 0 and 1 collapsed for one row, with the two partial derivatives (d0 is 0 on a 2D lattice: its trivial
 // axis has derivative 0).
 fn collapse_row_d(row: u32, k: u32) -> Partials {
-  let ab = row_samples(row);
-  let p0 = params.degree.x;
-  let p1 = params.degree.y;
-  let i0 = spans[params.span_offset.x + ab.x] - p0;
-  let j0 = spans[params.span_offset.y + ab.y] - p1;
-  let n0 = params.basis_offset.x + ab.x * (p0 + 1u);
-  let n1 = params.basis_offset.y + ab.y * (p1 + 1u);
-  let m0 = params.deriv_offset.x + ab.x * (p0 + 1u);
-  let m1 = params.deriv_offset.y + ab.y * (p1 + 1u);
+  let rb = row_basis(row);
   var s = Partials(vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0));
-  for (var i = 0u; i <= p0; i++) {
-    let ni = basis[n0 + i];
-    let di = basis[m0 + i];
-    for (var j = 0u; j <= p1; j++) {
-      let c = 2u * control_index(i0 + i, j0 + j, k);
+  for (var i = 0u; i <= params.degree.x; i++) {
+    let ni = basis[rb.n0 + i];
+    let di = basis[rb.m0 + i];
+    for (var j = 0u; j <= params.degree.y; j++) {
+      let c = 2u * control_index(rb.i0 + i, rb.j0 + j, k);
       let hc = ctrl[c] + ctrl[c + 1u];
-      let nj = basis[n1 + j];
+      let nj = basis[rb.n1 + j];
       s.val += (ni * nj) * hc;
       s.d0 += (di * nj) * hc;
-      s.d1 += (ni * basis[m1 + j]) * hc;
+      s.d1 += (ni * basis[rb.m1 + j]) * hc;
     }
   }
   return s;
@@ -72,14 +64,8 @@ fn main(
   if (!tile.valid) {
     return;
   }
-  if (lidx == 0u) {
-    tile_footprint = footprint(tile.col0);
-  }
-  let fp = workgroupUniformLoad(&tile_footprint);
-  let row_end = params.row_start + params.row_count;
-  let row = tile.row0 + lid.y;
-  let col = tile.col0 + lid.x;
-  let live = row < row_end && col < params.counts.z;
+  let fp = shared_footprint(tile, lidx);
+  let cell = cell_of(tile, lid);
   let r = params.degree.z;
   var s = Partials(vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0));
   var d2 = vec4<f32>(0.0);
@@ -89,7 +75,7 @@ fn main(
       let y = e / fp.y;
       let k = e % fp.y;
       var t = Partials(vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0));
-      if (tile.row0 + y < row_end) {
+      if (in_chunk(tile.row0 + y)) {
         t = collapse_row_d(tile.row0 + y, fp.x + k);
       }
       stage_val[y * TILE_COLS + k] = t.val;
@@ -97,33 +83,30 @@ fn main(
       stage_d1[y * TILE_COLS + k] = t.d1;
     }
     workgroupBarrier();
-    if (live) {
-      let t0 = lid.y * TILE_COLS + spans[params.span_offset.z + col] - r - fp.x;
-      let n2 = params.basis_offset.z + col * (r + 1u);
-      let m2 = params.deriv_offset.z + col * (r + 1u);
+    if (cell.live) {
+      let cb = col_basis(cell.col);
+      let t0 = lid.y * TILE_COLS + cb.k0 - fp.x;
       for (var k = 0u; k <= r; k++) {
-        let n = basis[n2 + k];
+        let n = basis[cb.n2 + k];
         let v = stage_val[t0 + k];
         s.val += n * v;
         s.d0 += n * stage_d0[t0 + k];
         s.d1 += n * stage_d1[t0 + k];
-        d2 += basis[m2 + k] * v;
+        d2 += basis[cb.m2 + k] * v;
       }
     }
-  } else if (live) {
-    let k0 = spans[params.span_offset.z + col] - r;
-    let n2 = params.basis_offset.z + col * (r + 1u);
-    let m2 = params.deriv_offset.z + col * (r + 1u);
+  } else if (cell.live) {
+    let cb = col_basis(cell.col);
     for (var k = 0u; k <= r; k++) {
-      let n = basis[n2 + k];
-      let t = collapse_row_d(row, k0 + k);
+      let n = basis[cb.n2 + k];
+      let t = collapse_row_d(cell.row, cb.k0 + k);
       s.val += n * t.val;
       s.d0 += n * t.d0;
       s.d1 += n * t.d1;
-      d2 += basis[m2 + k] * t.val;
+      d2 += basis[cb.m2 + k] * t.val;
     }
   }
-  if (live) {
-    store_det((row - params.row_start) * params.counts.z + col, s, d2);
+  if (cell.live) {
+    store_det(cell.o, s, d2);
   }
 }

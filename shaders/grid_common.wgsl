@@ -51,3 +51,73 @@ fn control_index(i: u32, j: u32, k: u32) -> u32 {
 fn row_samples(row: u32) -> vec2<u32> {
   return vec2<u32>(row / params.counts.y, row % params.counts.y);
 }
+
+// Whether output row `row` belongs to this chunk.
+fn in_chunk(row: u32) -> bool {
+  return row < params.row_start + params.row_count;
+}
+
+// The tile's footprint: invocation 0 computes it, every invocation reads it. Call in uniform control flow
+// (workgroupUniformLoad), after the `tile.valid` test.
+fn shared_footprint(tile: Tile, lidx: u32) -> vec2<u32> {
+  if (lidx == 0u) {
+    tile_footprint = footprint(tile.col0);
+  }
+  return workgroupUniformLoad(&tile_footprint);
+}
+
+// One invocation's output point: its row and column, whether it exists, and its index `o` in this chunk's `out`.
+struct Cell {
+  row: u32,
+  col: u32,
+  live: bool,
+  o: u32,
+}
+
+fn cell_of(tile: Tile, lid: vec3<u32>) -> Cell {
+  let row = tile.row0 + lid.y;
+  let col = tile.col0 + lid.x;
+  return Cell(row, col, in_chunk(row) && col < params.counts.z, (row - params.row_start) * params.counts.z + col);
+}
+
+// Axes 0 and 1 of output row `row`: the first control indices (i0, j0) of its samples, where their basis values
+// start in `basis` (n0, n1) and where their derivatives start (m0, m1; Jacobian pass only).
+struct RowBasis {
+  i0: u32,
+  j0: u32,
+  n0: u32,
+  n1: u32,
+  m0: u32,
+  m1: u32,
+}
+
+fn row_basis(row: u32) -> RowBasis {
+  let ab = row_samples(row);
+  let p0 = params.degree.x;
+  let p1 = params.degree.y;
+  return RowBasis(
+    spans[params.span_offset.x + ab.x] - p0,
+    spans[params.span_offset.y + ab.y] - p1,
+    params.basis_offset.x + ab.x * (p0 + 1u),
+    params.basis_offset.y + ab.y * (p1 + 1u),
+    params.deriv_offset.x + ab.x * (p0 + 1u),
+    params.deriv_offset.y + ab.y * (p1 + 1u),
+  );
+}
+
+// Axis 2 of column `col`: its first control column k0, where its basis values start (n2) and where its
+// derivatives start (m2; Jacobian pass only).
+struct ColBasis {
+  k0: u32,
+  n2: u32,
+  m2: u32,
+}
+
+fn col_basis(col: u32) -> ColBasis {
+  let r = params.degree.z;
+  return ColBasis(
+    spans[params.span_offset.z + col] - r,
+    params.basis_offset.z + col * (r + 1u),
+    params.deriv_offset.z + col * (r + 1u),
+  );
+}
