@@ -1,29 +1,10 @@
 import { defineConfig } from '@playwright/test';
-import { findChromium } from './e2e/chromium-path.mjs';
+import { CHROMIUM_ARGS, findChromium } from './e2e/chromium-path.mjs';
 import type { FfdLabTestOptions } from './e2e/fixtures';
 
 // FFD_E2E_PORT lets a second checkout run its suite while another one holds the default port.
 const PORT = Number(process.env.FFD_E2E_PORT ?? 4173);
 const BASE_URL = `http://127.0.0.1:${PORT}`;
-
-/**
- * Headless Chromium with WebGPU (compute and <canvas>) on SwiftShader, no GPU needed: the flag set measured in
- * shared/ENVIRONMENT.md. With only --enable-unsafe-webgpu, compute works but canvas rendering throws.
- */
-const CHROMIUM_ARGS = [
-  '--no-sandbox',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-  '--enable-unsafe-webgpu',
-  '--enable-features=Vulkan',
-  '--use-angle=swiftshader',
-  '--use-vulkan=swiftshader',
-  '--use-webgpu-adapter=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--ignore-gpu-blocklist',
-];
 
 export default defineConfig<FfdLabTestOptions>({
   testDir: 'e2e',
@@ -39,7 +20,7 @@ export default defineConfig<FfdLabTestOptions>({
     browserName: 'chromium',
     headless: true,
     viewport: { width: 1280, height: 800 },
-    launchOptions: { executablePath: findChromium().path ?? undefined, args: CHROMIUM_ARGS },
+    launchOptions: { executablePath: findChromium().path ?? undefined, args: [...CHROMIUM_ARGS] },
     trace: 'retain-on-failure',
   },
   projects: [

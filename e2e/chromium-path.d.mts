@@ -1,4 +1,5 @@
 export declare const SYSTEM_CHROMIUM: string;
+export declare const CHROMIUM_ARGS: readonly string[];
 export declare const INSTALL_HELP: string;
 export declare function findChromium(): {
   path: string | null;

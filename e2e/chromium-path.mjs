@@ -1,10 +1,30 @@
-// The one place that decides which Chromium the end-to-end tests run: playwright.config.ts and
-// e2e/check-browser.mjs both ask here. Order: $CHROMIUM_PATH, /usr/bin/chromium (Debian/Ubuntu package),
-// then the build that `npx playwright install chromium` downloads.
+// The one place that decides which Chromium the end-to-end tests and the headless benchmark run, and with which
+// flags: playwright.config.ts, e2e/check-browser.mjs and src/bench/headless.ts ask here. Order: $CHROMIUM_PATH,
+// /usr/bin/chromium (Debian/Ubuntu package), then the build that `npx playwright install chromium` downloads.
 import { accessSync, constants, statSync } from 'node:fs';
 import { createRequire } from 'node:module';
 
 export const SYSTEM_CHROMIUM = '/usr/bin/chromium';
+
+/**
+ * Headless Chromium with WebGPU (compute and <canvas>) on SwiftShader, no GPU needed: the flag set measured in
+ * shared/ENVIRONMENT.md. With only --enable-unsafe-webgpu, compute works but canvas rendering throws. Frozen:
+ * pass a copy (`[...CHROMIUM_ARGS]`) where a mutable list is wanted.
+ */
+export const CHROMIUM_ARGS = Object.freeze([
+  '--no-sandbox',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+  '--enable-unsafe-webgpu',
+  '--enable-features=Vulkan',
+  '--use-angle=swiftshader',
+  '--use-vulkan=swiftshader',
+  '--use-webgpu-adapter=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--ignore-gpu-blocklist',
+]);
 
 /** How to get a browser, printed when none is found. */
 export const INSTALL_HELP = [

@@ -2,14 +2,16 @@
 // pointermove event's timeStamp to the end of the frame that first shows its effect (window.ffdLab.latency()).
 //
 //   npx vite build && node e2e/latency-bench.mjs [--grid 1024] [--moves 60] [--project webgpu|cpu|both]
+//                                                [--renderer auto|canvas2d]
 //
+// --renderer canvas2d draws with the Canvas2D fallback even where WebGPU could (window.ffdLab.setRenderer).
 // It uses the page at FFD_BENCH_URL (default http://127.0.0.1:4173/, the test server) and starts `vite preview`
 // there when nothing answers. Chromium flags
 // are the test suite's (SwiftShader WebGPU); on a machine without a GPU the WebGPU numbers say nothing about GPU
 // speed, only that the path works end to end. Prints medians and percentiles of one run; no pass/fail.
 import { spawn } from 'node:child_process';
 import { chromium } from '@playwright/test';
-import { findChromium } from './chromium-path.mjs';
+import { CHROMIUM_ARGS, findChromium } from './chromium-path.mjs';
 
 const args = process.argv.slice(2);
 const opt = (name, dflt) => {
@@ -21,11 +23,7 @@ const projects = opt('project', 'both') === 'both' ? ['webgpu', 'cpu'] : [opt('p
 const grids = opt('grid', '') ? [Number(opt('grid'))] : null;
 // --lattice N: an N×N cubic lattice instead of the thesis's 4×4 (the grid is then (N − 1)·h + 1 per axis).
 const latticeSize = Number(opt('lattice', '4'));
-const FLAGS = [
-  '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
-  '--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-angle=swiftshader', '--use-vulkan=swiftshader',
-  '--use-webgpu-adapter=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
-];
+const rendererMode = opt('renderer', 'auto');
 
 let server = null;
 let url = process.env.FFD_BENCH_URL ?? 'http://127.0.0.1:4173/';
@@ -52,7 +50,7 @@ const pct = (xs, p) => {
   return s.length ? s[Math.min(s.length - 1, Math.floor(p * (s.length - 1) + 0.5))] : NaN;
 };
 
-const browser = await chromium.launch({ executablePath: findChromium().path ?? undefined, args: FLAGS });
+const browser = await chromium.launch({ executablePath: findChromium().path ?? undefined, args: [...CHROMIUM_ARGS] });
 const results = [];
 try {
   for (const project of projects) {
@@ -62,6 +60,7 @@ try {
       const page = await context.newPage();
       await page.goto(url);
       await page.evaluate(() => window.ffdLab.ready);
+      await page.evaluate((m) => window.ffdLab.setRenderer(m), rendererMode);
       // Lattice mode; density h gives ((N − 1)h + 1)² samples: 4×4 with h = 341 → 1024², h = 85 → 256².
       const h = Math.max(1, Math.round((n - 1) / (latticeSize - 1)));
       await page.getByTestId('mode-lattice').click();
@@ -72,6 +71,7 @@ try {
       const samples = (latticeSize - 1) * h + 1;
       await page.waitForFunction((c) => window.ffdLab.counts()[0] === c, samples, { timeout: 60_000 });
       const backend = await page.evaluate(() => window.ffdLab.backend().active);
+      const renderer = await page.evaluate(() => window.ffdLab.renderer().active);
       const box = await page.locator('[data-testid="control-point"][data-index="1,1"]').boundingBox();
       const x = box.x + box.width / 2;
       const y = box.y + box.height / 2;
@@ -90,7 +90,7 @@ try {
       await page.mouse.up();
       const lat = await page.evaluate(() => window.ffdLab.latency());
       const status = await page.locator('#status').textContent();
-      results.push({ project, backend, grid: `${samples}²${latticeSize !== 4 ? ` (${latticeSize}² lattice)` : ''}`, samples: lat.length, median: pct(lat, 0.5), p90: pct(lat, 0.9), max: Math.max(...lat), lastFrame: frames.at(-1), status });
+      results.push({ project, backend, renderer, grid: `${samples}²${latticeSize !== 4 ? ` (${latticeSize}² lattice)` : ''}`, samples: lat.length, median: pct(lat, 0.5), p90: pct(lat, 0.9), max: Math.max(...lat), lastFrame: frames.at(-1), status });
       await context.close();
     }
   }
@@ -105,9 +105,9 @@ try {
 }
 
 console.log('pointer-move → frame latency (ms), one run, medians of', MOVES, 'moves');
-console.log('project  backend  grid     samples  median   p90      max');
+console.log('project  backend  renderer  grid     samples  median   p90      max');
 for (const r of results)
   console.log(
-    `${r.project.padEnd(8)} ${r.backend.padEnd(8)} ${r.grid.padEnd(8)} ${String(r.samples).padEnd(8)} ${r.median.toFixed(1).padEnd(8)} ${r.p90.toFixed(1).padEnd(8)} ${r.max.toFixed(1)}`,
+    `${r.project.padEnd(8)} ${r.backend.padEnd(8)} ${r.renderer.padEnd(9)} ${r.grid.padEnd(8)} ${String(r.samples).padEnd(8)} ${r.median.toFixed(1).padEnd(8)} ${r.p90.toFixed(1).padEnd(8)} ${r.max.toFixed(1)}`,
   );
 for (const r of results) console.log(`${r.project} ${r.grid}: ${r.lastFrame} | ${r.status}`);

@@ -2,33 +2,17 @@
  * `npm run bench:gpu [-- --mode smoke|quick|full] [--gpu-all] [--screenshot file.png] [--json file.json]`: serves the
  * built dist/ from 127.0.0.1 (a secure origin for WebGPU; a small static server in this process, so it neither
  * collides with a running `vite preview` nor leaves one behind), opens bench.html in headless Chromium with
- * WebGPU (on SwiftShader without a GPU: the flags of playwright.config.ts), runs the benchmark and prints the
- * table. Without a GPU the GPU rows are only a smoke test, and the page says so.
+ * WebGPU (on SwiftShader without a GPU: the end-to-end tests' CHROMIUM_ARGS, e2e/chromium-path.mjs), runs the
+ * benchmark and prints the table. Without a GPU the GPU rows are only a smoke test, and the page says so.
  */
 import { existsSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import { extname, join, normalize, resolve } from 'node:path';
 import { chromium } from '@playwright/test';
-import { findChromium } from '../../e2e/chromium-path.mjs';
+import { CHROMIUM_ARGS, findChromium } from '../../e2e/chromium-path.mjs';
 import { formatRows, type BenchRow } from './bench';
 
 const PORT = 4179;
-/** Keep in step with playwright.config.ts (WebGPU compute and canvas on SwiftShader, shared/ENVIRONMENT.md). */
-const CHROMIUM_ARGS = [
-  '--no-sandbox',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-  '--enable-unsafe-webgpu',
-  '--enable-features=Vulkan',
-  '--use-angle=swiftshader',
-  '--use-vulkan=swiftshader',
-  '--use-webgpu-adapter=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--ignore-gpu-blocklist',
-];
-
 function arg(name: string): string | undefined {
   const i = process.argv.indexOf(`--${name}`);
   return i >= 0 ? process.argv[i + 1] : undefined;
@@ -71,7 +55,7 @@ async function main(): Promise<void> {
   if (!existsSync('dist/bench.html')) throw new Error('dist/bench.html is missing: run `vite build` first (npm run bench:gpu does)');
   const server = await serve('dist', PORT);
   const base = `http://127.0.0.1:${PORT}`;
-  const browser = await chromium.launch({ executablePath: browserPath.path, args: CHROMIUM_ARGS, headless: true });
+  const browser = await chromium.launch({ executablePath: browserPath.path, args: [...CHROMIUM_ARGS], headless: true });
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
     page.on('pageerror', (e) => console.error(`page error: ${e.message}`));
