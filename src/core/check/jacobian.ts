@@ -8,18 +8,17 @@
  * "Folded" means σ·det J ≤ 0, with σ = the orientation (sign of the frame's determinant unless given): the
  * undeformed map of a placed lattice has the frame's orientation, so σ·det J > 0 is "not folded".
  */
-import { basisFunsDeriv, findSpan } from '../basis/bspline';
 import { FfdError } from '../errors';
-import { axisBasisTable } from '../lattice/basis-table';
+import { axisBasisTable, type AxisBasisTable } from '../lattice/basis-table';
 import { frameDeterminant } from '../lattice/frame';
-import { evaluationControl, gridCounts, knotParameter, sampleAt, validateCounts } from '../lattice/grid';
+import { evaluationControl, gridCounts, sampleAt, validateCounts } from '../lattice/grid';
 import type { Lattice } from '../lattice/lattice';
+import { pointBasis, POINT_BASIS_STRIDE as STRIDE } from '../lattice/point-basis';
 
-const MAXP = 11;
-const nu = new Float64Array(3 * MAXP);
-const du = new Float64Array(3 * MAXP);
-const spanScale = new Float64Array(3);
+/** The basis at the current point, in the layout of pointBasis (derivatives d/ds, normalised parameters). */
 const spans = new Int32Array(3);
+const nu = new Float64Array(3 * STRIDE);
+const du = new Float64Array(3 * STRIDE);
 /** Homogeneous accumulators: acc[0..comps) the point, acc[(1 + a)·4 ..] its derivative along axis a. */
 const acc = new Float64Array(16);
 
@@ -49,28 +48,34 @@ export function evaluateJacobian(
   jac: Float64Array,
   jOff: number,
 ): number {
+  pointBasis(lattice, uvw, uOff, spans, nu, du);
+  return jacobianOfBasis(lattice, ctrl, comps, point, pOff, jac, jOff);
+}
+
+/**
+ * evaluateJacobian from the basis already in spans / nu / du: writes dim numbers to point[pOff ..] and dim² to
+ * jac[jOff ..]; returns det J. Allocates nothing.
+ */
+function jacobianOfBasis(
+  lattice: Lattice,
+  ctrl: Float64Array,
+  comps: number,
+  point: Float64Array,
+  pOff: number,
+  jac: Float64Array,
+  jOff: number,
+): number {
   const dim = lattice.dim;
   const size = lattice.size;
   const deg = lattice.degree;
-  for (let a = 0; a < dim; a++) {
-    const k = lattice.knots[a];
-    const p = deg[a];
-    const s = uvw[uOff + a];
-    const t = knotParameter(lattice, a, s > 1 ? 1 : s < 0 ? 0 : s);
-    const span = findSpan(k, p, size[a], t);
-    spans[a] = span;
-    basisFunsDeriv(span, t, p, k, nu, du, a * MAXP);
-    spanScale[a] = k[size[a]] - k[p];
-  }
   acc.fill(0, 0, 4 * (dim + 1));
   const p = deg[0], q = deg[1];
-  const su = spanScale[0], sv = spanScale[1];
   if (dim === 2) {
     for (let r = 0; r <= p; r++) {
       const row = (spans[0] - p + r) * size[1] + spans[1] - q;
-      const nr = nu[r], dr = du[r] * su;
+      const nr = nu[r], dr = du[r];
       for (let s = 0; s <= q; s++) {
-        const ns = nu[MAXP + s], ds = du[MAXP + s] * sv;
+        const ns = nu[STRIDE + s], ds = du[STRIDE + s];
         const w0 = nr * ns, wu = dr * ns, wv = nr * ds;
         const idx = (row + s) * comps;
         for (let c = 0; c < comps; c++) {
@@ -83,14 +88,13 @@ export function evaluateJacobian(
     }
   } else {
     const rr = deg[2];
-    const sw = spanScale[2];
     for (let r = 0; r <= p; r++) {
-      const nr = nu[r], dr = du[r] * su;
+      const nr = nu[r], dr = du[r];
       for (let s = 0; s <= q; s++) {
-        const ns = nu[MAXP + s], ds = du[MAXP + s] * sv;
+        const ns = nu[STRIDE + s], ds = du[STRIDE + s];
         const line = ((spans[0] - p + r) * size[1] + spans[1] - q + s) * size[2] + spans[2] - rr;
         for (let t = 0; t <= rr; t++) {
-          const nt = nu[2 * MAXP + t], dt = du[2 * MAXP + t] * sw;
+          const nt = nu[2 * STRIDE + t], dt = du[2 * STRIDE + t];
           const w0 = nr * ns * nt, wu = dr * ns * nt, wv = nr * ds * nt, ww = nr * ns * dt;
           const idx = (line + t) * comps;
           for (let c = 0; c < comps; c++) {
@@ -118,6 +122,16 @@ export function evaluateJacobian(
     }
   }
   return det(jac, dim, jOff);
+}
+
+/** Copies sample i of an axis's basis table (derivatives included) into the slots of axis a of spans / nu / du. */
+function loadSample(table: AxisBasisTable, i: number, a: number): void {
+  const p1 = table.degree + 1;
+  spans[a] = table.spans[i];
+  for (let r = 0; r < p1; r++) {
+    nu[a * STRIDE + r] = table.values[i * p1 + r];
+    du[a * STRIDE + r] = table.derivs![i * p1 + r];
+  }
 }
 
 export interface JacobianAt {
@@ -206,61 +220,17 @@ export function sampleJacobian(lattice: Lattice, options: JacobianSampleOptions 
   const total = counts[0] * counts[1] * nw;
   const folded = new Uint8Array(total);
   const jac = new Float64Array(9);
-  const h = new Float64Array(4 * 4);
-  const deg = lattice.degree;
-  const size = lattice.size;
+  const point = new Float64Array(3);
   let min = Infinity, max = -Infinity, minI = 0, maxI = 0, nFolded = 0;
   const locations: FoldedSample[] = [];
-  const tu = tables[0], tv = tables[1], tw = dim === 3 ? tables[2] : null;
-  const p = deg[0], q = deg[1], r3 = dim === 3 ? deg[2] : 0;
   let i = 0;
   for (let a = 0; a < counts[0]; a++) {
-    const ku = tu.spans[a] - p;
+    loadSample(tables[0], a, 0);
     for (let b = 0; b < counts[1]; b++) {
-      const kv = tv.spans[b] - q;
+      loadSample(tables[1], b, 1);
       for (let c = 0; c < nw; c++, i++) {
-        h.fill(0);
-        for (let r = 0; r <= p; r++) {
-          const nr = tu.values[a * (p + 1) + r], dr = tu.derivs![a * (p + 1) + r];
-          for (let s = 0; s <= q; s++) {
-            const ns = tv.values[b * (q + 1) + s], ds = tv.derivs![b * (q + 1) + s];
-            if (dim === 2) {
-              const idx = ((ku + r) * size[1] + kv + s) * comps;
-              const w0 = nr * ns, wu = dr * ns, wv = nr * ds;
-              for (let e = 0; e < comps; e++) {
-                const v = ctrl[idx + e];
-                h[e] += w0 * v;
-                h[4 + e] += wu * v;
-                h[8 + e] += wv * v;
-              }
-            } else {
-              const kw = tw!.spans[c] - r3;
-              const line = ((ku + r) * size[1] + kv + s) * size[2] + kw;
-              for (let t = 0; t <= r3; t++) {
-                const nt = tw!.values[c * (r3 + 1) + t], dt = tw!.derivs![c * (r3 + 1) + t];
-                const w0 = nr * ns * nt, wu = dr * ns * nt, wv = nr * ds * nt, ww = nr * ns * dt;
-                const idx = (line + t) * comps;
-                for (let e = 0; e < comps; e++) {
-                  const v = ctrl[idx + e];
-                  h[e] += w0 * v;
-                  h[4 + e] += wu * v;
-                  h[8 + e] += wv * v;
-                  h[12 + e] += ww * v;
-                }
-              }
-            }
-          }
-        }
-        if (comps === dim) {
-          for (let e = 0; e < dim; e++) for (let ax = 0; ax < dim; ax++) jac[e * dim + ax] = h[4 * (1 + ax) + e];
-        } else {
-          const W = h[dim];
-          for (let e = 0; e < dim; e++) {
-            const x = h[e] / W;
-            for (let ax = 0; ax < dim; ax++) jac[e * dim + ax] = (h[4 * (1 + ax) + e] - x * h[4 * (1 + ax) + dim]) / W;
-          }
-        }
-        const d = det(jac, dim);
+        if (dim === 3) loadSample(tables[2], c, 2);
+        const d = jacobianOfBasis(lattice, ctrl, comps, point, 0, jac, 0);
         if (d < min) {
           min = d;
           minI = i;

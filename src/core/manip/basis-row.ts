@@ -7,13 +7,11 @@
  * control points, so a control displacement ΔP moves the point by exactly Σ R_i ΔP_i — nothing is linearised;
  * only changing weights would act nonlinearly, and direct manipulation never changes them.
  */
-import { basisFuns, findSpan } from '../basis/bspline';
 import { FfdError } from '../errors';
-import { knotParameter } from '../lattice/grid';
 import { controlCount, type Lattice } from '../lattice/lattice';
+import { pointBasis, POINT_BASIS_STRIDE as STRIDE } from '../lattice/point-basis';
 
-const MAXP = 11;
-const bu = new Float64Array(3 * MAXP);
+const bu = new Float64Array(3 * STRIDE);
 const spans = new Int32Array(3);
 
 /** Largest number of non-zero basis products at one point: Π (p_a + 1). */
@@ -49,26 +47,19 @@ export function basisSupport(
   const dim = lattice.dim;
   const size = lattice.size;
   const deg = lattice.degree;
-  for (let a = 0; a < dim; a++) {
-    const k = lattice.knots[a];
-    const s = uvw[uOff + a];
-    const t = knotParameter(lattice, a, s > 1 ? 1 : s < 0 ? 0 : s);
-    const span = findSpan(k, deg[a], size[a], t);
-    spans[a] = span;
-    basisFuns(span, t, deg[a], k, bu, a * MAXP);
-  }
+  pointBasis(lattice, uvw, uOff, spans, bu);
   const p = deg[0], q = deg[1], r = dim === 3 ? deg[2] : 0;
   let m = 0;
   for (let i = 0; i <= p; i++)
     for (let j = 0; j <= q; j++) {
-      const b2 = bu[i] * bu[MAXP + j];
+      const b2 = bu[i] * bu[STRIDE + j];
       if (dim === 2) {
         indices[m] = (spans[0] - p + i) * size[1] + spans[1] - q + j;
         values[m++] = b2;
       } else
         for (let k = 0; k <= r; k++) {
           indices[m] = ((spans[0] - p + i) * size[1] + spans[1] - q + j) * size[2] + spans[2] - r + k;
-          values[m++] = b2 * bu[2 * MAXP + k];
+          values[m++] = b2 * bu[2 * STRIDE + k];
         }
     }
   const w = lattice.weights;
