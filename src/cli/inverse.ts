@@ -2,7 +2,8 @@
  * `ffd inverse`: direct manipulation (thesis FFD3, eq. 3.14, on any lattice): `--at U,V[,W] --by DX,DY[,DZ]`
  * pairs (in order), `--point X,Y[,Z] --to X2,Y2[,Z2]` pairs (a point of the current deformed domain, found by point
  * inversion), `--pin border|boundary|I,J[,K];…`, `--limit L` (spacing units), `--scale-to-limit`, `--strict`.
- * Prints the resulting scene (JSON) on stdout and a report on stderr.
+ * Prints the resulting scene (JSON, with the name of the `--scene` file when it has one) on stdout and a report on
+ * stderr.
  */
 import {
   applyDirectManipulation,
@@ -46,7 +47,7 @@ function parsePin(lattice: Lattice, text: string): ManipOptions['pin'] {
   return list;
 }
 
-export function runInverse(lattice: Lattice, args: ParsedArgs): void {
+export function runInverse(lattice: Lattice, args: ParsedArgs, name?: string): void {
   const dim = lattice.dim;
   const ats = args.flags.get('at') ?? [];
   const bys = args.flags.get('by') ?? [];
@@ -131,5 +132,5 @@ export function runInverse(lattice: Lattice, args: ParsedArgs): void {
     problems.push(`the constraints are not met (residual ${fmt(r.residual)})`);
   process.stderr.write(lines.join('\n') + '\n');
   if (strict && problems.length > 0) throw new CliError(`--strict: ${problems[0]}`);
-  process.stdout.write(serializeScene(lattice));
+  process.stdout.write(serializeScene(lattice, name));
 }

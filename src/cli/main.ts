@@ -10,7 +10,7 @@ import { EVAL_FLAGS, gridFromArgs, runEval } from './eval';
 import { EXPORT_FLAGS, runExport } from './export';
 import { INVERSE_FLAGS, runInverse } from './inverse';
 import { MAP_FLAGS, runMap } from './map';
-import { latticeFromArgs, SCENE_FLAGS } from './scene-options';
+import { SCENE_FLAGS, sceneFromArgs } from './scene-options';
 
 export const HELP = `ffd — FFD Lab on the command line (free-form deformation: Bernstein, B-spline, NURBS)
 
@@ -87,13 +87,13 @@ export function main(argv: readonly string[]): number {
   if (args.positional.length > 0 && command !== 'export') throw new CliError(`unexpected argument "${args.positional[0]}" for "ffd ${command}"`);
   if (command === 'bench') runBench(args);
   else {
-    const lattice = latticeFromArgs(args);
+    const { lattice, name } = sceneFromArgs(args);
     if (command === 'eval') runEval(lattice, args);
     else if (command === 'map') runMap(lattice, args);
     else if (command === 'export') runExport(lattice, args, gridFromArgs);
-    else if (command === 'inverse') runInverse(lattice, args);
+    else if (command === 'inverse') runInverse(lattice, args, name);
     else if (command === 'check') runCheck(lattice, args);
-    else process.stdout.write(serializeScene(lattice));
+    else process.stdout.write(serializeScene(lattice, name));
   }
   return 0;
 }

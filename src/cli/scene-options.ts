@@ -12,6 +12,7 @@ import {
   PLACEMENTS,
   type Lattice,
   type LatticeOptions,
+  type Scene,
 } from '../core';
 import { choice, CliError, flag, numberTuple, sizeList, type FlagSpec, type ParsedArgs } from './args';
 
@@ -45,14 +46,18 @@ export function readBytesFile(path: string, what: string): Uint8Array {
   }
 }
 
-export function latticeFromArgs(args: ParsedArgs): Lattice {
+/**
+ * The scene the options describe: the lattice of `--scene FILE` (with the file's name, when it has one) or of the
+ * lattice options, with the `--move` and `--weight` edits applied.
+ */
+export function sceneFromArgs(args: ParsedArgs): Scene {
   const scenePath = flag(args, 'scene');
-  let lattice: Lattice;
+  let scene: Scene;
   if (scenePath !== undefined) {
     for (const name of ['size', 'degree', 'basis', 'knots', 'placement'])
       if (flag(args, name) !== undefined)
         throw new CliError(`--${name} cannot be combined with --scene (edit the scene file instead)`);
-    lattice = parseScene(readTextFile(scenePath, 'scene file')).lattice;
+    scene = parseScene(readTextFile(scenePath, 'scene file'));
   } else {
     const sizeText = flag(args, 'size') ?? '4x4';
     const size = sizeList(sizeText, 'size', 2, 3);
@@ -65,10 +70,10 @@ export function latticeFromArgs(args: ParsedArgs): Lattice {
     options.basis = choice(args, 'basis', BASIS_KINDS, 'bspline');
     options.knots = choice(args, 'knots', ['clamped', 'uniform'] as const, 'clamped');
     options.placement = choice(args, 'placement', PLACEMENTS, 'grid');
-    lattice = createLattice(options);
+    scene = { lattice: createLattice(options) };
   }
-  applyEdits(lattice, args);
-  return lattice;
+  applyEdits(scene.lattice, args);
+  return scene;
 }
 
 function parseAssignment(text: string, flagName: string, dim: number, valueCount: number, example: string): { index: number[]; value: number[] } {

@@ -105,6 +105,15 @@ describe('ffd map and ffd scene', () => {
     expect(a.code).toBe(0);
     expect(a.out).toBe(b.out);
   });
+  it('scene --scene keeps the file\'s name, with the edits on top', () => {
+    const file = join(tmp, 'named.json');
+    writeFileSync(file, JSON.stringify({ format: 'ffd-lab-scene', version: 1, dim: 2, size: [4, 4], name: 'bump' }));
+    const s = ffd(['scene', '--scene', file, '--move', '1,1=0.5,0']);
+    expect(s.code).toBe(0);
+    const scene = parseScene(s.out);
+    expect(scene.name).toBe('bump');
+    expect(scene.lattice.displacements[(1 * 4 + 1) * 2]).toBe(0.5);
+  });
 });
 
 describe('ffd bench', () => {

@@ -53,6 +53,17 @@ describe('ffd inverse', SLOW, () => {
     expect(p[1]).toBeCloseTo(target[1], 10);
     expect(r2.err).toMatch(/--point .*parameters \(0\.4, 0\.5\)/);
   });
+  it('keeps the name of a --scene file in the scene it prints', () => {
+    const file = join(tmp, 'named.json');
+    writeFileSync(file, JSON.stringify({ format: 'ffd-lab-scene', version: 1, dim: 2, size: [4, 4], name: 'thesis fig. 3.8' }));
+    const r = ffd(['inverse', '--scene', file, '--at', '0.5,0.5', '--by', '0.1,0']);
+    expect(r.code).toBe(0);
+    const scene = parseScene(r.out);
+    expect(scene.name).toBe('thesis fig. 3.8');
+    expect(evaluatePoint(scene.lattice, [0.5, 0.5])[0]).toBeCloseTo(1.5 + 0.1, 12);
+    const unnamed = ffd(['inverse', '--at', '0.5,0.5', '--by', '0.1,0']);
+    expect(parseScene(unnamed.out).name).toBeUndefined();
+  });
   it('--limit reports the violation and the infeasibility proof; --scale-to-limit fits; --strict refuses', () => {
     const args = ['inverse', '--at', '0.5,0.5', '--by', '0.3,0.2', '--pin', 'border', '--limit', '0.48'];
     const r = ffd(args);
