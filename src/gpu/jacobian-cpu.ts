@@ -5,8 +5,9 @@
  * ∂X/∂s = (∂A/∂s − X ∂W/∂s) / W. Separable like the core's `fast` evaluator: axes 0 and 1 of the 3-axis form are
  * collapsed once per output row, then each point sums degree + 1 terms.
  *
- * (Pure f64 and core-only: it belongs in src/core/check beside the other injectivity tools, and lives here until
- * that module exists.)
+ * It is not written in terms of src/core/check/jacobian.ts (sampleJacobian: the same det J times det(frame), as a
+ * per-point tensor sum): the two agree to ~1e-15 relative but round differently, and this separable form is the one
+ * the GPU pass mirrors and the CPU backend needs fast. It uses src/core only.
  */
 import { frameDeterminant, validateCounts, type Lattice } from '../core';
 import { gridTables } from './tables';
