@@ -10,6 +10,7 @@ import { jacobianGridCpu } from '../src/gpu/jacobian-cpu';
 import { jacobianTolerance, POSITION_TOL } from '../tests/gpu/scales';
 import { extent, maxAbsDiff, mulberry32, randomLattice } from '../tests/util/random-lattice';
 import { expect, test } from './fixtures';
+import { collectErrors } from './helpers';
 
 /** Plain options that rebuild the same lattice in the page (explicit knots and points). */
 function spec(l: Lattice): LatticeOptions {
@@ -27,15 +28,6 @@ function spec(l: Lattice): LatticeOptions {
     points: Array.from(l.base),
     displacements: Array.from(l.displacements),
   };
-}
-
-function collectErrors(page: Page): string[] {
-  const errors: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
-  return errors;
 }
 
 async function openBench(page: Page): Promise<void> {

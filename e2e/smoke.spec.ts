@@ -2,8 +2,8 @@
  * Smoke test of the built page in both projects (webgpu, cpu): it loads from the local secure origin, reports the
  * backend of its project, and shows the thesis's fig. 3.3 example with the model values the core computes.
  */
-import type { Page } from '@playwright/test';
 import { expect, test } from './fixtures';
+import { collectErrors, openReady } from './helpers';
 
 /** Bernstein polynomial B_i^n(t) = C(n,i) t^i (1−t)^(n−i) (thesis eq. 2.6), written out independently of src/core. */
 function bernstein(n: number, i: number, t: number): number {
@@ -16,21 +16,6 @@ const SIZE = 4;
 const COUNTS = 13; // (4 − 1)·4 + 1 at density 4
 const MOVED = 1 * SIZE + 1; // control point [1;1]
 const DELTA = [0.3, 0.4];
-
-function collectErrors(page: Page): string[] {
-  const errors: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
-  return errors;
-}
-
-async function openReady(page: Page): Promise<void> {
-  await page.goto('/');
-  await page.evaluate(() => window.ffdLab.ready);
-  await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
-}
 
 test('loads, reports its backend and shows the fig. 3.3 lattice and surface', async ({ page, webgpu, baseURL }, testInfo) => {
   const errors = collectErrors(page);
