@@ -5,7 +5,7 @@
  */
 import type { Page } from '@playwright/test';
 import { expect, test } from './fixtures';
-import { bernstein, bezier44, collectErrors, mapping, openReady, settle } from './helpers';
+import { bernstein, bezier44, canvasStats, collectErrors, mapping, openReady, settle } from './helpers';
 
 async function lattice(page: Page) {
   return page.evaluate(() => window.ffdLab.lattice());
@@ -113,12 +113,7 @@ test('folds are reported (det J ≤ 0) and drawn red in the det J layer', async 
   await page.getByRole('button', { name: 'Show det J' }).click();
   await expect(page.getByTestId('heat-legend')).toContainText('det J');
   await settle(page);
-  const red = await page.getByTestId('canvas-left').evaluate((c: HTMLCanvasElement) => {
-    const { data } = c.getContext('2d')!.getImageData(0, 0, c.width, c.height);
-    let n = 0;
-    for (let i = 0; i < data.length; i += 4) if (data[i] > 180 && data[i + 1] < 90 && data[i + 2] < 90) n++;
-    return n;
-  });
+  const { red } = await canvasStats(page);
   // Folded samples are dotted red on top (the folded sheet lies under the rest of the surface).
   expect(red).toBeGreaterThan(20);
 });

@@ -83,3 +83,25 @@ export async function drag(page: Page, from: { x: number; y: number }, dx: numbe
   await page.mouse.move(from.x + dx, from.y + dy, { steps });
   await page.mouse.up();
 }
+
+/**
+ * Pixel statistics of a pane's canvas, whichever renderer draws it (read through window.ffdLab.canvasPixels):
+ * the share of pixels that differ from the background (the corner pixel) by more than 60 levels summed, the number
+ * of distinct colours (5 bits per channel), and the number of red fold-marker pixels.
+ */
+export async function canvasStats(page: Page, pane: 'left' | 'right' = 'left'): Promise<{ ink: number; colours: number; red: number; w: number; h: number }> {
+  return page.evaluate((which) => {
+    const { width, height, data } = window.ffdLab.canvasPixels(which);
+    const bg = [data[0], data[1], data[2]];
+    let ink = 0;
+    let red = 0;
+    const colours = new Set<number>();
+    for (let i = 0; i < data.length; i += 4) {
+      const d = Math.abs(data[i] - bg[0]) + Math.abs(data[i + 1] - bg[1]) + Math.abs(data[i + 2] - bg[2]);
+      if (d > 60) ink++;
+      if (data[i] > 180 && data[i + 1] < 90 && data[i + 2] < 90) red++;
+      colours.add((data[i] >> 3) * 1024 + (data[i + 1] >> 3) * 32 + (data[i + 2] >> 3));
+    }
+    return { ink: ink / (data.length / 4), colours: colours.size, red, w: width, h: height };
+  }, pane);
+}

@@ -4,26 +4,8 @@
  * baselines of the SVG overlay (the canvas hidden) with a tolerance.
  */
 import { fileURLToPath } from 'node:url';
-import type { Page } from '@playwright/test';
 import { expect, test } from './fixtures';
-import { bezier44, collectErrors, openReady, settle } from './helpers';
-
-/** Share of canvas pixels that differ from the pane's background, and the number of distinct colours. */
-async function canvasStats(page: Page, pane: 'left' | 'right' = 'left'): Promise<{ ink: number; colours: number; w: number; h: number }> {
-  return page.getByTestId(`canvas-${pane}`).evaluate((c: HTMLCanvasElement) => {
-    const g = c.getContext('2d')!;
-    const { data } = g.getImageData(0, 0, c.width, c.height);
-    const bg = [data[0], data[1], data[2]];
-    let ink = 0;
-    const colours = new Set<number>();
-    for (let i = 0; i < data.length; i += 4) {
-      const d = Math.abs(data[i] - bg[0]) + Math.abs(data[i + 1] - bg[1]) + Math.abs(data[i + 2] - bg[2]);
-      if (d > 60) ink++;
-      colours.add((data[i] >> 3) * 1024 + (data[i + 1] >> 3) * 32 + (data[i + 2] >> 3));
-    }
-    return { ink: ink / (data.length / 4), colours: colours.size, w: c.width, h: c.height };
-  });
-}
+import { bezier44, canvasStats, collectErrors, openReady, settle } from './helpers';
 
 test.beforeEach(async ({ page }) => {
   test.slow(); // every test here draws several scenes and reads pixels back; the machine has 2 shared cores

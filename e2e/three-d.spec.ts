@@ -91,6 +91,9 @@ test('3D mode: backend, undeformed identity, a real drag of a lattice point chan
   expect(a.backend).toBe(webgpu ? 'webgpu' : 'cpu');
   expect(a.renderer).toBe(webgpu ? 'webgpu' : 'canvas2d');
   expect(await page.getByTestId('control-point-3d').count()).toBe(64);
+  // The status line keeps the backend but not the 2D editor's frame time and grid, which are not on screen.
+  await expect(page.getByTestId('backend')).toHaveText(webgpu ? 'webgpu' : 'cpu');
+  await expect(page.getByTestId('frame-time')).toBeHidden();
 
   const sphere = builtinMesh('sphere');
   expect(maxDiff(await call<number[]>(page, 'positions'), sphere.positions)).toBeLessThanOrEqual(1e-5 * 2);

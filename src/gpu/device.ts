@@ -186,6 +186,8 @@ export class GpuDevice {
   private readonly listeners = new Set<(state: GpuState) => void>();
   private readonly log: GpuMessage[] = [];
   private readonly maxLosses: number;
+  /** Devices given up by simulateLoss: their own later 'destroyed' loss is not news. */
+  private readonly abandoned = new WeakSet<GPUDevice>();
 
   /** @internal use acquireGpu */
   constructor(
@@ -230,6 +232,19 @@ export class GpuDevice {
   /** Resolves once no rebuild is in progress (the state is then 'ready', 'failed' or 'destroyed'). */
   whenSettled(): Promise<void> {
     return this.settled;
+  }
+
+  /**
+   * Behaves exactly as if the driver had lost the current device (reason 'unknown'): the same rebuild, the same
+   * loss count, the same fallback after repeated losses; the lost device is destroyed. For regression suites
+   * that check the page's recovery and fallback (window.ffdLab.loseGpu) — a real loss cannot be provoked.
+   */
+  simulateLoss(message = 'simulated device loss'): void {
+    const d = this.current;
+    if (this.status !== 'ready') return;
+    this.abandoned.add(d);
+    this.lost(d, { reason: 'unknown', message } as GPUDeviceLostInfo, true);
+    d.destroy();
   }
 
   /** Calls fn after every state change; returns the unsubscribe function. */
@@ -284,8 +299,9 @@ export class GpuDevice {
     void device.lost.then((info) => this.lost(device, info));
   }
 
-  private lost(device: GPUDevice, info: GPUDeviceLostInfo): void {
+  private lost(device: GPUDevice, info: GPUDeviceLostInfo, simulated = false): void {
     if (device !== this.current || this.status === 'destroyed' || this.status === 'failed') return;
+    if (this.abandoned.has(device) && !simulated) return;
     const what = `${info.reason || 'unknown'}${info.message ? `: ${info.message}` : ''}`;
     if (info.reason === 'destroyed') {
       this.note('device-lost', `device destroyed (${what})`);

@@ -8,6 +8,8 @@ import gridSrc from '../../shaders/ffd_grid.wgsl?raw';
 import jacobianSrc from '../../shaders/ffd_jacobian.wgsl?raw';
 import mapSrc from '../../shaders/ffd_map.wgsl?raw';
 import gridCommonSrc from '../../shaders/grid_common.wgsl?raw';
+import mesh3dSrc from '../../shaders/mesh3d.wgsl?raw';
+import render2dSrc from '../../shaders/render2d.wgsl?raw';
 import structsSrc from '../../shaders/structs.wgsl?raw';
 
 export interface WgslPart {
@@ -23,6 +25,8 @@ export const WGSL_FILES = {
   grid: { name: 'ffd_grid.wgsl', code: gridSrc },
   jacobian: { name: 'ffd_jacobian.wgsl', code: jacobianSrc },
   map: { name: 'ffd_map.wgsl', code: mapSrc },
+  render2d: { name: 'render2d.wgsl', code: render2dSrc },
+  mesh3d: { name: 'mesh3d.wgsl', code: mesh3dSrc },
 } as const satisfies Record<string, WgslPart>;
 
 export type ShaderKind = 'grid' | 'jacobian' | 'map';

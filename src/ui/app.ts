@@ -2,14 +2,15 @@
  * The page: wires the store to the plot panes (canvas + SVG overlay), the panels, pointer and keyboard input, the
  * URL state, files and exports, and draws one frame per animation frame when something changed.
  */
-import { cloneLattice, controlMultiIndex, FfdError, deformedControlPoints, evaluateGrid, parseScene, sceneToObject, serializeScene, type Lattice } from '../core';
+import { cloneLattice, controlMultiIndex, FfdError, deformedControlPoints, parseScene, sceneToObject, serializeScene, type Lattice } from '../core';
 import { Announcer } from './a11y/announcer';
 import { adapterLabel, type AutoEvaluator } from '../gpu';
-import { computeFrame, displacementMagnitude, viewCounts, type FrameModel, type GridOverride } from './compute/frame-model';
+import { computeFrame, viewCounts, type FrameModel, type GridOverride } from './compute/frame-model';
+import { GpuGrid } from './compute/gpu-grid';
 import { byId, download, errorText, h } from './dom';
 import { controlPosition } from './edit/control-ops';
 import { addHandle, handlePosition, nudgeHandles, type DirectDrag } from './edit/direct-ops';
-import { csvTable, gnuplotFigure, latexTable, matlabTable, svgFigure, tikzFigure } from './export/table-text';
+import { figureFile, fileStem, tableFile, type ExportFile, type FigureKind, type TableKind } from './export/page-exports';
 import type { InteractionHost } from './interaction/host';
 import { KeyboardInput } from './interaction/keyboard';
 import { PointerInput } from './interaction/pointer';
@@ -19,17 +20,16 @@ import { DirectPanel } from './panels/direct-panel';
 import { FilePanel } from './panels/file-panel';
 import { LatticePanel } from './panels/lattice-panel';
 import { LayersPanel } from './panels/layers-panel';
-import { Legend, type HeatLegend } from './panels/legend';
+import { Legend } from './panels/legend';
 import type { Panel, PanelContext } from './panels/panel';
 import { PointPanel } from './panels/point-panel';
 import { StatusLine, type BackendState } from './panels/status-line';
 import { TablePanel } from './panels/table-panel';
 import { Toolbar } from './panels/toolbar';
-import { heatTexture } from './render/heat-texture';
 import { readPalette, type Palette } from './render/palette';
-import type { PaneScene } from './render/pane-scene';
+import { DETECTING, REBUILDING, RendererChoice, STARTING, type RenderState } from './render/renderer-choice';
+import { SceneBuilder } from './render/scene-builder';
 import { drawSampleImage, SAMPLE_SIZE } from './render/sample-image';
-import type { MeshTexture } from './render/textured-mesh';
 import { DEFAULT_PRESET_ID, PRESETS, presetById } from './state/presets';
 import type { Change } from './state/store';
 import { Store } from './state/store';
@@ -46,8 +46,6 @@ import { boundsOf, padBox, unionBox, type Box, type Margins } from './view/viewp
  */
 export const GPU_MIN_POINTS = 129 * 129;
 
-/** Mesh of the deformable picture: vertices per axis. */
-const PICTURE_MESH = 33;
 const URL_DEBOUNCE_MS = 250;
 const THEME_KEY = 'ffd-lab-theme';
 
@@ -84,8 +82,7 @@ export class App implements InteractionHost {
   private lastLattice: Lattice | null = null;
   private fitBox: Box | null = null;
   private palette: Palette;
-  private heatCanvases: (HTMLCanvasElement | null)[] = [null, null];
-  private picture: { texture: MeshTexture; name: string };
+  private readonly scenes: SceneBuilder;
   private directDrag: DirectDrag | null = null;
   private positions = new Float64Array(0);
   private pendingInput: number | null = null;
@@ -102,12 +99,13 @@ export class App implements InteractionHost {
   private started = false;
   private evaluator: AutoEvaluator | null = null;
   private valuesVersion = 0;
-  private gpu: {
-    inFlight: boolean;
-    result: (GridOverride & { key: string; countsKey: string; stamp: number | null; drawn: boolean }) | null;
-    ghost: { key: string; ghost: Float32Array } | null;
-  } = { inFlight: false, result: null, ghost: null };
+  private readonly gpu = new GpuGrid();
   readonly sections: SectionSwitcher;
+  /** Which renderer draws the panes (WebGPU when the device allows, else Canvas2D). */
+  readonly renderers = new RendererChoice(() => {
+    this.schedule();
+  });
+  renderState: RenderState = { active: 'canvas2d', reason: 'detecting WebGPU…' };
   backendState: BackendState = { active: 'cpu', reason: 'detecting WebGPU…', adapter: null, detail: 'everything on the CPU (f64)' };
 
   constructor() {
@@ -117,7 +115,7 @@ export class App implements InteractionHost {
     this.announcer = new Announcer(byId('announcer'));
     this.palette = readPalette();
     const sample = drawSampleImage();
-    this.picture = { texture: { image: sample, width: SAMPLE_SIZE, height: SAMPLE_SIZE }, name: 'built-in picture' };
+    this.scenes = new SceneBuilder({ texture: { image: sample, width: SAMPLE_SIZE, height: SAMPLE_SIZE }, name: 'built-in picture' });
     this.plots = byId('plots');
     this.caption = byId('caption');
     this.status = new StatusLine(byId('status'));
@@ -152,6 +150,7 @@ export class App implements InteractionHost {
         this.toolbar.sectionShown = id !== null;
         this.toolbar.update(this.panelContext());
         document.body.dataset.view = id ?? 'editor';
+        this.status.sectionShown(id !== null);
         if (id === null) {
           this.fitBox = null;
           this.dirty = true;
@@ -187,10 +186,10 @@ export class App implements InteractionHost {
       point,
       layers: new LayersPanel(
         this.store,
-        () => `picture: ${this.picture.name}`,
+        () => `picture: ${this.scenes.picture.name}`,
         () => this.imageInput.click(),
         () => {
-          this.picture = { texture: { image: sample, width: SAMPLE_SIZE, height: SAMPLE_SIZE }, name: 'built-in picture' };
+          this.scenes.picture = { texture: { image: sample, width: SAMPLE_SIZE, height: SAMPLE_SIZE }, name: 'built-in picture' };
           this.store.setView((v) => (v.layers.picture = true));
         },
       ),
@@ -249,9 +248,22 @@ export class App implements InteractionHost {
         : { active: 'cpu', reason: e.reason ?? 'WebGPU not available', adapter: null, detail: 'every grid evaluated on the CPU (f64)' };
     this.status.setBackend(this.backendState);
     document.body.dataset.backend = this.backendState.active;
-    this.gpu = { inFlight: false, result: null, ghost: null };
+    this.renderers.noGpuReason(e.backend === 'webgpu' ? 'the GPU device is not usable' : `no WebGPU: ${this.backendState.reason}`);
+    this.gpu.reset();
     this.dirty = true;
     this.schedule();
+  }
+
+  /**
+   * Automation: as if the driver lost the GPU device (see GpuDevice.simulateLoss); resolves once the page has
+   * recovered (a rebuilt device) or fallen back (after repeated losses).
+   */
+  async loseGpu(): Promise<void> {
+    const g = this.evaluator?.gpu;
+    if (!g) throw new Error(`there is no GPU device to lose (backend ${this.backendState.active})`);
+    g.gpu.simulateLoss();
+    await g.gpu.whenSettled();
+    await this.rendererSettled();
   }
 
   /** Falls back to the CPU for good, saying why. */
@@ -260,6 +272,7 @@ export class App implements InteractionHost {
     this.backendState = { active: 'cpu', reason, adapter: this.backendState.adapter, detail: 'every grid evaluated on the CPU (f64)' };
     this.status.setBackend(this.backendState);
     document.body.dataset.backend = 'cpu';
+    this.renderers.noGpuReason(`no WebGPU: ${reason}`);
     this.dirty = true;
     this.schedule();
   }
@@ -273,29 +286,15 @@ export class App implements InteractionHost {
   private requestGpu(key: string, counts: number[]): void {
     const ev = this.evaluator;
     if (!ev || this.gpu.inFlight) return;
-    this.gpu.inFlight = true;
-    const lattice = cloneLattice(this.store.lattice);
-    const countsKey = counts.join('x');
-    const ghostKey = `${this.structureId}|${countsKey}`;
     const stamp = this.pendingInput;
     this.pendingInput = null;
-    const t0 = performance.now();
-    const ghost = this.gpu.ghost?.key === ghostKey ? Promise.resolve(this.gpu.ghost.ghost) : ev.evaluateGrid(lattice, counts, { output: 'undeformed' });
-    // One grid per frame: the displacement is deformed − undeformed (the undeformed grid is cached per structure).
-    Promise.all([ev.evaluateGrid(lattice, counts, { output: 'deformed' }), ghost])
-      .then(([surface, g]) => {
-        this.gpu.ghost = { key: ghostKey, ghost: g };
-        const displacement = new Float32Array(surface.length);
-        for (let i = 0; i < surface.length; i++) displacement[i] = surface[i] - g[i];
-        const label = ev.backend === 'webgpu' ? 'WebGPU (f32)' : 'CPU fallback (f32)';
-        this.gpu.result = { key, countsKey, surface, ghost: g, displacement, evalMs: performance.now() - t0, label, detail: 'grid evaluated by src/gpu', stamp, drawn: false };
-      })
+    this.gpu
+      .request(ev, cloneLattice(this.store.lattice), key, `${this.structureId}|${counts.join('x')}`, counts, stamp)
       .catch((e: unknown) => {
         this.status.say(`GPU evaluation failed (${errorText(e)}); drawing on the CPU.`, 'error');
         this.useCpu(`GPU evaluation failed: ${errorText(e)}`);
       })
       .finally(() => {
-        this.gpu.inFlight = false;
         this.dirty = true;
         this.schedule();
       });
@@ -376,6 +375,37 @@ export class App implements InteractionHost {
       this.schedule();
     });
   }
+  /**
+   * Resolves after the first frame drawn by the renderer the page settles on (WebGPU once its pipelines are
+   * built, else Canvas2D); gives up waiting after 20 s (a stuck driver) and resolves with what draws then.
+   */
+  async rendererSettled(): Promise<RenderState> {
+    const until = performance.now() + 20_000;
+    for (;;) {
+      await this.nextFrame();
+      const r = this.renderState;
+      const waiting = r.active === 'canvas2d' && (r.reason === STARTING || r.reason === DETECTING || r.reason === REBUILDING);
+      if (!waiting || performance.now() > until) return r;
+      await new Promise((res) => setTimeout(res, 20));
+    }
+  }
+
+  /**
+   * The pixels of a pane's canvas as drawn now (device pixels, RGBA, row-major): draws a frame and copies the
+   * canvas in the same task, which is when a WebGPU canvas can still be read.
+   */
+  canvasPixels(pane: 'left' | 'right'): { width: number; height: number; data: Uint8ClampedArray } {
+    const p = pane === 'left' ? this.left : this.right;
+    if (!p) throw new Error(`there is no ${pane} pane in ${this.store.view.mode} mode`);
+    this.drawNow();
+    const c = document.createElement('canvas');
+    c.width = p.canvas.width;
+    c.height = p.canvas.height;
+    const g = c.getContext('2d', { willReadFrequently: true })!;
+    g.drawImage(p.canvas, 0, 0);
+    return { width: c.width, height: c.height, data: g.getImageData(0, 0, c.width, c.height).data };
+  }
+
   /** Resolves when the URL holds the current state. */
   async urlSettled(): Promise<void> {
     window.clearTimeout(this.urlTimer);
@@ -551,6 +581,11 @@ export class App implements InteractionHost {
     const margins = this.margins();
     const panes = this.panes();
     for (const p of panes) p.measure();
+    const gpuEval = this.evaluator?.backend === 'webgpu' ? this.evaluator.gpu : null;
+    this.renderers.ensure(panes, gpuEval);
+    this.renderState = this.renderers.state(panes);
+    this.status.setRenderer(this.renderState);
+    document.body.dataset.renderer = this.renderState.active;
     if (!this.fitBox || (!st.inGesture && !this.pointer.dragging)) this.fitBox = this.contentBox(control);
     const model = this.model;
     const v = st.view;
@@ -569,7 +604,7 @@ export class App implements InteractionHost {
       pane.setMessage(side?.error ?? (idx === 0 ? this.gridError : null));
       pane.title.textContent = side ? (v.mode === 'compare' ? `${side.label}${side.error ? '' : ` · ${side.evalMs.toFixed(2)} ms`}` : `${side.label} evaluator`) : '';
       pane.title.title = side?.detail ?? '';
-      pane.renderer.draw(this.paneScene(pane, idx, model));
+      pane.renderer.draw(this.scenes.paneScene(pane.viewport, idx, model, v, this.palette));
       pane.overlay.update({
         viewport: pane.viewport,
         margins,
@@ -594,7 +629,7 @@ export class App implements InteractionHost {
     this.toolbar.update(ctx);
     for (const p of Object.values(this.panels) as Panel[]) if (!p.root.hidden) p.update(ctx);
     this.table.update(ctx);
-    this.legend.update(v.mode === 'compare', sides.map((s) => s.label), v.layers.ghost, this.heatLegend(model), v.layers.picture);
+    this.legend.update(v.mode === 'compare', sides.map((s) => s.label), v.layers.ghost, this.scenes.heatLegend(model, v), v.layers.picture);
     const caption = this.captionText(model);
     if (this.caption.textContent !== caption) {
       this.caption.textContent = caption;
@@ -624,83 +659,6 @@ export class App implements InteractionHost {
     const waiters = this.frameWaiters;
     this.frameWaiters = [];
     for (const w of waiters) w(info);
-  }
-
-  /** The values of the heat layer on pane idx, on a grid of `counts` samples (the surface grid unless said). */
-  private heatValues(idx: number, model: FrameModel): { values: ArrayLike<number>; max: number; kind: 'sequential' | 'folds'; counts?: readonly number[] } | null {
-    const heat = this.store.view.layers.heat;
-    const side = model.sides[idx];
-    if (!side?.surface) return null;
-    if (heat === 'displacement') {
-      const m = displacementMagnitude(side);
-      return m ? { values: m.values, max: m.max, kind: 'sequential' } : null;
-    }
-    if (heat === 'difference') return model.difference ? { values: model.difference.values, max: model.difference.max, kind: 'sequential' } : null;
-    if (heat === 'jacobian') {
-      const f = model.sideFolds[idx];
-      return f ? { values: f.det, max: f.max, kind: 'folds', counts: f.counts } : null;
-    }
-    return null;
-  }
-
-  private heatLegend(model: FrameModel | null): HeatLegend | null {
-    if (!model) return null;
-    const heat = this.store.view.layers.heat;
-    if (heat === 'none') return null;
-    const hv = this.heatValues(0, model);
-    if (heat === 'difference' && !hv) return { kind: 'sequential', title: 'difference of methods', max: 0, note: model.differenceNote ?? 'not available' };
-    if (!hv) return null;
-    const title = heat === 'displacement' ? '|displacement|' : heat === 'difference' ? (this.store.view.mode === 'compare' ? '|left − right|' : `|${model.sides[0].label} − de Boor|`) : 'σ·det J (analytic, sampled)';
-    return { kind: hv.kind, title, max: hv.max };
-  }
-
-  private paneScene(pane: Pane, idx: number, model: FrameModel | null): PaneScene {
-    const v = this.store.view;
-    const side = model?.sides[idx] ?? null;
-    let heat: MeshTexture | null = null;
-    if (model && side?.surface && v.layers.heat !== 'none') {
-      const hv = this.heatValues(idx, model);
-      if (hv) {
-        const [hu, hv2] = hv.counts ?? model.counts;
-        const tex = heatTexture(hv.values, hu, hv2, hv.max, hv.kind, this.heatCanvases[idx]);
-        this.heatCanvases[idx] = tex.image;
-        heat = tex;
-      }
-    }
-    let picture: PaneScene['picture'] = null;
-    if (v.layers.picture && side?.lattice && !side.error) {
-      const mesh = evaluateGrid(side.lattice, [PICTURE_MESH, PICTURE_MESH], { method: 'fast' }) as Float64Array;
-      picture = { texture: this.picture.texture, mesh, meshCounts: [PICTURE_MESH, PICTURE_MESH] };
-    }
-    let folds: Float64Array | null = null;
-    const ff = model?.sideFolds[idx];
-    if (ff && ff.folded > 0 && side?.surface && model && (v.layers.heat === 'jacobian' || v.mode === 'direct')) {
-      // Folded samples of the det J grid, placed at the nearest surface sample.
-      const [fu, fv] = ff.counts;
-      const [nu, nv] = model.counts;
-      const pts: number[] = [];
-      for (let a = 0; a < fu; a++)
-        for (let b = 0; b < fv; b++)
-          if (ff.det[a * fv + b] <= 0) {
-            const s = (Math.round((a / (fu - 1)) * (nu - 1)) * nv + Math.round((b / (fv - 1)) * (nv - 1))) * 2;
-            pts.push(side.surface[s], side.surface[s + 1]);
-          }
-      folds = Float64Array.from(pts);
-    }
-    return {
-      viewport: pane.viewport,
-      counts: model?.counts ?? [0, 0],
-      folds,
-      surface: side?.surface ?? null,
-      ghost: side?.ghost ?? null,
-      ghostVisible: v.layers.ghost,
-      style: v.layers.surface,
-      vectors: v.layers.vectors,
-      heat,
-      picture,
-      palette: this.palette,
-      surfaceColour: idx === 1 ? this.palette.surfaceB : this.palette.surface,
-    };
   }
 
   private captionText(model: FrameModel | null): string {
@@ -924,7 +882,7 @@ export class App implements InteractionHost {
   async openImage(file: File): Promise<void> {
     try {
       const bmp = await createImageBitmap(file);
-      this.picture = { texture: { image: bmp, width: bmp.width, height: bmp.height }, name: `${file.name} (${bmp.width}×${bmp.height}, stretched onto the lattice frame)` };
+      this.scenes.picture = { texture: { image: bmp, width: bmp.width, height: bmp.height }, name: `${file.name} (${bmp.width}×${bmp.height}, stretched onto the lattice frame)` };
       this.store.setView((v) => (v.layers.picture = true));
       this.status.say(`Picture: ${file.name}. It stays on this computer.`);
     } catch (e) {
@@ -965,51 +923,29 @@ export class App implements InteractionHost {
     return { store: this.store, frame: this.model, gridError: this.gridError, directDrag: this.directDrag, handlePositions: this.positions };
   }
 
-  private exportFigure(kind: 'gnuplot' | 'tikz' | 'svg'): void {
-    const side = this.model?.sides[0];
-    if (!this.model || !side?.surface || !side.lattice) {
-      this.status.say(`Nothing to export: ${this.gridError ?? 'no surface'}.`, 'error');
-      return;
-    }
-    const l = side.lattice;
-    const fig = { size: [...l.size], base: l.base, control: deformedControlPoints(l), counts: this.model.counts, surface: side.surface, displacements: l.displacements };
-    const title = this.store.name ?? 'FFD Lab';
-    const stem = `${fileStem(this.store.name)}-figure`;
+  private exportFigure(kind: FigureKind): void {
+    this.deliver(() => figureFile(kind, this.model, this.store.name), this.gridError, kind);
+  }
+
+  private exportTable(kind: TableKind): void {
+    const ctx: PanelContext = { store: this.store, frame: this.model, gridError: this.gridError, directDrag: null, handlePositions: this.positions };
+    const v = this.store.view;
+    this.deliver(() => tableFile(kind, this.model, this.table.data(ctx), v.mode === 'compare' && v.compare.table === 'right' ? 1 : 0, this.store.name, v.decimal), this.gridError, kind);
+  }
+
+  /** Downloads an export, or says why there is none. */
+  private deliver(make: () => ExportFile | null, why: string | null, kind: string): void {
     try {
-      if (kind === 'gnuplot') download(`${stem}.gp`, gnuplotFigure(fig, title), 'text/plain');
-      else if (kind === 'tikz') download(`${stem}.tex`, tikzFigure(fig, title), 'application/x-tex');
-      else download(`${stem}.svg`, svgFigure(fig, title), 'image/svg+xml');
-      this.status.say(`Figure exported (${kind}).`);
+      const f = make();
+      if (!f) {
+        this.status.say(`Nothing to export: ${why ?? 'no surface'}.`, 'error');
+        return;
+      }
+      download(f.filename, f.text, f.mime);
+      this.status.say(f.message);
     } catch (e) {
       this.status.say(`The ${kind} export failed: ${errorText(e)}`, 'error');
     }
-  }
-
-  private exportTable(kind: 'latex' | 'csv' | 'matlab'): void {
-    const ctx: PanelContext = { store: this.store, frame: this.model, gridError: this.gridError, directDrag: null, handlePositions: this.positions };
-    const shown = this.table.data(ctx);
-    const side = this.model?.sides[this.store.view.mode === 'compare' && this.store.view.compare.table === 'right' ? 1 : 0];
-    if (!shown || !side?.lattice || !this.model) {
-      this.status.say(`Nothing to export: ${this.gridError ?? 'no surface'}.`, 'error');
-      return;
-    }
-    // Exports are f64 and carry Σ N ΔP evaluated for the purpose: the page may draw large grids from the GPU (f32)
-    // or from deformed − undeformed.
-    const method = side.key === 'webgpu' ? 'fast' : side.method;
-    const counts = this.model.counts;
-    const d = {
-      label: side.key === 'webgpu' ? 'separable, CPU f64' : shown.label,
-      counts,
-      deformed: side.key === 'webgpu' ? evaluateGrid(side.lattice, counts, { method }) : shown.deformed,
-      displacement: evaluateGrid(side.lattice, counts, { method, output: 'displacement' }),
-    };
-    const stem = `${fileStem(this.store.name)}-displacements`;
-    if (kind === 'latex') {
-      const caption = `${this.store.name ?? 'FFD Lab scene'} — ${d.label}, ${d.counts.join('x')} surface points`;
-      download(`${stem}.tex`, latexTable(d, this.store.view.decimal, caption), 'application/x-tex');
-    } else if (kind === 'csv') download(`${stem}.csv`, csvTable(d), 'text/csv');
-    else download(`${stem}.m`, matlabTable(d), 'text/plain');
-    this.status.say(`Displacement table exported as ${kind === 'latex' ? 'LaTeX' : kind === 'csv' ? 'CSV' : 'Matlab'} (${d.label}).`);
   }
 
   /** The scene object (scene format) of the current lattice. */
@@ -1025,9 +961,3 @@ function presetCaptionFor(name: string | undefined, lattice: Lattice): string {
   const built = p.build();
   return JSON.stringify(sceneToObject(built.lattice, built.name)) === JSON.stringify(sceneToObject(lattice, name)) ? p.caption : '';
 }
-
-function fileStem(name: string | undefined): string {
-  const s = (name ?? 'ffd-lab-scene').normalize('NFKD').replace(/[^\w.-]+/g, '-').replace(/^-+|-+$/g, '').toLowerCase();
-  return s.slice(0, 60) || 'ffd-lab-scene';
-}
-

@@ -34,6 +34,14 @@ export interface FfdLabAutomation {
   /** Grid counts of the surfaces. */
   counts(): number[];
   backend(): { webgpu: boolean; adapter: string | null; active: 'webgpu' | 'cpu'; reason: string | null };
+  /** What draws the canvas: 'webgpu', or 'canvas2d' with the reason. */
+  renderer(): { active: 'webgpu' | 'canvas2d'; reason: string | null };
+  /** As if the driver lost the GPU device: resolves once the page has rebuilt it or fallen back to the CPU. */
+  loseGpu(): Promise<void>;
+  /** A pane's canvas pixels as drawn now (RGBA bytes, device pixels), whichever renderer draws it. */
+  canvasPixels(pane?: 'left' | 'right'): { width: number; height: number; data: Uint8ClampedArray };
+  /** 'canvas2d' draws with the Canvas2D fallback even when WebGPU could; 'auto' (default) prefers WebGPU. Resolves once the panes use it. */
+  setRenderer(mode: 'auto' | 'canvas2d'): Promise<void>;
   /** Mode, density, evaluator, layers, direct handles and selection. */
   state(): Record<string, unknown>;
   /** The scene object in the scene file format. */
@@ -92,6 +100,14 @@ window.ffdLab = {
     const b = app?.backendState;
     return { webgpu: b?.adapter != null, adapter: b?.adapter ?? null, active: b?.active ?? 'cpu', reason: b?.reason ?? null };
   },
+  renderer: () => ({ ...need().renderState }),
+  canvasPixels: (pane = 'left') => need().canvasPixels(pane),
+  loseGpu: () => need().loseGpu(),
+  setRenderer: async (mode) => {
+    const a = need();
+    a.renderers.set(mode);
+    await a.rendererSettled();
+  },
   state: () => {
     const a = need();
     const v = a.store.view;
@@ -139,6 +155,7 @@ async function start(): Promise<void> {
     const backend = connectBackend(app);
     await app.start();
     await backend;
+    await app.rendererSettled();
     document.body.dataset.backend = app.backendState.active;
     document.body.dataset.ready = 'true';
   } catch (e) {

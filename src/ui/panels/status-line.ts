@@ -1,5 +1,9 @@
-/** The status line: the active backend (with the reason when it is the CPU), the frame time and the grid. */
+/**
+ * The status line: the active backend (with the reason when it is the CPU), the renderer of the canvas (with the
+ * reason when it is the Canvas2D fallback), the frame time and the grid.
+ */
 import { h } from '../dom';
+import type { RenderState } from '../render/renderer-choice';
 
 export interface BackendState {
   readonly active: 'webgpu' | 'cpu';
@@ -14,6 +18,9 @@ export interface BackendState {
 export class StatusLine {
   readonly backend = h('span', { class: 'backend' });
   private readonly reason = h('span', { class: 'reason' });
+  readonly renderer = h('span', { class: 'backend' });
+  private readonly renderReason = h('span', { class: 'reason' });
+  private renderText = '';
   private readonly timing = h('span', { class: 'timing' });
   private readonly grid = h('span', { class: 'grid' });
   private readonly message = h('span', { class: 'status-message' });
@@ -21,8 +28,10 @@ export class StatusLine {
   constructor(readonly root: HTMLElement) {
     this.backend.dataset.testid = 'backend';
     this.timing.dataset.testid = 'frame-time';
+    this.renderer.dataset.testid = 'renderer';
     root.replaceChildren(
       h('span', { class: 'status-item' }, 'backend ', this.backend, this.reason),
+      h('span', { class: 'status-item' }, 'drawn by ', this.renderer, this.renderReason),
       h('span', { class: 'status-item' }, this.timing),
       h('span', { class: 'status-item' }, this.grid),
       this.message,
@@ -32,14 +41,33 @@ export class StatusLine {
   setBackend(b: BackendState): void {
     this.backend.textContent = b.active;
     this.reason.textContent = b.active === 'cpu' ? ` (${b.reason ?? 'CPU'})` : ` (${b.adapter ?? 'adapter'})`;
-    this.reason.title = b.detail;
+    this.reason.title = `${this.reason.textContent.trim()} — ${b.detail}`;
     this.backend.title = b.detail;
+  }
+
+  setRenderer(r: RenderState): void {
+    const text = `${r.active}|${r.reason}`;
+    if (text === this.renderText) return;
+    this.renderText = text;
+    this.renderer.textContent = r.active;
+    this.renderReason.textContent = r.reason ? ` (${r.reason})` : '';
+    this.renderReason.title = r.reason ?? '';
+    this.renderer.title = r.active === 'webgpu' ? 'the canvas is drawn with WebGPU' : 'the canvas is drawn with the Canvas2D fallback';
   }
 
   /** `where`: what evaluated this frame's grid ("CPU f64", "GPU f32"). */
   setFrame(totalMs: number, computeMs: number, drawMs: number, counts: readonly number[] | null, where: string): void {
     this.timing.textContent = `frame ${totalMs.toFixed(1)} ms (evaluate ${computeMs.toFixed(1)}, draw ${drawMs.toFixed(1)})`;
     this.grid.textContent = counts ? `grid ${counts[0]}×${counts[1]} = ${(counts[0] * counts[1]).toLocaleString('en')} points, ${where}` : '';
+  }
+
+  /**
+   * While a section (3D, Theory) is shown the editor's frame time and grid are not what is on screen: hidden then
+   * (the section says its own numbers); the backend and renderer stay.
+   */
+  sectionShown(on: boolean): void {
+    this.timing.parentElement!.hidden = on;
+    this.grid.parentElement!.hidden = on;
   }
 
   /** A transient message (errors of a file, the URL, copying the link). */

@@ -3,7 +3,8 @@
  * vectors, heat maps and the warped picture, in the same geometry as the SVG overlay (one Viewport). Crisp at any
  * device pixel ratio: the backing store is CSS size × dpr and every coordinate goes through the same transform.
  */
-import { MAX_DOTS, MAX_GHOST_LINES_PER_AXIS, MAX_HEAT_MESH, MAX_LINES_PER_AXIS, strideIndices, type PaneScene, type Renderer } from './pane-scene';
+import { ARROW_HEAD, displacementArrows, dotRadius, FOLD_COLOUR, foldRadius, heatAlpha, heatMesh, LINE_WIDTH, pictureTex } from './geometry';
+import { MAX_DOTS, MAX_GHOST_LINES_PER_AXIS, MAX_LINES_PER_AXIS, sizeBackingStore, strideIndices, type PaneScene, type Renderer } from './pane-scene';
 import { drawTexturedMesh } from './textured-mesh';
 import type { Viewport } from '../view/viewport';
 
@@ -27,10 +28,7 @@ export class Canvas2DRenderer implements Renderer {
     this.width = width;
     this.height = height;
     this.dpr = dpr;
-    const w = Math.max(1, Math.round(width * dpr));
-    const h = Math.max(1, Math.round(height * dpr));
-    if (this.canvas.width !== w) this.canvas.width = w;
-    if (this.canvas.height !== h) this.canvas.height = h;
+    sizeBackingStore(this.canvas, width, height, dpr);
   }
 
   draw(scene: PaneScene): void {
@@ -48,30 +46,17 @@ export class Canvas2DRenderer implements Renderer {
       const [mu, mv] = meshCounts;
       const scr = toScreen(mesh, vp, new Float64Array(mesh.length));
       ctx.imageSmoothingEnabled = true;
-      drawTexturedMesh(ctx, texture, scr, mu, mv, (a, b, out) => {
-        out[0] = (a / (mu - 1)) * texture.width;
-        out[1] = (1 - b / (mv - 1)) * texture.height;
-      });
+      drawTexturedMesh(ctx, texture, scr, mu, mv, (a, b, out) => pictureTex(a, b, mu, mv, texture.width, texture.height, out));
     }
 
     if (scene.surface && scene.heat && nu > 1 && nv > 1) {
-      const iu = strideIndices(nu, MAX_HEAT_MESH);
-      const iv = strideIndices(nv, MAX_HEAT_MESH);
-      const mesh = new Float64Array(iu.length * iv.length * 2);
-      let o = 0;
-      for (const a of iu)
-        for (const b of iv) {
-          const s = (a * nv + b) * 2;
-          mesh[o++] = vp.sx(scene.surface[s]);
-          mesh[o++] = vp.sy(scene.surface[s + 1]);
-        }
+      const m = heatMesh(scene.surface, nu, nv, scene.heat.width, scene.heat.height);
+      const scr = toScreen(m.positions, vp, m.positions);
       ctx.imageSmoothingEnabled = true;
-      ctx.globalAlpha = scene.picture ? 0.7 : 0.85;
-      const tw = scene.heat.width - 1;
-      const th = scene.heat.height - 1;
-      drawTexturedMesh(ctx, scene.heat, mesh, iu.length, iv.length, (a, b, out) => {
-        out[0] = (nu > 1 ? (iu[a] / (nu - 1)) * tw : 0) + 0.5;
-        out[1] = th - (nv > 1 ? (iv[b] / (nv - 1)) * th : 0) + 0.5;
+      ctx.globalAlpha = heatAlpha(scene.picture !== null);
+      drawTexturedMesh(ctx, scene.heat, scr, m.mu, m.mv, (a, b, out) => {
+        out[0] = m.tex[(a * m.mv + b) * 2];
+        out[1] = m.tex[(a * m.mv + b) * 2 + 1];
       });
       ctx.globalAlpha = 1;
     }
@@ -79,7 +64,7 @@ export class Canvas2DRenderer implements Renderer {
     if (scene.ghost && scene.ghostVisible) {
       const g = this.project(scene.ghost, vp);
       ctx.strokeStyle = scene.palette.ghost;
-      ctx.lineWidth = 1 * ls;
+      ctx.lineWidth = LINE_WIDTH.ghost * ls;
       strokeGrid(ctx, g, nu, nv, MAX_GHOST_LINES_PER_AXIS);
     }
 
@@ -87,24 +72,35 @@ export class Canvas2DRenderer implements Renderer {
       const p = this.project(scene.surface, vp);
       if (scene.vectors && scene.ghost) {
         const q = toScreen(scene.ghost, vp, new Float64Array(scene.ghost.length));
+        const arrows = displacementArrows(q, p, nu, nv, ARROW_HEAD * ls);
         ctx.strokeStyle = scene.palette.vector;
         ctx.fillStyle = scene.palette.vector;
-        ctx.lineWidth = 1.25 * ls;
-        for (const a of strideIndices(nu, 25))
-          for (const b of strideIndices(nv, 25)) {
-            const s = (a * nv + b) * 2;
-            arrow(ctx, q[s], q[s + 1], p[s], p[s + 1], 5 * ls);
-          }
+        ctx.lineWidth = LINE_WIDTH.vector * ls;
+        const { shafts, heads } = arrows;
+        ctx.beginPath();
+        for (let i = 0; i < arrows.count; i++) {
+          ctx.moveTo(shafts[4 * i], shafts[4 * i + 1]);
+          ctx.lineTo(shafts[4 * i + 2], shafts[4 * i + 3]);
+        }
+        ctx.stroke();
+        ctx.beginPath();
+        for (let i = 0; i < arrows.count; i++) {
+          ctx.moveTo(heads[6 * i], heads[6 * i + 1]);
+          ctx.lineTo(heads[6 * i + 2], heads[6 * i + 3]);
+          ctx.lineTo(heads[6 * i + 4], heads[6 * i + 5]);
+          ctx.closePath();
+        }
+        ctx.fill();
       }
       if (scene.style !== 'points') {
         ctx.strokeStyle = scene.surfaceColour;
-        ctx.lineWidth = 1.4 * ls;
+        ctx.lineWidth = LINE_WIDTH.surface * ls;
         ctx.lineJoin = 'round';
         strokeGrid(ctx, p, nu, nv, MAX_LINES_PER_AXIS);
       }
       if (scene.style !== 'lines' && nu * nv <= MAX_DOTS) {
         ctx.fillStyle = scene.surfaceColour;
-        const r = (nu * nv > 4000 ? 1.2 : 2.2) * Math.min(ls, 1.5);
+        const r = dotRadius(nu * nv, ls);
         ctx.beginPath();
         for (let i = 0; i < nu * nv; i++) {
           ctx.moveTo(p[2 * i] + r, p[2 * i + 1]);
@@ -121,8 +117,8 @@ export class Canvas2DRenderer implements Renderer {
   /** Red dots on the folded samples: where det J ≤ 0 the surface overlaps itself, so the heat map alone hides them. */
   private drawFolds(folds: Float64Array, vp: Viewport, ls: number): void {
     const ctx = this.ctx;
-    const r = 3.2 * Math.min(ls, 1.6);
-    ctx.fillStyle = 'rgb(220, 38, 38)';
+    const r = foldRadius(ls);
+    ctx.fillStyle = FOLD_COLOUR;
     ctx.strokeStyle = '#ffffff';
     ctx.lineWidth = 1;
     ctx.beginPath();
@@ -168,24 +164,4 @@ function strokeGrid(ctx: CanvasRenderingContext2D, p: Float64Array, nu: number, 
     }
   }
   ctx.stroke();
-}
-
-function arrow(ctx: CanvasRenderingContext2D, x0: number, y0: number, x1: number, y1: number, head: number): void {
-  const dx = x1 - x0;
-  const dy = y1 - y0;
-  const len = Math.hypot(dx, dy);
-  if (len < 1.5) return;
-  const ux = dx / len;
-  const uy = dy / len;
-  const hl = Math.min(head, len * 0.5);
-  ctx.beginPath();
-  ctx.moveTo(x0, y0);
-  ctx.lineTo(x1 - ux * hl * 0.8, y1 - uy * hl * 0.8);
-  ctx.stroke();
-  ctx.beginPath();
-  ctx.moveTo(x1, y1);
-  ctx.lineTo(x1 - ux * hl - uy * hl * 0.5, y1 - uy * hl + ux * hl * 0.5);
-  ctx.lineTo(x1 - ux * hl + uy * hl * 0.5, y1 - uy * hl - ux * hl * 0.5);
-  ctx.closePath();
-  ctx.fill();
 }

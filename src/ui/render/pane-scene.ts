@@ -54,3 +54,11 @@ export function strideIndices(n: number, max: number): number[] {
   out.push(n - 1);
   return out;
 }
+
+/** Sets a canvas's backing store to width × height CSS pixels at device pixel ratio dpr (untouched when equal). */
+export function sizeBackingStore(canvas: HTMLCanvasElement, width: number, height: number, dpr: number): void {
+  const w = Math.max(1, Math.round(width * dpr));
+  const h = Math.max(1, Math.round(height * dpr));
+  if (canvas.width !== w) canvas.width = w;
+  if (canvas.height !== h) canvas.height = h;
+}

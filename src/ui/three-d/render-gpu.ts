@@ -1,44 +1,9 @@
 /**
  * The WebGPU mesh renderer of the 3D mode: depth-tested triangles with two-sided Lambert lighting from a light at
  * the eye, and an optional wireframe (line list of the triangle edges) drawn over them. It shares the evaluator's
- * device. The WGSL is here as a string because the rule "only src/gpu imports shaders/*.wgsl" keeps .wgsl files
- * out of src/ui; it draws, it computes nothing the tests compare.
+ * device. Shaders: shaders/mesh3d.wgsl (through src/gpu, the only importer of WGSL).
  */
-
-const MESH_WGSL = /* wgsl */ `
-struct View {
-  viewProj: mat4x4f,
-  eye: vec4f,
-  color: vec4f,
-};
-@group(0) @binding(0) var<uniform> view: View;
-
-struct VsOut {
-  @builtin(position) clip: vec4f,
-  @location(0) normal: vec3f,
-  @location(1) world: vec3f,
-};
-
-@vertex fn vs(@location(0) pos: vec3f, @location(1) normal: vec3f) -> VsOut {
-  var o: VsOut;
-  o.clip = view.viewProj * vec4f(pos, 1.0);
-  o.normal = normal;
-  o.world = pos;
-  return o;
-}
-
-@fragment fn fsSolid(i: VsOut) -> @location(0) vec4f {
-  let l = normalize(view.eye.xyz - i.world);
-  var n = i.normal;
-  if (dot(n, n) > 0.0) { n = normalize(n); }
-  let d = abs(dot(n, l));
-  return vec4f(view.color.rgb * (0.25 + 0.75 * d), 1.0);
-}
-
-@fragment fn fsLine(i: VsOut) -> @location(0) vec4f {
-  return vec4f(0.12, 0.16, 0.22, 1.0);
-}
-`;
+import { WGSL_FILES } from '../../gpu';
 
 /** Unique undirected edges of a triangle list as a line-list index array. Allocates. */
 export function edgeIndices(indices: ArrayLike<number>): Uint32Array {
@@ -82,7 +47,7 @@ export class GpuMeshRenderer {
     this.context = ctx;
     this.format = navigator.gpu.getPreferredCanvasFormat();
     ctx.configure({ device, format: this.format, alphaMode: 'opaque' });
-    const module = device.createShaderModule({ label: 'ffd-3d-mesh', code: MESH_WGSL });
+    const module = device.createShaderModule({ label: 'ffd-3d-mesh', code: WGSL_FILES.mesh3d.code });
     const layout = device.createBindGroupLayout({
       label: 'ffd-3d-view',
       entries: [{ binding: 0, visibility: GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } }],

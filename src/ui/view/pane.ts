@@ -26,6 +26,8 @@ export class Pane {
   dpr = 1;
   /** Whether the viewport has been fitted at least once (a gesture keeps that mapping). */
   fittedOnce = false;
+  /** True once destroy() ran (a renderer built for it afterwards is thrown away). */
+  destroyed = false;
   private readonly observer: ResizeObserver;
 
   constructor(
@@ -84,6 +86,7 @@ export class Pane {
   }
 
   destroy(): void {
+    this.destroyed = true;
     this.observer.disconnect();
     this.renderer.destroy();
     this.root.remove();

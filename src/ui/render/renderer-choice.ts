@@ -1,0 +1,111 @@
+/**
+ * Which renderer draws the 2D panes: WebGPU (webgpu2d.ts) while the evaluator has a usable GPU device, else the
+ * Canvas2D fallback — and Canvas2D for good, with the reason, after the WebGPU renderer failed to build or a frame
+ * failed on the GPU. A device rebuilt after a loss gets new renderers. Canvas2D keeps drawing while a WebGPU
+ * renderer is being built (its shaders compile asynchronously), so the page never shows an empty canvas.
+ */
+import type { GpuEvaluator } from '../../gpu';
+import type { Pane } from '../view/pane';
+import { Canvas2DRenderer } from './canvas2d';
+import { WebGpu2DRenderer } from './webgpu2d';
+
+export interface RenderState {
+  readonly active: 'webgpu' | 'canvas2d';
+  /** Why Canvas2D draws (null when WebGPU does). */
+  readonly reason: string | null;
+}
+
+/** The reasons while the choice is not settled yet (App.rendererSettled waits them out). */
+export const STARTING = 'starting the WebGPU renderer…';
+export const DETECTING = 'detecting WebGPU…';
+export const REBUILDING = 'the GPU device was lost; rebuilding it…';
+
+export class RendererChoice {
+  /** 'canvas2d' keeps every pane on Canvas2D (automation: ffdLab.setRenderer). */
+  private forced: 'auto' | 'canvas2d' = 'auto';
+  private failure: string | null = null;
+  private readonly pending = new WeakSet<Pane>();
+  private readonly generation = new WeakMap<Pane, number>();
+  private noGpu = DETECTING;
+  private watched: GpuEvaluator | null = null;
+  private unwatch: (() => void) | null = null;
+
+  /** `redraw` is called when a renderer was swapped in or failed (draw the panes again). */
+  constructor(private readonly redraw: () => void) {}
+
+  set(mode: 'auto' | 'canvas2d'): void {
+    this.forced = mode;
+    if (mode === 'auto') this.failure = null;
+    this.redraw();
+  }
+
+  /** Why there is no GPU to draw with (the evaluator's reason); shown while Canvas2D draws for that reason. */
+  noGpuReason(reason: string): void {
+    this.noGpu = reason;
+  }
+
+  /** Gives every pane the renderer it should have now. Call at the start of each frame. */
+  ensure(panes: readonly Pane[], gpu: GpuEvaluator | null): void {
+    if (gpu !== this.watched) {
+      this.unwatch?.();
+      this.watched = gpu;
+      // A loss, a rebuild or the end of the device: draw again (with Canvas2D until a new renderer is ready).
+      this.unwatch = gpu ? gpu.gpu.onChange(() => this.redraw()) : null;
+    }
+    const want = gpu !== null && gpu.usable && this.forced === 'auto' && this.failure === null;
+    const ready = want && gpu.gpu.state === 'ready';
+    for (const pane of panes) {
+      const current = pane.renderer.kind === 'webgpu' && gpu !== null && this.generation.get(pane) === gpu.generation && ready;
+      if (current) continue;
+      if (pane.renderer.kind === 'webgpu') {
+        // No GPU wanted, or the renderer's device is gone (lost, rebuilding): Canvas2D draws meanwhile.
+        const canvas = document.createElement('canvas');
+        pane.useRenderer(new Canvas2DRenderer(canvas), canvas);
+      }
+      if (ready && !this.pending.has(pane)) this.build(pane, gpu);
+    }
+  }
+
+  state(panes: readonly Pane[]): RenderState {
+    if (panes.length > 0 && panes.every((p) => p.renderer.kind === 'webgpu')) return { active: 'webgpu', reason: null };
+    const rebuilding = this.watched?.gpu.state === 'rebuilding';
+    const reason =
+      this.forced === 'canvas2d'
+        ? 'Canvas2D chosen (ffdLab.setRenderer)'
+        : this.failure
+          ? this.failure
+          : rebuilding
+            ? REBUILDING
+            : panes.some((p) => this.pending.has(p))
+              ? STARTING
+              : this.noGpu;
+    return { active: 'canvas2d', reason };
+  }
+
+  private build(pane: Pane, gpu: GpuEvaluator): void {
+    this.pending.add(pane);
+    const generation = gpu.generation;
+    const canvas = document.createElement('canvas');
+    WebGpu2DRenderer.create(gpu.gpu, canvas).then(
+      (r) => {
+        this.pending.delete(pane);
+        if (pane.destroyed || this.forced !== 'auto' || this.failure !== null || gpu.gpu.state !== 'ready' || gpu.generation !== generation) {
+          r.destroy();
+        } else {
+          r.onFailure = (reason) => {
+            this.failure = `WebGPU render failed: ${reason}`;
+            this.redraw();
+          };
+          pane.useRenderer(r, canvas);
+          this.generation.set(pane, generation);
+        }
+        this.redraw();
+      },
+      (e: unknown) => {
+        this.pending.delete(pane);
+        this.failure = `the WebGPU renderer could not be built: ${e instanceof Error ? e.message : String(e)}`;
+        this.redraw();
+      },
+    );
+  }
+}
