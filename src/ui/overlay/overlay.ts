@@ -49,6 +49,8 @@ export class Overlay {
   private readonly surfaceHandles = s('g', { class: 'surface-handles' });
   private readonly ring = s('circle', { class: 'selection-ring', r: '10', 'aria-hidden': 'true' });
   private circles: SVGCircleElement[] = [];
+  /** What each circle was last drawn with (see update). */
+  private written: string[] = [];
   private handleEls: SVGGElement[] = [];
   private structure = -1;
   private axesKey = '';
@@ -115,9 +117,17 @@ export class Overlay {
     for (let k = 0; k < this.circles.length; k++) {
       const el = this.circles[k];
       const x = c[2 * k], y = c[2 * k + 1];
-      setAttr(el, 'cx', px(x));
-      setAttr(el, 'cy', py(y));
-      setAttr(el, 'r', wts && wts[k] !== 1 ? (st.radius * Math.min(2, Math.max(0.6, 1 + 0.3 * Math.log2(wts[k])))).toFixed(2) : r);
+      const sx = px(x);
+      const sy = py(y);
+      const rk = wts && wts[k] !== 1 ? (st.radius * Math.min(2, Math.max(0.6, 1 + 0.3 * Math.log2(wts[k])))).toFixed(2) : r;
+      // Everything this circle shows, as one string: an unchanged circle (all but one during a drag) costs no DOM
+      // reads or writes — on a 64×64 lattice that is most of the overlay's time.
+      const key = `${x},${y},${sx},${sy},${rk},${st.selected === k ? 1 : 0}${st.hover === k ? 1 : 0}${st.editable ? 1 : 0}${st.labels ? 1 : 0},${wts ? wts[k] : ''}`;
+      if (this.written[k] === key) continue;
+      this.written[k] = key;
+      setAttr(el, 'cx', sx);
+      setAttr(el, 'cy', sy);
+      setAttr(el, 'r', rk);
       el.classList.toggle('selected', st.selected === k);
       el.classList.toggle('hover', st.hover === k);
       if (this.primary) {
@@ -141,6 +151,7 @@ export class Overlay {
 
   private rebuild(ni: number, nj: number): void {
     this.circles = [];
+    this.written = [];
     const frag = document.createDocumentFragment();
     for (let i = 0; i < ni; i++)
       for (let j = 0; j < nj; j++) {
