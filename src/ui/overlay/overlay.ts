@@ -49,6 +49,8 @@ export class Overlay {
   private readonly surfaceHandles = s('g', { class: 'surface-handles' });
   private readonly ring = s('circle', { class: 'selection-ring', r: '10', 'aria-hidden': 'true' });
   private circles: SVGCircleElement[] = [];
+  private sx: string[] = [];
+  private sy: string[] = [];
   /** What each circle was last drawn with (see update). */
   private written: string[] = [];
   private handleEls: SVGGElement[] = [];
@@ -91,16 +93,28 @@ export class Overlay {
     const px = (x: number) => (vp.ox + x * vp.scale).toFixed(2);
     const py = (y: number) => (vp.oy - y * vp.scale).toFixed(2);
     const c = st.control;
+    // Screen coordinates of the control points as text, once per frame (the polygon and the circles use them).
+    const n = ni * nj;
+    if (this.sx.length !== n) {
+      this.sx = new Array<string>(n);
+      this.sy = new Array<string>(n);
+    }
+    const sxs = this.sx;
+    const sys = this.sy;
+    for (let k = 0; k < n; k++) {
+      sxs[k] = px(c[2 * k]);
+      sys[k] = py(c[2 * k + 1]);
+    }
     let d = '';
     for (let i = 0; i < ni; i++)
       for (let j = 0; j < nj; j++) {
-        const o = (i * nj + j) * 2;
-        d += `${j === 0 ? 'M' : 'L'}${px(c[o])} ${py(c[o + 1])}`;
+        const k = i * nj + j;
+        d += `${j === 0 ? 'M' : 'L'}${sxs[k]} ${sys[k]}`;
       }
     for (let j = 0; j < nj; j++)
       for (let i = 0; i < ni; i++) {
-        const o = (i * nj + j) * 2;
-        d += `${i === 0 ? 'M' : 'L'}${px(c[o])} ${py(c[o + 1])}`;
+        const k = i * nj + j;
+        d += `${i === 0 ? 'M' : 'L'}${sxs[k]} ${sys[k]}`;
       }
     setAttr(this.polygon, 'd', d);
 
@@ -117,8 +131,8 @@ export class Overlay {
     for (let k = 0; k < this.circles.length; k++) {
       const el = this.circles[k];
       const x = c[2 * k], y = c[2 * k + 1];
-      const sx = px(x);
-      const sy = py(y);
+      const sx = sxs[k];
+      const sy = sys[k];
       const rk = wts && wts[k] !== 1 ? (st.radius * Math.min(2, Math.max(0.6, 1 + 0.3 * Math.log2(wts[k])))).toFixed(2) : r;
       // Everything this circle shows, as one string: an unchanged circle (all but one during a drag) costs no DOM
       // reads or writes — on a 64×64 lattice that is most of the overlay's time.
