@@ -135,6 +135,10 @@ test.describe('WebGPU and Canvas2D draw the same picture', () => {
     await expect(page.locator('#status')).toContainText('on the GPU (f32');
     await settle(page);
     expectSameGeometry(await parity(page), 'dense grid evaluated on the GPU');
+    // The thesis's point plots on a dense grid: thousands of small square dots, the same in both.
+    await page.getByTestId('surface-style').selectOption('points');
+    await settle(page);
+    expectSameGeometry(await parity(page), 'dense grid as points');
     expect(errors).toEqual([]);
   });
 

@@ -25,7 +25,8 @@ struct Style {
   strokeWidth: f32,
   // textured meshes: opacity
   alpha: f32,
-  _pad: f32,
+  // dots: 1 = a square of side 2·width instead of a disc
+  square: f32,
 };
 
 @group(0) @binding(0) var<uniform> view: View;
@@ -79,8 +80,11 @@ struct DotOut {
   @location(0) local: vec2f,
 };
 
+// The samples drawn as dots (indices into points): all of them, or a subset on dense grids.
+@group(1) @binding(4) var<storage, read> dotIndex: array<u32>;
+
 @vertex fn vsDot(@builtin(vertex_index) vi: u32, @builtin(instance_index) ii: u32) -> DotOut {
-  let c = toPx(points[ii]);
+  let c = toPx(points[dotIndex[ii]]);
   let r = style.width + 0.5 * style.strokeWidth + 1.0;
   let local = vec2f(2.0 * quadT(vi) - 1.0, quadS(vi)) * r;
   var o: DotOut;
@@ -90,7 +94,8 @@ struct DotOut {
 }
 
 @fragment fn fsDot(i: DotOut) -> @location(0) vec4f {
-  let d = length(i.local);
+  var d = length(i.local);
+  if (style.square > 0.5) { d = max(abs(i.local.x), abs(i.local.y)); }
   let r = style.width;
   let hs = 0.5 * style.strokeWidth;
   let outer = clamp(r + hs + 0.5 - d, 0.0, 1.0);
@@ -113,7 +118,7 @@ struct DotOut {
 
 // ---- textured meshes (heat map, picture): world position + texture coordinates in [0, 1]² -------------------------
 
-// (bindings 2 and 3 of group 1: the point buffers above hold 0 and 1)
+// (bindings 2 and 3 of group 1: the point buffers above hold 0, 1 and 4)
 @group(1) @binding(2) var tex: texture_2d<f32>;
 @group(1) @binding(3) var samp: sampler;
 

@@ -4,7 +4,7 @@
  * promises, arrows point from the undeformed to the deformed sample with the head at the tip.
  */
 import { describe, expect, it } from 'vitest';
-import { displacementArrows, gridSegments, heatMesh, pictureTex } from '../../src/ui/render/geometry';
+import { displacementArrows, dotIndices, dotShape, gridSegments, heatMesh, pictureTex } from '../../src/ui/render/geometry';
 import { strideIndices } from '../../src/ui/render/pane-scene';
 
 describe('gridSegments', () => {
@@ -101,5 +101,38 @@ describe('displacementArrows', () => {
   it('keeps the head at most half the arrow', () => {
     const a = displacementArrows([0, 0], [4, 0], 1, 1, 5);
     expect(a.heads[2]).toBe(2);
+  });
+});
+
+describe('dotIndices', () => {
+  it('draws every sample of a small grid in both dotted styles and none for lines', () => {
+    expect(Array.from(dotIndices(3, 2, 'points'))).toEqual([0, 1, 2, 3, 4, 5]);
+    expect(Array.from(dotIndices(3, 2, 'both'))).toEqual([0, 1, 2, 3, 4, 5]);
+    expect(dotIndices(3, 2, 'lines').length).toBe(0);
+  });
+
+  it('puts the dots of style "both" where the drawn grid lines cross on dense grids', () => {
+    const nu = 189;
+    const nv = 150;
+    const dots = dotIndices(nu, nv, 'both');
+    const rows = strideIndices(nu, 65);
+    const cols = strideIndices(nv, 65);
+    expect(dots.length).toBe(rows.length * cols.length);
+    const crossings = new Set(rows.flatMap((a) => cols.map((b) => a * nv + b)));
+    for (const i of dots) if (!crossings.has(i)) expect.unreachable(`dot ${i} is not on a crossing of drawn lines`);
+    // The corners are always among them.
+    expect([dots[0], dots[dots.length - 1]]).toEqual([0, nu * nv - 1]);
+  });
+
+  it('keeps every sample of style "points" up to 201 per axis, then an even subset', () => {
+    expect(dotIndices(201, 201, 'points').length).toBe(201 * 201);
+    const dense = dotIndices(1024, 1024, 'points');
+    expect(dense.length).toBeLessThanOrEqual(201 * 201);
+    expect(dense.length).toBe(strideIndices(1024, 201).length ** 2);
+  });
+
+  it('draws thousands of dots as squares, fewer as discs', () => {
+    expect(dotShape(4000)).toBe('disc');
+    expect(dotShape(4001)).toBe('square');
   });
 });

@@ -23,6 +23,7 @@ export class LayersPanel implements Panel {
   ) {
     this.surface = selectField('Surface', [['both', 'lines and points'], ['lines', 'lines'], ['points', 'points (thesis plots)']], (v) =>
       store.setView((s) => (s.layers.surface = v as SurfaceStyle)),
+      'surface-style',
     );
     this.heat = selectField(
       'Heat map',

@@ -3,8 +3,8 @@
  * vectors, heat maps and the warped picture, in the same geometry as the SVG overlay (one Viewport). Crisp at any
  * device pixel ratio: the backing store is CSS size × dpr and every coordinate goes through the same transform.
  */
-import { ARROW_HEAD, displacementArrows, dotRadius, FOLD_COLOUR, foldRadius, heatAlpha, heatMesh, LINE_WIDTH, pictureTex } from './geometry';
-import { MAX_DOTS, MAX_GHOST_LINES_PER_AXIS, MAX_LINES_PER_AXIS, sizeBackingStore, strideIndices, type PaneScene, type Renderer } from './pane-scene';
+import { ARROW_HEAD, displacementArrows, dotIndices, dotRadius, dotShape, FOLD_COLOUR, foldRadius, heatAlpha, heatMesh, LINE_WIDTH, pictureTex } from './geometry';
+import { MAX_GHOST_LINES_PER_AXIS, MAX_LINES_PER_AXIS, sizeBackingStore, strideIndices, type PaneScene, type Renderer } from './pane-scene';
 import { drawTexturedMesh } from './textured-mesh';
 import type { Viewport } from '../view/viewport';
 
@@ -15,6 +15,8 @@ export class Canvas2DRenderer implements Renderer {
   private width = 1;
   private height = 1;
   private screen = new Float64Array(0);
+  private dotKey = '';
+  private dotList = new Uint32Array(0);
 
   constructor(private readonly canvas: HTMLCanvasElement) {
     // A CPU-backed canvas (willReadFrequently): thousands of polyline segments and clipped triangles rasterise
@@ -98,13 +100,18 @@ export class Canvas2DRenderer implements Renderer {
         ctx.lineJoin = 'round';
         strokeGrid(ctx, p, nu, nv, MAX_LINES_PER_AXIS);
       }
-      if (scene.style !== 'lines' && nu * nv <= MAX_DOTS) {
+      const dots = this.dots(nu, nv, scene.style);
+      if (dots.length > 0) {
         ctx.fillStyle = scene.surfaceColour;
         const r = dotRadius(nu * nv, ls);
+        const square = dotShape(dots.length) === 'square';
         ctx.beginPath();
-        for (let i = 0; i < nu * nv; i++) {
-          ctx.moveTo(p[2 * i] + r, p[2 * i + 1]);
-          ctx.arc(p[2 * i], p[2 * i + 1], r, 0, 2 * Math.PI);
+        for (const i of dots) {
+          if (square) ctx.rect(p[2 * i] - r, p[2 * i + 1] - r, 2 * r, 2 * r);
+          else {
+            ctx.moveTo(p[2 * i] + r, p[2 * i + 1]);
+            ctx.arc(p[2 * i], p[2 * i + 1], r, 0, 2 * Math.PI);
+          }
         }
         ctx.fill();
       }
@@ -130,6 +137,16 @@ export class Canvas2DRenderer implements Renderer {
     }
     ctx.fill();
     ctx.stroke();
+  }
+
+  /** The dot indices of a grid size and style (cached: they change only with them). */
+  private dots(nu: number, nv: number, style: PaneScene['style']): Uint32Array {
+    const key = `${nu}x${nv}/${style}`;
+    if (key !== this.dotKey) {
+      this.dotKey = key;
+      this.dotList = dotIndices(nu, nv, style);
+    }
+    return this.dotList;
   }
 
   private project(world: Float64Array | Float32Array, vp: Viewport): Float64Array {

@@ -3,7 +3,7 @@
  * renderer show identical pictures: which grid lines are stroked, the heat-map mesh and its texture coordinates,
  * the displacement arrows. Pure (no DOM); grids are flat (a * n_v + b) * 2 as everywhere in the page.
  */
-import { MAX_HEAT_MESH, strideIndices } from './pane-scene';
+import { MAX_HEAT_MESH, MAX_LINES_PER_AXIS, MAX_POINT_DOTS_PER_AXIS, strideIndices, type PaneScene } from './pane-scene';
 
 /**
  * The segments of the stroked grid lines as pairs of point indices: the u-lines (fixed a, every b) of the
@@ -107,9 +107,36 @@ export function displacementArrows(from: ArrayLike<number>, to: ArrayLike<number
   return { shafts: shafts.subarray(0, n * 4), heads: heads.subarray(0, n * 6), count: n };
 }
 
+/** Above this many samples the dots are small, and above this many drawn dots they are squares (see dotShape). */
+const DENSE_DOTS = 4000;
+
+/**
+ * The samples drawn as dots (flat indices a * nv + b) for the surface style: none for 'lines'; for 'points' every
+ * sample, or an even subset of at most MAX_POINT_DOTS_PER_AXIS per axis; for 'both' the crossings of the drawn
+ * grid lines (every sample while the lines are not strided).
+ */
+export function dotIndices(nu: number, nv: number, style: PaneScene['style']): Uint32Array<ArrayBuffer> {
+  if (style === 'lines' || nu < 1 || nv < 1) return new Uint32Array(0);
+  const max = style === 'points' ? MAX_POINT_DOTS_PER_AXIS : MAX_LINES_PER_AXIS;
+  const iu = strideIndices(nu, max);
+  const iv = strideIndices(nv, max);
+  const out = new Uint32Array(iu.length * iv.length);
+  let o = 0;
+  for (const a of iu) for (const b of iv) out[o++] = a * nv + b;
+  return out;
+}
+
 /** Radius (CSS px) of the surface sample dots: smaller on dense grids; presentation mode thickens up to 1.5×. */
-export function dotRadius(points: number, lineScale: number): number {
-  return (points > 4000 ? 1.2 : 2.2) * Math.min(lineScale, 1.5);
+export function dotRadius(samples: number, lineScale: number): number {
+  return (samples > DENSE_DOTS ? 1.2 : 2.2) * Math.min(lineScale, 1.5);
+}
+
+/**
+ * Round dots, except when thousands of small ones are drawn (style 'points' on a dense grid): squares of side 2r,
+ * which look the same at 1.2–1.8 px and which Canvas2D fills several times faster (35 721 arcs took ~25 ms a frame).
+ */
+export function dotShape(drawn: number): 'disc' | 'square' {
+  return drawn > DENSE_DOTS ? 'square' : 'disc';
 }
 
 /** Fill of the fold markers (outlined white). */

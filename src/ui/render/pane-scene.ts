@@ -40,8 +40,11 @@ export interface Renderer {
  */
 export const MAX_LINES_PER_AXIS = 65;
 export const MAX_GHOST_LINES_PER_AXIS = 33;
-/** Surface points are drawn as dots up to this many samples. */
-export const MAX_DOTS = 40_000;
+/**
+ * Surface samples drawn as dots, per axis: style 'points' (the thesis plots) every sample up to 201 per axis, then
+ * an even subset; style 'both' the samples where the drawn grid lines cross (all of them up to 65 per axis).
+ */
+export const MAX_POINT_DOTS_PER_AXIS = 201;
 /** Heat maps are drawn on a mesh of at most this many vertices per axis. */
 export const MAX_HEAT_MESH = 49;
 

@@ -11,8 +11,8 @@
  * `onFailure` once; the page then goes back to Canvas2D and says why.
  */
 import { WGSL_FILES, type GpuDevice } from '../../gpu';
-import { ARROW_HEAD, displacementArrows, dotRadius, FOLD_COLOUR, foldRadius, gridSegments, heatAlpha, heatMesh, LINE_WIDTH, pictureTex } from './geometry';
-import { MAX_DOTS, MAX_GHOST_LINES_PER_AXIS, MAX_LINES_PER_AXIS, sizeBackingStore, type PaneScene, type Renderer } from './pane-scene';
+import { ARROW_HEAD, displacementArrows, dotIndices, dotRadius, dotShape, FOLD_COLOUR, foldRadius, gridSegments, heatAlpha, heatMesh, LINE_WIDTH, pictureTex } from './geometry';
+import { MAX_GHOST_LINES_PER_AXIS, MAX_LINES_PER_AXIS, sizeBackingStore, type PaneScene, type Renderer } from './pane-scene';
 import type { MeshTexture } from './textured-mesh';
 import type { Viewport } from '../view/viewport';
 
@@ -86,6 +86,10 @@ export class WebGpu2DRenderer implements Renderer {
   private readonly shafts: PointBuffer;
   private readonly heads: PointBuffer;
   private segCache = new Map<string, { buffer: GPUBuffer; count: number }>();
+  private identityBuf: { buffer: GPUBuffer; cap: number } | null = null;
+  private pairsBuf: { buffer: GPUBuffer; cap: number } | null = null;
+  /** Buffers replaced during a frame, destroyed once it is submitted. */
+  private retired: GPUBuffer[] = [];
   private heatTex: GPUTexture | null = null;
   private picture: { image: CanvasImageSource; texture: GPUTexture } | null = null;
   private heatMeshBuf: { vertex: GPUBuffer; index: GPUBuffer; count: number } | null = null;
@@ -163,6 +167,9 @@ export class WebGpu2DRenderer implements Renderer {
     for (const b of [this.surface, this.ghost, this.folds, this.shafts, this.heads]) b.destroy();
     for (const s of this.segCache.values()) s.buffer.destroy();
     this.segCache.clear();
+    this.identityBuf?.buffer.destroy();
+    this.pairsBuf?.buffer.destroy();
+    for (const b of this.retired) b.destroy();
     for (const m of [this.heatMeshBuf, this.pictureMeshBuf]) {
       m?.vertex.destroy();
       m?.index.destroy();
@@ -201,13 +208,14 @@ export class WebGpu2DRenderer implements Renderer {
     device.queue.writeBuffer(this.viewUniform, 0, new Float32Array([vp.ox * dpr, vp.oy * dpr, vp.scale * dpr, 0, w, h, 0, 0]));
 
     let slot = 0;
-    const style = (colour: string, width: number, extra: { stroke?: string; strokeWidth?: number; alpha?: number } = {}): number => {
+    const style = (colour: string, width: number, extra: { stroke?: string; strokeWidth?: number; alpha?: number; square?: boolean } = {}): number => {
       const o = (slot * STYLE_STRIDE) / 4;
       this.styles.set(this.rgba(colour), o);
       this.styles.set(extra.stroke ? this.rgba(extra.stroke) : [0, 0, 0, 0], o + 4);
       this.styles[o + 8] = width * dpr;
       this.styles[o + 9] = (extra.strokeWidth ?? 0) * dpr;
       this.styles[o + 10] = extra.alpha ?? 1;
+      this.styles[o + 11] = extra.square ? 1 : 0;
       return slot++ * STYLE_STRIDE;
     };
 
@@ -266,32 +274,36 @@ export class WebGpu2DRenderer implements Renderer {
       }
       if (scene.style !== 'points')
         this.drawSegments(pass, this.surface.buffer!, this.segments(nu, nv, MAX_LINES_PER_AXIS), style(scene.surfaceColour, LINE_WIDTH.surface * ls));
-      if (scene.style !== 'lines' && nu * nv <= MAX_DOTS) this.drawDots(pass, this.surface.buffer!, nu * nv, style(scene.surfaceColour, dotRadius(nu * nv, ls)));
+      const dots = this.dotList(nu, nv, scene.style);
+      if (dots.count > 0)
+        this.drawDots(pass, this.surface.buffer!, dots, style(scene.surfaceColour, dotRadius(nu * nv, ls), { square: dotShape(dots.count) === 'square' }));
     }
 
     if (scene.folds && scene.folds.length >= 2) {
       this.folds.set(scene.folds);
-      this.drawDots(pass, this.folds.buffer!, this.folds.count, style(FOLD_COLOUR, foldRadius(ls), { stroke: '#ffffff', strokeWidth: 1 }));
+      this.drawDots(pass, this.folds.buffer!, this.identity(this.folds.count), style(FOLD_COLOUR, foldRadius(ls), { stroke: '#ffffff', strokeWidth: 1 }));
     }
 
     pass.end();
     device.queue.writeBuffer(this.styleUniform, 0, this.styles, 0, (slot * STYLE_STRIDE) / 4);
     device.queue.submit([enc.finish()]);
+    for (const b of this.retired) b.destroy();
+    this.retired = [];
   }
 
   private drawSegments(pass: GPURenderPassEncoder, points: GPUBuffer, segs: { buffer: GPUBuffer; count: number }, styleOffset: number): void {
     if (segs.count === 0) return;
     pass.setPipeline(this.p.line);
     pass.setBindGroup(0, this.viewBind, [styleOffset]);
-    pass.setBindGroup(1, this.pointsBind(points, segs.buffer));
+    pass.setBindGroup(1, this.pointsBind(points, segs.buffer, 'lines'));
     pass.draw(6, segs.count);
   }
 
-  private drawDots(pass: GPURenderPassEncoder, points: GPUBuffer, count: number, styleOffset: number): void {
+  private drawDots(pass: GPURenderPassEncoder, points: GPUBuffer, dots: { buffer: GPUBuffer; count: number }, styleOffset: number): void {
     pass.setPipeline(this.p.dot);
     pass.setBindGroup(0, this.viewBind, [styleOffset]);
-    pass.setBindGroup(1, this.pointsBind(points, null));
-    pass.draw(6, count);
+    pass.setBindGroup(1, this.pointsBind(points, dots.buffer, 'dots'));
+    pass.draw(6, dots.count);
   }
 
   private drawTexMesh(pass: GPURenderPassEncoder, mesh: { vertex: GPUBuffer; index: GPUBuffer; count: number }, texture: GPUTexture, styleOffset: number): void {
@@ -308,29 +320,53 @@ export class WebGpu2DRenderer implements Renderer {
     pass.drawIndexed(mesh.count);
   }
 
-  /** The bind group of a point buffer (and a segment buffer for lines), cached per buffer pair. */
-  private pointsBind(points: GPUBuffer, segs: GPUBuffer | null): GPUBindGroup {
+  /** The bind group of a point buffer with its segment (lines) or dot index buffer, cached per buffer pair. */
+  private pointsBind(points: GPUBuffer, indices: GPUBuffer, kind: 'lines' | 'dots'): GPUBindGroup {
     let m = this.bindCache.get(points);
     if (!m) this.bindCache.set(points, (m = new WeakMap()));
-    const key = segs ?? this.p.points;
-    let bg = m.get(key);
+    let bg = m.get(indices);
     if (!bg) {
-      bg = segs
-        ? this.device.createBindGroup({ label: 'ffd-2d-lines', layout: this.p.segs, entries: [{ binding: 0, resource: { buffer: points } }, { binding: 1, resource: { buffer: segs } }] })
-        : this.device.createBindGroup({ label: 'ffd-2d-dots', layout: this.p.points, entries: [{ binding: 0, resource: { buffer: points } }] });
-      m.set(key, bg);
+      bg =
+        kind === 'lines'
+          ? this.device.createBindGroup({ label: 'ffd-2d-lines', layout: this.p.segs, entries: [{ binding: 0, resource: { buffer: points } }, { binding: 1, resource: { buffer: indices } }] })
+          : this.device.createBindGroup({ label: 'ffd-2d-dots', layout: this.p.points, entries: [{ binding: 0, resource: { buffer: points } }, { binding: 4, resource: { buffer: indices } }] });
+      m.set(indices, bg);
     }
     return bg;
   }
 
   /** The segment index buffer of the strided grid lines of an nu × nv grid (cached per size). */
   private segments(nu: number, nv: number, maxLines: number): { buffer: GPUBuffer; count: number } {
-    const key = `${nu}x${nv}/${maxLines}`;
+    return this.cachedIndices(`${nu}x${nv}/${maxLines}`, () => gridSegments(nu, nv, maxLines), 2);
+  }
+
+  /** The dot index buffer of a grid size and surface style (see dotIndices; cached). */
+  private dotList(nu: number, nv: number, style: PaneScene['style']): { buffer: GPUBuffer; count: number } {
+    return this.cachedIndices(`dots/${nu}x${nv}/${style}`, () => dotIndices(nu, nv, style), 1);
+  }
+
+  /** Indices 0 … n − 1 (fold markers: every point of their buffer); one buffer, grown by doubling. */
+  private identity(n: number): { buffer: GPUBuffer; count: number } {
+    this.identityBuf = this.counting(this.identityBuf, n, 1, 'identity');
+    return { buffer: this.identityBuf.buffer, count: n };
+  }
+
+  /** A buffer of 0, 1, 2, … with room for at least n items of `per` indices (kept while it is large enough). */
+  private counting(prev: { buffer: GPUBuffer; cap: number } | null, n: number, per: number, label: string): { buffer: GPUBuffer; cap: number } {
+    if (prev && prev.cap >= n) return prev;
+    if (prev) this.retired.push(prev.buffer);
+    const cap = Math.max(64, 2 ** Math.ceil(Math.log2(Math.max(1, n))));
+    return { buffer: this.indexBuffer(label, Uint32Array.from({ length: cap * per }, (_, i) => i)), cap };
+  }
+
+  private cachedIndices(key: string, make: () => Uint32Array<ArrayBuffer>, perItem: number): { buffer: GPUBuffer; count: number } {
     let s = this.segCache.get(key);
     if (!s) {
-      s = this.indexPairs(key, gridSegments(nu, nv, maxLines));
-      if (this.segCache.size > 8) {
-        for (const old of this.segCache.values()) old.buffer.destroy();
+      const data = make();
+      s = { buffer: this.indexBuffer(key, data), count: data.length / perItem };
+      if (this.segCache.size > 16) {
+        // Buffers of this frame may be among them: destroyed after the submit.
+        for (const old of this.segCache.values()) this.retired.push(old.buffer);
         this.segCache.clear();
       }
       this.segCache.set(key, s);
@@ -338,21 +374,16 @@ export class WebGpu2DRenderer implements Renderer {
     return s;
   }
 
-  /** Pairs (0, 1), (2, 3), … of n segments (the arrow shafts). */
+  /** Pairs (0, 1), (2, 3), … of n segments (the arrow shafts); one buffer, grown by doubling. */
   private pairs(n: number): { buffer: GPUBuffer; count: number } {
-    const key = `pairs/${n}`;
-    let s = this.segCache.get(key);
-    if (!s) {
-      s = this.indexPairs(key, Uint32Array.from({ length: 2 * n }, (_, i) => i));
-      this.segCache.set(key, s);
-    }
-    return s;
+    this.pairsBuf = this.counting(this.pairsBuf, n, 2, 'pairs');
+    return { buffer: this.pairsBuf.buffer, count: n };
   }
 
-  private indexPairs(label: string, data: Uint32Array<ArrayBuffer>): { buffer: GPUBuffer; count: number } {
-    const buffer = this.device.createBuffer({ label: `ffd-2d-segments ${label}`, size: Math.max(16, Math.ceil(data.byteLength / 16) * 16), usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
+  private indexBuffer(label: string, data: Uint32Array<ArrayBuffer>): GPUBuffer {
+    const buffer = this.device.createBuffer({ label: `ffd-2d-indices ${label}`, size: Math.max(16, Math.ceil(data.byteLength / 16) * 16), usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
     if (data.length) this.device.queue.writeBuffer(buffer, 0, data);
-    return { buffer, count: data.length / 2 };
+    return buffer;
   }
 
   /** Displacement arrows in world coordinates (computed in screen pixels like Canvas2D, then mapped back). */
@@ -494,7 +525,13 @@ async function buildPipelines(device: GPUDevice, module: GPUShaderModule, format
       { binding: 1, visibility: VF, buffer: { type: 'uniform', hasDynamicOffset: true, minBindingSize: 48 } },
     ],
   });
-  const points = device.createBindGroupLayout({ label: 'ffd-2d-points', entries: [{ binding: 0, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } }] });
+  const points = device.createBindGroupLayout({
+    label: 'ffd-2d-dots',
+    entries: [
+      { binding: 0, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } },
+      { binding: 4, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } },
+    ],
+  });
   const segs = device.createBindGroupLayout({
     label: 'ffd-2d-segments',
     entries: [
