@@ -90,7 +90,8 @@ try {
       await page.mouse.up();
       const lat = await page.evaluate(() => window.ffdLab.latency());
       const status = await page.locator('#status').textContent();
-      results.push({ project, backend, renderer, grid: `${samples}²${latticeSize !== 4 ? ` (${latticeSize}² lattice)` : ''}`, samples: lat.length, median: pct(lat, 0.5), p90: pct(lat, 0.9), max: Math.max(...lat), lastFrame: frames.at(-1), status });
+      const frameMs = frames.map((t) => Number(/frame ([\d.]+) ms/.exec(t ?? '')?.[1])).filter(Number.isFinite);
+      results.push({ project, backend, renderer, frame: pct(frameMs, 0.5), grid: `${samples}²${latticeSize !== 4 ? ` (${latticeSize}² lattice)` : ''}`, samples: lat.length, median: pct(lat, 0.5), p90: pct(lat, 0.9), max: Math.max(...lat), lastFrame: frames.at(-1), status });
       await context.close();
     }
   }
@@ -105,9 +106,9 @@ try {
 }
 
 console.log('pointer-move → frame latency (ms), one run, medians of', MOVES, 'moves');
-console.log('project  backend  renderer  grid     samples  median   p90      max');
+console.log('project  backend  renderer  grid     samples  median   p90      max      frame (median JS ms per frame)');
 for (const r of results)
   console.log(
-    `${r.project.padEnd(8)} ${r.backend.padEnd(8)} ${r.renderer.padEnd(9)} ${r.grid.padEnd(8)} ${String(r.samples).padEnd(8)} ${r.median.toFixed(1).padEnd(8)} ${r.p90.toFixed(1).padEnd(8)} ${r.max.toFixed(1)}`,
+    `${r.project.padEnd(8)} ${r.backend.padEnd(8)} ${r.renderer.padEnd(9)} ${r.grid.padEnd(8)} ${String(r.samples).padEnd(8)} ${r.median.toFixed(1).padEnd(8)} ${r.p90.toFixed(1).padEnd(8)} ${r.max.toFixed(1).padEnd(8)} ${r.frame.toFixed(1)}`,
   );
 for (const r of results) console.log(`${r.project} ${r.grid}: ${r.lastFrame} | ${r.status}`);
