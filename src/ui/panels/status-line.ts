@@ -17,9 +17,9 @@ export interface BackendState {
 
 export class StatusLine {
   readonly backend = h('span', { class: 'backend' });
-  private readonly reason = h('span', { class: 'reason' });
+  private readonly reason = h('span', { class: 'status-item reason' });
   readonly renderer = h('span', { class: 'backend' });
-  private readonly renderReason = h('span', { class: 'reason' });
+  private readonly renderReason = h('span', { class: 'status-item reason' });
   private renderText = '';
   private readonly timing = h('span', { class: 'timing' });
   private readonly grid = h('span', { class: 'grid' });
@@ -30,10 +30,12 @@ export class StatusLine {
     this.timing.dataset.testid = 'frame-time';
     this.renderer.dataset.testid = 'renderer';
     root.replaceChildren(
-      h('span', { class: 'status-item' }, 'backend ', this.backend, this.reason),
-      h('span', { class: 'status-item' }, 'drawn by ', this.renderer, this.renderReason),
-      h('span', { class: 'status-item' }, this.timing),
-      h('span', { class: 'status-item' }, this.grid),
+      h('span', { class: 'status-key' }, 'backend ', this.backend),
+      this.reason,
+      h('span', { class: 'status-key' }, 'drawn by ', this.renderer),
+      this.renderReason,
+      h('span', { class: 'status-item minor' }, this.timing),
+      h('span', { class: 'status-item minor' }, this.grid),
       this.message,
     );
   }
