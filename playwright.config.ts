@@ -26,7 +26,8 @@ export default defineConfig<FfdLabTestOptions>({
   projects: [
     { name: 'webgpu', use: { webgpu: true } },
     // WebGPU hidden by an init script (see e2e/fixtures.ts): the page must take its no-WebGPU path.
-    { name: 'cpu', use: { webgpu: false } },
+    // *.webgpu.spec.ts compare WebGPU with Canvas2D and lose the device: nothing to do without WebGPU.
+    { name: 'cpu', use: { webgpu: false }, testIgnore: '**/*.webgpu.spec.ts' },
   ],
   webServer: {
     // `npm run test:e2e` builds dist/ first; this serves it from the secure 127.0.0.1 origin WebGPU needs.
