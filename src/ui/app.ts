@@ -105,7 +105,7 @@ export class App implements InteractionHost {
   readonly renderers = new RendererChoice(() => {
     this.schedule();
   });
-  renderState: RenderState = { active: 'canvas2d', reason: 'detecting WebGPU…' };
+  renderState: RenderState = { active: 'canvas2d', reason: DETECTING };
   backendState: BackendState = { active: 'cpu', reason: 'detecting WebGPU…', adapter: null, detail: 'everything on the CPU (f64)' };
 
   constructor() {

@@ -3,7 +3,7 @@
  * vectors, heat maps and the warped picture, in the same geometry as the SVG overlay (one Viewport). Crisp at any
  * device pixel ratio: the backing store is CSS size × dpr and every coordinate goes through the same transform.
  */
-import { ARROW_HEAD, displacementArrows, dotIndices, dotRadius, dotShape, FOLD_COLOUR, foldRadius, heatAlpha, heatMesh, LINE_WIDTH, pictureTex } from './geometry';
+import { ARROW_HEAD, displacementArrows, dotIndices, toScreen, dotRadius, dotShape, FOLD_COLOUR, foldRadius, heatAlpha, heatMesh, LINE_WIDTH, pictureTex } from './geometry';
 import { MAX_GHOST_LINES_PER_AXIS, MAX_LINES_PER_AXIS, sizeBackingStore, strideIndices, type PaneScene, type Renderer } from './pane-scene';
 import { drawTexturedMesh } from './textured-mesh';
 import type { Viewport } from '../view/viewport';
@@ -153,16 +153,6 @@ export class Canvas2DRenderer implements Renderer {
     if (this.screen.length < world.length) this.screen = new Float64Array(world.length);
     return toScreen(world, vp, this.screen);
   }
-}
-
-/** World → CSS pixel coordinates of a flat 2D point list. Writes out and returns it. */
-export function toScreen(world: ArrayLike<number>, vp: Viewport, out: Float64Array): Float64Array {
-  const k = vp.scale;
-  for (let i = 0; i + 1 < world.length; i += 2) {
-    out[i] = vp.ox + world[i] * k;
-    out[i + 1] = vp.oy - world[i + 1] * k;
-  }
-  return out;
 }
 
 /** Strokes the u- and v-lines of a screen-space grid (at most `maxLines` each, all samples per line). */

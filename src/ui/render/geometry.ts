@@ -3,7 +3,18 @@
  * renderer show identical pictures: which grid lines are stroked, the heat-map mesh and its texture coordinates,
  * the displacement arrows. Pure (no DOM); grids are flat (a * n_v + b) * 2 as everywhere in the page.
  */
+import type { Viewport } from '../view/viewport';
 import { MAX_HEAT_MESH, MAX_LINES_PER_AXIS, MAX_POINT_DOTS_PER_AXIS, strideIndices, type PaneScene } from './pane-scene';
+
+/** World → CSS pixel coordinates of a flat 2D point list. Writes out and returns it. */
+export function toScreen(world: ArrayLike<number>, vp: Viewport, out: Float64Array): Float64Array {
+  const k = vp.scale;
+  for (let i = 0; i + 1 < world.length; i += 2) {
+    out[i] = vp.ox + world[i] * k;
+    out[i + 1] = vp.oy - world[i + 1] * k;
+  }
+  return out;
+}
 
 /**
  * The segments of the stroked grid lines as pairs of point indices: the u-lines (fixed a, every b) of the
@@ -61,7 +72,7 @@ export function heatMesh(surface: ArrayLike<number>, nu: number, nv: number, tex
 }
 
 /** Texture pixel coordinates of the picture mesh vertex (a, b) of mu × mv: u to the right, v up. */
-export function pictureTex(a: number, b: number, mu: number, mv: number, width: number, height: number, out: Float64Array): void {
+export function pictureTex(a: number, b: number, mu: number, mv: number, width: number, height: number, out: Float64Array | Float32Array): void {
   out[0] = (a / (mu - 1)) * width;
   out[1] = (1 - b / (mv - 1)) * height;
 }

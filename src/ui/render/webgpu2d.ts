@@ -11,7 +11,7 @@
  * `onFailure` once; the page then goes back to Canvas2D and says why.
  */
 import { WGSL_FILES, type GpuDevice } from '../../gpu';
-import { ARROW_HEAD, displacementArrows, dotIndices, dotRadius, dotShape, FOLD_COLOUR, foldRadius, gridSegments, heatAlpha, heatMesh, LINE_WIDTH, pictureTex } from './geometry';
+import { ARROW_HEAD, displacementArrows, dotIndices, toScreen, dotRadius, dotShape, FOLD_COLOUR, foldRadius, gridSegments, heatAlpha, heatMesh, LINE_WIDTH, pictureTex } from './geometry';
 import { MAX_GHOST_LINES_PER_AXIS, MAX_LINES_PER_AXIS, sizeBackingStore, type PaneScene, type Renderer } from './pane-scene';
 import type { MeshTexture } from './textured-mesh';
 import type { Viewport } from '../view/viewport';
@@ -42,21 +42,18 @@ class PointBuffer {
     private readonly device: GPUDevice,
     private readonly label: string,
   ) {}
-  /** Uploads `data` (x, y pairs) unless it is the array uploaded last time; returns whether the buffer changed. */
-  set(data: ArrayLike<number>): boolean {
-    if (data === this.source && this.buffer) return false;
+  /** Uploads `data` (x, y pairs) unless it is the array uploaded last time. */
+  set(data: ArrayLike<number>): void {
+    if (data === this.source && this.buffer) return;
     this.source = data;
     const f = data instanceof Float32Array ? data : Float32Array.from(data);
     const bytes = Math.max(16, f.byteLength);
-    let replaced = false;
     if (!this.buffer || this.buffer.size < bytes) {
       this.buffer?.destroy();
       this.buffer = this.device.createBuffer({ label: this.label, size: Math.ceil(bytes / 16) * 16, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.VERTEX | GPUBufferUsage.COPY_DST });
-      replaced = true;
     }
     this.device.queue.writeBuffer(this.buffer, 0, f.buffer, f.byteOffset, f.byteLength);
     this.count = f.length / 2;
-    return replaced;
   }
   destroy(): void {
     this.buffer?.destroy();
@@ -232,12 +229,7 @@ export class WebGpu2DRenderer implements Renderer {
       const { texture, mesh, meshCounts } = scene.picture;
       const [mu, mv] = meshCounts;
       const tex = this.pictureTexture(texture);
-      const uv = new Float64Array(2);
-      this.pictureMeshBuf = this.texMesh(this.pictureMeshBuf, 'ffd-2d-picture-mesh', mesh, mu, mv, (a, b, out) => {
-        pictureTex(a, b, mu, mv, 1, 1, uv);
-        out[0] = uv[0];
-        out[1] = uv[1];
-      });
+      this.pictureMeshBuf = this.texMesh(this.pictureMeshBuf, 'ffd-2d-picture-mesh', mesh, mu, mv, (a, b, out) => pictureTex(a, b, mu, mv, 1, 1, out));
       this.drawTexMesh(pass, this.pictureMeshBuf, tex, style('#000', 0, { alpha: 1 }));
     }
 
@@ -388,8 +380,8 @@ export class WebGpu2DRenderer implements Renderer {
 
   /** Displacement arrows in world coordinates (computed in screen pixels like Canvas2D, then mapped back). */
   private arrowGeometry(ghost: ArrayLike<number>, surface: ArrayLike<number>, nu: number, nv: number, vp: Viewport, ls: number) {
-    const q = toScreenCopy(ghost, vp);
-    const s = toScreenCopy(surface, vp);
+    const q = toScreen(ghost, vp, new Float64Array(ghost.length));
+    const s = toScreen(surface, vp, new Float64Array(surface.length));
     const a = displacementArrows(q, s, nu, nv, ARROW_HEAD * ls);
     const back = (xy: Float64Array): Float32Array => {
       const out = new Float32Array(xy.length);
@@ -490,15 +482,6 @@ export class WebGpu2DRenderer implements Renderer {
 }
 
 const TEXTURE_USAGE = GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | GPUTextureUsage.RENDER_ATTACHMENT;
-
-function toScreenCopy(world: ArrayLike<number>, vp: Viewport): Float64Array {
-  const out = new Float64Array(world.length);
-  for (let i = 0; i + 1 < world.length; i += 2) {
-    out[i] = vp.sx(world[i]);
-    out[i + 1] = vp.sy(world[i + 1]);
-  }
-  return out;
-}
 
 let colourCtx: CanvasRenderingContext2D | null = null;
 
