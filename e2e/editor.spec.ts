@@ -119,6 +119,20 @@ test('keyboard: Tab reaches the points, arrows nudge by 0.01, Shift by 0.1, undo
   expect(await disp()).toEqual([0, 0]);
   await page.getByTestId('undo').click();
   expect(await disp()).toEqual([0.9, 0.6]);
+
+  // Enter in the same task as the focus that selects the point, before any frame has drawn, still opens the
+  // entry of that point (the fields were enabled only on the next frame, so a fast Enter left focus on the point).
+  await handle(page, 1, 1).focus();
+  await page.keyboard.press('Escape');
+  await expect(page.locator('.point-title')).toHaveText('No point selected: click one, or Tab to it.');
+  const focused = await page.evaluate(() => {
+    const c = document.querySelector<SVGCircleElement>('[data-testid="control-point"][data-index="2,2"]')!;
+    c.focus();
+    c.dispatchEvent(new KeyboardEvent('keydown', { key: 'Enter', bubbles: true, cancelable: true }));
+    return (document.activeElement as HTMLElement | null)?.dataset.testid ?? null;
+  });
+  expect(focused).toBe('entry-dx');
+  await expect(page.locator('.point-title')).toHaveText('Control point [2;2]');
   expect(errors).toEqual([]);
 });
 

@@ -174,7 +174,12 @@ export class App implements InteractionHost {
       (k) => this.announcer.say(this.describeControl(k)),
       () => this.refocusSelection(),
     );
-    this.keyboard = new KeyboardInput(this, this.pointer, () => point.focusEntry());
+    // The selection Enter just made reaches the panel on the next frame; draw now so its fields are enabled
+    // before they take focus (a slow frame otherwise left the focus on the point).
+    this.keyboard = new KeyboardInput(this, this.pointer, () => {
+      this.drawNow();
+      point.focusEntry();
+    });
     this.panels = {
       compare: new ComparePanel(this.store),
       lattice: new LatticePanel(this.store),
