@@ -97,6 +97,9 @@ test('keyboard: Tab reaches the points, arrows nudge by 0.01, Shift by 0.1, undo
   expect(await disp()).toEqual([0.31, 0.4]);
   await page.keyboard.press('Control+z');
   expect(await disp()).toEqual([0.3, 0.4]);
+  // An undo replaces the lattice object; the drawn frame keeps the circles, so the focus stays on the point.
+  await settle(page);
+  await expect(handle(page, 1, 1)).toBeFocused();
   await expect(page.getByTestId('undo')).toBeDisabled();
   await page.getByTestId('redo').click();
   expect(await disp()).toEqual([0.31, 0.4]);

@@ -174,10 +174,10 @@ export class App implements InteractionHost {
       (k) => this.announcer.say(this.describeControl(k)),
       () => this.refocusSelection(),
     );
-    // The selection Enter just made reaches the panel on the next frame; draw now so its fields are enabled
-    // before they take focus (a slow frame otherwise left the focus on the point).
+    // The selection Enter just made reaches the panel with the next frame; draw it now so the fields are enabled
+    // before they take focus (a late frame otherwise left the focus on the point).
     this.keyboard = new KeyboardInput(this, this.pointer, () => {
-      this.drawNow();
+      this.flush();
       point.focusEntry();
     });
     this.panels = {
@@ -373,6 +373,16 @@ export class App implements InteractionHost {
   }
   clearLatency(): void {
     this.latencies.length = 0;
+  }
+  /**
+   * Draws now when a change is waiting for its frame, so that reads of the model, the table and the panels see
+   * every change made so far (a grid evaluated on the GPU still arrives with a later frame: await nextFrame).
+   */
+  flush(): void {
+    if (!this.started || (!this.dirty && !this.scheduled)) return;
+    if (this.scheduled) cancelAnimationFrame(this.scheduled);
+    this.scheduled = 0;
+    this.drawNow();
   }
   nextFrame(): Promise<FrameInfo> {
     return new Promise((resolve) => {
@@ -617,7 +627,6 @@ export class App implements InteractionHost {
         base: l.base,
         control,
         weights: l.weights,
-        structure: this.structureId,
         selected: st.selected,
         hover: st.hover,
         arrows: v.layers.arrows,

@@ -14,7 +14,10 @@ import type { Mode } from './state/view';
 /** The sections beside the editor (sections/section.ts), in tab order after the editor's three modes. */
 const SECTIONS: readonly Section[] = [threeDSection, theorySection];
 
-/** What Playwright (and a lecturer in the console) can read and do. Every getter returns copies. */
+/**
+ * What Playwright (and a lecturer in the console) can read and do. Every getter returns copies; the surface, counts
+ * and table getters first draw any change still waiting for its frame, so they never read a stale frame.
+ */
 export interface FfdLabAutomation {
   /** Resolves once the first frame is drawn and the backend is known; rejects when the page failed to start. */
   readonly ready: Promise<void>;
@@ -78,6 +81,12 @@ const need = (): App => {
   if (!app) throw new Error('FFD Lab is not ready yet (await window.ffdLab.ready)');
   return app;
 };
+/** The app with every change so far drawn: what reads of the model and the table use. */
+const drawn = (): App => {
+  const a = need();
+  a.flush();
+  return a;
+};
 
 window.ffdLab = {
   ready: start(),
@@ -93,9 +102,9 @@ window.ffdLab = {
       displacements: Array.from(l.displacements),
     };
   },
-  surface: () => Array.from(need().frameModel?.sides[0]?.surface ?? []),
-  surfaces: () => (need().frameModel?.sides ?? []).map((s) => (s.surface ? Array.from(s.surface) : null)),
-  counts: () => [...(need().frameModel?.counts ?? [])],
+  surface: () => Array.from(drawn().frameModel?.sides[0]?.surface ?? []),
+  surfaces: () => (drawn().frameModel?.sides ?? []).map((s) => (s.surface ? Array.from(s.surface) : null)),
+  counts: () => [...(drawn().frameModel?.counts ?? [])],
   backend: () => {
     const b = app?.backendState;
     return { webgpu: b?.adapter != null, adapter: b?.adapter ?? null, active: b?.active ?? 'cpu', reason: b?.reason ?? null };
@@ -132,7 +141,7 @@ window.ffdLab = {
   setScene: (text) => need().setSceneText(text),
   setMode: (m) => need().setMode(m),
   preset: (id) => need().loadPreset(id),
-  table: () => need().tableText(),
+  table: () => drawn().tableText(),
   url: async () => {
     await need().urlSettled();
     return location.hash;

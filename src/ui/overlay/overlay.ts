@@ -25,8 +25,6 @@ export interface OverlayState {
   control: Float64Array;
   /** NURBS weights (a point's circle grows with log2 of its weight), or null. */
   weights: Float64Array | null;
-  /** Changes whenever the lattice object is replaced (handles are rebuilt). */
-  structure: number;
   selected: number | null;
   hover: number | null;
   arrows: boolean;
@@ -54,7 +52,8 @@ export class Overlay {
   /** What each circle was last drawn with (see update). */
   private written: string[] = [];
   private handleEls: SVGGElement[] = [];
-  private structure = -1;
+  /** The lattice size the circles were built for. */
+  private builtSize = '';
   private axesKey = '';
 
   constructor(
@@ -87,8 +86,9 @@ export class Overlay {
     this.drawAxes(vp, st.margins);
 
     const [ni, nj] = st.size;
-    if (st.structure !== this.structure) this.rebuild(ni, nj);
-    this.structure = st.structure;
+    // The circles are rebuilt only for a new lattice size: an undo, a cancelled drag or a loaded scene of the same
+    // size replaces the lattice object but keeps every circle, and with it the keyboard focus on a point.
+    if (`${ni}x${nj}` !== this.builtSize) this.rebuild(ni, nj);
 
     const px = (x: number) => (vp.ox + x * vp.scale).toFixed(2);
     const py = (y: number) => (vp.oy - y * vp.scale).toFixed(2);
@@ -164,6 +164,8 @@ export class Overlay {
   }
 
   private rebuild(ni: number, nj: number): void {
+    const focused = this.circles.indexOf(document.activeElement as SVGCircleElement);
+    this.builtSize = `${ni}x${nj}`;
     this.circles = [];
     this.written = [];
     const frag = document.createDocumentFragment();
@@ -183,6 +185,8 @@ export class Overlay {
         frag.append(el);
       }
     this.points.replaceChildren(frag);
+    // A keyboard user on a point stays on the lattice: the point of the same number in the new one takes the focus.
+    if (focused >= 0) this.circles[Math.min(focused, this.circles.length - 1)]?.focus({ preventScroll: true });
   }
 
   private updateSurfaceHandles(st: OverlayState, px: (x: number) => string, py: (y: number) => string): void {
