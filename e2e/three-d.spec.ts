@@ -206,6 +206,19 @@ test('3D mode: lattice shape, the 3D bound and det J warnings, other models', as
     expect(a.vertices).toBe(builtinMesh(m).positions.length / 3);
     await expectCoreParity(page, m);
   }
+
+  // 5×4×4 → 4×4×5 before the next frame: the same count of points, but the handles must carry the new indices.
+  await page.evaluate(() => {
+    for (const [axis, n] of [['u', '4'], ['w', '5']] as const) {
+      const input = document.querySelector<HTMLInputElement>(`[data-testid="3d-size-${axis}"]`)!;
+      input.value = n;
+      input.dispatchEvent(new Event('change', { bubbles: true }));
+    }
+  });
+  a = await settled(page);
+  expect(a.size).toEqual([4, 4, 5]);
+  const indices = await page.getByTestId('control-point-3d').evaluateAll((els) => els.map((e) => e.getAttribute('data-index')));
+  expect(new Set(indices)).toEqual(new Set(Array.from({ length: 80 }, (_, f) => `${Math.floor(f / 20)},${Math.floor(f / 5) % 4},${f % 5}`)));
 });
 
 test('3D mode: the user\'s OBJ and STL files, clear errors, and OBJ/STL/scene exports that read back', async ({ page }, info) => {

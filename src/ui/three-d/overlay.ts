@@ -12,6 +12,8 @@ export class LatticeOverlay {
   private readonly edges: SVGPathElement;
   private readonly points: SVGGElement;
   private handles: SVGCircleElement[] = [];
+  /** The lattice size the handles were built for (their data-index depends on it). */
+  private builtSize = '';
 
   constructor(parent: HTMLElement) {
     this.svg = document.createElementNS(SVG, 'svg');
@@ -47,7 +49,10 @@ export class LatticeOverlay {
     this.edges.setAttribute('stroke-width', presentation ? '2' : '1');
 
     const count = l * m * n;
-    if (this.handles.length !== count) {
+    // Rebuilt for a new size, not only a new count: 3×4×5 and 5×4×3 have the same count but other indices.
+    const size = `${l}x${m}x${n}`;
+    if (size !== this.builtSize) {
+      this.builtSize = size;
       this.points.replaceChildren();
       this.handles = [];
       for (let a = 0; a < count; a++) {
