@@ -4,7 +4,7 @@
  * compared with the core's deformMesh in Node; exports are parsed back; the URL state restores the scene.
  */
 import type { Page } from '@playwright/test';
-import { deformMesh, meshBounds, parseObj, parseScene, parseStl, serializeObj, type Mesh } from '../src/core';
+import { deformMesh, formatFixed, meshBounds, parseObj, parseScene, parseStl, serializeObj, type Mesh } from '../src/core';
 import { builtinMesh, type BuiltinModel } from '../src/ui/three-d/models';
 import { expect, test } from './fixtures';
 
@@ -152,6 +152,60 @@ test('3D mode: Z held constrains the drag to z; several points move together; un
   l = parseScene(await call<string>(page, 'scene')).lattice;
   expect(l.displacements[2]).toBeCloseTo(0.024, 12);
   await expectCoreParity(page, 'sphere');
+});
+
+test('3D mode without a mouse: Tab walks the control points i,j,k with spoken labels; arrows nudge; Enter and Escape', async ({ page }) => {
+  const errors = errorsOf(page);
+  await open(page);
+  const point = (i: number, j: number, k: number) => page.locator(`[data-testid="control-point-3d"][data-index="${i},${j},${k}"]`);
+  /** The label the page must give point a (4×4×4: a = (i·4 + j)·4 + k), from its scene. */
+  const label = async (a: number, name: string) => {
+    const l = parseScene(await call<string>(page, 'scene')).lattice;
+    const c = [0, 1, 2].map((d) => formatFixed(l.base[3 * a + d] + l.displacements[3 * a + d], 3));
+    return `control point ${name} at x ${c[0]}, y ${c[1]}, z ${c[2]}`;
+  };
+  await page.getByTestId('3d-view').focus();
+  await page.keyboard.press('Tab');
+  await expect(point(0, 0, 0)).toBeFocused();
+  await expect(point(0, 0, 0)).toHaveAttribute('role', 'button');
+  await expect(point(0, 0, 0)).toHaveAttribute('aria-label', await label(0, '0,0,0'));
+  expect((await settled(page)).selected).toEqual([0]);
+  await page.keyboard.press('Tab');
+  await expect(point(0, 0, 1)).toBeFocused();
+  expect((await settled(page)).selected).toEqual([1]);
+
+  // ArrowRight moves x by 1 % of the frame's largest axis (0.024 for the sphere's frame), PageUp moves z.
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('PageUp');
+  let l = parseScene(await call<string>(page, 'scene')).lattice;
+  expect(l.displacements[3]).toBeCloseTo(0.024, 12);
+  expect(l.displacements[4]).toBe(0);
+  expect(l.displacements[5]).toBeCloseTo(0.024, 12);
+  const moved = await label(1, '0,0,1');
+  await expect(point(0, 0, 1)).toHaveAttribute('aria-label', moved);
+  await expect(page.locator('#announcer')).toHaveText(moved);
+  // The dots are re-sorted by depth every frame; the handle keeps the focus, also through an undo.
+  await settled(page);
+  await expect(point(0, 0, 1)).toBeFocused();
+  await page.keyboard.press('Control+z');
+  l = parseScene(await call<string>(page, 'scene')).lattice;
+  expect(l.displacements[5]).toBe(0);
+  await settled(page);
+  await expect(point(0, 0, 1)).toBeFocused();
+
+  // Enter opens the numeric entry of the point; Escape returns to it; Escape on the point leaves it.
+  await page.keyboard.press('Enter');
+  await expect(page.getByTestId('3d-coord-x')).toBeFocused();
+  await page.keyboard.type('1.5');
+  await page.keyboard.press('Enter');
+  l = parseScene(await call<string>(page, 'scene')).lattice;
+  expect(l.base[3] + l.displacements[3]).toBeCloseTo(1.5, 12);
+  await page.keyboard.press('Escape');
+  await expect(point(0, 0, 1)).toBeFocused();
+  await page.keyboard.press('Escape');
+  await expect(page.getByTestId('3d-view')).toBeFocused();
+  expect((await settled(page)).selected).toEqual([]);
+  expect(errors).toEqual([]);
 });
 
 test('3D mode: direct manipulation drags a point of the surface; the URL state restores the scene', async ({ page }) => {

@@ -14,3 +14,8 @@ export function controlPointLabel(i: number, j: number, x: number, y: number): s
 export function surfaceHandleLabel(n: number, u: number, v: number, x: number, y: number, pinned: boolean): string {
   return `surface point ${n} (u ${coord(u)}, v ${coord(v)}) at x ${coord(x)}, y ${coord(y)}${pinned ? ', pinned' : ''}`;
 }
+
+/** "control point 1,2,0 at x 0.500, y −0.250, z 1.024" (3D: three decimals, the nudge step is 1 % of the frame) */
+export function controlPointLabel3d(index: readonly number[], x: number, y: number, z: number): string {
+  return `control point ${index.join(',')} at x ${formatFixed(x, 3)}, y ${formatFixed(y, 3)}, z ${formatFixed(z, 3)}`;
+}

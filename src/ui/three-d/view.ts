@@ -5,6 +5,7 @@
  * manipulation on the surface, warnings, exports and URL state.
  */
 import {
+  controlMultiIndex,
   mapPoints as mapPointsCpu,
   meshBounds,
   serializeAsciiStl,
@@ -15,6 +16,7 @@ import {
   type BasisKind,
   type Mesh,
 } from '../../core';
+import { controlPointLabel3d } from '../overlay/labels';
 import type { SectionHost, MountedSection } from '../sections/section';
 import { eye, fitCamera, orbit, pan, projectPoints, screenRay, viewDirection, viewProjection, zoom, type OrbitCamera, type Ray, type Viewport } from './camera';
 import { dragDelta, type Axis } from './drag';
@@ -83,11 +85,11 @@ export function mountThreeD(host: SectionHost): MountedSection {
   let camera: OrbitCamera = fitCamera(meshBounds(scene!.controlPoints()));
 
   // ---- DOM ----
-  const view = el('div', { class: 'ffd3d-view', 'data-testid': '3d-view', tabindex: '0', 'aria-label': '3D view: drag to orbit, right-drag to pan, wheel to zoom; drag a control point to move it (hold X, Y or Z for an axis); arrow keys nudge the selection' });
+  const view = el('div', { class: 'ffd3d-view', 'data-testid': '3d-view', tabindex: '0', 'aria-label': '3D view: drag to orbit, right-drag to pan, wheel to zoom; drag a control point to move it (hold X, Y or Z for an axis); arrow keys nudge the selection, Page Up/Down along z; Tab reaches each control point' });
   let canvas = el('canvas', { 'data-testid': '3d-canvas' });
   view.append(canvas);
   const overlay = new LatticeOverlay(view);
-  const hint = el('div', { class: 'ffd3d-hint' }, 'drag: orbit · right/shift-drag: pan · wheel: zoom · X/Y/Z held: axis drag');
+  const hint = el('div', { class: 'ffd3d-hint' }, 'drag: orbit · right/shift-drag: pan · wheel: zoom · X/Y/Z held: axis drag · Tab: points · arrows, PgUp/PgDn: nudge');
   view.append(hint);
 
   const modelSelect = el('select', { 'data-testid': '3d-model', 'aria-label': 'Model' });
@@ -295,7 +297,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
     projectPoints(vpm, vp, cps, screen, depth);
     lastScreen = screen;
     lastDepth = depth;
-    overlay.draw(scene.lattice, screen, depth, scene.selected, host.presentation(), vp.width, vp.height);
+    overlay.draw(scene.lattice, cps, screen, depth, scene.selected, host.presentation(), vp.width, vp.height);
     container.classList.toggle('presentation', host.presentation());
     syncStatus();
     if (!deformRunning && !deformDirty) idleWaiters.splice(0).forEach((f) => f());
@@ -419,6 +421,8 @@ export function mountThreeD(host: SectionHost): MountedSection {
         requestFrame();
         return;
       }
+      // The pressed point's handle takes the focus, so the keyboard goes on from it (arrows, Enter, Tab).
+      overlay.focus(hit);
       scene.begin();
       drag = { kind: 'points', ray: screenRay(camera, vp, p.x, p.y), anchor: scene.controlPoint(hit) };
       host.announce(scene.selected.length > 1 ? `${scene.selected.length} points selected` : `Point ${idxText(hit)} selected`);
@@ -497,7 +501,15 @@ export function mountThreeD(host: SectionHost): MountedSection {
       if (scene.redo()) changed(true);
       return;
     }
-    if (t !== view) return;
+    const onHandle = overlay.handleIndexOf(t);
+    if (t !== view && onHandle < 0) return;
+    if (onHandle >= 0 && e.key === 'Enter') {
+      // Enter on a point opens its numeric entry (as in the 2D editor).
+      e.preventDefault();
+      coordInputs[0].focus();
+      coordInputs[0].select();
+      return;
+    }
     const step = nudgeStep() * (e.shiftKey ? 10 : 1);
     const d: Record<string, [number, number, number]> = {
       ArrowLeft: [-step, 0, 0], ArrowRight: [step, 0, 0], ArrowDown: [0, -step, 0], ArrowUp: [0, step, 0], PageDown: [0, 0, -step], PageUp: [0, 0, step],
@@ -507,16 +519,34 @@ export function mountThreeD(host: SectionHost): MountedSection {
       scene.nudge(d[e.key]);
       changed(true);
       requestFrame();
+      if (onHandle >= 0) host.announce(describe(onHandle));
     } else if (e.key === 'Escape') {
       scene.select(-1, false);
       syncSelection();
       requestFrame();
+      if (onHandle >= 0) view.focus({ preventScroll: true });
     }
   }
   function onKeyUp(e: KeyboardEvent): void {
     if (axisOfKey(e.key) === axisHeld) axisHeld = null;
   }
   const onBlur = () => (axisHeld = null);
+  /** The spoken name of control point a, as its handle's label. */
+  const describe = (a: number): string => {
+    const p = scene.controlPoint(a);
+    return controlPointLabel3d(controlMultiIndex(scene.lattice, a), p[0], p[1], p[2]);
+  };
+  // A handle that takes the keyboard focus (Tab) selects its point, unless it is already part of the selection
+  // (shift-clicked points stay selected together); the focus ring follows on the next frame.
+  view.addEventListener('focusin', (e) => {
+    const a = overlay.handleIndexOf(e.target);
+    if (a >= 0 && !scene.selected.includes(a)) {
+      scene.select(a, false);
+      syncSelection();
+    }
+    requestFrame();
+  });
+  view.addEventListener('focusout', () => requestFrame());
   /** 1 % of the frame's largest axis. */
   function nudgeStep(): number {
     const a = scene.lattice.frame.axes;
@@ -581,6 +611,13 @@ export function mountThreeD(host: SectionHost): MountedSection {
       }
     }),
   );
+  // Escape in the numeric entry goes back to the selected point's handle.
+  for (const inp of [...coordInputs, weightInput])
+    inp.addEventListener('keydown', (e) => {
+      if (e.key !== 'Escape' || scene.selected.length === 0) return;
+      e.preventDefault();
+      overlay.focus(scene.selected[0]);
+    });
   weightInput.addEventListener('change', () => {
     if (scene.selected.length !== 1) return;
     try {
