@@ -114,7 +114,8 @@ test('Lattice mode: heat maps, vectors, the warped picture, a dense GPU-evaluate
   await page.getByTestId('picture').uncheck();
   await page.getByTestId('lattice-density').fill('20');
   await page.getByTestId('lattice-density').press('Enter');
-  await expect(page.locator('#status')).toContainText('on the GPU (f32');
+  // 181×221 samples evaluated by SwiftShader's software compute: seconds on a loaded 2-core machine.
+  await expect(page.locator('#status')).toContainText('on the GPU (f32', { timeout: 30_000 });
   await settle(page);
   expectSameGeometry(await parity(page), 'dense grid evaluated on the GPU');
   // The thesis's point plots on a dense grid: thousands of small square dots, the same in both.
