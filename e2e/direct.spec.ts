@@ -100,6 +100,29 @@ test('the 0.48 guard holds a long drag; pinned points stay; arrows move a held p
   expect(Math.abs(e[0] + 0.1)).toBeLessThan(1e-9);
   expect(Math.abs(e[1] - 0.01)).toBeLessThan(1e-9);
   await expect(page.locator('#announcer')).toContainText('surface point 2');
+
+  // Delete on the last surface point: the focus moves on to the one before it, which becomes the selection.
+  const sh = (k: number) => page.locator(`[data-testid="surface-handle"][data-index="${k}"]`);
+  await page.keyboard.press('Delete');
+  await settle(page);
+  await expect(sh(0)).toBeFocused();
+  expect((await page.evaluate(() => window.ffdLab.state())).selectedHandles).toEqual([0]);
+  await expect(page.locator('#announcer')).toContainText('removed surface point; surface point 1');
+  // Surface points belong to Direct mode: in Lattice mode they are neither drawn nor reachable by Tab.
+  await page.evaluate(() => window.ffdLab.setMode('lattice'));
+  await settle(page);
+  await expect(page.getByTestId('surface-handle')).toHaveCount(0);
+  await page.evaluate(() => window.ffdLab.setMode('direct'));
+  await settle(page);
+  await expect(page.getByTestId('surface-handle')).toHaveCount(1);
+  // Escape on a surface point leaves it for the plot; deleting the only one also lands on the plot.
+  await sh(0).focus();
+  await page.keyboard.press('Escape');
+  await expect(page.locator('#plot')).toBeFocused();
+  await sh(0).focus();
+  await page.keyboard.press('Delete');
+  await expect(page.locator('#plot')).toBeFocused();
+  await expect(page.locator('#announcer')).toHaveText('removed surface point; no surface points left');
   expect(errors).toEqual([]);
 });
 

@@ -128,6 +128,8 @@ test('keyboard: Tab reaches the points, arrows nudge by 0.01, Shift by 0.1, undo
   await handle(page, 1, 1).focus();
   await page.keyboard.press('Escape');
   await expect(page.locator('.point-title')).toHaveText('No point selected: click one, or Tab to it.');
+  // Escape leaves the point for the plot itself, so the next Tab enters the lattice again (not <body>).
+  await expect(page.locator('#plot')).toBeFocused();
   const focused = await page.evaluate(() => {
     const c = document.querySelector<SVGCircleElement>('[data-testid="control-point"][data-index="2,2"]')!;
     c.focus();
@@ -137,6 +139,72 @@ test('keyboard: Tab reaches the points, arrows nudge by 0.01, Shift by 0.1, undo
   expect(focused).toBe('entry-dx');
   await expect(page.locator('.point-title')).toHaveText('Control point [2;2]');
   expect(errors).toEqual([]);
+});
+
+test('numeric fields: refused text is named with the rule and kept; Escape restores; arrows step; undo updates the field', async ({ page }) => {
+  const errors = collectErrors(page);
+  const disp = async () => (await page.evaluate(() => window.ffdLab.lattice())).displacements.slice(10, 12); // [1;1]
+  await handle(page, 1, 1).focus();
+  await page.keyboard.press('Enter');
+  const dx = page.getByTestId('entry-dx');
+  await expect(dx).toBeFocused();
+  for (const [typed, rule] of [
+    ['abc', 'Δx must be a number such as 0.25, -1.5 or 2e-3 (got "abc")'],
+    ['1e999', 'Δx must be a finite number, within ±1.8e308 (got "1e999")'],
+    ['2e6', 'Δx must be a number from -1000000 to 1000000 (got 2000000)'],
+  ]) {
+    await dx.fill(typed);
+    await dx.press('Enter');
+    await expect(dx).toHaveValue(typed); // the user's text is kept to fix
+    await expect(dx).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.getByRole('alert').filter({ hasText: rule })).toBeVisible();
+    expect(await disp()).toEqual([0.3, 0.4]);
+  }
+  await dx.press('Escape'); // gives the text up and returns to the point
+  await expect(dx).toHaveValue('0.3');
+  await expect(dx).not.toHaveAttribute('aria-invalid', 'true');
+  await expect(handle(page, 1, 1)).toBeFocused();
+
+  // A decimal comma and the page's own minus sign are read; arrows step by 0.01 (Shift 0.1), each one undo step.
+  await page.keyboard.press('Enter');
+  await dx.fill('−0,25');
+  await dx.press('Enter');
+  expect(await disp()).toEqual([-0.25, 0.4]);
+  await dx.press('ArrowUp');
+  expect(await disp()).toEqual([-0.24, 0.4]);
+  await dx.press('Shift+ArrowDown');
+  expect(await disp()).toEqual([-0.34, 0.4]);
+  // Ctrl+Z in a committed field undoes the model, and the field follows.
+  await dx.press('Control+z');
+  expect(await disp()).toEqual([-0.24, 0.4]);
+  await settle(page);
+  await expect(dx).toHaveValue('-0.24');
+  await expect(dx).toBeFocused();
+
+  // Density: the rule is the field's (Compare mode: a whole number from 1 to 10); the view is kept.
+  const density = page.getByTestId('density');
+  await density.fill('11');
+  await density.press('Enter');
+  await expect(page.getByRole('alert').filter({ hasText: 'Density h must be a whole number from 1 to 10 (got 11)' })).toBeVisible();
+  expect((await page.evaluate(() => window.ffdLab.state())).density).toBe(4);
+  await density.fill('3');
+  await density.press('Enter');
+  expect((await page.evaluate(() => window.ffdLab.state())).density).toBe(3);
+  await expect(page.getByRole('alert').filter({ hasText: 'Density h' })).toHaveCount(0);
+  expect(errors).toEqual([]);
+});
+
+test('the thesis figures list steps through the presets with the arrow keys', async ({ page }) => {
+  const presets = page.getByTestId('presets');
+  await presets.focus();
+  await page.keyboard.press('ArrowDown');
+  await expect(page.locator('#caption')).toContainText('thesis fig. 3.2');
+  await page.keyboard.press('ArrowDown');
+  await expect(page.locator('#caption')).toContainText('thesis fig. 3.3');
+  await page.keyboard.press('ArrowDown');
+  await expect(page.locator('#caption')).toContainText('thesis fig. 3.4');
+  expect((await page.evaluate(() => window.ffdLab.lattice())).displacements.slice(20, 22)).toEqual([0.1, -0.2]); // [2;2]
+  await expect(presets).toBeFocused();
 });
 
 test('Escape during a drag puts the point back; overlapping handles are reachable by pressing again', async ({ page }) => {

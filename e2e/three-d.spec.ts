@@ -232,8 +232,15 @@ test('3D mode: direct manipulation drags a point of the surface; the URL state r
 
 test('3D mode: lattice shape, the 3D bound and det J warnings, other models', async ({ page }) => {
   await open(page);
-  await page.getByTestId('3d-size-u').fill('5');
+  // Refused text is named with its rule and the lattice is kept; ArrowUp steps the size like a spinner.
+  await page.getByTestId('3d-size-u').fill('abc');
   await page.getByTestId('3d-size-u').press('Enter');
+  await expect(page.getByTestId('3d-shape-error')).toHaveText('size along u must be a number such as 0.25, -1.5 or 2e-3 (got "abc")');
+  expect((await settled(page)).size).toEqual([4, 4, 4]);
+  await page.getByTestId('3d-size-u').fill('4');
+  await page.getByTestId('3d-size-u').press('ArrowUp');
+  await expect(page.getByTestId('3d-size-u')).toHaveValue('5');
+  await expect(page.getByTestId('3d-shape-error')).toHaveText('');
   await page.getByTestId('3d-knots').selectOption('uniform');
   let a = await settled(page);
   expect(a.size).toEqual([5, 4, 4]);

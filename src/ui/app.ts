@@ -30,7 +30,7 @@ import { readPalette, type Palette } from './render/palette';
 import { DETECTING, REBUILDING, RendererChoice, STARTING, type RenderState } from './render/renderer-choice';
 import { SceneBuilder } from './render/scene-builder';
 import { drawSampleImage, SAMPLE_SIZE } from './render/sample-image';
-import { DEFAULT_PRESET_ID, PRESETS, presetById } from './state/presets';
+import { DEFAULT_PRESET_ID, PRESETS, presetById, type Preset } from './state/presets';
 import type { Change } from './state/store';
 import { Store } from './state/store';
 import { decodeState, encodeState } from './state/url';
@@ -93,7 +93,8 @@ export class App implements InteractionHost {
   private urlTimer = 0;
   private urlWrite: Promise<void> = Promise.resolve();
   /** The caption of the preset on screen, while the scene is still exactly the preset's. */
-  private presetCaption = '';
+  /** The thesis preset the scene is, unchanged since it was loaded (null once edited, or for any other scene). */
+  private preset: Preset | null = null;
   private loadingPreset = false;
   private fitted = false;
   private started = false;
@@ -111,7 +112,7 @@ export class App implements InteractionHost {
   constructor() {
     const start = presetById(DEFAULT_PRESET_ID)!.build();
     this.store = new Store(start.lattice, start.name, start.view);
-    this.presetCaption = presetById(DEFAULT_PRESET_ID)!.caption;
+    this.preset = presetById(DEFAULT_PRESET_ID)!;
     this.announcer = new Announcer(byId('announcer'));
     this.palette = readPalette();
     const sample = drawSampleImage();
@@ -164,7 +165,11 @@ export class App implements InteractionHost {
         this.setMode(m);
       },
       preset: (id) => this.loadPreset(id),
-      toggleTheme: () => this.setTheme(document.body.dataset.theme === 'dark' ? 'light' : 'dark'),
+      toggleTheme: () => {
+        const next = document.body.dataset.theme === 'dark' ? 'light' : 'dark';
+        this.setTheme(next);
+        this.announcer.say(`${next} theme`);
+      },
       togglePresentation: () => void this.setPresentation(!document.body.classList.contains('presentation')),
       share: () => void this.share(),
     });
@@ -339,6 +344,9 @@ export class App implements InteractionHost {
   focusControl(k: number): void {
     this.left.overlay.handles[k]?.focus({ preventScroll: true });
   }
+  focusPlot(): void {
+    this.left.svg.focus({ preventScroll: true });
+  }
   focusHandle(k: number): void {
     this.schedule();
     this.drawNow();
@@ -451,7 +459,7 @@ export class App implements InteractionHost {
     if (c.has('structure') || c.has('values') || c.has('view')) this.dirty = true;
     if (c.has('structure') || c.has('values')) {
       this.valuesVersion++;
-      if (!this.loadingPreset) this.presetCaption = '';
+      if (!this.loadingPreset) this.preset = null;
     }
     if (c.has('structure') || c.has('values') || c.has('view') || c.has('history')) this.queueUrl();
     if (c.has('view')) this.layout();
@@ -632,7 +640,9 @@ export class App implements InteractionHost {
         arrows: v.layers.arrows,
         editable: v.mode !== 'direct',
         labels: !this.pointer.dragging,
-        handles: handles.map((hd, k) => ({ x: this.positions[2 * k], y: this.positions[2 * k + 1], u: hd.u, v: hd.v, pinned: hd.pinned })),
+        // Surface points are Direct mode's: elsewhere they are neither drawn nor focusable (their keys would move
+        // the lattice by the pseudoinverse, which the mouse cannot do there either).
+        handles: v.mode === 'direct' ? handles.map((hd, k) => ({ x: this.positions[2 * k], y: this.positions[2 * k + 1], u: hd.u, v: hd.v, pinned: hd.pinned })) : [],
         selectedHandles: st.selectedHandles,
         hoverHandle: st.hoverHandle,
         radius: this.radius(),
@@ -679,7 +689,7 @@ export class App implements InteractionHost {
     const l = this.store.lattice;
     const what = `${l.size.join('×')} ${l.basis === 'bernstein' ? 'Bernstein (Bézier)' : l.basis === 'nurbs' ? 'NURBS' : 'B-spline'} lattice, degree ${l.degree.join(',')}, ${l.knotKind === 'explicit' ? 'custom' : l.knotKind} knots, ${l.placement} placement`;
     const grid = model ? `Density ${this.density()} gives ${model.counts.join('×')} surface points; ` : '';
-    const name = this.presetCaption ? `${this.presetCaption} ` : this.store.name ? `Edited from “${this.store.name}”. ` : '';
+    const name = this.preset ? `${this.preset.caption} ` : this.store.name ? `Edited from “${this.store.name}”. ` : '';
     return `${name}${grid}${what}.`;
   }
 
@@ -740,7 +750,7 @@ export class App implements InteractionHost {
     } finally {
       this.loadingPreset = false;
     }
-    this.presetCaption = p.caption;
+    this.preset = p;
     this.status.say(`Loaded ${p.label}.`);
     this.announcer.say(`loaded ${p.label}`);
   }
@@ -849,7 +859,7 @@ export class App implements InteractionHost {
           this.store.replaceLattice(s.lattice, s.name ?? null);
           this.store.replaceView(s.view);
         });
-      this.presetCaption = presetCaptionFor(s.name, s.lattice);
+      this.preset = presetFor(s.name, s.lattice);
     } catch (e) {
       const msg = `The link's scene could not be read (${errorText(e)}); showing ${initial ? 'the default scene' : 'the current scene'} instead.`;
       this.status.say(msg, 'error');
@@ -968,10 +978,10 @@ export class App implements InteractionHost {
   }
 }
 
-/** The caption of the preset this scene is, unchanged ('' for any other scene). */
-function presetCaptionFor(name: string | undefined, lattice: Lattice): string {
+/** The preset this scene is, unchanged (null for any other scene). */
+function presetFor(name: string | undefined, lattice: Lattice): Preset | null {
   const p = PRESETS.find((x) => x.label === name);
-  if (!p) return '';
+  if (!p) return null;
   const built = p.build();
-  return JSON.stringify(sceneToObject(built.lattice, built.name)) === JSON.stringify(sceneToObject(lattice, name)) ? p.caption : '';
+  return JSON.stringify(sceneToObject(built.lattice, built.name)) === JSON.stringify(sceneToObject(lattice, name)) ? p : null;
 }

@@ -24,6 +24,8 @@ export interface InteractionHost {
   /** Moves keyboard focus to control point k's handle (primary pane). */
   focusControl(k: number): void;
   focusHandle(k: number): void;
+  /** Moves keyboard focus to the plot itself (Escape from a point): the next Tab enters the lattice again. */
+  focusPlot(): void;
   /** Speaks the state of control point k / surface handle k. */
   describeControl(k: number): string;
   describeHandle(k: number): string;

@@ -50,7 +50,7 @@ export class KeyboardInput {
       if (this.pointer.dragging) return;
       e.preventDefault();
       store.select(null);
-      (e.target as SVGElement).blur();
+      this.host.focusPlot();
       this.host.announcer.say('no point selected');
     }
   }
@@ -58,6 +58,7 @@ export class KeyboardInput {
   /** Keys on surface handle k (Direct mode). */
   handleKey(k: number, e: KeyboardEvent): void {
     const store = this.host.store;
+    if (store.view.mode !== 'direct') return;
     const dir = ARROWS[e.key];
     const sel = store.selectedHandles.includes(k) ? store.selectedHandles : [k];
     if (dir && !e.ctrlKey && !e.metaKey && !e.altKey) {
@@ -74,7 +75,19 @@ export class KeyboardInput {
     } else if (e.key === 'Delete' || e.key === 'Backspace') {
       e.preventDefault();
       removeHandles(store, sel);
-      this.host.announcer.say(`removed ${sel.length === 1 ? 'surface point' : `${sel.length} surface points`}`);
+      // The focus moves on to the surface point that now has the first removed number (or the last one), which
+      // becomes the selection; with none left, to the plot.
+      const left = store.view.direct.handles.length;
+      const next = Math.min(Math.min(...sel), left - 1);
+      const removed = `removed ${sel.length === 1 ? 'surface point' : `${sel.length} surface points`}`;
+      if (next >= 0) {
+        store.selectHandles([next]);
+        this.host.focusHandle(next);
+        this.host.announcer.say(`${removed}; ${this.host.describeHandle(next)}`);
+      } else {
+        this.host.focusPlot();
+        this.host.announcer.say(`${removed}; no surface points left`);
+      }
     } else if (e.key === 'Enter' || e.key === ' ') {
       e.preventDefault();
       store.selectHandles(e.shiftKey ? [...new Set([...store.selectedHandles, k])] : [k]);
@@ -83,13 +96,17 @@ export class KeyboardInput {
       if (this.pointer.dragging) return;
       e.preventDefault();
       store.selectHandles([]);
-      (e.target as SVGElement).blur();
+      this.host.focusPlot();
+      this.host.announcer.say('no surface point selected');
     }
   }
 
   private global(e: KeyboardEvent): void {
     const t = e.target as HTMLElement | null;
-    const texty = !!t && (t.tagName === 'TEXTAREA' || (t.tagName === 'INPUT' && (t as HTMLInputElement).type === 'text'));
+    // Ctrl+Z in a text field undoes the typing; a numeric field counts as text only while it holds typed,
+    // uncommitted text (panels/form.ts), so after Enter the same keys undo the model and the field follows.
+    const numeric = !!t && t.tagName === 'INPUT' && !!t.dataset.number;
+    const texty = !!t && (t.tagName === 'TEXTAREA' || (t.tagName === 'INPUT' && (t as HTMLInputElement).type === 'text' && (!numeric || !!t.dataset.editing)));
     const mod = e.ctrlKey || e.metaKey;
     const store = this.host.store;
     // A section (theory, 3D) has its own keys; the editor's undo must not change the hidden lattice.
@@ -102,12 +119,14 @@ export class KeyboardInput {
     const key = e.key.toLowerCase();
     if (key === 'z' && !e.shiftKey) {
       e.preventDefault();
+      if (!store.canUndo) return this.host.announcer.say('nothing to undo');
       store.undo();
       this.host.announcer.say(store.canUndo ? 'undone' : 'undone; nothing more to undo');
     } else if ((key === 'z' && e.shiftKey) || key === 'y') {
       e.preventDefault();
+      if (!store.canRedo) return this.host.announcer.say('nothing to redo');
       store.redo();
-      this.host.announcer.say('redone');
+      this.host.announcer.say(store.canRedo ? 'redone' : 'redone; nothing more to redo');
     }
   }
 }

@@ -9,7 +9,7 @@ import { formatSmall } from '../compute/stats';
 import { GUARD, spacing } from '../edit/direct-ops';
 import { removeHandles, togglePins } from '../edit/direct-ops';
 import type { Store } from '../state/store';
-import { button, checkField, messageLine, numberField, section, showMessage } from './form';
+import { button, checkField, COORD, messageLine, numberField, section, showMessage, showValue } from './form';
 import type { Panel, PanelContext } from './panel';
 import { controlBoundText } from './bound-text';
 
@@ -38,22 +38,23 @@ export class DirectPanel implements Panel {
     /** Holds the surface point at world (x, y) and moves it by (dx, dy); returns an error text or null. */
     apply: (x: number, y: number, dx: number, dy: number) => string | null,
   ) {
-    this.qx = numberField('point x', { step: 0.01, testid: 'direct-x' }, () => {});
-    this.qy = numberField('point y', { step: 0.01, testid: 'direct-y' }, () => {});
+    // The thesis's FFD3 input: typed values wait for "Move the point" (each field checks itself as it is left).
+    this.qx = numberField('point x', { ...COORD, testid: 'direct-x' }, () => {});
+    this.qy = numberField('point y', { ...COORD, testid: 'direct-y' }, () => {});
     this.qdx = numberField('ΔQ x', { step: 0.01, min: -5, max: 5, testid: 'direct-dx' }, () => {});
     this.qdy = numberField('ΔQ y', { step: 0.01, min: -5, max: 5, testid: 'direct-dy' }, () => {});
-    this.qx.input.value = '1.5';
-    this.qy.input.value = '1.5';
-    this.qdx.input.value = '0';
-    this.qdy.input.value = '0';
+    showValue(this.qx.input, '1.5');
+    showValue(this.qy.input, '1.5');
+    showValue(this.qdx.input, '0');
+    showValue(this.qdy.input, '0');
     const applyBtn = button('Move the point', () => {
-      const vals = [this.qx, this.qy, this.qdx, this.qdy].map((f) => f.input.valueAsNumber);
-      const bad = vals.findIndex((x) => !Number.isFinite(x));
-      if (bad >= 0) {
-        showMessage(this.formMessage, `${['point x', 'point y', 'ΔQ x', 'ΔQ y'][bad]} must be a number (got "${[this.qx, this.qy, this.qdx, this.qdy][bad].input.value}")`);
+      const vals = [this.qx, this.qy, this.qdx, this.qdy].map((f) => f.read());
+      if (vals.some((v) => v === null)) {
+        showMessage(this.formMessage, null);
         return;
       }
-      showMessage(this.formMessage, apply(vals[0], vals[1], vals[2], vals[3]));
+      const [x, y, dx, dy] = vals as number[];
+      showMessage(this.formMessage, apply(x, y, dx, dy));
     }, { testid: 'direct-apply', title: 'the thesis FFD3 input: a point of the surface and its displacement vector' });
     this.guard = checkField(`Limit the surface displacement ΔQ to ±${GUARD} (thesis FFD3)`, (on) =>
       store.setView((v) => (v.direct.guard = on)),
@@ -105,8 +106,8 @@ export class DirectPanel implements Panel {
     if (frameKey !== this.shown) {
       // Another frame (a new lattice size, a loaded scene): offer its centre as the point to move.
       this.shown = frameKey;
-      this.qx.input.value = coord(o[0] + (ax[0] + ax[2]) / 2);
-      this.qy.input.value = coord(o[1] + (ax[1] + ax[3]) / 2);
+      showValue(this.qx.input, coord(o[0] + (ax[0] + ax[2]) / 2));
+      showValue(this.qy.input, coord(o[1] + (ax[1] + ax[3]) / 2));
     }
     this.guard.input.checked = st.view.direct.guard;
     const d = ctx.directDrag;

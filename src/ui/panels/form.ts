@@ -1,5 +1,6 @@
 /** Form controls of the side panel: labelled fields that keep their value while the user types. */
 import { h } from '../dom';
+import { checkRange, readNumberText, steppedValue } from './number-text';
 
 let uid = 0;
 const nextId = (p: string) => `${p}-${++uid}`;
@@ -9,33 +10,94 @@ export interface Field<T extends HTMLElement> {
   readonly input: T;
 }
 
-/** A number input with a label; `onCommit` runs on change (Enter, blur, spinner). */
-export function numberField(
-  label: string,
-  attrs: { min?: number; max?: number; step?: number | 'any'; testid?: string; title?: string },
-  onCommit: (value: number, input: HTMLInputElement) => void,
-): Field<HTMLInputElement> {
-  const id = nextId('num');
-  const input = h('input', {
-    id,
-    type: 'number',
-    inputmode: 'decimal',
-    min: attrs.min,
-    max: attrs.max,
-    step: attrs.step ?? 'any',
-    title: attrs.title,
-  });
-  if (attrs.testid) input.dataset.testid = attrs.testid;
-  input.addEventListener('change', () => {
-    const v = input.valueAsNumber;
-    if (Number.isFinite(v)) onCommit(v, input);
-  });
-  return { row: h('label', { class: 'field', for: id }, h('span', { class: 'field-label' }, label), input), input };
+/**
+ * The rule of coordinate and displacement fields (lattice units): within ±10⁶, nudged by the thesis's step 0.01.
+ * Far beyond any figure, and it keeps the printed labels and the fit of the view finite.
+ */
+export const COORD = { min: -1e6, max: 1e6, step: 0.01 } as const;
+
+/** A numeric field: its label row, the input, and its message line (shown while the typed text is refused). */
+export interface NumberField extends Field<HTMLInputElement> {
+  readonly message: HTMLElement;
+  /** The typed value, or null after showing why it is refused (the typed text stays for the user to fix). */
+  read(): number | null;
 }
 
-/** Writes a value into an input unless the user is editing it. */
+/**
+ * A labelled numeric field. `onCommit` runs on change (Enter, blur) and on ArrowUp/ArrowDown (± step, Shift ×10)
+ * with the typed value; it may return a message to refuse it. Text that is not a number (readNumberText) or breaks
+ * the field's `rule` is refused with a message naming the field, the value and the rule: the text stays, the model
+ * is not touched, and `aria-invalid` is set. A plain text input rather than type="number", whose sanitising hides
+ * the refused text (so the message could not name it) and drops it from the field.
+ */
+export function numberField(
+  label: string,
+  attrs: { min?: number; max?: number; integer?: boolean; step?: number; testid?: string; title?: string },
+  onCommit: (value: number, input: HTMLInputElement) => string | null | void,
+): NumberField {
+  const id = nextId('num');
+  const message = h('span', { id: `${id}-msg`, class: 'field-message', role: 'alert', hidden: true });
+  const input = h('input', {
+    id,
+    type: 'text',
+    inputmode: attrs.min !== undefined && attrs.min >= 0 ? (attrs.integer ? 'numeric' : 'decimal') : 'text',
+    spellcheck: 'false',
+    autocomplete: 'off',
+    'aria-describedby': message.id,
+    title: attrs.title,
+  });
+  input.dataset.number = attrs.integer ? 'integer' : 'real';
+  if (attrs.testid) input.dataset.testid = attrs.testid;
+  const refuse = (text: string | null) => {
+    showMessage(message, text);
+    if (text) input.setAttribute('aria-invalid', 'true');
+    else input.removeAttribute('aria-invalid');
+  };
+  const read = (): number | null => {
+    const r = readNumberText(label, input.value);
+    const msg = r.ok ? checkRange(label, r.value, attrs) : r.message;
+    if (msg || !r.ok) {
+      refuse(msg);
+      return null;
+    }
+    return r.value;
+  };
+  const commit = () => {
+    const v = read();
+    if (v === null) return;
+    const msg = onCommit(v, input);
+    refuse(msg || null);
+    if (!msg) delete input.dataset.editing;
+  };
+  input.addEventListener('input', () => (input.dataset.editing = '1'));
+  input.addEventListener('change', commit);
+  input.addEventListener('keydown', (e) => {
+    if ((e.key === 'ArrowUp' || e.key === 'ArrowDown') && attrs.step && !input.disabled) {
+      const v = steppedValue(input.value, attrs.step, e.key === 'ArrowUp' ? 1 : -1, e.shiftKey, attrs);
+      if (v === null) return;
+      e.preventDefault();
+      input.value = String(v);
+      commit();
+    } else if (e.key === 'Escape' && (input.dataset.editing || input.getAttribute('aria-invalid'))) {
+      // Escape gives the typed text up: the field shows the model's value again.
+      input.value = input.dataset.shown ?? '';
+      delete input.dataset.editing;
+      refuse(null);
+    }
+  });
+  const row = h('label', { class: 'field', for: id }, h('span', { class: 'field-label' }, label), input, message);
+  return { row, input, message, read };
+}
+
+/**
+ * Writes the model's value into a numeric field, unless the user is typing in it or it holds refused text (that
+ * text is the user's until they fix it or press Escape). A committed field follows the model, e.g. on undo.
+ */
 export function showValue(input: HTMLInputElement, value: string): void {
-  if (document.activeElement === input) return;
+  input.dataset.shown = value;
+  if (input.getAttribute('aria-invalid') === 'true') return;
+  if (input.dataset.editing && document.activeElement === input) return;
+  delete input.dataset.editing;
   if (input.value !== value) input.value = value;
 }
 

@@ -50,7 +50,8 @@ export class LatticePanel implements Panel {
       }
     };
     const sizeField = (a: 0 | 1) =>
-      numberField(`Size ${AXES[a]}`, { min: 2, max: EDITOR_MAX_SIZE, step: 1, testid: `size-${AXES[a]}` }, (v) =>
+      // The size and degree rules are checked where the lattice is rebuilt (the message names size[u], degree[v]).
+      numberField(`Size ${AXES[a]}`, { step: 1, testid: `size-${AXES[a]}` }, (v) =>
         apply((l) => {
           if (!Number.isInteger(v) || v < 2 || v > EDITOR_MAX_SIZE)
             throw new FfdError(`size[${AXES[a]}]`, v, `must be an integer from 2 to ${EDITOR_MAX_SIZE} in the editor`);
@@ -61,7 +62,7 @@ export class LatticePanel implements Panel {
         }),
       );
     const degreeField = (a: 0 | 1) =>
-      numberField(`Degree ${AXES[a]}`, { min: 1, max: EDITOR_MAX_DEGREE, step: 1, testid: `degree-${AXES[a]}` }, (v) =>
+      numberField(`Degree ${AXES[a]}`, { step: 1, testid: `degree-${AXES[a]}` }, (v) =>
         apply((l) => {
           if (!Number.isInteger(v) || v < 1 || v > EDITOR_MAX_DEGREE)
             throw new FfdError(`degree[${AXES[a]}]`, v, `must be an integer from 1 to ${EDITOR_MAX_DEGREE} in the editor`);
@@ -118,11 +119,9 @@ export class LatticePanel implements Panel {
       store.setView((s) => (s.method = v as Method)),
       'method',
     );
-    this.density = numberField('Density h', { min: 1, max: DENSITY_MAX, step: 1, testid: 'lattice-density' }, (v, input) => {
-      const d = Math.round(Math.min(DENSITY_MAX, Math.max(1, v)));
-      input.value = String(d);
-      store.setView((s) => (s.density = d));
-    });
+    this.density = numberField('Density h', { min: 1, max: DENSITY_MAX, integer: true, step: 1, testid: 'lattice-density' }, (v) =>
+      store.setView((s) => (s.density = v)),
+    );
     this.root = section(
       'Lattice',
       h('div', { class: 'row2' }, this.size[0].row, this.size[1].row),

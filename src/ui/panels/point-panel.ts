@@ -7,7 +7,7 @@ import { coord } from '../overlay/labels';
 import { clean, controlPosition, resetLattice, resetPoint, setControlDisplacement, setControlPosition } from '../edit/control-ops';
 import { nudgeHandles } from '../edit/direct-ops';
 import type { Store } from '../state/store';
-import { button, messageLine, numberField, section, showMessage, showValue } from './form';
+import { button, COORD, numberField, section, showValue } from './form';
 import type { Panel, PanelContext } from './panel';
 
 export class PointPanel implements Panel {
@@ -22,7 +22,6 @@ export class PointPanel implements Panel {
   private readonly w;
   private readonly hx;
   private readonly hy;
-  private readonly message = messageLine('point-message');
   private readonly resetPointBtn: HTMLButtonElement;
   private positions: ArrayLike<number> = [];
 
@@ -42,19 +41,14 @@ export class PointPanel implements Panel {
       announce(k);
     };
     const l = () => store.lattice;
-    this.dx = numberField('Δx', { step: 0.01, testid: 'entry-dx' }, commit((k, v) => setControlDisplacement(l(), k, v, l().displacements[2 * k + 1])));
-    this.dy = numberField('Δy', { step: 0.01, testid: 'entry-dy' }, commit((k, v) => setControlDisplacement(l(), k, l().displacements[2 * k], v)));
-    this.x = numberField('x', { step: 0.01, testid: 'entry-x' }, commit((k, v) => setControlPosition(l(), k, v, controlPosition(l(), k)[1])));
-    this.y = numberField('y', { step: 0.01, testid: 'entry-y' }, commit((k, v) => setControlPosition(l(), k, controlPosition(l(), k)[0], v)));
-    this.w = numberField('weight w', { min: 0.01, max: 100, step: 0.1, testid: 'entry-weight' }, (v, input) => {
+    this.dx = numberField('Δx', { ...COORD, testid: 'entry-dx' }, commit((k, v) => setControlDisplacement(l(), k, v, l().displacements[2 * k + 1])));
+    this.dy = numberField('Δy', { ...COORD, testid: 'entry-dy' }, commit((k, v) => setControlDisplacement(l(), k, l().displacements[2 * k], v)));
+    this.x = numberField('x', { ...COORD, testid: 'entry-x' }, commit((k, v) => setControlPosition(l(), k, v, controlPosition(l(), k)[1])));
+    this.y = numberField('y', { ...COORD, testid: 'entry-y' }, commit((k, v) => setControlPosition(l(), k, controlPosition(l(), k)[0], v)));
+    this.w = numberField('weight w', { min: 0.01, max: 100, step: 0.1, testid: 'entry-weight' }, (v) => {
       const k = store.selected;
       const wts = l().weights;
       if (k === null || !wts) return;
-      if (!(v > 0) || !Number.isFinite(v)) {
-        showMessage(this.message, `weights[${k}] must be a finite number greater than 0 (got ${input.value})`);
-        return;
-      }
-      showMessage(this.message, null);
       store.edit(() => (wts[k] = v));
       announce(k);
     });
@@ -67,8 +61,8 @@ export class PointPanel implements Panel {
       d[axis] = clean(v - cur[axis]);
       nudgeHandles(store, sel, d[0], d[1]);
     };
-    this.hx = numberField('x', { step: 0.01, testid: 'entry-handle-x' }, handleCommit(0));
-    this.hy = numberField('y', { step: 0.01, testid: 'entry-handle-y' }, handleCommit(1));
+    this.hx = numberField('x', { ...COORD, testid: 'entry-handle-x' }, handleCommit(0));
+    this.hy = numberField('y', { ...COORD, testid: 'entry-handle-y' }, handleCommit(1));
     for (const f of [this.dx, this.dy, this.x, this.y, this.w, this.hx, this.hy])
       f.input.addEventListener('keydown', (e) => {
         if (e.key === 'Escape') {
@@ -91,7 +85,6 @@ export class PointPanel implements Panel {
       this.title,
       this.control,
       this.surface,
-      this.message,
       h('div', { class: 'buttons' }, this.resetPointBtn, button('Reset lattice', () => resetLattice(store), { testid: 'reset-lattice' })),
     );
   }

@@ -24,6 +24,8 @@ export class Toolbar implements Panel {
   readonly root: HTMLElement;
   private readonly tabs: HTMLButtonElement[];
   private readonly undoBtn: HTMLButtonElement;
+  /** A toggle: aria-pressed says whether presentation mode is on. */
+  private readonly presentBtn: HTMLButtonElement;
   private readonly redoBtn: HTMLButtonElement;
   private readonly presets: HTMLSelectElement;
   /** The tab list (sections append their tabs after the modes). */
@@ -44,10 +46,14 @@ export class Toolbar implements Panel {
     this.presets.dataset.testid = 'presets';
     this.presets.append(h('option', { value: '' }, 'Thesis figures…'));
     for (const p of PRESETS) this.presets.append(h('option', { value: p.id }, p.label));
+    // While the list has the focus it shows the figure just loaded, so the arrow keys step on to the next one
+    // (resetting it at once sent every ArrowDown back to the first figure); leaving it shows the placeholder
+    // again, so the same figure can be chosen again to restore it.
     this.presets.addEventListener('change', () => {
       if (this.presets.value) actions.preset(this.presets.value);
-      this.presets.value = '';
     });
+    this.presets.addEventListener('blur', () => (this.presets.value = ''));
+    this.presentBtn = button('Present', actions.togglePresentation, { testid: 'presentation', title: 'full screen, large type, thick lines, high contrast' });
     this.undoBtn = button('Undo', () => store.undo(), { testid: 'undo', title: 'Undo (Ctrl+Z)' });
     this.redoBtn = button('Redo', () => store.redo(), { testid: 'redo', title: 'Redo (Ctrl+Shift+Z)' });
     this.tablist = h('div', { class: 'tabs', role: 'tablist', 'aria-label': 'mode' }, ...this.tabs);
@@ -75,7 +81,7 @@ export class Toolbar implements Panel {
         this.undoBtn,
         this.redoBtn,
         button('Theme', actions.toggleTheme, { testid: 'theme', title: 'light / dark' }),
-        button('Present', actions.togglePresentation, { testid: 'presentation', title: 'full screen, large type, thick lines, high contrast' }),
+        this.presentBtn,
         button('Copy link', actions.share, { testid: 'share', title: 'copy a link that reproduces this exact page' }),
       ),
     );
@@ -88,6 +94,7 @@ export class Toolbar implements Panel {
       t.setAttribute('aria-selected', String(on));
       t.tabIndex = on ? 0 : -1;
     }
+    this.presentBtn.setAttribute('aria-pressed', String(document.body.classList.contains('presentation')));
     this.undoBtn.disabled = !this.store.canUndo;
     this.redoBtn.disabled = !this.store.canRedo;
     // The presets and the editor's history belong to the editor; a section has its own.

@@ -17,6 +17,7 @@ import {
   type Mesh,
 } from '../../core';
 import { controlPointLabel3d } from '../overlay/labels';
+import { readNumberText, steppedValue } from '../panels/number-text';
 import type { SectionHost, MountedSection } from '../sections/section';
 import { eye, fitCamera, orbit, pan, projectPoints, screenRay, viewDirection, viewProjection, zoom, type OrbitCamera, type Ray, type Viewport } from './camera';
 import { dragDelta, type Axis } from './drag';
@@ -52,6 +53,12 @@ function download(name: string, data: string | Uint8Array, type: string): void {
 }
 
 const fmt = (x: number) => (Math.abs(x) < 5e-13 ? '0' : String(Number(x.toPrecision(6))));
+/** The number typed into a field, or a RangeError naming the field, the rule and the text. */
+function typed(field: string, input: HTMLInputElement): number {
+  const r = readNumberText(field, input.value);
+  if (!r.ok) throw new RangeError(r.message);
+  return r.value;
+}
 
 export function mountThreeD(host: SectionHost): MountedSection {
   const root = host.root;
@@ -99,12 +106,14 @@ export function mountThreeD(host: SectionHost): MountedSection {
   const fileError = el('p', { class: 'ffd3d-error', 'data-testid': '3d-file-error', role: 'alert' });
   const noteEl = el('p', { class: 'ffd3d-error', 'data-testid': '3d-note' });
 
-  const sizeInputs = [0, 1, 2].map((a) => el('input', { type: 'number', min: '2', max: '12', step: '1', 'data-testid': `3d-size-${'uvw'[a]}`, 'aria-label': `Control points along ${'uvw'[a]}` }));
+  // Text inputs read by readNumberText (as the editor's fields): type="number" would hide refused text from the message.
+  const numberInput = (attrs: Record<string, string>) => el('input', { type: 'text', inputmode: 'decimal', spellcheck: 'false', autocomplete: 'off', ...attrs });
+  const sizeInputs = [0, 1, 2].map((a) => numberInput({ 'data-testid': `3d-size-${'uvw'[a]}`, 'aria-label': `Control points along ${'uvw'[a]}` }));
   const basisSelect = el('select', { 'data-testid': '3d-basis', 'aria-label': 'Basis' });
   for (const b of ['bspline', 'bernstein', 'nurbs']) basisSelect.append(el('option', { value: b }, b === 'bspline' ? 'B-spline' : b === 'bernstein' ? 'Bernstein (Sederberg–Parry)' : 'NURBS'));
   const knotSelect = el('select', { 'data-testid': '3d-knots', 'aria-label': 'Knots' });
   knotSelect.append(el('option', { value: 'clamped' }, 'clamped'), el('option', { value: 'uniform' }, 'uniform (3D bound applies at degree 3)'));
-  const degreeInput = el('input', { type: 'number', min: '1', max: '5', step: '1', 'data-testid': '3d-degree', 'aria-label': 'Degree' });
+  const degreeInput = numberInput({ 'data-testid': '3d-degree', 'aria-label': 'Degree' });
   const shapeError = el('p', { class: 'ffd3d-error', 'data-testid': '3d-shape-error' });
 
   const toolPoints = el('input', { type: 'radio', name: 'ffd3d-tool', value: 'points', checked: '', 'data-testid': '3d-tool-points' });
@@ -112,8 +121,8 @@ export function mountThreeD(host: SectionHost): MountedSection {
   const wireBox = el('input', { type: 'checkbox', 'data-testid': '3d-wireframe' });
 
   const selLabel = el('div', { 'data-testid': '3d-selection' });
-  const coordInputs = [0, 1, 2].map((c) => el('input', { type: 'number', step: 'any', 'data-testid': `3d-coord-${'xyz'[c]}`, 'aria-label': `Selected point ${'xyz'[c]}` }));
-  const weightInput = el('input', { type: 'number', step: 'any', min: '0', 'data-testid': '3d-weight', 'aria-label': 'Weight of the selected point' });
+  const coordInputs = [0, 1, 2].map((c) => numberInput({ inputmode: 'text', 'data-testid': `3d-coord-${'xyz'[c]}`, 'aria-label': `Selected point ${'xyz'[c]}` }));
+  const weightInput = numberInput({ 'data-testid': '3d-weight', 'aria-label': 'Weight of the selected point' });
   const weightRow = el('div', { class: 'ffd3d-row' }, el('label', {}, 'weight ', weightInput));
   const coordError = el('p', { class: 'ffd3d-error', 'data-testid': '3d-coord-error' });
   const undoBtn = el('button', { type: 'button', 'data-testid': '3d-undo' }, 'Undo');
@@ -381,10 +390,10 @@ export function mountThreeD(host: SectionHost): MountedSection {
   }
 
   function applyShape(): void {
-    const size = sizeInputs.map((i) => Number(i.value)) as [number, number, number];
     const basis = basisSelect.value as BasisKind;
-    const degree = Number(degreeInput.value);
     try {
+      const size = sizeInputs.map((i, a) => typed(`size along ${'uvw'[a]}`, i)) as [number, number, number];
+      const degree = basis === 'bernstein' ? shape.degree : typed('degree', degreeInput);
       for (let a = 0; a < 3; a++)
         if (!Number.isInteger(size[a]) || size[a] < 2 || size[a] > 12) throw new RangeError(`size along ${'uvw'[a]} must be an integer from 2 to 12 (got ${sizeInputs[a].value})`);
       if (basis !== 'bernstein' && (!Number.isInteger(degree) || degree < 1 || degree > 5)) throw new RangeError(`degree must be an integer from 1 to 5 (got ${degreeInput.value})`);
@@ -590,7 +599,18 @@ export function mountThreeD(host: SectionHost): MountedSection {
     }
     fileInput.value = '';
   });
-  for (const i of [...sizeInputs, degreeInput]) i.addEventListener('change', applyShape);
+  for (const i of [...sizeInputs, degreeInput]) {
+    i.addEventListener('change', applyShape);
+    // ArrowUp/ArrowDown step the whole numbers, as a number field's spinner would.
+    i.addEventListener('keydown', (e) => {
+      if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
+      const v = steppedValue(i.value, 1, e.key === 'ArrowUp' ? 1 : -1, false, i === degreeInput ? { min: 1, max: 5 } : { min: 2, max: 12 });
+      if (v === null) return;
+      e.preventDefault();
+      i.value = String(v);
+      applyShape();
+    });
+  }
   basisSelect.addEventListener('change', applyShape);
   knotSelect.addEventListener('change', applyShape);
   wireBox.addEventListener('change', () => {
@@ -602,7 +622,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
     inp.addEventListener('change', () => {
       if (scene.selected.length !== 1) return;
       try {
-        scene.setCoordinate(scene.selected[0], c, inp.value.trim() === '' ? NaN : Number(inp.value));
+        scene.setCoordinate(scene.selected[0], c, typed(`coordinate ${'xyz'[c]}`, inp));
         coordError.textContent = '';
         changed(true);
         requestFrame();
@@ -621,7 +641,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
   weightInput.addEventListener('change', () => {
     if (scene.selected.length !== 1) return;
     try {
-      scene.setWeight(scene.selected[0], Number(weightInput.value));
+      scene.setWeight(scene.selected[0], typed('weight', weightInput));
       coordError.textContent = '';
       changed(true);
     } catch (e) {

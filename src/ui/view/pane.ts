@@ -40,7 +40,11 @@ export class Pane {
     this.lines = s('svg', { class: 'plot-lines', xmlns: 'http://www.w3.org/2000/svg', 'aria-hidden': 'true' });
     this.svg = s('svg', { class: 'plot-overlay', xmlns: 'http://www.w3.org/2000/svg' });
     this.svg.dataset.testid = `overlay-${id}`;
-    if (primary) this.svg.id = 'plot';
+    if (primary) {
+      this.svg.id = 'plot';
+      // Focusable by script only (Escape from a point lands here, so the next Tab enters the lattice again).
+      this.svg.setAttribute('tabindex', '-1');
+    }
     this.svg.setAttribute('role', 'group');
     this.svg.setAttribute('aria-label', primary ? 'plot: control lattice and deformed surface' : 'second plot (same lattice)');
     this.title = h('div', { class: 'pane-title' });

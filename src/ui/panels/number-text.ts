@@ -1,0 +1,47 @@
+/**
+ * Reading a number the user typed into a field: the rule every numeric field of the panels applies before its own
+ * (range, integer) checks. Messages read like the core's FfdError: the field, the rule, then (got the value).
+ * Pure, so the messages are tested without a page.
+ *
+ * Accepted: optional sign (also the typographic minus U+2212 the page prints), digits with one decimal point or
+ * comma, an optional exponent — "0.25", "-1,5", "−0.8", "2e-3", ".5". Surrounding spaces are ignored.
+ */
+
+const NUMBER = /^[+-]?(\d+([.,]\d*)?|[.,]\d+)([eE][+-]?\d+)?$/;
+
+export type NumberRead = { ok: true; value: number } | { ok: false; message: string };
+
+export function readNumberText(field: string, text: string): NumberRead {
+  const t = text.trim().replace(/\u2212/g, '-');
+  if (t === '') return { ok: false, message: `${field} must be a number (got an empty field)` };
+  if (!NUMBER.test(t))
+    return { ok: false, message: `${field} must be a number such as 0.25, -1.5 or 2e-3 (got "${text.trim()}")` };
+  const value = Number(t.replace(',', '.'));
+  if (!Number.isFinite(value)) return { ok: false, message: `${field} must be a finite number, within ±1.8e308 (got "${text.trim()}")` };
+  return { ok: true, value: Object.is(value, -0) ? 0 : value };
+}
+
+/** The range rule of a field: a message naming the field, the value and the rule, or null when it holds. */
+export function checkRange(field: string, value: number, rule: { min?: number; max?: number; integer?: boolean }): string | null {
+  const { min, max, integer } = rule;
+  const range =
+    min !== undefined && max !== undefined ? `from ${min} to ${max}` : min !== undefined ? `of at least ${min}` : max !== undefined ? `of at most ${max}` : '';
+  const what = `${integer ? 'a whole number' : 'a number'}${range ? ` ${range}` : ''}`;
+  if ((integer && !Number.isInteger(value)) || (min !== undefined && value < min) || (max !== undefined && value > max))
+    return `${field} must be ${what} (got ${value})`;
+  return null;
+}
+
+/**
+ * The value ArrowUp (+1) or ArrowDown (−1) makes of the typed text: ± step (×10 with Shift), rounded to one digit
+ * below the step (so 0.1 + 0.01 reads 0.11, not 0.10999…), kept within min..max; null when the text is no number.
+ */
+export function steppedValue(text: string, step: number, dir: 1 | -1, shift: boolean, rule: { min?: number; max?: number } = {}): number | null {
+  const r = readNumberText('', text);
+  if (!r.ok) return null;
+  const digits = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
+  let v = Number((r.value + dir * step * (shift ? 10 : 1)).toFixed(digits + 1));
+  if (rule.min !== undefined) v = Math.max(rule.min, v);
+  if (rule.max !== undefined) v = Math.min(rule.max, v);
+  return Object.is(v, -0) ? 0 : v;
+}
