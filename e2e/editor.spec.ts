@@ -180,6 +180,15 @@ test('numeric fields: refused text is named with the rule and kept; Escape resto
   await settle(page);
   await expect(dx).toHaveValue('-0.24');
   await expect(dx).toBeFocused();
+  // Refused text belongs to its point: selecting another point drops it (it can never be applied there).
+  await dx.fill('abc');
+  await dx.press('Enter');
+  await expect(dx).toHaveAttribute('aria-invalid', 'true');
+  await handle(page, 2, 2).focus();
+  await settle(page);
+  await expect(dx).toHaveValue('0');
+  await expect(dx).not.toHaveAttribute('aria-invalid', 'true');
+  await expect(page.getByRole('alert').filter({ hasText: 'Δx must' })).toHaveCount(0);
 
   // Density: the rule is the field's (Compare mode: a whole number from 1 to 10); the view is kept.
   const density = page.getByTestId('density');

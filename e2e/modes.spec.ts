@@ -111,9 +111,31 @@ test('Lattice mode: size, degree, knots with validation naming field, value and 
   await page.getByTestId('degree-v').fill('2');
   await page.getByTestId('degree-v').press('Enter');
   expect((await page.evaluate(() => window.ffdLab.lattice())).degree).toEqual([3, 2]);
-  await page.getByTestId('size-v').fill('65');
-  await page.getByTestId('size-v').press('Enter');
-  await expect(page.getByTestId('lattice-message')).toContainText('size[v] must be an integer from 2 to 64 in the editor (got 65)');
+  // A refused size or degree is named at its field with the rule; the typed text stays, the lattice is kept.
+  const sizeV = page.getByTestId('size-v');
+  await sizeV.fill('65');
+  await sizeV.press('Enter');
+  await expect(page.getByRole('alert').filter({ hasText: 'Size v must be a whole number from 2 to 64 (got 65)' })).toBeVisible();
+  await expect(sizeV).toHaveAttribute('aria-invalid', 'true');
+  await expect(sizeV).toHaveValue('65');
+  expect((await page.evaluate(() => window.ffdLab.lattice())).size).toEqual([6, 4]);
+  const degreeV = page.getByTestId('degree-v');
+  await degreeV.fill('5');
+  await degreeV.press('Enter');
+  await expect(page.getByRole('alert').filter({ hasText: 'size[v] must be an integer of at least degree + 1 = 6 (got 4)' })).toBeVisible();
+  expect((await page.evaluate(() => window.ffdLab.lattice())).degree).toEqual([3, 2]);
+  await degreeV.press('Escape');
+  await expect(degreeV).toHaveValue('2');
+  // Arrow keys step a size within its rule: ArrowDown stops at 2.
+  await sizeV.press('Escape');
+  await sizeV.fill('3');
+  await sizeV.press('Enter');
+  await sizeV.press('ArrowDown');
+  await sizeV.press('ArrowDown');
+  await expect(sizeV).toHaveValue('2');
+  expect((await page.evaluate(() => window.ffdLab.lattice())).size).toEqual([6, 2]);
+  await sizeV.fill('4');
+  await sizeV.press('Enter');
   expect((await page.evaluate(() => window.ffdLab.lattice())).size).toEqual([6, 4]);
 
   await page.getByTestId('knots').selectOption('explicit');

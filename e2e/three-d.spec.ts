@@ -202,6 +202,14 @@ test('3D mode without a mouse: Tab walks the control points i,j,k with spoken la
   expect(l.base[3] + l.displacements[3]).toBeCloseTo(1.5, 12);
   await page.keyboard.press('Escape');
   await expect(point(0, 0, 1)).toBeFocused();
+  // Escape gives typed text up: leaving the field commits nothing.
+  await page.keyboard.press('Enter');
+  await page.keyboard.type('9');
+  await page.keyboard.press('Escape');
+  await expect(point(0, 0, 1)).toBeFocused();
+  l = parseScene(await call<string>(page, 'scene')).lattice;
+  expect(l.base[3] + l.displacements[3]).toBeCloseTo(1.5, 12);
+  await expect(page.getByTestId('3d-coord-x')).toHaveValue('1.5');
   await page.keyboard.press('Escape');
   await expect(page.getByTestId('3d-view')).toBeFocused();
   expect((await settled(page)).selected).toEqual([]);

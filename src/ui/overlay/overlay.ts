@@ -165,6 +165,7 @@ export class Overlay {
 
   private rebuild(ni: number, nj: number): void {
     const focused = this.circles.indexOf(document.activeElement as SVGCircleElement);
+    const oldNj = Number(this.builtSize.split('x')[1]) || 1;
     this.builtSize = `${ni}x${nj}`;
     this.circles = [];
     this.written = [];
@@ -185,8 +186,13 @@ export class Overlay {
         frag.append(el);
       }
     this.points.replaceChildren(frag);
-    // A keyboard user on a point stays on the lattice: the point of the same number in the new one takes the focus.
-    if (focused >= 0) this.circles[Math.min(focused, this.circles.length - 1)]?.focus({ preventScroll: true });
+    // A keyboard user on a point stays on the lattice: the point with the same i, j (clamped to the new size) takes
+    // the focus.
+    if (focused >= 0) {
+      const i = Math.min(Math.floor(focused / oldNj), ni - 1);
+      const j = Math.min(focused % oldNj, nj - 1);
+      this.circles[i * nj + j]?.focus({ preventScroll: true });
+    }
   }
 
   private updateSurfaceHandles(st: OverlayState, px: (x: number) => string, py: (y: number) => string): void {

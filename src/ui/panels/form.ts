@@ -3,6 +3,8 @@ import { h } from '../dom';
 import { checkRange, readNumberText, steppedValue } from './number-text';
 
 let uid = 0;
+/** Each numeric field's way to drop refused or typed text (showValue, when the field's owner changes). */
+const resets = new WeakMap<HTMLInputElement, () => void>();
 const nextId = (p: string) => `${p}-${++uid}`;
 
 export interface Field<T extends HTMLElement> {
@@ -69,6 +71,10 @@ export function numberField(
     refuse(msg || null);
     if (!msg) delete input.dataset.editing;
   };
+  resets.set(input, () => {
+    delete input.dataset.editing;
+    refuse(null);
+  });
   input.addEventListener('input', () => (input.dataset.editing = '1'));
   input.addEventListener('change', commit);
   input.addEventListener('keydown', (e) => {
@@ -85,20 +91,34 @@ export function numberField(
       refuse(null);
     }
   });
-  const row = h('label', { class: 'field', for: id }, h('span', { class: 'field-label' }, label), input, message);
+  // The message sits outside the <label>, so it is the field's description, not part of its name.
+  const row = h('div', { class: 'field' }, h('label', { class: 'field-label', for: id }, label), input, message);
   return { row, input, message, read };
 }
 
 /**
  * Writes the model's value into a numeric field, unless the user is typing in it or it holds refused text (that
  * text is the user's until they fix it or press Escape). A committed field follows the model, e.g. on undo.
+ * `owner` names what the value belongs to (the selected point): when it changes, or the field is disabled, typed
+ * and refused text is dropped, so it can never be applied to another point.
  */
-export function showValue(input: HTMLInputElement, value: string): void {
+export function showValue(input: HTMLInputElement, value: string, owner = ''): void {
   input.dataset.shown = value;
-  if (input.getAttribute('aria-invalid') === 'true') return;
-  if (input.dataset.editing && document.activeElement === input) return;
+  if (input.disabled || (input.dataset.owner ?? '') !== owner) {
+    // Another point (or none, or a field that no longer applies): what was typed for the last one is dropped.
+    resets.get(input)?.();
+    input.dataset.owner = owner;
+  } else {
+    if (input.getAttribute('aria-invalid') === 'true') return;
+    if (input.dataset.editing && document.activeElement === input) return;
+  }
   delete input.dataset.editing;
-  if (input.value !== value) input.value = value;
+  if (input.value !== value) {
+    // A focused field whose text is all selected (just focused, about to be typed over) stays all selected.
+    const all = document.activeElement === input && input.selectionStart === 0 && input.selectionEnd === input.value.length;
+    input.value = value;
+    if (all) input.select();
+  }
 }
 
 export function selectField(

@@ -40,37 +40,37 @@ export class LatticePanel implements Panel {
   private shown: Lattice | null = null;
 
   constructor(private readonly store: Store) {
-    /** Builds the next lattice; a refused option leaves the lattice and shows the FfdError (field, value, rule). */
-    const apply = (make: (l: Lattice) => Lattice) => {
+    /**
+     * Builds the next lattice; a refused option leaves the lattice and returns the FfdError (field, value, rule),
+     * which a numeric field shows at itself (`fromField`) and the lists in the panel's message line.
+     */
+    const apply = (make: (l: Lattice) => Lattice, fromField = false): string | null => {
+      let error: string | null = null;
       try {
         store.replaceLattice(make(store.lattice));
-        showMessage(this.message, null);
       } catch (e) {
-        showMessage(this.message, e instanceof Error ? e.message : String(e));
+        error = e instanceof Error ? e.message : String(e);
       }
+      showMessage(this.message, fromField ? null : error);
+      return error;
     };
     const sizeField = (a: 0 | 1) =>
-      // The size and degree rules are checked where the lattice is rebuilt (the message names size[u], degree[v]).
-      numberField(`Size ${AXES[a]}`, { step: 1, testid: `size-${AXES[a]}` }, (v) =>
+      numberField(`Size ${AXES[a]}`, { min: 2, max: EDITOR_MAX_SIZE, integer: true, step: 1, testid: `size-${AXES[a]}` }, (v) =>
         apply((l) => {
-          if (!Number.isInteger(v) || v < 2 || v > EDITOR_MAX_SIZE)
-            throw new FfdError(`size[${AXES[a]}]`, v, `must be an integer from 2 to ${EDITOR_MAX_SIZE} in the editor`);
           const size = [...l.size];
           size[a] = v;
           const degree = l.basis === 'bernstein' ? undefined : l.degree.map((p, b) => Math.min(p, size[b] - 1));
           return rebuildLattice(l, { size, degree, knots: l.knotKind === 'explicit' ? 'clamped' : undefined });
-        }),
+        }, true),
       );
     const degreeField = (a: 0 | 1) =>
-      numberField(`Degree ${AXES[a]}`, { step: 1, testid: `degree-${AXES[a]}` }, (v) =>
+      numberField(`Degree ${AXES[a]}`, { min: 1, max: EDITOR_MAX_DEGREE, integer: true, step: 1, testid: `degree-${AXES[a]}` }, (v) =>
         apply((l) => {
-          if (!Number.isInteger(v) || v < 1 || v > EDITOR_MAX_DEGREE)
-            throw new FfdError(`degree[${AXES[a]}]`, v, `must be an integer from 1 to ${EDITOR_MAX_DEGREE} in the editor`);
           const degree = [...l.degree];
           degree[a] = v;
           const basis = l.basis === 'bernstein' ? 'bspline' : l.basis;
           return rebuildLattice(l, { degree, basis, knots: l.knotKind === 'explicit' ? 'clamped' : undefined });
-        }),
+        }, true),
       );
     this.size = [sizeField(0), sizeField(1)];
     this.degree = [degreeField(0), degreeField(1)];
@@ -177,9 +177,9 @@ export class LatticePanel implements Panel {
     const l = this.store.lattice;
     const v = this.store.view;
     AXES.forEach((_, a) => {
+      this.degree[a].input.disabled = l.basis === 'bernstein';
       showValue(this.size[a].input, String(l.size[a]));
       showValue(this.degree[a].input, String(l.degree[a]));
-      this.degree[a].input.disabled = l.basis === 'bernstein';
     });
     this.basis.input.value = l.basis;
     this.placement.input.value = l.placement;

@@ -113,8 +113,10 @@ export class PointPanel implements Panel {
         ? `Surface point ${k + 1}${st.selectedHandles.length > 1 ? ` (+${st.selectedHandles.length - 1} moving together)` : ''}`
         : 'No surface point selected: click the surface.';
       for (const f of [this.hx, this.hy]) f.input.disabled = !has;
-      showValue(this.hx.input, has ? coord(ctx.handlePositions[2 * k]) : '');
-      showValue(this.hy.input, has ? coord(ctx.handlePositions[2 * k + 1]) : '');
+      // The owner (the selected points) keeps text typed for one point from being applied to another.
+      const owner = st.selectedHandles.join(',');
+      showValue(this.hx.input, has ? coord(ctx.handlePositions[2 * k]) : '', owner);
+      showValue(this.hy.input, has ? coord(ctx.handlePositions[2 * k + 1]) : '', owner);
       this.resetPointBtn.disabled = true;
       return;
     }
@@ -129,10 +131,11 @@ export class PointPanel implements Panel {
       return;
     }
     const [x, y] = controlPosition(l, k);
-    showValue(this.dx.input, String(+l.displacements[2 * k].toFixed(12)));
-    showValue(this.dy.input, String(+l.displacements[2 * k + 1].toFixed(12)));
-    showValue(this.x.input, String(+x.toFixed(12)));
-    showValue(this.y.input, String(+y.toFixed(12)));
-    if (l.weights) showValue(this.w.input, String(l.weights[k]));
+    const owner = String(k);
+    showValue(this.dx.input, String(+l.displacements[2 * k].toFixed(12)), owner);
+    showValue(this.dy.input, String(+l.displacements[2 * k + 1].toFixed(12)), owner);
+    showValue(this.x.input, String(+x.toFixed(12)), owner);
+    showValue(this.y.input, String(+y.toFixed(12)), owner);
+    showValue(this.w.input, l.weights ? String(l.weights[k]) : '', l.weights ? owner : '');
   }
 }

@@ -515,6 +515,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
     if (onHandle >= 0 && e.key === 'Enter') {
       // Enter on a point opens its numeric entry (as in the 2D editor).
       e.preventDefault();
+      if (coordInputs[0].disabled) host.announce(`${scene.selected.length} points selected: arrows move them together; select one to type its coordinates`);
       coordInputs[0].focus();
       coordInputs[0].select();
       return;
@@ -631,12 +632,17 @@ export function mountThreeD(host: SectionHost): MountedSection {
       }
     }),
   );
-  // Escape in the numeric entry goes back to the selected point's handle.
+  // Escape in the numeric entry gives the typed text up (the field shows the point again, so leaving it commits
+  // nothing) and goes back to the selected point's handle.
   for (const inp of [...coordInputs, weightInput])
     inp.addEventListener('keydown', (e) => {
       if (e.key !== 'Escape' || scene.selected.length === 0) return;
       e.preventDefault();
-      overlay.focus(scene.selected[0]);
+      const a = scene.selected[0];
+      const c = coordInputs.indexOf(inp);
+      inp.value = c >= 0 ? fmt(scene.controlPoint(a)[c]) : scene.lattice.weights ? fmt(scene.lattice.weights[a]) : '';
+      coordError.textContent = '';
+      overlay.focus(a);
     });
   weightInput.addEventListener('change', () => {
     if (scene.selected.length !== 1) return;
