@@ -104,7 +104,17 @@ test('layers: heat maps, ghost, vectors, the deformable picture; theme and prese
 
 test('Lattice mode: size, degree, knots with validation naming field, value and rule; Greville placement', async ({ page }) => {
   const errors = collectErrors(page);
-  await page.getByTestId('mode-lattice').click();
+  // A field focused and all selected before its panel's first frame stays all selected when its value arrives, so
+  // typing replaces it (CI once typed 6 here and got 46).
+  const selection = await page.evaluate(async () => {
+    window.ffdLab.setMode('lattice');
+    const input = document.querySelector<HTMLInputElement>('[data-testid="size-u"]')!;
+    input.focus();
+    input.select();
+    await window.ffdLab.nextFrame();
+    return [input.value, input.selectionStart, input.selectionEnd];
+  });
+  expect(selection).toEqual(['4', 0, 1]);
   await page.getByTestId('size-u').fill('6');
   await page.getByTestId('size-u').press('Enter');
   await expect(page.getByTestId('control-point')).toHaveCount(24);
