@@ -142,9 +142,11 @@ export class Store {
   edit(fn: () => void, changes: Change[] = ['values']): void {
     const outer = this.pending !== null;
     if (!outer) this.begin();
+    const before = this.pending!;
     this.batch(() => {
       fn();
-      this.notify(...changes);
+      // An edit that changes nothing (a value typed again) tells no one: the scene is still, e.g., the preset.
+      if (outer || !sameModel(before, this.snapshot())) this.notify(...changes);
     });
     if (!outer) this.commit();
   }
