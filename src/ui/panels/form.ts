@@ -73,7 +73,7 @@ export function numberField(
   };
   resets.set(input, () => {
     delete input.dataset.editing;
-    refuse(null);
+    if (input.hasAttribute('aria-invalid')) refuse(null); // (no DOM writes on the frames with nothing to drop)
   });
   input.addEventListener('input', () => (input.dataset.editing = '1'));
   input.addEventListener('change', commit);
