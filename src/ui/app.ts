@@ -92,7 +92,6 @@ export class App implements InteractionHost {
   private readonly latencies: number[] = [];
   private urlTimer = 0;
   private urlWrite: Promise<void> = Promise.resolve();
-  /** The caption of the preset on screen, while the scene is still exactly the preset's. */
   /** The thesis preset the scene is, unchanged since it was loaded (null once edited, or for any other scene). */
   private preset: Preset | null = null;
   private loadingPreset = false;
@@ -348,8 +347,7 @@ export class App implements InteractionHost {
     this.left.svg.focus({ preventScroll: true });
   }
   focusHandle(k: number): void {
-    this.schedule();
-    this.drawNow();
+    this.flush(); // a handle just added exists once its frame is drawn
     this.left.overlay.surfaceHandleElements[k]?.focus({ preventScroll: true });
   }
   describeControl(k: number): string {
@@ -716,7 +714,6 @@ export class App implements InteractionHost {
     nudgeHandles(st, [k], dx, dy);
     st.commit();
     this.announcer.say(this.describeHandle(k));
-    this.drawNow();
     this.focusHandle(k);
     return null;
   }

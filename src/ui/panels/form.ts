@@ -18,9 +18,8 @@ export interface Field<T extends HTMLElement> {
  */
 export const COORD = { min: -1e6, max: 1e6, step: 0.01 } as const;
 
-/** A numeric field: its label row, the input, and its message line (shown while the typed text is refused). */
+/** A numeric field: its label row (with the message shown while the typed text is refused) and the input. */
 export interface NumberField extends Field<HTMLInputElement> {
-  readonly message: HTMLElement;
   /** The typed value, or null after showing why it is refused (the typed text stays for the user to fix). */
   read(): number | null;
 }
@@ -93,7 +92,7 @@ export function numberField(
   });
   // The message sits outside the <label>, so it is the field's description, not part of its name.
   const row = h('div', { class: 'field' }, h('label', { class: 'field-label', for: id }, label), input, message);
-  return { row, input, message, read };
+  return { row, input, read };
 }
 
 /**

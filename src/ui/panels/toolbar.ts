@@ -47,7 +47,7 @@ export class Toolbar implements Panel {
     this.presets.append(h('option', { value: '' }, 'Thesis figures…'));
     for (const p of PRESETS) this.presets.append(h('option', { value: p.id }, p.label));
     // While the list has the focus it shows the figure just loaded, so the arrow keys step on to the next one
-    // (resetting it at once sent every ArrowDown back to the first figure); leaving it shows the placeholder
+    // (resetting it at once sent every ArrowDown back to the first figure); leaving it shows “Thesis figures…”
     // again, so the same figure can be chosen again to restore it.
     this.presets.addEventListener('change', () => {
       if (this.presets.value) actions.preset(this.presets.value);

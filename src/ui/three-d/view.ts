@@ -53,6 +53,9 @@ function download(name: string, data: string | Uint8Array, type: string): void {
 }
 
 const fmt = (x: number) => (Math.abs(x) < 5e-13 ? '0' : String(Number(x.toPrecision(6))));
+/** The 3D lattice's size per axis and degree (checked in applyShape; the arrow keys step within them). */
+const SIZE_RULE = { min: 2, max: 12 } as const;
+const DEGREE_RULE = { min: 1, max: 5 } as const;
 /** The number typed into a field, or a RangeError naming the field, the rule and the text. */
 function typed(field: string, input: HTMLInputElement): number {
   const r = readNumberText(field, input.value);
@@ -395,8 +398,8 @@ export function mountThreeD(host: SectionHost): MountedSection {
       const size = sizeInputs.map((i, a) => typed(`size along ${'uvw'[a]}`, i)) as [number, number, number];
       const degree = basis === 'bernstein' ? shape.degree : typed('degree', degreeInput);
       for (let a = 0; a < 3; a++)
-        if (!Number.isInteger(size[a]) || size[a] < 2 || size[a] > 12) throw new RangeError(`size along ${'uvw'[a]} must be an integer from 2 to 12 (got ${sizeInputs[a].value})`);
-      if (basis !== 'bernstein' && (!Number.isInteger(degree) || degree < 1 || degree > 5)) throw new RangeError(`degree must be an integer from 1 to 5 (got ${degreeInput.value})`);
+        if (!Number.isInteger(size[a]) || size[a] < SIZE_RULE.min || size[a] > SIZE_RULE.max) throw new RangeError(`size along ${'uvw'[a]} must be an integer from ${SIZE_RULE.min} to ${SIZE_RULE.max} (got ${sizeInputs[a].value})`);
+      if (basis !== 'bernstein' && (!Number.isInteger(degree) || degree < DEGREE_RULE.min || degree > DEGREE_RULE.max)) throw new RangeError(`degree must be an integer from ${DEGREE_RULE.min} to ${DEGREE_RULE.max} (got ${degreeInput.value})`);
       const next: LatticeShape = { size, basis, knots: knotSelect.value === 'uniform' ? 'uniform' : 'clamped', degree: basis === 'bernstein' ? shape.degree : degree };
       const l = fitLattice(scene.mesh, next);
       shape = next;
@@ -605,7 +608,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
     // ArrowUp/ArrowDown step the whole numbers, as a number field's spinner would.
     i.addEventListener('keydown', (e) => {
       if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
-      const v = steppedValue(i.value, 1, e.key === 'ArrowUp' ? 1 : -1, false, i === degreeInput ? { min: 1, max: 5 } : { min: 2, max: 12 });
+      const v = steppedValue(i.value, 1, e.key === 'ArrowUp' ? 1 : -1, false, i === degreeInput ? DEGREE_RULE : SIZE_RULE);
       if (v === null) return;
       e.preventDefault();
       i.value = String(v);
