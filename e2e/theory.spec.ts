@@ -227,12 +227,13 @@ test.describe('theory panels', () => {
     const width = async (): Promise<number> => parseFloat(await curve.evaluate((e) => getComputedStyle(e).strokeWidth));
     const radius = async (): Promise<number> => parseFloat(await handle.evaluate((e) => getComputedStyle(e).r));
     const [w0, r0] = [await width(), await radius()];
-    // the page's presentation switch sets this class on body (src/ui/app.ts); the section reads host.presentation()
-    await page.evaluate(() => document.body.classList.add('presentation'));
+    // The Present button switches the store's page.presentation; the section follows it (host.onPresentationChange).
+    await page.getByTestId('presentation').click();
+    await expect(page.locator('body')).toHaveClass(/presentation/);
     await expect(page.locator('.tp-root')).toHaveClass(/tp-present/);
     expect(await width()).toBeCloseTo(2 * w0, 5);
     expect(await radius()).toBeGreaterThan(r0);
-    await page.evaluate(() => document.body.classList.remove('presentation'));
+    await page.getByTestId('presentation').click();
     await expect(page.locator('.tp-root')).not.toHaveClass(/tp-present/);
   });
 

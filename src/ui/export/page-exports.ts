@@ -18,9 +18,12 @@ export interface ExportFile {
   readonly message: string;
 }
 
-/** A file name stem from the scene's name: ASCII word characters, dots and dashes, at most 60. */
+/**
+ * A file name stem from the scene's name: ASCII word characters, dots and dashes, at most 60; letters with
+ * diacritics keep their base letter ("Křivka" → "krivka").
+ */
 export function fileStem(name: string | undefined): string {
-  const s = (name ?? 'ffd-lab-scene').normalize('NFKD').replace(/[^\w.-]+/g, '-').replace(/^-+|-+$/g, '').toLowerCase();
+  const s = (name ?? 'ffd-lab-scene').normalize('NFKD').replace(/\p{M}+/gu, '').replace(/[^\w.-]+/g, '-').replace(/^-+|-+$/g, '').toLowerCase();
   return s.slice(0, 60) || 'ffd-lab-scene';
 }
 

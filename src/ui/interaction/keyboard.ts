@@ -110,7 +110,7 @@ export class KeyboardInput {
     const mod = e.ctrlKey || e.metaKey;
     const store = this.host.store;
     // A section (theory, 3D) has its own keys; the editor's undo must not change the hidden lattice.
-    if ((document.body.dataset.view ?? 'editor') !== 'editor') return;
+    if (store.page.section !== null) return;
     if (e.key === 'Escape' && this.pointer.cancel()) {
       e.preventDefault();
       return;

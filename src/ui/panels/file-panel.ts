@@ -4,7 +4,7 @@
  */
 import { h } from '../dom';
 import type { Store } from '../state/store';
-import { button, messageLine, section, selectField } from './form';
+import { button, section, selectField } from './form';
 import type { Panel, PanelContext } from './panel';
 
 export interface FileActions {
@@ -18,10 +18,14 @@ export interface FileActions {
 
 export class FilePanel implements Panel {
   readonly root: HTMLElement;
-  readonly message = messageLine('file-message');
   private readonly decimal;
 
-  constructor(private readonly store: Store, actions: FileActions) {
+  constructor(
+    private readonly store: Store,
+    actions: FileActions,
+    /** The message line of the file actions (owned by editor/files.ts, which says what a refused file lacks). */
+    message: HTMLElement,
+  ) {
     this.decimal = selectField('Decimal separator', [['.', 'point (0.11)'], [',', 'comma (0,11, as the thesis)']], (v) =>
       store.setView((s) => (s.decimal = v as '.' | ',')),
       'decimal',
@@ -43,7 +47,7 @@ export class FilePanel implements Panel {
         ...extra,
       ),
       this.decimal.row,
-      this.message,
+      message,
     );
   }
 

@@ -17,4 +17,6 @@ export interface PanelContext {
 export interface Panel {
   readonly root: HTMLElement;
   update(ctx: PanelContext): void;
+  /** Enter on a point: focus this panel's numeric entry of the selection (panels that have one). */
+  focusEntry?(): void;
 }

@@ -5,12 +5,33 @@
  */
 import { h } from '../dom';
 import { tableCell, type TableData } from '../export/table-text';
+import type { FrameModel } from '../compute/frame-model';
 import type { Store } from '../state/store';
 import { selectField } from './form';
 import type { Panel, PanelContext } from './panel';
 
 /** Larger tables are not put in the page (export them). */
 export const MAX_TABLE_AXIS = 41;
+
+/** The table the page shows now — of the side Compare mode's table selector names — (null without a surface). */
+export function shownTable(store: Store, frame: FrameModel | null): (TableData & { label: string }) | null {
+  if (!frame) return null;
+  const v = store.view;
+  const idx = v.mode === 'compare' && v.compare.table === 'right' ? 1 : 0;
+  const side = frame.sides[idx] ?? frame.sides[0];
+  if (!side.surface || !side.displacement) return null;
+  return { counts: frame.counts, deformed: side.surface, displacement: side.displacement, label: side.label };
+}
+
+/** The cells the table shows ("dx;dy" per row a, column b), or none when it is too large to show. */
+export function shownCells(store: Store, frame: FrameModel | null): string[][] {
+  const d = shownTable(store, frame);
+  if (!d) return [];
+  const [nu, nv] = d.counts;
+  if (nu > MAX_TABLE_AXIS || nv > MAX_TABLE_AXIS) return [];
+  const decimal = store.view.decimal;
+  return Array.from({ length: nu }, (_, a) => Array.from({ length: nv }, (_, b) => tableCell(d, a, b, decimal)));
+}
 
 export class TablePanel implements Panel {
   readonly root: HTMLElement;
@@ -36,21 +57,11 @@ export class TablePanel implements Panel {
     );
   }
 
-  /** The data the table and the exports show now (null without a surface). */
-  data(ctx: PanelContext): (TableData & { label: string }) | null {
-    const f = ctx.frame;
-    if (!f) return null;
-    const idx = this.store.view.mode === 'compare' && this.store.view.compare.table === 'right' ? 1 : 0;
-    const side = f.sides[idx] ?? f.sides[0];
-    if (!side.surface || !side.displacement) return null;
-    return { counts: f.counts, deformed: side.surface, displacement: side.displacement, label: side.label };
-  }
-
   update(ctx: PanelContext): void {
     const compare = this.store.view.mode === 'compare';
     this.side.row.hidden = !compare;
     this.side.input.value = this.store.view.compare.table;
-    const d = this.data(ctx);
+    const d = shownTable(this.store, ctx.frame);
     const f = ctx.frame;
     if (!d || !f) {
       this.note.textContent = ctx.gridError ?? 'no surface to tabulate';

@@ -21,6 +21,8 @@ export interface SectionHost {
   evaluator(): AutoEvaluator | null;
   /** Whether presentation mode (large type, thick lines) is on; sections read it on every draw. */
   presentation(): boolean;
+  /** Calls `fn` whenever presentation mode is switched; returns the function that stops it. */
+  onPresentationChange(fn: (on: boolean) => void): () => void;
 }
 
 export interface MountedSection {

@@ -82,13 +82,12 @@ export const theorySection: Section = {
     const start = initial.get('p') ?? theoryPanels[0].id;
     initial.delete('p');
     open(start, initial, false);
-    // The page switches presentation mode by a class on body; follow it (the figures scale by CSS).
-    const observer = new MutationObserver(present);
-    observer.observe(document.body, { attributes: true, attributeFilter: ['class'] });
+    // Follow presentation mode as it is switched (the figures scale by CSS).
+    const stopFollowing = host.onPresentationChange(present);
 
     return {
       unmount() {
-        observer.disconnect();
+        stopFollowing();
         current?.mounted.unmount();
         current = null;
       },

@@ -4,10 +4,14 @@
  * nudge, a typed value, a preset — is one undo step.
  */
 import { cloneLattice, sceneToObject, type Lattice } from '../../core';
+import { defaultPage, type PageState } from './page';
 import { cloneView, type DirectHandle, type ViewState } from './view';
 
-/** What changed: `structure` = a new lattice object (size, basis, knots …), `values` = displacements or weights. */
-export type Change = 'structure' | 'values' | 'view' | 'selection' | 'history';
+/**
+ * What changed: `structure` = a new lattice object (size, basis, knots …), `values` = displacements or weights,
+ * `view` = the view state (URL-borne), `page` = the page state (theme, presentation, shown section, backend).
+ */
+export type Change = 'structure' | 'values' | 'view' | 'selection' | 'history' | 'page';
 
 interface Snapshot {
   lattice: Lattice;
@@ -23,6 +27,7 @@ export class Store {
   private lat: Lattice;
   private sceneName: string | undefined;
   private viewState: ViewState;
+  private pageState: PageState = defaultPage();
   private undoStack: Snapshot[] = [];
   private redoStack: Snapshot[] = [];
   private pending: Snapshot | null = null;
@@ -52,6 +57,10 @@ export class Store {
   }
   get view(): Readonly<ViewState> {
     return this.viewState;
+  }
+  /** Theme, presentation, the shown section, what computes and draws: not part of the scene, not undoable. */
+  get page(): Readonly<PageState> {
+    return this.pageState;
   }
   get canUndo(): boolean {
     return this.undoStack.length > 0;
@@ -177,6 +186,15 @@ export class Store {
   setView(fn: (v: ViewState) => void): void {
     fn(this.viewState);
     this.notify('view');
+  }
+
+  /** Changes the page state (notifies `page` only when a value changed). */
+  setPage(patch: Partial<PageState>): void {
+    const next = { ...this.pageState, ...patch };
+    const keys = Object.keys(patch) as (keyof PageState)[];
+    if (keys.every((k) => next[k] === this.pageState[k])) return;
+    this.pageState = next;
+    this.notify('page');
   }
 
   /** Opens a scene without an undo step and clears the history (the page opening on a link). */

@@ -3,19 +3,17 @@
  * editor. One view is shown at a time: the editor (its three modes) or a section; toolbar tabs switch; the URL
  * fragment says which (`view=<id>&t=<section state>`, beside the editor's `s=`).
  */
-import { cloneLattice, type Lattice } from '../core';
-import type { AutoEvaluator } from '../gpu';
-import { h } from './dom';
-import type { MountedSection, Section, SectionHost } from './sections/section';
+import { cloneLattice } from '../../core';
+import type { AutoEvaluator } from '../../gpu';
+import { h } from '../dom';
+import type { Store } from '../state/store';
+import type { MountedSection, Section, SectionHost } from './section';
 
 export interface SectionContext {
-  editorLattice(): Lattice;
   announce(text: string): void;
   evaluator(): AutoEvaluator | null;
   /** Called when a section changes its URL state or the shown view changes. */
   stateChanged(): void;
-  /** Called after the shown view changed (the editor hides or shows its workspace). */
-  viewChanged(id: string | null): void;
 }
 
 export class SectionSwitcher {
@@ -28,6 +26,8 @@ export class SectionSwitcher {
   constructor(
     /** Where a shown section draws (hidden while the editor is shown). */
     readonly root: HTMLElement,
+    /** The page's store: the editor's lattice, and page.section (which view is shown) and page.presentation. */
+    private readonly store: Store,
     private readonly ctx: SectionContext,
   ) {}
 
@@ -79,7 +79,7 @@ export class SectionSwitcher {
       this.root.replaceChildren(root);
       const host: SectionHost = {
         root,
-        editorLattice: () => cloneLattice(this.ctx.editorLattice()),
+        editorLattice: () => cloneLattice(this.store.lattice),
         readState: () => this.states.get(next.id) ?? null,
         writeState: (s) => {
           this.states.set(next.id, s);
@@ -87,12 +87,20 @@ export class SectionSwitcher {
         },
         announce: (t) => this.ctx.announce(t),
         evaluator: () => this.ctx.evaluator(),
-        presentation: () => document.body.classList.contains('presentation'),
+        presentation: () => this.store.page.presentation,
+        onPresentationChange: (fn) => {
+          let last = this.store.page.presentation;
+          return this.store.subscribe((c) => {
+            if (!c.has('page') || this.store.page.presentation === last) return;
+            last = this.store.page.presentation;
+            fn(last);
+          });
+        },
       };
       this.mounted = { section: next, handle: next.mount(host), root };
       this.ctx.announce(`${next.title}`);
     }
-    this.ctx.viewChanged(next?.id ?? null);
+    this.store.setPage({ section: next?.id ?? null });
     this.ctx.stateChanged();
   }
 

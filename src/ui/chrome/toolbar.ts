@@ -3,8 +3,7 @@ import { h } from '../dom';
 import { PRESETS } from '../state/presets';
 import { MODES, type Mode } from '../state/view';
 import type { Store } from '../state/store';
-import { button } from './form';
-import type { Panel, PanelContext } from './panel';
+import { button } from '../panels/form';
 
 export interface ToolbarActions {
   setMode(m: Mode): void;
@@ -20,7 +19,7 @@ const MODE_TEXT: Record<Mode, [string, string]> = {
   direct: ['Direct', 'FFD3: drag the surface, the lattice follows'],
 };
 
-export class Toolbar implements Panel {
+export class Toolbar {
   readonly root: HTMLElement;
   private readonly tabs: HTMLButtonElement[];
   private readonly undoBtn: HTMLButtonElement;
@@ -30,8 +29,6 @@ export class Toolbar implements Panel {
   private readonly presets: HTMLSelectElement;
   /** The tab list (sections append their tabs after the modes). */
   readonly tablist: HTMLElement;
-  /** When a section (not the editor) is shown, no mode tab is selected. */
-  sectionShown = false;
 
   constructor(private readonly store: Store, actions: ToolbarActions) {
     this.tabs = MODES.map((m) => {
@@ -87,17 +84,19 @@ export class Toolbar implements Panel {
     );
   }
 
-  update(_ctx: PanelContext): void {
+  /** Shows the store's mode, history and page state (a section shown: no mode tab selected, no editor history). */
+  update(): void {
     const mode = this.store.view.mode;
+    const sectionShown = this.store.page.section !== null;
     for (const t of this.tabs) {
-      const on = !this.sectionShown && t.dataset.mode === mode;
+      const on = !sectionShown && t.dataset.mode === mode;
       t.setAttribute('aria-selected', String(on));
       t.tabIndex = on ? 0 : -1;
     }
-    this.presentBtn.setAttribute('aria-pressed', String(document.body.classList.contains('presentation')));
+    this.presentBtn.setAttribute('aria-pressed', String(this.store.page.presentation));
     this.undoBtn.disabled = !this.store.canUndo;
     this.redoBtn.disabled = !this.store.canRedo;
     // The presets and the editor's history belong to the editor; a section has its own.
-    for (const el of [this.presets, this.undoBtn, this.redoBtn]) el.hidden = this.sectionShown;
+    for (const el of [this.presets, this.undoBtn, this.redoBtn]) el.hidden = sectionShown;
   }
 }

@@ -1,0 +1,282 @@
+/**
+ * The lattice editor (Compare, Lattice and Direct mode): composes its parts — the frame loop, the grid source, the
+ * plot panes, pointer and keyboard input, the panels of the registry, files and exports — and draws one frame per
+ * animation frame when the store changed. State flows one way: the store changes, the editor draws.
+ */
+import type { Announcer } from '../a11y/announcer';
+import type { StatusLine } from '../chrome/status-line';
+import type { FrameModel } from '../compute/frame-model';
+import { byId } from '../dom';
+import { addHandle, nudgeHandles } from '../edit/direct-ops';
+import { Legend } from '../panels/legend';
+import type { Panel, PanelContext } from '../panels/panel';
+import { shownCells, shownTable } from '../panels/table-panel';
+import { readPalette, type Palette } from '../render/palette';
+import { DETECTING, REBUILDING, STARTING, type RenderState } from '../render/renderer-choice';
+import { drawSampleImage, SAMPLE_SIZE } from '../render/sample-image';
+import { SceneBuilder } from '../render/scene-builder';
+import type { Preset } from '../state/presets';
+import type { Change, Store } from '../state/store';
+import type { Mode } from '../state/view';
+import type { Backend } from './backend';
+import { EditorExports } from './exports';
+import { Files } from './files';
+import { FrameLoop, type FrameInfo, type FrameResult } from './frame-loop';
+import { GridSource } from './grid-source';
+import { EditorInteraction } from './interaction';
+import { PaneLayout } from './pane-layout';
+import { PANELS, shownIn, type PanelEntry } from './panel-registry';
+import { SceneOrigin } from './scene-origin';
+
+/** How long rendererSettled waits for a renderer still starting (a stuck driver), ms. */
+const RENDERER_SETTLE_MS = 20_000;
+const RENDERER_POLL_MS = 20;
+
+export interface EditorContext {
+  readonly store: Store;
+  readonly announcer: Announcer;
+  readonly status: StatusLine;
+  readonly backend: Backend;
+  /** The preset the store's initial scene is (null: another scene). */
+  readonly initialPreset: Preset | null;
+}
+
+export class Editor {
+  readonly store: Store;
+  readonly loop: FrameLoop;
+  readonly grid: GridSource;
+  readonly layout: PaneLayout;
+  readonly interaction: EditorInteraction;
+  readonly files: Files;
+  readonly origin: SceneOrigin;
+  private readonly panels: { entry: PanelEntry; panel: Panel }[];
+  private readonly legend = new Legend(byId('legend'));
+  private readonly caption = byId('caption');
+  private readonly workspace = byId('workspace');
+  private palette: Palette | null = null;
+  /** The page state the editor last followed (theme and presentation change colours and the fit). */
+  private seen = { theme: '', presentation: false, section: null as string | null };
+
+  constructor(private readonly ctx: EditorContext) {
+    const store = (this.store = ctx.store);
+    this.origin = new SceneOrigin(store, ctx.initialPreset);
+    this.loop = new FrameLoop(
+      (recompute) => this.drawFrame(recompute),
+      (info) => this.showFrame(info),
+    );
+    this.interaction = new EditorInteraction(store, ctx.announcer, {
+      flush: () => this.loop.flush(),
+      input: (t) => this.loop.input(t),
+      directDragChanged: () => this.loop.schedule(),
+      // The selection Enter just made reaches the panel with the next frame; draw it now so the fields are enabled
+      // before they take focus (a late frame otherwise left the focus on the point).
+      openEntry: () => {
+        this.loop.flush();
+        for (const { panel } of this.panels) panel.focusEntry?.();
+      },
+    });
+    const sample = { texture: { image: drawSampleImage(), width: SAMPLE_SIZE, height: SAMPLE_SIZE }, name: 'built-in picture' };
+    this.layout = new PaneLayout(byId('plots'), store, this.interaction.pointer, this.loop, new SceneBuilder(sample));
+    this.grid = new GridSource(store, {
+      evaluator: () => ctx.backend.evaluator,
+      takeInput: () => this.loop.takeInput(),
+      invalidate: () => this.loop.invalidate(),
+      gpuFailed: (error) => {
+        ctx.status.say(`GPU evaluation failed (${error}); drawing on the CPU.`, 'error');
+        ctx.backend.fallBack(`GPU evaluation failed: ${error}`);
+      },
+    });
+    this.interaction.attach(this.layout, this.grid);
+    const say = (text: string, kind?: 'info' | 'error') => ctx.status.say(text, kind);
+    const announce = (text: string) => ctx.announcer.say(text);
+    this.files = new Files(store, { say, announce, picture: (p) => this.usePicture(p) });
+    const exports = new EditorExports(store, {
+      model: () => this.grid.model,
+      gridError: () => this.grid.gridError,
+      table: () => shownTable(store, this.grid.model),
+      say,
+    });
+    const deps = {
+      store,
+      interaction: this.interaction,
+      files: this.files,
+      exports,
+      announce,
+      picture: { name: () => this.layout.scenes.picture.name, useSample: () => this.usePicture(sample) },
+      directByNumbers: (x: number, y: number, dx: number, dy: number) => this.directByNumbers(x, y, dx, dy),
+    };
+    this.panels = PANELS.map((entry) => ({ entry, panel: entry.create(deps) }));
+    const side = byId('side');
+    const below = byId('table-host');
+    for (const { entry, panel } of this.panels) (entry.slot === 'side' ? side : below).append(panel.root);
+    store.subscribe((c) => this.changed(c));
+    this.arrange();
+  }
+
+  /** Draws the first frame (the store holds the scene of the link, if any). */
+  start(): void {
+    this.loop.start();
+  }
+
+  /** The backend changed: forget the GPU grid and evaluate again. */
+  backendChanged(noGpuReason: string): void {
+    this.layout.renderers.noGpuReason(noGpuReason);
+    this.grid.reset();
+    this.loop.invalidate();
+  }
+
+  /** The panels presentation mode folds away. */
+  foldable(): HTMLElement[] {
+    return this.panels.filter((p) => p.entry.foldInPresentation).map((p) => p.panel.root);
+  }
+
+  get model(): FrameModel | null {
+    return this.grid.model;
+  }
+
+  /** The displacement table's cells as shown, after drawing any waiting change. */
+  tableCells(): string[][] {
+    this.loop.flush();
+    return shownCells(this.store, this.grid.model);
+  }
+
+  setMode(m: Mode): void {
+    if (this.store.view.mode === m) return;
+    this.store.batch(() => {
+      this.store.setView((v) => (v.mode = m));
+      this.store.select(null);
+      this.store.selectHandles([]);
+    });
+    this.ctx.announcer.say(`${m} mode`);
+  }
+
+  loadPreset(id: string): void {
+    const p = this.origin.load(id);
+    if (!p) return;
+    this.ctx.status.say(`Loaded ${p.label}.`);
+    this.ctx.announcer.say(`loaded ${p.label}`);
+  }
+
+  /**
+   * The thesis's FFD3 input: hold the surface point at world (x, y) (or the held point already there) and move it
+   * by (dx, dy) — one undo step. Returns an error text, or null.
+   */
+  directByNumbers(x: number, y: number, dx: number, dy: number): string | null {
+    const st = this.store;
+    const positions = this.interaction.handlePositions();
+    let k = -1;
+    for (let i = 0; 2 * i < positions.length && k < 0; i++) if (Math.hypot(positions[2 * i] - x, positions[2 * i + 1] - y) < 1e-6) k = i;
+    st.begin();
+    if (k < 0) {
+      const hit = this.interaction.pointer.pickParameters(x, y, 1e-9);
+      if (!hit) {
+        st.cancel();
+        return `point (${x}, ${y}) is not on the deformed surface (no parameters (u, v) map to it)`;
+      }
+      k = addHandle(st, hit.u, hit.v);
+    }
+    st.selectHandles([k]);
+    nudgeHandles(st, [k], dx, dy);
+    st.commit();
+    this.ctx.announcer.say(this.interaction.describeHandle(k));
+    this.interaction.focusHandle(k);
+    return null;
+  }
+
+  /**
+   * Resolves after the first frame drawn by the renderer the page settles on (WebGPU once its pipelines are
+   * built, else Canvas2D); gives up waiting after 20 s (a stuck driver) and resolves with what draws then.
+   */
+  async rendererSettled(): Promise<RenderState> {
+    const until = performance.now() + RENDERER_SETTLE_MS;
+    for (;;) {
+      await this.loop.nextFrame();
+      const r = this.layout.renderState;
+      const waiting = r.active === 'canvas2d' && (r.reason === STARTING || r.reason === DETECTING || r.reason === REBUILDING);
+      if (!waiting || performance.now() > until) return r;
+      await new Promise((res) => setTimeout(res, RENDERER_POLL_MS));
+    }
+  }
+
+  /** A pane's canvas pixels as drawn now: draws a frame and copies the canvas in the same task. */
+  canvasPixels(pane: 'left' | 'right'): { width: number; height: number; data: Uint8ClampedArray } {
+    this.loop.drawNow();
+    const px = this.layout.pixels(pane);
+    if (!px) throw new Error(`there is no ${pane} pane in ${this.store.view.mode} mode`);
+    return px;
+  }
+
+  private usePicture(p: SceneBuilder['picture']): void {
+    this.layout.scenes.picture = p;
+    this.store.setView((v) => (v.layers.picture = true));
+  }
+
+  private changed(c: ReadonlySet<Change>): void {
+    if (c.has('structure') || c.has('values')) this.grid.valuesChanged();
+    this.origin.changed(c);
+    if (c.has('view')) this.arrange();
+    const restyled = c.has('page') && this.pageChanged();
+    if (restyled || c.has('structure') || c.has('values') || c.has('view')) this.loop.invalidate();
+    else this.loop.schedule();
+  }
+
+  /**
+   * Theme and presentation change the colours and the fit; a section shown hides the workspace (and the editor
+   * fits again when it comes back). Returns whether the editor must draw anew.
+   */
+  private pageChanged(): boolean {
+    const p = this.store.page;
+    const s = this.seen;
+    if (p.theme === s.theme && p.presentation === s.presentation && p.section === s.section) return false;
+    if (p.section !== s.section) {
+      this.workspace.hidden = p.section !== null;
+      this.ctx.status.sectionShown(p.section !== null);
+    }
+    this.seen = { theme: p.theme, presentation: p.presentation, section: p.section };
+    this.palette = null;
+    this.layout.refit();
+    return true;
+  }
+
+  /** The panes and the panels of the mode. */
+  private arrange(): void {
+    this.layout.layout();
+    const mode = this.store.view.mode;
+    for (const { entry, panel } of this.panels) if (entry.modes) panel.root.hidden = !shownIn(entry, mode);
+  }
+
+  private drawFrame(recompute: boolean): FrameResult {
+    if (recompute && this.grid.recompute()) this.layout.refit();
+    const computeEnd = performance.now();
+    const st = this.store;
+    const positions = this.interaction.updatePositions();
+    this.palette ??= readPalette();
+    const render = this.layout.draw({ model: this.grid.model, gridError: this.grid.gridError, palette: this.palette, positions, gpu: this.gpuEvaluator() });
+    this.ctx.status.setRenderer(render);
+    st.setPage({ renderer: render.active });
+    const model = this.grid.model;
+    const ctx: PanelContext = { store: st, frame: model, gridError: this.grid.gridError, directDrag: this.interaction.directDrag, handlePositions: positions };
+    const mode = st.view.mode;
+    for (const { entry, panel } of this.panels) if (shownIn(entry, mode)) panel.update(ctx);
+    const v = st.view;
+    this.legend.update(v.mode === 'compare', (model?.sides ?? []).map((s) => s.label), v.layers.ghost, this.layout.scenes.heatLegend(model, v), v.layers.picture);
+    const caption = this.origin.caption(model, this.grid.density());
+    if (this.caption.textContent !== caption) {
+      this.caption.textContent = caption;
+      this.caption.title = caption;
+    }
+    return { computeEnd, inputStamp: this.grid.inputStamp() };
+  }
+
+  private showFrame(info: FrameInfo): void {
+    const model = this.grid.model;
+    const side = model?.sides[0];
+    const where = side?.key === 'webgpu' ? `on the GPU (f32, ${side.evalMs.toFixed(1)} ms round trip)` : 'on the CPU (f64)';
+    this.ctx.status.setFrame(info.totalMs, info.computeMs, info.drawMs, model?.counts ?? null, where);
+  }
+
+  private gpuEvaluator() {
+    const e = this.ctx.backend.evaluator;
+    return e?.backend === 'webgpu' ? e.gpu : null;
+  }
+}

@@ -1,0 +1,127 @@
+/**
+ * The editor's files: save the scene (the scene JSON of the ffd command), open one (file picker or a file dropped
+ * on the page; a bad file is refused with the field it fails on and the current scene stays), and the picture the
+ * deformable-picture layer warps (it stays on this computer).
+ */
+import { FfdError, MAX_SCENE_BYTES, parseScene, serializeScene } from '../../core';
+import { download, errorText, h } from '../dom';
+import { fileStem } from '../export/page-exports';
+import { messageLine, showMessage } from '../panels/form';
+import type { Store } from '../state/store';
+import type { MeshTexture } from '../render/textured-mesh';
+
+export interface FilesHost {
+  /** A transient message in the status line. */
+  say(text: string, kind?: 'info' | 'error'): void;
+  announce(text: string): void;
+  /** A picture for the deformable-picture layer was read. */
+  picture(picture: { texture: MeshTexture; name: string }): void;
+}
+
+export class Files {
+  /** What the last file action refused (shown in the Files panel). */
+  readonly message = messageLine('file-message');
+  private readonly sceneInput: HTMLInputElement;
+  private readonly imageInput: HTMLInputElement;
+
+  constructor(
+    private readonly store: Store,
+    private readonly host: FilesHost,
+  ) {
+    this.sceneInput = pickerInput('scene-file', '.json,application/json', (f) => void this.openScene(f));
+    this.imageInput = pickerInput('image-file', 'image/*', (f) => void this.openImage(f));
+    document.body.append(this.sceneInput, this.imageInput);
+    this.installDrop();
+  }
+
+  /** Opens the browser's file picker for a scene. */
+  chooseScene(): void {
+    this.sceneInput.click();
+  }
+  chooseImage(): void {
+    this.imageInput.click();
+  }
+
+  save(): void {
+    const st = this.store;
+    download(`${fileStem(st.name)}.json`, serializeScene(st.lattice, st.name), 'application/json');
+    this.host.say('Scene saved as JSON (the scene format of the ffd command).');
+  }
+
+  /** Replaces the scene from scene JSON (throws FfdError on a bad one, keeping the current scene). */
+  setSceneText(text: string): void {
+    const scene = parseScene(text);
+    if (scene.lattice.dim !== 2)
+      throw new FfdError('scene.dim', scene.lattice.dim, 'must be 2 for the page (it draws the plane); 3D scenes work with the ffd command');
+    this.store.batch(() => {
+      this.store.replaceLattice(scene.lattice, scene.name ?? null);
+      this.store.setHandles([]);
+    });
+  }
+
+  async openScene(file: File): Promise<void> {
+    try {
+      if (file.size > MAX_SCENE_BYTES) throw new Error(`${file.name} is ${file.size} bytes; scene files are at most ${MAX_SCENE_BYTES / 2 ** 20} MiB`);
+      this.setSceneText(await file.text());
+      showMessage(this.message, null);
+      this.host.say(`Opened ${file.name}.`);
+      this.host.announce(`opened ${file.name}`);
+    } catch (e) {
+      const text = `${file.name} was not opened: ${errorText(e)}. The current scene is kept.`;
+      showMessage(this.message, text);
+      this.host.say(text, 'error');
+    }
+  }
+
+  async openImage(file: File): Promise<void> {
+    try {
+      const bmp = await createImageBitmap(file);
+      this.host.picture({ texture: { image: bmp, width: bmp.width, height: bmp.height }, name: `${file.name} (${bmp.width}×${bmp.height}, stretched onto the lattice frame)` });
+      this.store.setView((v) => (v.layers.picture = true));
+      this.host.say(`Picture: ${file.name}. It stays on this computer.`);
+    } catch (e) {
+      const text = `${file.name} is not an image this browser can read (${errorText(e)}).`;
+      showMessage(this.message, text);
+      this.host.say(text, 'error');
+    }
+  }
+
+  /** A file dropped anywhere on the page: a picture for the picture layer, anything else as a scene. */
+  private installDrop(): void {
+    const body = document.body;
+    let depth = 0;
+    body.addEventListener('dragenter', (e) => {
+      if (!e.dataTransfer?.types.includes('Files')) return;
+      depth++;
+      body.classList.add('dropping');
+    });
+    body.addEventListener('dragleave', () => {
+      depth = Math.max(0, depth - 1);
+      if (depth === 0) body.classList.remove('dropping');
+    });
+    body.addEventListener('dragover', (e) => {
+      if (e.dataTransfer?.types.includes('Files')) e.preventDefault();
+    });
+    body.addEventListener('drop', (e) => {
+      depth = 0;
+      body.classList.remove('dropping');
+      const f = e.dataTransfer?.files?.[0];
+      if (!f) return;
+      e.preventDefault();
+      if (f.type.startsWith('image/')) void this.openImage(f);
+      else void this.openScene(f);
+    });
+  }
+}
+
+/** A hidden file input that hands the chosen file on (and forgets it, so the same file can be chosen again). */
+function pickerInput(testid: string, accept: string, chosen: (f: File) => void): HTMLInputElement {
+  const input = h('input', { type: 'file', accept, hidden: true });
+  input.dataset.testid = testid;
+  input.addEventListener('change', () => {
+    const f = input.files?.[0];
+    if (f) chosen(f);
+    input.value = '';
+  });
+  return input;
+}

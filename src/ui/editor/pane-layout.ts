@@ -1,0 +1,173 @@
+/**
+ * The editor's plot panes: one (Lattice, Direct) or two (Compare) Panes in #plots, which renderer draws them, the
+ * world box they all fit (the undeformed lattice with room to drag, grown to all drawn content; kept fixed during a
+ * gesture so the point under the pointer stays under it), and drawing a frame into each pane and its overlay.
+ */
+import { deformedControlPoints } from '../../core';
+import type { GpuEvaluator } from '../../gpu';
+import type { FrameModel } from '../compute/frame-model';
+import type { PointerInput } from '../interaction/pointer';
+import type { Palette } from '../render/palette';
+import { DETECTING, RendererChoice, type RenderState } from '../render/renderer-choice';
+import { SceneBuilder } from '../render/scene-builder';
+import type { Store } from '../state/store';
+import { Pane } from '../view/pane';
+import { boundsOf, padBox, unionBox, type Box, type Margins } from '../view/viewport';
+
+/** Drawn radius of a control point, CSS px (presentation mode: larger). */
+const POINT_RADIUS = { normal: 6, presentation: 9 } as const;
+/** Plot margins around the fitted box, CSS px, before presentation's scale. */
+const MARGINS: Margins = { left: 46, right: 14, top: 26, bottom: 34 };
+const PRESENTATION_MARGIN_SCALE = 1.5;
+/** Room around the undeformed lattice (fraction of its size) and around the drawn content. */
+const LATTICE_PAD = 0.1;
+const CONTENT_PAD = 0.03;
+
+export interface PaneFrameLoop {
+  readonly isStarted: boolean;
+  drawNow(): void;
+  schedule(): void;
+}
+
+/** Everything a frame draws into the panes. */
+export interface PaneFrame {
+  readonly model: FrameModel | null;
+  readonly gridError: string | null;
+  readonly palette: Palette;
+  /** World positions of Direct mode's surface handles, 2 per handle. */
+  readonly positions: Float64Array;
+  readonly gpu: GpuEvaluator | null;
+}
+
+export class PaneLayout {
+  readonly left: Pane;
+  private right: Pane | null = null;
+  private fitBox: Box | null = null;
+  private fitted = false;
+  /** Which renderer draws the panes (WebGPU when the device allows, else Canvas2D). */
+  readonly renderers: RendererChoice;
+  renderState: RenderState = { active: 'canvas2d', reason: DETECTING };
+
+  constructor(
+    private readonly plots: HTMLElement,
+    private readonly store: Store,
+    private readonly pointer: PointerInput,
+    private readonly loop: PaneFrameLoop,
+    /** What each pane draws (heat textures, the warped picture). */
+    readonly scenes: SceneBuilder,
+  ) {
+    this.renderers = new RendererChoice(() => loop.schedule());
+    this.left = this.makePane('left', true);
+    plots.append(this.left.root);
+  }
+
+  panes(): readonly Pane[] {
+    return this.right ? [this.left, this.right] : [this.left];
+  }
+
+  /** Fits the panes to the content again on the next frame (a new lattice, a resize, presentation mode). */
+  refit(): void {
+    this.fitBox = null;
+  }
+
+  radius(): number {
+    return this.store.page.presentation ? POINT_RADIUS.presentation : POINT_RADIUS.normal;
+  }
+
+  /** Puts one or two panes on the page for the mode. */
+  layout(): void {
+    const compare = this.store.view.mode === 'compare';
+    if (compare && !this.right) {
+      this.right = this.makePane('right', false);
+      this.plots.append(this.right.root);
+    } else if (!compare && this.right) {
+      this.right.destroy();
+      this.right = null;
+    }
+    this.plots.classList.toggle('two', compare);
+  }
+
+  /** Draws the frame into every pane (canvas and overlay); returns the renderer state it drew with. */
+  draw(f: PaneFrame): RenderState {
+    const st = this.store;
+    const l = st.lattice;
+    const v = st.view;
+    const control = deformedControlPoints(l);
+    const k = st.page.presentation ? PRESENTATION_MARGIN_SCALE : 1;
+    const margins: Margins = { left: MARGINS.left * k, right: MARGINS.right * k, top: MARGINS.top * k, bottom: MARGINS.bottom * k };
+    const panes = this.panes();
+    for (const p of panes) p.measure();
+    this.renderers.ensure(panes, f.gpu);
+    this.renderState = this.renderers.state(panes);
+    const dragging = st.inGesture || this.pointer.dragging;
+    if (!this.fitBox || !dragging) this.fitBox = this.contentBox(control, f.model, f.positions);
+    const sides = f.model?.sides ?? [];
+    // During a gesture the mapping stays fixed, even if the pane's size changes: the point under the pointer
+    // must stay under the pointer.
+    const frozen = dragging && this.fitted;
+    this.fitted = true;
+    const handles = v.direct.handles;
+    panes.forEach((pane, idx) => {
+      if (frozen && pane.viewport.scale > 0 && pane.fittedOnce) {
+        pane.viewport.width = pane.width;
+        pane.viewport.height = pane.height;
+      } else pane.viewport.fit(this.fitBox!, pane.width, pane.height, margins);
+      pane.fittedOnce = true;
+      const side = sides[idx] ?? null;
+      pane.setMessage(side?.error ?? (idx === 0 ? f.gridError : null));
+      pane.title.textContent = side ? (v.mode === 'compare' ? `${side.label}${side.error ? '' : ` · ${side.evalMs.toFixed(2)} ms`}` : `${side.label} evaluator`) : '';
+      pane.title.title = side?.detail ?? '';
+      pane.renderer.draw(this.scenes.paneScene(pane.viewport, idx, f.model, v, f.palette));
+      pane.overlay.update({
+        viewport: pane.viewport,
+        margins,
+        size: l.size,
+        base: l.base,
+        control,
+        weights: l.weights,
+        selected: st.selected,
+        hover: st.hover,
+        arrows: v.layers.arrows,
+        editable: v.mode !== 'direct',
+        labels: !this.pointer.dragging,
+        // Surface points are Direct mode's: elsewhere they are neither drawn nor focusable (their keys would move
+        // the lattice by the pseudoinverse, which the mouse cannot do there either).
+        handles: v.mode === 'direct' ? handles.map((hd, i) => ({ x: f.positions[2 * i], y: f.positions[2 * i + 1], u: hd.u, v: hd.v, pinned: hd.pinned })) : [],
+        selectedHandles: st.selectedHandles,
+        hoverHandle: st.hoverHandle,
+        radius: this.radius(),
+      });
+    });
+    return this.renderState;
+  }
+
+  /** The pixels of a pane's canvas as drawn now (device pixels, RGBA, row-major), or null without that pane. */
+  pixels(pane: 'left' | 'right'): { width: number; height: number; data: Uint8ClampedArray } | null {
+    const p = pane === 'left' ? this.left : this.right;
+    if (!p) return null;
+    const c = document.createElement('canvas');
+    c.width = p.canvas.width;
+    c.height = p.canvas.height;
+    const g = c.getContext('2d', { willReadFrequently: true })!;
+    g.drawImage(p.canvas, 0, 0);
+    return { width: c.width, height: c.height, data: g.getImageData(0, 0, c.width, c.height).data };
+  }
+
+  private contentBox(control: Float64Array, model: FrameModel | null, positions: Float64Array): Box {
+    const l = this.store.lattice;
+    const sets: ArrayLike<number>[] = [l.base, control, positions];
+    for (const s of model?.sides ?? []) if (s.surface) sets.push(s.surface);
+    return unionBox(padBox(boundsOf([l.base]), LATTICE_PAD), padBox(boundsOf(sets), CONTENT_PAD));
+  }
+
+  private makePane(id: 'left' | 'right', primary: boolean): Pane {
+    const pane = new Pane(id, primary, () => {
+      // Resizing a canvas clears it: draw again now (ResizeObserver runs before paint), not on the next frame.
+      this.fitBox = null;
+      if (this.loop.isStarted) this.loop.drawNow();
+      else this.loop.schedule();
+    });
+    this.pointer.attach(pane);
+    return pane;
+  }
+}

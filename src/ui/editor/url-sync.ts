@@ -1,0 +1,108 @@
+/**
+ * The page state in the URL fragment (state/url.ts): written debounced after every change (not during a gesture),
+ * read when the page opens on a link and when the fragment changes (following a changed link is one undo step),
+ * and the link copied by Share. Beside the editor's `s=`, `view=<section>&t=<section state>` say which section
+ * is shown.
+ */
+import type { Lattice } from '../../core';
+import { errorText } from '../dom';
+import type { SectionSwitcher } from '../sections/section-host';
+import { decodeState, encodeState } from '../state/url';
+import type { Store } from '../state/store';
+
+const URL_DEBOUNCE_MS = 250;
+/** Longest link the status line shows in full when the clipboard is refused. */
+const SHOWN_LINK_CHARS = 80;
+
+export interface UrlSyncHost {
+  /** A transient message in the status line. */
+  say(text: string, kind?: 'info' | 'error'): void;
+  announce(text: string): void;
+  /** The scene opened from the link (its name and lattice), to recognise a preset. */
+  opened(name: string | undefined, lattice: Lattice): void;
+}
+
+export class UrlSync {
+  private timer = 0;
+  private write: Promise<void> = Promise.resolve();
+  /** The fragment this page wrote last (its own hashchange is not a new link). */
+  private ownHash = '';
+
+  constructor(
+    private readonly store: Store,
+    private readonly sections: SectionSwitcher,
+    private readonly host: UrlSyncHost,
+  ) {
+    window.addEventListener('hashchange', () => void this.load(false));
+  }
+
+  /** Writes the state after a pause (nothing during a gesture: its end writes). */
+  queue(): void {
+    if (this.store.inGesture) return;
+    window.clearTimeout(this.timer);
+    this.timer = window.setTimeout(() => {
+      this.write = this.writeNow();
+    }, URL_DEBOUNCE_MS);
+  }
+
+  /** Resolves when the URL holds the current state. */
+  async settled(): Promise<void> {
+    window.clearTimeout(this.timer);
+    this.write = this.writeNow();
+    await this.write;
+  }
+
+  private async writeNow(): Promise<void> {
+    const st = this.store;
+    let frag = await encodeState(st.lattice, st.name, st.view);
+    const view = this.sections.current;
+    if (view !== null) {
+      const extra = new URLSearchParams({ view });
+      const state = this.sections.state(view);
+      if (state !== null) extra.set('t', state);
+      frag += `&${extra.toString()}`;
+    }
+    if (location.hash.slice(1) !== frag) {
+      this.ownHash = '#' + frag;
+      history.replaceState(history.state, '', '#' + frag);
+    }
+  }
+
+  /** Reads the link: the section it shows and the scene it holds (a bad one is refused, saying why). */
+  async load(initial: boolean): Promise<void> {
+    if (!initial && location.hash === this.ownHash) return;
+    const params = new URLSearchParams(location.hash.replace(/^#/, ''));
+    const view = params.get('view');
+    if (view !== null && !this.sections.ids.includes(view))
+      this.host.say(`The link asks for the view "${view}", which this page does not have; showing the editor.`, 'error');
+    this.sections.show(view, params.get('t'));
+    try {
+      const s = await decodeState(location.hash);
+      if (!s) return;
+      // Opening on a link is not an undo step; following a changed link (hashchange) is one.
+      if (initial) this.store.load(s.lattice, s.name, s.view);
+      else
+        this.store.batch(() => {
+          this.store.replaceLattice(s.lattice, s.name ?? null);
+          this.store.replaceView(s.view);
+        });
+      this.host.opened(s.name, s.lattice);
+    } catch (e) {
+      const msg = `The link's scene could not be read (${errorText(e)}); showing ${initial ? 'the default scene' : 'the current scene'} instead.`;
+      this.host.say(msg, 'error');
+      this.host.announce(msg);
+    }
+  }
+
+  /** Copies the link to the clipboard (or shows it where the clipboard is refused). */
+  async share(): Promise<void> {
+    await this.settled();
+    const url = location.href;
+    try {
+      await navigator.clipboard.writeText(url);
+      this.host.say('Link copied: it reproduces this exact scene.');
+    } catch {
+      this.host.say(`Link (copy it from the address bar): ${url.length > SHOWN_LINK_CHARS ? url.slice(0, SHOWN_LINK_CHARS - 3) + '…' : url}`);
+    }
+  }
+}

@@ -1,0 +1,71 @@
+/** The page's URL state (src/ui/state/url.ts): exact round trips, both encodings, and every refusal named. */
+import { describe, expect, it } from 'vitest';
+import { createLattice, FfdError, sceneToObject } from '../../src/core';
+import { presetById } from '../../src/ui/state/presets';
+import { decodeState, encodeState } from '../../src/ui/state/url';
+import { defaultView } from '../../src/ui/state/view';
+
+const toB64Url = (text: string): string => Buffer.from(text, 'utf8').toString('base64url');
+const plain = (doc: unknown): string => `#s=1j.${toB64Url(JSON.stringify(doc))}`;
+const refusal = async (hash: string): Promise<FfdError> => {
+  const e = await decodeState(hash).then(
+    () => null,
+    (x: unknown) => x,
+  );
+  expect(e).toBeInstanceOf(FfdError);
+  return e as FfdError;
+};
+
+describe('encodeState / decodeState', () => {
+  it('round-trips a thesis preset bit for bit, with its view (deflate-compressed form)', async () => {
+    const { lattice, name, view } = presetById('fig-3-8')!.build();
+    lattice.displacements[5] = 0.1 + 0.2; // a value without a short decimal form
+    view.direct.handles = [{ u: 0.25, v: 1 / 3, pinned: true }];
+    view.layers.heat = 'jacobian';
+    const frag = await encodeState(lattice, name, view);
+    expect(frag).toMatch(/^s=1\.[A-Za-z0-9_-]+$/);
+    const back = (await decodeState('#' + frag))!;
+    expect(back.name).toBe(name);
+    expect(sceneToObject(back.lattice, back.name)).toEqual(sceneToObject(lattice, name));
+    expect(Array.from(back.lattice.displacements)).toEqual(Array.from(lattice.displacements));
+    expect(back.view).toEqual(view);
+  });
+
+  it('reads the uncompressed 1j form, and a scene without a name', async () => {
+    const lattice = createLattice({ size: [3, 5], degree: [2, 2] });
+    lattice.displacements[2] = -0.75;
+    const s = (await decodeState(plain({ scene: sceneToObject(lattice) })))!;
+    expect(s.name).toBeUndefined();
+    expect(s.lattice.size).toEqual([3, 5]);
+    expect(s.lattice.displacements[2]).toBe(-0.75);
+    expect(s.view).toEqual(defaultView());
+  });
+
+  it('is null for a fragment without state', async () => {
+    expect(await decodeState('')).toBeNull();
+    expect(await decodeState('#view=theory&t=p%3Dbasis')).toBeNull();
+    expect(await decodeState('#s=')).toBeNull();
+  });
+
+  it('refuses bad fragments, naming the field and the rule', async () => {
+    expect((await refusal('#s=12345')).message).toMatch(/url\.state.*must look like "1\.<data>"/);
+    expect((await refusal('#s=1.ab$cd')).message).toMatch(/must be base64url text/);
+    expect((await refusal('#s=x.abcd')).message).toMatch(/must start with a version number/);
+    expect((await refusal('#s=2.abcd')).message).toMatch(/url\.state\.version.*newer than this FFD Lab reads \(1\)/);
+    expect((await refusal('#s=1z.abcd')).message).toMatch(/must be 1 \(compressed\) or 1j \(plain\)/);
+    expect((await refusal(`#s=1.${toB64Url('not deflate at all')}`)).message).toMatch(/must be valid deflate data/);
+    expect((await refusal(`#s=1j.${toB64Url('{"scene":')}`)).message).toMatch(/must be valid JSON/);
+    expect((await refusal(plain([1, 2]))).message).toMatch(/url\.state.*must be an object/);
+    expect((await refusal(plain({ scene: sceneToObject(createLattice({ size: [4, 4] })), extra: 1 }))).message).toMatch(
+      /url\.state\.extra.*is not a state key \(allowed: scene, view\)/,
+    );
+  });
+
+  it('refuses a 3D scene (the page draws the plane) and a bad view value', async () => {
+    const three = sceneToObject(createLattice({ size: [3, 3, 3] }));
+    expect((await refusal(plain({ scene: three }))).message).toMatch(/url\.state\.scene\.dim.*must be 2 for the page/);
+    const two = sceneToObject(createLattice({ size: [4, 4] }));
+    expect((await refusal(plain({ scene: two, view: { mode: 'sideways' } }))).message).toMatch(/view\.mode.*must be one of compare, lattice, direct/);
+    expect((await refusal(plain({ scene: two, view: { density: 0 } }))).message).toMatch(/view\.density.*must be an integer from 1 to 1024/);
+  });
+});
