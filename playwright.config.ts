@@ -15,6 +15,9 @@ export default defineConfig<FfdLabTestOptions>({
   retries: 0,
   forbidOnly: !!process.env.CI,
   timeout: 30_000,
+  // One baseline per screenshot for both projects and every machine: the page ships its own fonts (src/ui/fonts.ts),
+  // so nothing in a screenshot depends on the project or on the fonts a machine happens to have.
+  snapshotPathTemplate: '{testDir}/{testFileName}-snapshots/{arg}{ext}',
   use: {
     baseURL: BASE_URL,
     browserName: 'chromium',

@@ -205,13 +205,18 @@ test('large grids: Lattice mode evaluates on the backend of the project and matc
 });
 
 const HIDE_CANVAS = fileURLToPath(new URL('./overlay-only.css', import.meta.url));
+/**
+ * At most 0.2 % of the pixels may differ (anti-aliasing): a missing handle or label changes more. Both projects
+ * draw the same overlay (the canvas under it is hidden), so they share one baseline (playwright.config.ts).
+ */
+const OVERLAY_DIFF = 0.002;
 
 test('overlay screenshots: compare (fig. 3.3), lattice (fig. 3.8), direct with a held point', async ({ page }) => {
   await settle(page);
-  await expect(page.getByTestId('overlay-left')).toHaveScreenshot('overlay-compare-fig-3-3.png', { maxDiffPixelRatio: 0.02, stylePath: HIDE_CANVAS });
+  await expect(page.getByTestId('overlay-left')).toHaveScreenshot('overlay-compare-fig-3-3.png', { maxDiffPixelRatio: OVERLAY_DIFF, stylePath: HIDE_CANVAS });
   await page.getByTestId('presets').selectOption('fig-3-8');
   await settle(page);
-  await expect(page.getByTestId('overlay-left')).toHaveScreenshot('overlay-lattice-fig-3-8.png', { maxDiffPixelRatio: 0.02, stylePath: HIDE_CANVAS });
+  await expect(page.getByTestId('overlay-left')).toHaveScreenshot('overlay-lattice-fig-3-8.png', { maxDiffPixelRatio: OVERLAY_DIFF, stylePath: HIDE_CANVAS });
   await page.getByTestId('presets').selectOption('fig-3-3');
   await page.getByTestId('mode-direct').click();
   await page.evaluate(() => {
@@ -222,5 +227,5 @@ test('overlay screenshots: compare (fig. 3.3), lattice (fig. 3.8), direct with a
   const box = (await page.getByTestId('overlay-left').boundingBox())!;
   await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
   await settle(page);
-  await expect(page.getByTestId('overlay-left')).toHaveScreenshot('overlay-direct.png', { maxDiffPixelRatio: 0.02, stylePath: HIDE_CANVAS });
+  await expect(page.getByTestId('overlay-left')).toHaveScreenshot('overlay-direct.png', { maxDiffPixelRatio: OVERLAY_DIFF, stylePath: HIDE_CANVAS });
 });

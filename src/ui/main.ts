@@ -5,6 +5,7 @@
 import './style.css';
 import { App } from './app';
 import { automation } from './automation';
+import { fontsLoaded } from './fonts';
 import type { Section } from './sections/section';
 import { theorySection } from './sections/theory';
 import { threeDSection } from './sections/three-d';
@@ -16,6 +17,7 @@ let app: App | null = null;
 
 async function start(): Promise<void> {
   try {
+    await fontsLoaded();
     app = new App();
     for (const s of SECTIONS) app.registerSection(s);
     await app.start();

@@ -80,7 +80,7 @@ export function drawSampleImage(): HTMLCanvasElement {
   g.fillStyle = '#1f6fb2';
   g.fillRect(0, SAMPLE_SIZE - 56, SAMPLE_SIZE, 56);
   g.fillStyle = '#ffffff';
-  g.font = 'bold 40px system-ui, sans-serif';
+  g.font = 'bold 40px "Atkinson Hyperlegible Next Variable", "DejaVu Sans", sans-serif';
   g.textAlign = 'center';
   g.textBaseline = 'middle';
   g.fillText('FFD Lab', cx, SAMPLE_SIZE - 28);

@@ -155,7 +155,7 @@ export const pinvPanel: Panel = {
       item('B⁺ = Bᵀ/(B Bᵀ), same entries', support.map(([i]) => `${fmt(mn.bplus[i], 4)}`).join(', '), 'Bplus');
       item('min-norm ΔP = B⁺ΔQ (green)', support.map(([i]) => `ΔP${i} = (${fmt(mn.dP[i][0], 4)}, ${fmt(mn.dP[i][1], 4)})`).join('; '), 'dP');
       item('|ΔP| (min-norm)', mn.normMin.toFixed(6), 'norm-min');
-      item(`ΔP + z, z ⟂ row space, from P${zj} (orange)`, `|ΔP + z| = ${mn.normOther.toFixed(6)}, B(ΔP + z) − ΔQ = (${mn.residualOther[0].toExponential(1)}, ${mn.residualOther[1].toExponential(1)})`, 'norm-other');
+      item(`ΔP + z, z ⊥ row space, from P${zj} (orange)`, `|ΔP + z| = ${mn.normOther.toFixed(6)}, B(ΔP + z) − ΔQ = (${mn.residualOther[0].toExponential(1)}, ${mn.residualOther[1].toExponential(1)})`, 'norm-other');
       item('why minimal', `|ΔP + z|² = |ΔP|² + |z|² because ΔP = Bᵀ(ΔQ/BBᵀ) lies in the row space of B and Bz = 0`, 'why');
       auto = {
         pinv: sk ? linalg.toRows(sk.Aplus) : linalg.toRows(svdP),
