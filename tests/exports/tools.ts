@@ -1,7 +1,7 @@
 /**
  * The real programs that consume the exports (gnuplot, pdflatex, octave, rsvg-convert). A test that needs one
- * finds it here. When it is missing: under CI=true the test fails and says how to install it (.ci/run installs
- * them); elsewhere the checks are skipped with a printed reason — never silently.
+ * finds it here. `npm test` installs them first where it can (e2e/setup-machine.mjs); when one is missing anyway,
+ * its tests fail and say how to install it — they are never skipped.
  */
 import { spawnSync, type SpawnSyncReturns } from 'node:child_process';
 import { describe, it } from 'vitest';
@@ -31,10 +31,7 @@ export function installHint(command: string): string {
   return INSTALL[command] ?? `install ${command}`;
 }
 
-/**
- * describe() that runs `body` with the tool when it is installed; otherwise a failing test (CI=true) or a
- * skipped suite with the reason printed.
- */
+/** describe() that runs `body` with the tool when it is installed; otherwise a failing test that says how to get it. */
 export function describeWithTool(
   title: string,
   command: string,
@@ -48,18 +45,11 @@ export function describeWithTool(
     return;
   }
   const reason = `${command} is not installed (${installHint(command)})`;
-  if (process.env.CI === 'true') {
-    describe(title, () => {
-      it(`needs ${command}`, () => {
-        throw new Error(`${reason}; .ci/run installs it when missing`);
-      });
+  describe(title, () => {
+    it(`needs ${command}`, () => {
+      throw new Error(`${reason}; \`npm run setup\` installs it (as root with apt-get; npm test runs it first)`);
     });
-  } else {
-    console.warn(`[exports] SKIPPED ${title}: ${reason}`);
-    describe.skip(`${title} (skipped: ${reason})`, () => {
-      it('needs the tool', () => undefined);
-    });
-  }
+  });
 }
 
 /** Runs a command with a time limit; returns status, stdout and stderr as text. */
