@@ -1,8 +1,9 @@
 /** The page's URL state (src/ui/state/url.ts): exact round trips, both encodings, and every refusal named. */
+import { createDeflateRaw } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 import { createLattice, FfdError, sceneToObject } from '../../src/core';
 import { presetById } from '../../src/ui/state/presets';
-import { decodeState, encodeState } from '../../src/ui/state/url';
+import { decodeState, encodeState, MAX_LINK_CHARS, MAX_STATE_BYTES } from '../../src/ui/state/url';
 import { defaultView } from '../../src/ui/state/view';
 
 const toB64Url = (text: string): string => Buffer.from(text, 'utf8').toString('base64url');
@@ -67,5 +68,43 @@ describe('encodeState / decodeState', () => {
     const two = sceneToObject(createLattice({ size: [4, 4] }));
     expect((await refusal(plain({ scene: two, view: { mode: 'sideways' } }))).message).toMatch(/view\.mode.*must be one of compare, lattice, direct/);
     expect((await refusal(plain({ scene: two, view: { density: 0 } }))).message).toMatch(/view\.density.*must be an integer from 1 to 1024/);
+  });
+});
+
+/** deflate-raw of `mib` MiB of spaces (valid JSON whitespace), streamed so the test itself stays small. */
+async function bomb(mib: number): Promise<Buffer> {
+  const z = createDeflateRaw({ level: 9 });
+  const out: Buffer[] = [];
+  z.on('data', (c: Buffer) => out.push(c));
+  const done = new Promise((res) => z.on('end', res));
+  const chunk = Buffer.alloc(1 << 20, 0x20);
+  for (let i = 0; i < mib; i++) if (!z.write(chunk)) await new Promise((res) => z.once('drain', res));
+  z.end();
+  await done;
+  return Buffer.concat(out);
+}
+
+describe('limits of a link', () => {
+  it('a zip bomb (1 GiB inflated from about 1 MB) is refused once MAX_STATE_BYTES are inflated', async () => {
+    const data = await bomb(1024);
+    expect(data.length).toBeLessThan(1.1e6);
+    const before = process.memoryUsage().rss;
+    const e = await refusal(`#s=1.${data.toString('base64url')}`);
+    expect(e.message).toBe(`url.state must be at most ${MAX_STATE_BYTES} bytes of JSON (got "more than ${MAX_STATE_BYTES} bytes once inflated")`);
+    // Only the first MAX_STATE_BYTES (4 MiB) were ever inflated: nothing near the gigabyte the link holds.
+    expect(process.memoryUsage().rss - before).toBeLessThan(256 * 2 ** 20);
+  });
+
+  it('link data longer than MAX_LINK_CHARS is refused before it is decoded', async () => {
+    const e = await refusal(`#s=1.${'A'.repeat(MAX_LINK_CHARS + 1)}`);
+    expect(e.message).toMatch(new RegExp(`must be at most ${MAX_LINK_CHARS} characters of link data`));
+  });
+
+  it('unknown view keys are refused like unknown scene keys, at every level', async () => {
+    const scene = sceneToObject(createLattice({ size: [4, 4] }));
+    expect((await refusal(plain({ scene, view: { mood: 'happy' } }))).message).toMatch(/view\.mood.*is not a view key \(allowed: mode, density/);
+    expect((await refusal(plain({ scene, view: { layers: { sparkle: true } } }))).message).toMatch(/view\.layers\.sparkle.*is not a view key/);
+    expect((await refusal(plain({ scene, view: { compare: { middle: 'deboor' } } }))).message).toMatch(/view\.compare\.middle/);
+    expect((await refusal(plain({ scene, view: { direct: { handle: [] } } }))).message).toMatch(/view\.direct\.handle\b/);
   });
 });

@@ -12,8 +12,14 @@ import { viewFromObject, viewToObject, type ViewState } from './view';
 
 export const URL_STATE_VERSION = 1;
 const KEY = 's';
-/** Refuse fragments that would decompress to absurd sizes. */
-const MAX_JSON_CHARS = 16 * 1024 * 1024;
+/**
+ * The state's JSON is at most this many bytes: decompression stops as soon as it would pass it (a small link that
+ * inflates to gigabytes is refused after reading this much, not after inflating it all). A 64×64 lattice with every
+ * point moved is about 0.4 MB.
+ */
+export const MAX_STATE_BYTES = 4 * 1024 * 1024;
+/** And the link's data itself (base64url text) at most this many characters. */
+export const MAX_LINK_CHARS = 4 * 1024 * 1024;
 
 export interface UrlState {
   lattice: Lattice;
@@ -36,9 +42,38 @@ function fromBase64Url(text: string): Uint8Array {
   return out;
 }
 
-async function pipe(bytes: Uint8Array, stream: CompressionStream | DecompressionStream): Promise<Uint8Array> {
-  const out = new Response(new Blob([bytes as BlobPart]).stream().pipeThrough(stream));
+async function compress(bytes: Uint8Array): Promise<Uint8Array> {
+  const out = new Response(new Blob([bytes as BlobPart]).stream().pipeThrough(new CompressionStream('deflate-raw')));
   return new Uint8Array(await out.arrayBuffer());
+}
+
+/** Inflates deflate-raw data, refusing it as soon as the output passes `limit` bytes (the rest is never inflated). */
+async function inflateLimited(bytes: Uint8Array, limit: number): Promise<Uint8Array> {
+  const reader = new Blob([bytes as BlobPart]).stream().pipeThrough(new DecompressionStream('deflate-raw')).getReader();
+  const parts: Uint8Array[] = [];
+  let total = 0;
+  for (;;) {
+    let chunk: ReadableStreamReadResult<Uint8Array>;
+    try {
+      chunk = await reader.read();
+    } catch {
+      throw new FfdError('url.state', 'compressed data', 'must be valid deflate data (the link is cut or corrupted)');
+    }
+    if (chunk.done) break;
+    total += chunk.value.length;
+    if (total > limit) {
+      void reader.cancel();
+      throw new FfdError('url.state', `more than ${limit} bytes once inflated`, `must be at most ${limit} bytes of JSON`);
+    }
+    parts.push(chunk.value);
+  }
+  const out = new Uint8Array(total);
+  let at = 0;
+  for (const p of parts) {
+    out.set(p, at);
+    at += p.length;
+  }
+  return out;
 }
 
 /** The fragment (without '#') for this state. */
@@ -46,7 +81,7 @@ export async function encodeState(lattice: Lattice, name: string | undefined, vi
   const json = JSON.stringify({ scene: sceneToObject(lattice, name), view: viewToObject(view) });
   const bytes = new TextEncoder().encode(json);
   if (typeof CompressionStream === 'function')
-    return `${KEY}=${URL_STATE_VERSION}.${toBase64Url(await pipe(bytes, new CompressionStream('deflate-raw')))}`;
+    return `${KEY}=${URL_STATE_VERSION}.${toBase64Url(await compress(bytes))}`;
   return `${KEY}=${URL_STATE_VERSION}j.${toBase64Url(bytes)}`;
 }
 
@@ -61,6 +96,8 @@ export async function decodeState(hash: string): Promise<UrlState | null> {
   const dot = raw.indexOf('.');
   if (dot < 0) throw new FfdError('url.state', raw.slice(0, 20), 'must look like "1.<data>"');
   const tag = raw.slice(0, dot);
+  if (raw.length - dot - 1 > MAX_LINK_CHARS)
+    throw new FfdError('url.state', `${raw.length - dot - 1} characters`, `must be at most ${MAX_LINK_CHARS} characters of link data`);
   const data = fromBase64Url(raw.slice(dot + 1));
   const version = Number.parseInt(tag, 10);
   if (!Number.isFinite(version)) throw new FfdError('url.state', tag, 'must start with a version number');
@@ -72,13 +109,9 @@ export async function decodeState(hash: string): Promise<UrlState | null> {
   if (tag === '1') {
     if (typeof DecompressionStream !== 'function')
       throw new FfdError('url.state', 'compressed', 'needs DecompressionStream, which this browser lacks');
-    try {
-      bytes = await pipe(data, new DecompressionStream('deflate-raw'));
-    } catch {
-      throw new FfdError('url.state', 'compressed data', 'must be valid deflate data (the link is cut or corrupted)');
-    }
+    bytes = await inflateLimited(data, MAX_STATE_BYTES);
   } else bytes = data;
-  if (bytes.length > MAX_JSON_CHARS) throw new FfdError('url.state', `${bytes.length} bytes`, `must be at most ${MAX_JSON_CHARS} bytes`);
+  if (bytes.length > MAX_STATE_BYTES) throw new FfdError('url.state', `${bytes.length} bytes`, `must be at most ${MAX_STATE_BYTES} bytes of JSON`);
   let doc: unknown;
   try {
     doc = JSON.parse(new TextDecoder().decode(bytes));

@@ -91,14 +91,21 @@ function isObject(v: unknown): v is Record<string, unknown> {
   return typeof v === 'object' && v !== null && !Array.isArray(v);
 }
 
+/** Refuses keys of `obj` that are not in `allowed` (as the scene refuses unknown keys), naming the first one. */
+function onlyKeys(field: string, obj: Record<string, unknown>, allowed: readonly string[]): void {
+  for (const k of Object.keys(obj))
+    if (!allowed.includes(k)) throw new FfdError(`${field}.${k}`, obj[k], `is not a view key (allowed: ${allowed.join(', ')})`);
+}
+
 /**
  * Reads a view object (from the URL) over the defaults: missing keys keep their default, present keys must be
- * valid (FfdError naming the field otherwise).
+ * valid and known (FfdError naming the field otherwise).
  */
 export function viewFromObject(doc: unknown): ViewState {
   const v = defaultView();
   if (doc === undefined) return v;
   if (!isObject(doc)) throw new FfdError('view', doc, 'must be an object');
+  onlyKeys('view', doc, ['mode', 'density', 'method', 'compare', 'layers', 'decimal', 'direct']);
   if (doc.mode !== undefined) v.mode = pick('view.mode', doc.mode, MODES);
   if (doc.density !== undefined) {
     const d = doc.density;
@@ -110,6 +117,7 @@ export function viewFromObject(doc: unknown): ViewState {
   if (doc.compare !== undefined) {
     const c = doc.compare;
     if (!isObject(c)) throw new FfdError('view.compare', c, 'must be an object');
+    onlyKeys('view.compare', c, ['left', 'right', 'table']);
     if (c.left !== undefined) v.compare.left = pick('view.compare.left', c.left, SCHEME_IDS);
     if (c.right !== undefined) v.compare.right = pick('view.compare.right', c.right, SCHEME_IDS);
     if (c.table !== undefined) v.compare.table = pick('view.compare.table', c.table, ['left', 'right'] as const);
@@ -117,6 +125,7 @@ export function viewFromObject(doc: unknown): ViewState {
   if (doc.layers !== undefined) {
     const l = doc.layers;
     if (!isObject(l)) throw new FfdError('view.layers', l, 'must be an object');
+    onlyKeys('view.layers', l, ['surface', 'heat', 'ghost', 'vectors', 'arrows', 'picture']);
     if (l.surface !== undefined) v.layers.surface = pick('view.layers.surface', l.surface, SURFACE_STYLES);
     if (l.heat !== undefined) v.layers.heat = pick('view.layers.heat', l.heat, HEAT_KINDS);
     for (const key of ['ghost', 'vectors', 'arrows', 'picture'] as const)
@@ -126,6 +135,7 @@ export function viewFromObject(doc: unknown): ViewState {
   if (doc.direct !== undefined) {
     const d = doc.direct;
     if (!isObject(d)) throw new FfdError('view.direct', d, 'must be an object');
+    onlyKeys('view.direct', d, ['guard', 'handles']);
     if (d.guard !== undefined) v.direct.guard = bool('view.direct.guard', d.guard);
     if (d.handles !== undefined) {
       if (!Array.isArray(d.handles) || d.handles.length > 64)
