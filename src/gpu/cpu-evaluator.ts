@@ -3,7 +3,8 @@
  * GPU's. It is what createEvaluator() returns without WebGPU, and what the GPU path falls back to.
  */
 import { evaluateGrid, mapPoints, validateCounts, type Lattice, type Method } from '../core';
-import type { GridOptions, MapResult32 } from './gpu-evaluator';
+import type { GridOptions } from './grid-pass';
+import type { MapResult32 } from './map-pass';
 import { jacobianGridCpu } from './jacobian-cpu';
 
 /** The core's f64 evaluators behind the GPU evaluator's interface, f32 results. */

@@ -5,7 +5,9 @@
  */
 import { CpuEvaluator } from './cpu-evaluator';
 import { adapterLabel, GpuUnavailableError, type AcquireOptions, type AdapterSummary } from './device';
-import { createGpuEvaluator, type GpuEvaluator, type GpuEvaluatorOptions, type GridOptions, type MapResult32 } from './gpu-evaluator';
+import { createGpuEvaluator, type GpuEvaluator, type GpuEvaluatorOptions } from './gpu-evaluator';
+import type { GridOptions } from './grid-pass';
+import type { MapResult32 } from './map-pass';
 import type { Lattice, Method } from '../core';
 
 export type Backend = 'webgpu' | 'cpu';

@@ -1,18 +1,10 @@
 /** FFD Lab on WebGPU: the public API of src/gpu (the only importer of shaders/*.wgsl). */
 export { createEvaluator, describeBackend, AutoEvaluator, type Backend, type FfdEvaluator, type CreateEvaluatorOptions } from './evaluator';
-export {
-  GpuEvaluator,
-  createGpuEvaluator,
-  DEFAULT_WORKGROUPS,
-  MAP_INSIDE_TOLERANCE_F32,
-  type GpuEvaluatorOptions,
-  type GridOptions,
-  type GridBuffer,
-  type MapBuffer,
-  type GpuTiming,
-  type MapResult32,
-  type WorkgroupSizes,
-} from './gpu-evaluator';
+export { GpuEvaluator, createGpuEvaluator, type GpuEvaluatorOptions } from './gpu-evaluator';
+export { DEFAULT_WORKGROUPS, type WorkgroupSizes } from './workgroups';
+export type { GridOptions, GridBuffer } from './grid-pass';
+export { MAP_INSIDE_TOLERANCE_F32, type MapBuffer, type MapResult32 } from './map-pass';
+export type { GpuTiming } from './timing';
 export { CpuEvaluator } from './cpu-evaluator';
 export {
   acquireGpu,
