@@ -6,6 +6,7 @@ export type { GridOptions, GridBuffer } from './grid-pass';
 export { MAP_INSIDE_TOLERANCE_F32, type MapBuffer, type MapResult32 } from './map-pass';
 export type { GpuTiming } from './timing';
 export { CpuEvaluator } from './cpu-evaluator';
+export { GrowableBuffer } from './buffers';
 export {
   acquireGpu,
   adapterLabel,
