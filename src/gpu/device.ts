@@ -262,18 +262,27 @@ export class GpuDevice {
   }
 
   /**
-   * Compiles the concatenated parts as one module labelled `label`. Warnings are recorded; errors throw
-   * GpuShaderError with "file:line:column" of the original files.
+   * Creates the module of the concatenated parts, labelled `label`, and checks it: `checked` resolves with the
+   * module once its compilation messages are in (warnings are recorded) and rejects with GpuShaderError, naming
+   * "file:line:column" of the original files, when there are errors. For renderers that build their pipelines at
+   * once; everything else awaits compile().
    */
-  async compile(label: string, parts: readonly WgslPart[]): Promise<GPUShaderModule> {
+  createModule(label: string, parts: readonly WgslPart[]): { readonly module: GPUShaderModule; readonly checked: Promise<GPUShaderModule> } {
     const assembled = assembleWgsl(parts);
     const module = this.device.createShaderModule({ label, code: assembled.code });
-    const info = await module.getCompilationInfo();
-    if (info.messages.length === 0) return module;
-    const text = formatCompilationMessages(assembled, info.messages);
-    this.note('compilation', `${label}:\n${text}`);
-    if (info.messages.some((m) => m.type === 'error')) throw new GpuShaderError(label, text);
-    return module;
+    const checked = module.getCompilationInfo().then((info) => {
+      if (info.messages.length === 0) return module;
+      const text = formatCompilationMessages(assembled, info.messages);
+      this.note('compilation', `${label}:\n${text}`);
+      if (info.messages.some((m) => m.type === 'error')) throw new GpuShaderError(label, text);
+      return module;
+    });
+    return { module, checked };
+  }
+
+  /** The module of the concatenated parts once it compiled (see createModule); rejects with GpuShaderError. */
+  async compile(label: string, parts: readonly WgslPart[]): Promise<GPUShaderModule> {
+    return this.createModule(label, parts).checked;
   }
 
   /** Destroys the device for good (no rebuild). */

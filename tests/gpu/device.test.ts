@@ -243,6 +243,22 @@ describe('errors and messages', () => {
     expect(got.gpu.messages.at(-1)!.kind).toBe('compilation');
   });
 
+  it('createModule gives the module at once; its check reports what compile() reports', async () => {
+    const got = await acquireGpu({ gpu: dawn.gpu });
+    if (!got.ok) throw new Error(got.reason);
+    cleanup.push(() => got.gpu.destroy());
+    const good = got.gpu.createModule('mesh module', [WGSL_FILES.mesh3d]);
+    expect(good.module.label).toBe('mesh module');
+    expect(await good.checked).toBe(good.module);
+    const broken = { name: 'broken.wgsl', code: 'fn f() -> u32 {\n  return 1.5;\n}\n' };
+    const bad = got.gpu.createModule('broken at once', [broken]);
+    expect(bad.module.label).toBe('broken at once');
+    const err = await bad.checked.catch((e: unknown) => e);
+    expect(err).toBeInstanceOf(GpuShaderError);
+    expect((err as Error).message).toMatch(/^WGSL module "broken at once" did not compile:\nbroken\.wgsl:2:\d+ error: /);
+    expect(got.gpu.messages.at(-1)!.text).toMatch(/^broken at once:\nbroken\.wgsl:2:/);
+  });
+
   it('createEvaluator() without WebGPU is the CPU backend with its reason, and matches the reference', async () => {
     const auto = await createEvaluator({ gpu: null });
     expect(auto.backend).toBe('cpu');

@@ -1,9 +1,12 @@
 /**
  * The WebGPU mesh renderer of the 3D mode: depth-tested triangles with two-sided Lambert lighting from a light at
  * the eye, and an optional wireframe (line list of the triangle edges) drawn over them. It shares the evaluator's
- * device. Shaders: shaders/mesh3d.wgsl (through src/gpu, the only importer of WGSL).
+ * device; its shader (shaders/mesh3d.wgsl) is compiled through the device helper of src/gpu, so compilation
+ * messages name the file's lines and are recorded with the compute shaders'. Its buffers grow on demand
+ * (GrowableBuffer). A shader that does not compile, invalid pipelines, or a validation or out-of-memory error in a
+ * frame call `onFailure` once, with the reason; the view then draws with Canvas2D and says why.
  */
-import { WGSL_FILES } from '../../gpu';
+import { GrowableBuffer, WGSL_FILES, type GpuDevice } from '../../gpu';
 
 /** Unique undirected edges of a triangle list as a line-list index array. Allocates. */
 export function edgeIndices(indices: ArrayLike<number>): Uint32Array {
@@ -24,30 +27,42 @@ export function edgeIndices(indices: ArrayLike<number>): Uint32Array {
 
 export class GpuMeshRenderer {
   readonly kind = 'webgpu' as const;
+  private readonly device: GPUDevice;
   private readonly context: GPUCanvasContext;
   private readonly format: GPUTextureFormat;
   private readonly solid: GPURenderPipeline;
   private readonly lines: GPURenderPipeline;
   private readonly uniform: GPUBuffer;
+  private readonly uniformValues = new Float32Array(24);
   private readonly bindGroup: GPUBindGroup;
+  private readonly vertex: GrowableBuffer;
+  private readonly index: GrowableBuffer;
+  private readonly edges: GrowableBuffer;
+  /** Interleaved positions and normals before upload (6 floats per vertex), grown on demand. */
+  private interleaved = new Float32Array(0);
   private depth: GPUTexture | null = null;
-  private vertex: GPUBuffer | null = null;
-  private index: GPUBuffer | null = null;
-  private edges: GPUBuffer | null = null;
-  private triCount = 0;
+  private triCount = -1;
   private edgeCount = 0;
-  private vertexCount = 0;
+  private failed = false;
 
+  /**
+   * Builds the pipelines at once (the view draws with them from its next frame); the shader's compilation and the
+   * pipelines' validity are checked meanwhile, and a failure is reported through onFailure.
+   */
   constructor(
-    readonly device: GPUDevice,
-    readonly canvas: HTMLCanvasElement,
+    gpu: GpuDevice,
+    private readonly canvas: HTMLCanvasElement,
+    private readonly onFailure: (reason: string) => void,
   ) {
+    const device = gpu.device;
+    this.device = device;
     const ctx = canvas.getContext('webgpu');
     if (!ctx) throw new Error('the canvas has no WebGPU context');
     this.context = ctx;
     this.format = navigator.gpu.getPreferredCanvasFormat();
     ctx.configure({ device, format: this.format, alphaMode: 'opaque' });
-    const module = device.createShaderModule({ label: 'ffd-3d-mesh', code: WGSL_FILES.mesh3d.code });
+    const { module, checked } = gpu.createModule('ffd-3d-mesh', [WGSL_FILES.mesh3d]);
+    device.pushErrorScope('validation');
     const layout = device.createBindGroupLayout({
       label: 'ffd-3d-view',
       entries: [{ binding: 0, visibility: GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } }],
@@ -67,31 +82,39 @@ export class GpuMeshRenderer {
       });
     this.solid = make('triangle-list', 'fsSolid', 2);
     this.lines = make('line-list', 'fsLine', 0);
+    const invalid = device.popErrorScope();
+    void Promise.all([checked, invalid]).then(
+      ([, err]) => {
+        if (err) this.fail(`the 3D render pipelines are invalid: ${err.message}`);
+      },
+      (e: unknown) => this.fail(e instanceof Error ? e.message : String(e)),
+    );
     this.uniform = device.createBuffer({ label: 'ffd-3d-view', size: 96, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.bindGroup = device.createBindGroup({ label: 'ffd-3d-view', layout, entries: [{ binding: 0, resource: { buffer: this.uniform } }] });
+    const max = device.limits.maxBufferSize;
+    this.vertex = new GrowableBuffer(device, 'ffd-3d-vertices', GPUBufferUsage.VERTEX | GPUBufferUsage.COPY_DST, max);
+    this.index = new GrowableBuffer(device, 'ffd-3d-triangles', GPUBufferUsage.INDEX | GPUBufferUsage.COPY_DST, max);
+    this.edges = new GrowableBuffer(device, 'ffd-3d-edges', GPUBufferUsage.INDEX | GPUBufferUsage.COPY_DST, max);
   }
 
-  /** Uploads the deformed mesh: positions and normals (3 floats per vertex each) and the triangles. */
+  /**
+   * Uploads the deformed mesh: positions and normals (3 floats per vertex each) and, when their count changed (or
+   * after resetTopology), the triangles and their edges.
+   */
   setMesh(positions: ArrayLike<number>, normals: ArrayLike<number>, indices: Uint32Array): void {
     const n = positions.length / 3;
-    const inter = new Float32Array(n * 6);
+    if (this.interleaved.length < n * 6) this.interleaved = new Float32Array(n * 6);
+    const inter = this.interleaved;
     for (let v = 0; v < n; v++)
       for (let c = 0; c < 3; c++) {
         inter[6 * v + c] = positions[3 * v + c];
         inter[6 * v + 3 + c] = normals[3 * v + c];
       }
-    if (!this.vertex || this.vertexCount !== n) {
-      this.vertex?.destroy();
-      this.vertex = this.device.createBuffer({ label: 'ffd-3d-vertices', size: Math.max(24, inter.byteLength), usage: GPUBufferUsage.VERTEX | GPUBufferUsage.COPY_DST });
-      this.vertexCount = n;
-    }
-    this.device.queue.writeBuffer(this.vertex, 0, inter);
-    if (this.triCount !== indices.length / 3 || !this.index) {
-      this.index?.destroy();
-      this.edges?.destroy();
-      this.index = this.indexBuffer('ffd-3d-triangles', indices);
+    this.device.queue.writeBuffer(this.vertex.ensure(n * 24), 0, inter.buffer, 0, n * 24);
+    if (this.triCount !== indices.length / 3) {
       const e = edgeIndices(indices);
-      this.edges = this.indexBuffer('ffd-3d-edges', e);
+      this.upload(this.index, indices);
+      this.upload(this.edges, e);
       this.triCount = indices.length / 3;
       this.edgeCount = e.length / 2;
     }
@@ -103,6 +126,40 @@ export class GpuMeshRenderer {
   }
 
   draw(viewProj: Float32Array, eye: ArrayLike<number>, wireframe: boolean, widthPx: number, heightPx: number): void {
+    if (this.failed) return;
+    const device = this.device;
+    device.pushErrorScope('out-of-memory');
+    device.pushErrorScope('validation');
+    try {
+      this.encode(viewProj, eye, wireframe, widthPx, heightPx);
+    } catch (e) {
+      this.fail(e instanceof Error ? e.message : String(e));
+    }
+    const report = (e: GPUError | null) => {
+      if (e) this.fail(`WebGPU render failed: ${e.message}`);
+    };
+    void device.popErrorScope().then(report, () => undefined);
+    void device.popErrorScope().then(report, () => undefined);
+  }
+
+  destroy(): void {
+    this.failed = true;
+    this.vertex.destroy();
+    this.index.destroy();
+    this.edges.destroy();
+    this.depth?.destroy();
+    this.uniform.destroy();
+    this.context.unconfigure();
+  }
+
+  private fail(reason: string): void {
+    if (this.failed) return;
+    this.failed = true;
+    this.onFailure(reason);
+  }
+
+  private encode(viewProj: Float32Array, eye: ArrayLike<number>, wireframe: boolean, widthPx: number, heightPx: number): void {
+    const device = this.device;
     const w = Math.max(1, Math.round(widthPx)), h = Math.max(1, Math.round(heightPx));
     if (this.canvas.width !== w || this.canvas.height !== h) {
       this.canvas.width = w;
@@ -110,47 +167,43 @@ export class GpuMeshRenderer {
     }
     if (!this.depth || this.depth.width !== w || this.depth.height !== h) {
       this.depth?.destroy();
-      this.depth = this.device.createTexture({ label: 'ffd-3d-depth', size: [w, h], format: 'depth24plus', usage: GPUTextureUsage.RENDER_ATTACHMENT });
+      this.depth = device.createTexture({ label: 'ffd-3d-depth', size: [w, h], format: 'depth24plus', usage: GPUTextureUsage.RENDER_ATTACHMENT });
     }
-    const u = new Float32Array(24);
+    const u = this.uniformValues;
     u.set(viewProj, 0);
-    u.set([eye[0], eye[1], eye[2], 1], 16);
-    u.set([0.62, 0.72, 0.86, 1], 20);
-    this.device.queue.writeBuffer(this.uniform, 0, u);
-    const enc = this.device.createCommandEncoder({ label: 'ffd-3d-frame' });
+    u[16] = eye[0];
+    u[17] = eye[1];
+    u[18] = eye[2];
+    u[19] = 1;
+    u.set(MESH_COLOUR, 20);
+    device.queue.writeBuffer(this.uniform, 0, u);
+    const enc = device.createCommandEncoder({ label: 'ffd-3d-frame' });
     const pass = enc.beginRenderPass({
       label: 'ffd-3d-frame',
       colorAttachments: [{ view: this.context.getCurrentTexture().createView(), clearValue: { r: 0.97, g: 0.97, b: 0.98, a: 1 }, loadOp: 'clear', storeOp: 'store' }],
       depthStencilAttachment: { view: this.depth.createView(), depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'store' },
     });
-    if (this.vertex && this.index && this.edges) {
+    if (this.triCount >= 0) {
       pass.setBindGroup(0, this.bindGroup);
-      pass.setVertexBuffer(0, this.vertex);
+      pass.setVertexBuffer(0, this.vertex.buffer);
       pass.setPipeline(this.solid);
-      pass.setIndexBuffer(this.index, 'uint32');
+      pass.setIndexBuffer(this.index.buffer, 'uint32');
       pass.drawIndexed(this.triCount * 3);
       if (wireframe) {
         pass.setPipeline(this.lines);
-        pass.setIndexBuffer(this.edges, 'uint32');
+        pass.setIndexBuffer(this.edges.buffer, 'uint32');
         pass.drawIndexed(this.edgeCount * 2);
       }
     }
     pass.end();
-    this.device.queue.submit([enc.finish()]);
+    device.queue.submit([enc.finish({ label: 'ffd-3d-frame commands' })]);
   }
 
-  destroy(): void {
-    this.vertex?.destroy();
-    this.index?.destroy();
-    this.edges?.destroy();
-    this.depth?.destroy();
-    this.uniform.destroy();
-    this.context.unconfigure();
-  }
-
-  private indexBuffer(label: string, data: Uint32Array): GPUBuffer {
-    const b = this.device.createBuffer({ label, size: Math.max(4, Math.ceil(data.byteLength / 4) * 4), usage: GPUBufferUsage.INDEX | GPUBufferUsage.COPY_DST });
-    if (data.byteLength) this.device.queue.writeBuffer(b, 0, data as Uint32Array<ArrayBuffer>);
-    return b;
+  private upload(target: GrowableBuffer, data: Uint32Array): void {
+    const buffer = target.ensure(data.byteLength);
+    if (data.byteLength) this.device.queue.writeBuffer(buffer, 0, data.buffer, data.byteOffset, data.byteLength);
   }
 }
+
+/** The mesh's base colour (RGBA in [0, 1]). */
+const MESH_COLOUR = [0.62, 0.72, 0.86, 1];

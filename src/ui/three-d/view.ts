@@ -258,7 +258,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
     if (gpu && gpu.usable && !gpuRenderFailed && (renderer.kind !== 'webgpu' || rendererGeneration !== gpu.generation)) {
       try {
         const c = el('canvas', { 'data-testid': '3d-canvas' });
-        const r = new GpuMeshRenderer(gpu.gpu.device, c);
+        const r = new GpuMeshRenderer(gpu.gpu, c, (reason) => { gpuRenderFailed = reason; requestFrame(); });
         renderer.destroy();
         canvas.replaceWith(c);
         canvas = c;
@@ -270,7 +270,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
       } catch (e) {
         gpuRenderFailed = (e as Error).message;
       }
-    } else if (renderer.kind === 'webgpu' && (!gpu || !gpu.usable)) {
+    } else if (renderer.kind === 'webgpu' && (!gpu || !gpu.usable || gpuRenderFailed !== null)) {
       renderer.destroy();
       const c = el('canvas', { 'data-testid': '3d-canvas' });
       canvas.replaceWith(c);
