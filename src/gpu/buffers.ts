@@ -5,11 +5,6 @@ export function alignUp(n: number, m: number): number {
   return Math.ceil(n / m) * m;
 }
 
-export function gcd(a: number, b: number): number {
-  while (b) [a, b] = [b, a % b];
-  return a;
-}
-
 /**
  * One labelled GPU buffer of a fixed usage. `ensure(bytes)` returns a buffer of at least that size, replacing the
  * old one (and bumping `version`, so bind groups that reference it are made again) only when it is too small.

@@ -1,5 +1,9 @@
 /** Splitting work that exceeds one storage binding or one dispatch into chunks. */
-import { gcd } from './buffers';
+
+function gcd(a: number, b: number): number {
+  while (b) [a, b] = [b, a % b];
+  return a;
+}
 
 export interface Chunk {
   /** First item (output row, or point) of the chunk. */

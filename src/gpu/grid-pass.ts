@@ -34,7 +34,7 @@ export interface GridBuffer {
 }
 
 /** A planned grid pass: what to dispatch and where its output lies. */
-export interface PlannedGrid {
+interface PlannedGrid {
   readonly seq: PassSequence;
   readonly out: GPUBuffer;
   readonly bytes: number;

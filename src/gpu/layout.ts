@@ -5,7 +5,7 @@
  * the WGSL names.
  */
 
-export type WgslFieldType = 'u32' | 'f32' | 'vec3<u32>' | 'vec3<f32>';
+type WgslFieldType = 'u32' | 'f32' | 'vec3<u32>' | 'vec3<f32>';
 
 export interface StructLayout {
   readonly name: string;
@@ -61,9 +61,6 @@ export const MAP_PARAMS = {
 export type StructValues<L extends StructLayout> = {
   [K in keyof L['fields']]: L['fields'][K]['type'] extends `vec3<${string}>` ? readonly [number, number, number] : number;
 };
-
-export type GridParamValues = StructValues<typeof GRID_PARAMS>;
-export type MapParamValues = StructValues<typeof MAP_PARAMS>;
 
 /**
  * Writes one struct at byteOffset of the view (little-endian, as WebGPU requires). u32 fields must be integers in

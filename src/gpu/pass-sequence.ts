@@ -19,7 +19,7 @@ export interface PassSequence {
 }
 
 /** How a pass splits into chunks and what each chunk binds. */
-export interface ChunkedPass<L extends StructLayout> {
+interface ChunkedPass<L extends StructLayout> {
   /** 'grid', 'jacobian' or 'map' (in labels). */
   readonly name: string;
   /** What an item is, in bind group labels: 'rows' or 'points'. */

@@ -91,7 +91,7 @@ export function packControls(lattice: Lattice, centre: readonly number[], out?: 
   return dst;
 }
 
-export interface NormalisedKnots {
+interface NormalisedKnots {
   /** All three axes' knots mapped so that the domain [U[p], U[n]] becomes [0, 1]. */
   readonly knots: Float32Array;
   readonly offset: Axes3<number>;

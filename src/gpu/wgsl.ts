@@ -38,7 +38,7 @@ export const SHADER_PARTS: Record<ShaderKind, readonly WgslPart[]> = {
   map: [WGSL_FILES.structs, WGSL_FILES.bspline, WGSL_FILES.map],
 };
 
-export interface AssembledWgsl {
+interface AssembledWgsl {
   readonly code: string;
   /** Maps a 1-based line of `code` to its file and 1-based line there. */
   locate(line: number): { file: string; line: number };
