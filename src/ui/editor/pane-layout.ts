@@ -8,7 +8,10 @@ import type { GpuEvaluator } from '../../gpu';
 import type { FrameModel } from '../compute/frame-model';
 import type { PointerInput } from '../interaction/pointer';
 import type { Palette } from '../render/palette';
+import { Canvas2DRenderer } from '../render/canvas2d';
+import type { Renderer } from '../render/pane-scene';
 import { DETECTING, RendererChoice, type RenderState } from '../render/renderer-choice';
+import { WebGpu2DRenderer } from '../render/webgpu2d';
 import { SceneBuilder } from '../render/scene-builder';
 import type { Store } from '../state/store';
 import { Pane } from '../view/pane';
@@ -45,7 +48,7 @@ export class PaneLayout {
   private fitBox: Box | null = null;
   private fitted = false;
   /** Which renderer draws the panes (WebGPU when the device allows, else Canvas2D). */
-  readonly renderers: RendererChoice;
+  readonly renderers: RendererChoice<Renderer, Pane>;
   renderState: RenderState = { active: 'canvas2d', reason: DETECTING };
 
   constructor(
@@ -56,7 +59,10 @@ export class PaneLayout {
     /** What each pane draws (heat textures, the warped picture). */
     readonly scenes: SceneBuilder,
   ) {
-    this.renderers = new RendererChoice(() => loop.schedule());
+    this.renderers = new RendererChoice<Renderer, Pane>(
+      { canvas2d: (c) => new Canvas2DRenderer(c), webgpu: (gpu, c) => WebGpu2DRenderer.create(gpu, c) },
+      () => loop.schedule(),
+    );
     this.left = this.makePane('left', true);
     plots.append(this.left.root);
   }

@@ -33,11 +33,22 @@ export interface NumberField extends Field<HTMLInputElement> {
  */
 export function numberField(
   label: string,
-  attrs: { min?: number; max?: number; integer?: boolean; step?: number; testid?: string; title?: string },
+  attrs: {
+    min?: number;
+    max?: number;
+    integer?: boolean;
+    step?: number;
+    testid?: string;
+    title?: string;
+    /** A message line shared with other fields (it needs an id); the field's own one by default. */
+    message?: HTMLElement;
+  },
   onCommit: (value: number, input: HTMLInputElement) => string | null | void,
 ): NumberField {
   const id = nextId('num');
-  const message = h('span', { id: `${id}-msg`, class: 'field-message', role: 'alert', hidden: true });
+  const own = attrs.message === undefined;
+  const message = attrs.message ?? h('span', { id: `${id}-msg`, class: 'field-message', role: 'alert', hidden: true });
+  if (!message.id) message.id = `${id}-msg`;
   const input = h('input', {
     id,
     type: 'text',
@@ -50,7 +61,11 @@ export function numberField(
   input.dataset.number = attrs.integer ? 'integer' : 'real';
   if (attrs.testid) input.dataset.testid = attrs.testid;
   const refuse = (text: string | null) => {
-    showMessage(message, text);
+    // A shared line is cleared only by the field that wrote it.
+    if (own || text !== null || message.dataset.owner === id) {
+      showMessage(message, text);
+      message.dataset.owner = text === null ? '' : id;
+    }
     if (text) input.setAttribute('aria-invalid', 'true');
     else input.removeAttribute('aria-invalid');
   };
@@ -91,7 +106,7 @@ export function numberField(
     }
   });
   // The message sits outside the <label>, so it is the field's description, not part of its name.
-  const row = h('div', { class: 'field' }, h('label', { class: 'field-label', for: id }, label), input, message);
+  const row = h('div', { class: 'field' }, h('label', { class: 'field-label', for: id }, label), input, own ? message : null);
   return { row, input, read };
 }
 

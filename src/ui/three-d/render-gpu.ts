@@ -3,8 +3,9 @@
  * the eye, and an optional wireframe (line list of the triangle edges) drawn over them. It shares the evaluator's
  * device; its shader (shaders/mesh3d.wgsl) is compiled through the device helper of src/gpu, so compilation
  * messages name the file's lines and are recorded with the compute shaders'. Its buffers grow on demand
- * (GrowableBuffer). A shader that does not compile, invalid pipelines, or a validation or out-of-memory error in a
- * frame call `onFailure` once, with the reason; the view then draws with Canvas2D and says why.
+ * (GrowableBuffer). A shader that does not compile or invalid pipelines reject `create`; a validation or
+ * out-of-memory error in a frame calls `onFailure` once, with the reason; the view then draws with Canvas2D (the
+ * renderer choice, render/renderer-choice.ts) and says why.
  */
 import { GrowableBuffer, WGSL_FILES, type GpuDevice } from '../../gpu';
 
@@ -45,14 +46,26 @@ export class GpuMeshRenderer {
   private edgeCount = 0;
   private failed = false;
 
-  /**
-   * Builds the pipelines at once (the view draws with them from its next frame); the shader's compilation and the
-   * pipelines' validity are checked meanwhile, and a failure is reported through onFailure.
-   */
-  constructor(
+  /** Called once when a frame fails on the GPU (set by the renderer choice). */
+  onFailure: ((reason: string) => void) | null = null;
+  /** Settles once the shader's compilation and the pipelines' validity are known (rejects with the reason). */
+  private readonly checked: Promise<void>;
+
+  /** Compiles the shader and builds the pipelines; rejects (with the WGSL messages) when that fails. */
+  static async create(gpu: GpuDevice, canvas: HTMLCanvasElement): Promise<GpuMeshRenderer> {
+    const r = new GpuMeshRenderer(gpu, canvas);
+    try {
+      await r.checked;
+    } catch (e) {
+      r.destroy();
+      throw e;
+    }
+    return r;
+  }
+
+  private constructor(
     gpu: GpuDevice,
     private readonly canvas: HTMLCanvasElement,
-    private readonly onFailure: (reason: string) => void,
   ) {
     const device = gpu.device;
     this.device = device;
@@ -83,12 +96,9 @@ export class GpuMeshRenderer {
     this.solid = make('triangle-list', 'fsSolid', 2);
     this.lines = make('line-list', 'fsLine', 0);
     const invalid = device.popErrorScope();
-    void Promise.all([checked, invalid]).then(
-      ([, err]) => {
-        if (err) this.fail(`the 3D render pipelines are invalid: ${err.message}`);
-      },
-      (e: unknown) => this.fail(e instanceof Error ? e.message : String(e)),
-    );
+    this.checked = Promise.all([checked, invalid]).then(([, err]) => {
+      if (err) throw new Error(`the 3D render pipelines are invalid: ${err.message}`);
+    });
     this.uniform = device.createBuffer({ label: 'ffd-3d-view', size: 96, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.bindGroup = device.createBindGroup({ label: 'ffd-3d-view', layout, entries: [{ binding: 0, resource: { buffer: this.uniform } }] });
     const max = device.limits.maxBufferSize;
@@ -155,7 +165,7 @@ export class GpuMeshRenderer {
   private fail(reason: string): void {
     if (this.failed) return;
     this.failed = true;
-    this.onFailure(reason);
+    this.onFailure?.(reason);
   }
 
   private encode(viewProj: Float32Array, eye: ArrayLike<number>, wireframe: boolean, widthPx: number, heightPx: number): void {

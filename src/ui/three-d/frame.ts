@@ -1,0 +1,154 @@
+/**
+ * The 3D mode's drawing: the canvas in the view (its renderer picked by the page's renderer choice: WebGPU with
+ * depth and lighting, else Canvas2D), the orbit camera, the lattice overlay, and at most one frame per animation
+ * frame. It keeps the control points' screen positions of the last frame (for picking and the handles).
+ */
+import { meshBounds } from '../../core';
+import type { AutoEvaluator } from '../../gpu';
+import { h } from '../dom';
+import { DETECTING, REBUILDING, RendererChoice, STARTING, type RenderState, type RenderTarget } from '../render/renderer-choice';
+import { eye, fitCamera, projectPoints, viewProjection, type OrbitCamera, type Viewport } from './camera';
+import type { Deformation } from './deformation';
+import { LatticeOverlay } from './overlay';
+import { CanvasMeshRenderer } from './render-canvas';
+import { GpuMeshRenderer } from './render-gpu';
+import type { Scene3D } from './scene3d';
+
+export type MeshRenderer = GpuMeshRenderer | CanvasMeshRenderer;
+
+export interface FrameHost {
+  evaluator(): AutoEvaluator | null;
+  presentation(): boolean;
+  wireframe(): boolean;
+  /** The evaluator changed since the last frame (map the mesh again with the new one). */
+  evaluatorChanged(): void;
+  /** After each frame (the status line). */
+  drawn(render: RenderState): void;
+}
+
+export class ThreeDFrame implements RenderTarget<MeshRenderer> {
+  readonly view: HTMLElement;
+  readonly overlay: LatticeOverlay;
+  camera: OrbitCamera;
+  renderer: MeshRenderer;
+  destroyed = false;
+  /** Screen positions (CSS px, flat xy) and depths (NDC z) of the control points in the last frame. */
+  screen = new Float64Array(0);
+  depth = new Float64Array(0);
+  renderState: RenderState = { active: 'canvas2d', reason: DETECTING };
+  private canvas: HTMLCanvasElement;
+  private readonly choice: RendererChoice<MeshRenderer, ThreeDFrame>;
+  private readonly resize: ResizeObserver;
+  private frameId = 0;
+  private lastEvaluator: AutoEvaluator | null;
+  private readonly settledWaiters: (() => void)[] = [];
+
+  constructor(
+    private readonly scene: Scene3D,
+    private readonly deformation: Deformation,
+    private readonly host: FrameHost,
+    label: string,
+  ) {
+    this.view = h('div', { class: 'ffd3d-view', tabindex: '0', 'aria-label': label });
+    this.view.dataset.testid = '3d-view';
+    this.canvas = meshCanvas();
+    this.view.append(this.canvas);
+    this.overlay = new LatticeOverlay(this.view);
+    this.renderer = new CanvasMeshRenderer(this.canvas);
+    this.choice = new RendererChoice<MeshRenderer, ThreeDFrame>(
+      { canvas2d: (c) => new CanvasMeshRenderer(c), webgpu: (gpu, c) => GpuMeshRenderer.create(gpu, c) },
+      () => this.request(),
+    );
+    this.camera = fitCamera(this.frameBounds());
+    this.lastEvaluator = host.evaluator();
+    this.resize = new ResizeObserver(() => this.request());
+    this.resize.observe(this.view);
+  }
+
+  /** The lattice's control points' bounds (what the camera fits). */
+  frameBounds(): Float64Array {
+    return meshBounds(this.scene.controlPoints());
+  }
+
+  /** Fits the camera to the lattice again, keeping its direction. */
+  refit(): void {
+    this.camera = fitCamera(this.frameBounds(), this.camera.yaw, this.camera.pitch);
+  }
+
+  viewport(): Viewport {
+    const r = this.view.getBoundingClientRect();
+    return { width: Math.max(1, r.width), height: Math.max(1, r.height) };
+  }
+
+  useRenderer(renderer: MeshRenderer, canvas: HTMLCanvasElement): void {
+    this.renderer.destroy();
+    canvas.dataset.testid = '3d-canvas';
+    this.canvas.replaceWith(canvas);
+    this.canvas = canvas;
+    this.renderer = renderer;
+    this.upload(true);
+  }
+
+  /** Uploads the deformed mesh to the renderer (`newMesh`: the triangles changed too). */
+  upload(newMesh: boolean): void {
+    const d = this.deformation;
+    if (newMesh) this.renderer.resetTopology();
+    this.renderer.setMesh(d.positions, d.normals, this.scene.mesh.indices);
+  }
+
+  request(): void {
+    if (!this.frameId && !this.destroyed) this.frameId = requestAnimationFrame(() => this.draw());
+  }
+
+  /** Resolves after a frame drawn with the mesh matching the lattice and the renderer settled. */
+  whenSettled(): Promise<void> {
+    return new Promise((res) => {
+      this.settledWaiters.push(res);
+      this.request();
+    });
+  }
+
+  destroy(): void {
+    this.destroyed = true;
+    if (this.frameId) cancelAnimationFrame(this.frameId);
+    this.resize.disconnect();
+    this.renderer.destroy();
+    this.overlay.destroy();
+  }
+
+  private draw(): void {
+    this.frameId = 0;
+    const ev = this.host.evaluator();
+    if (ev !== this.lastEvaluator) {
+      this.lastEvaluator = ev;
+      this.host.evaluatorChanged();
+    }
+    if (ev) this.choice.noGpuReason(ev.backend === 'webgpu' ? 'the GPU device is not usable' : `no WebGPU: ${ev.reason ?? 'not available'}`);
+    this.choice.ensure([this], ev?.backend === 'webgpu' ? ev.gpu : null);
+    this.renderState = this.choice.state([this]);
+    const vp = this.viewport();
+    const dpr = window.devicePixelRatio || 1;
+    const vpm = viewProjection(this.camera, vp);
+    this.renderer.draw(vpm as Float32Array, eye(this.camera), this.host.wireframe(), vp.width * dpr, vp.height * dpr, dpr);
+    const cps = this.scene.controlPoints();
+    const n = cps.length / 3;
+    if (this.screen.length !== 2 * n) {
+      this.screen = new Float64Array(2 * n);
+      this.depth = new Float64Array(n);
+    }
+    projectPoints(vpm, vp, cps, this.screen, this.depth);
+    this.overlay.draw(this.scene.lattice, cps, this.screen, this.depth, this.scene.selected, this.host.presentation(), vp.width, vp.height);
+    this.host.drawn(this.renderState);
+    this.deformation.settle();
+    const r = this.renderState;
+    const starting = r.active === 'canvas2d' && (r.reason === STARTING || r.reason === DETECTING || r.reason === REBUILDING);
+    if (this.deformation.settled && !starting) this.settledWaiters.splice(0).forEach((f) => f());
+    else if (this.settledWaiters.length) this.request();
+  }
+}
+
+function meshCanvas(): HTMLCanvasElement {
+  const c = h('canvas');
+  c.dataset.testid = '3d-canvas';
+  return c;
+}

@@ -1,0 +1,223 @@
+/**
+ * The 3D mode's side panel, built with the editor's form helpers (panels/form.ts): the model (built-in or a file),
+ * the lattice's shape, the tool, the selected point's coordinates and weight, the injectivity warnings, the exports
+ * and the status. It shows the view's state (sync*) and sends the user's intents back; it holds no state of its own.
+ */
+import { h } from '../dom';
+import { button, checkField, messageLine, numberField, section, selectField, showMessage, showValue, type NumberField } from '../panels/form';
+import type { Scene3D, Warnings } from './scene3d';
+import { BUILTIN_MODELS, type BuiltinModel } from './models';
+import type { LatticeShape } from './scene3d';
+
+/** The 3D lattice's size per axis and degree (checked when applied; the arrow keys step within them). */
+export const SIZE_RULE = { min: 2, max: 12 } as const;
+export const DEGREE_RULE = { min: 1, max: 5 } as const;
+
+export interface ThreeDIntents {
+  /** A built-in model was chosen. */
+  model(id: BuiltinModel): void;
+  /** A model file was chosen. */
+  file(f: File): void;
+  /** The lattice's shape fields changed (read them with panel.shape()); returns the refusal or null. */
+  shape(): string | null;
+  wireframe(on: boolean): void;
+  /** Coordinate c of the selected point was typed; returns a refusal or null. */
+  coordinate(c: number, value: number): string | null;
+  weight(value: number): string | null;
+  /** Escape in a coordinate field: back to the selected point's handle. */
+  leaveEntry(): void;
+  undo(): void;
+  redo(): void;
+  reset(): void;
+  /** An export of the panel's list (its id). */
+  download(id: string): void;
+}
+
+/** The panel's exports: [id, button text, test id]. */
+export const THREE_D_EXPORTS: readonly (readonly [string, string, string])[] = [
+  ['obj', 'OBJ', '3d-export-obj'],
+  ['stl', 'STL (binary)', '3d-export-stl'],
+  ['stl-ascii', 'STL (ASCII)', '3d-export-stl-ascii'],
+  ['scene', 'Lattice (scene JSON)', '3d-export-scene'],
+];
+
+const fmt = (x: number) => (Math.abs(x) < 5e-13 ? '0' : String(Number(x.toPrecision(6))));
+
+export class ThreeDPanel {
+  readonly root: HTMLElement;
+  readonly fileError = messageLine('3d-file-error');
+  private readonly modelSelect;
+  private readonly fileInput: HTMLInputElement;
+  private readonly note = h('p', { class: 'ffd3d-error' });
+  private readonly shapeError = messageLine('3d-shape-error');
+  private readonly sizes: NumberField[];
+  private readonly basis;
+  private readonly knots;
+  private readonly degree: NumberField;
+  private readonly toolPoints: HTMLInputElement;
+  private readonly wire;
+  private readonly selection = h('div');
+  private readonly coordError = messageLine('3d-coord-error');
+  readonly coords: NumberField[];
+  private readonly weight: NumberField;
+  private readonly undoBtn: HTMLButtonElement;
+  private readonly redoBtn: HTMLButtonElement;
+  private readonly warnBound = h('p', { class: 'ffd3d-warn' });
+  private readonly warnDet = h('p', { class: 'ffd3d-warn' });
+  private readonly status = h('p', { class: 'ffd3d-status' });
+
+  constructor(intents: ThreeDIntents) {
+    this.note.dataset.testid = '3d-note';
+    this.selection.dataset.testid = '3d-selection';
+    this.warnBound.dataset.testid = '3d-bound';
+    this.warnDet.dataset.testid = '3d-detj';
+    this.status.dataset.testid = '3d-status';
+    this.modelSelect = selectField('Model', BUILTIN_MODELS.map((m) => [m.id, m.label] as const), (v) => intents.model(v as BuiltinModel), '3d-model');
+    this.modelSelect.input.append(h('option', { value: 'file', disabled: true }, 'Your file'));
+    this.fileInput = h('input', { type: 'file', accept: '.obj,.stl', 'aria-label': 'Load an OBJ or STL file' });
+    this.fileInput.dataset.testid = '3d-file';
+    this.fileInput.addEventListener('change', () => {
+      const f = this.fileInput.files?.[0];
+      if (f) intents.file(f);
+      this.fileInput.value = '';
+    });
+    const shapeChanged = () => intents.shape();
+    this.sizes = [0, 1, 2].map((a) =>
+      numberField(`size along ${'uvw'[a]}`, { ...SIZE_RULE, integer: true, step: 1, testid: `3d-size-${'uvw'[a]}`, message: this.shapeError }, shapeChanged),
+    );
+    this.basis = selectField('basis', [['bspline', 'B-spline'], ['bernstein', 'Bernstein (Sederberg–Parry)'], ['nurbs', 'NURBS']], () => void shapeChanged(), '3d-basis');
+    this.knots = selectField('knots', [['clamped', 'clamped'], ['uniform', 'uniform (3D bound applies at degree 3)']], () => void shapeChanged(), '3d-knots');
+    this.degree = numberField('degree', { ...DEGREE_RULE, integer: true, step: 1, testid: '3d-degree', message: this.shapeError }, shapeChanged);
+    this.toolPoints = h('input', { type: 'radio', name: 'ffd3d-tool', value: 'points', checked: true });
+    this.toolPoints.dataset.testid = '3d-tool-points';
+    const toolDirect = h('input', { type: 'radio', name: 'ffd3d-tool', value: 'direct' });
+    toolDirect.dataset.testid = '3d-tool-direct';
+    this.wire = checkField('Wireframe', (on) => intents.wireframe(on), '3d-wireframe');
+    this.coords = [0, 1, 2].map((c) =>
+      numberField('xyz'[c], { testid: `3d-coord-${'xyz'[c]}`, message: this.coordError }, (v) => intents.coordinate(c, v)),
+    );
+    this.weight = numberField('weight', { min: 0.01, max: 100, step: 0.1, testid: '3d-weight', message: this.coordError }, (v) => intents.weight(v));
+    for (const f of [...this.coords, this.weight])
+      f.input.addEventListener('keydown', (e) => {
+        if (e.key !== 'Escape') return;
+        e.preventDefault();
+        intents.leaveEntry();
+      });
+    this.undoBtn = button('Undo', () => intents.undo(), { testid: '3d-undo' });
+    this.redoBtn = button('Redo', () => intents.redo(), { testid: '3d-redo' });
+    const row = (...c: (Node | string)[]) => h('div', { class: 'ffd3d-row' }, ...c);
+    this.root = h(
+      'aside',
+      { class: 'ffd3d-panel side', 'aria-label': '3D controls' },
+      section('Model', this.modelSelect.row, row(this.fileInput), this.fileError, this.note),
+      section('Lattice', row(...this.sizes.map((f) => f.row)), this.basis.row, this.knots.row, this.degree.row, this.shapeError),
+      section(
+        'Tool',
+        row(h('label', {}, this.toolPoints, 'Control points'), h('label', {}, toolDirect, 'Direct (grab the surface)')),
+        this.wire.row,
+      ),
+      section(
+        'Selection',
+        this.selection,
+        row(...this.coords.map((f) => f.row)),
+        this.weight.row,
+        this.coordError,
+        row(this.undoBtn, this.redoBtn, button('Reset lattice', () => intents.reset(), { testid: '3d-reset' })),
+      ),
+      section('Injectivity', this.warnBound, this.warnDet),
+      section('Export', row(...THREE_D_EXPORTS.map(([id, text, testid]) => button(text, () => intents.download(id), { testid })))),
+      this.status,
+    );
+  }
+
+  /** Whether the control-point tool (not Direct) is chosen. */
+  get pointsTool(): boolean {
+    return this.toolPoints.checked;
+  }
+
+  /** The shape the fields say, or a RangeError naming the field, its rule and its text. */
+  shape(current: LatticeShape): LatticeShape {
+    const basis = this.basis.input.value as LatticeShape['basis'];
+    const read = (f: NumberField) => {
+      const v = f.read();
+      if (v === null) throw new RangeError(this.shapeError.textContent ?? 'refused');
+      return v;
+    };
+    const size = this.sizes.map(read) as [number, number, number];
+    const degree = basis === 'bernstein' ? current.degree : read(this.degree);
+    return { size, basis, knots: this.knots.input.value === 'uniform' ? 'uniform' : 'clamped', degree };
+  }
+
+  /** A refusal of the shape by the lattice itself (null clears it). */
+  shapeRefused(text: string | null): void {
+    showMessage(this.shapeError, text);
+  }
+
+  coordRefused(text: string | null): void {
+    showMessage(this.coordError, text);
+  }
+
+  /** Moves the focus to the first coordinate field (Enter on a point). */
+  focusEntry(): void {
+    const input = this.coords[0].input;
+    input.focus();
+    input.select();
+  }
+
+  sync(model: BuiltinModel | 'file', shape: LatticeShape, wireframe: boolean, note: string): void {
+    this.modelSelect.input.value = model;
+    this.sizes.forEach((f, a) => showValue(f.input, String(shape.size[a])));
+    this.basis.input.value = shape.basis;
+    showValue(this.degree.input, String(shape.degree));
+    this.degree.input.disabled = shape.basis === 'bernstein';
+    this.knots.input.value = shape.knots;
+    this.knots.input.disabled = shape.basis === 'bernstein';
+    this.wire.input.checked = wireframe;
+    this.note.textContent = note;
+  }
+
+  syncSelection(scene: Scene3D, indexText: (i: number) => string): void {
+    const s = scene.selected;
+    this.undoBtn.disabled = !scene.canUndo;
+    this.redoBtn.disabled = !scene.canRedo;
+    this.selection.textContent =
+      s.length === 0
+        ? 'No point selected (click a handle; shift-click adds)'
+        : s.length === 1
+          ? `Point [${indexText(s[0])}]`
+          : `${s.length} points selected (moved together)`;
+    const one = s.length === 1;
+    const owner = one ? String(s[0]) : '';
+    this.coords.forEach((f, c) => {
+      f.input.disabled = !one;
+      showValue(f.input, one ? fmt(scene.controlPoint(s[0])[c]) : '', owner);
+    });
+    const w = scene.lattice.weights;
+    this.weight.row.hidden = !w;
+    this.weight.input.disabled = !one;
+    showValue(this.weight.input, one && w ? fmt(w[s[0]]) : '', owner);
+  }
+
+  syncWarnings(warnings: Warnings): void {
+    const b = warnings.bound;
+    if (!b.applicable) {
+      this.warnBound.textContent = `Displacement bound: not applicable — ${b.reason}. Largest |ΔP|∞ = ${fmt(b.max)} spacing.`;
+      this.warnBound.className = 'ffd3d-warn';
+    } else {
+      this.warnBound.textContent = b.holds
+        ? `Largest |ΔP|∞ = ${fmt(b.max)} < ${fmt(b.bound!)} of the spacing (Choi–Lee): one-to-one.`
+        : `Warning: largest |ΔP|∞ = ${fmt(b.max)} ≥ ${fmt(b.bound!)} of the spacing (Choi–Lee bound): injectivity is not guaranteed.`;
+      this.warnBound.className = `ffd3d-warn ${b.holds ? 'ok' : 'bad'}`;
+    }
+    const d = warnings.detJ;
+    this.warnDet.textContent =
+      d.folded > 0
+        ? `Warning: det J ≤ 0 at ${d.folded} of ${d.samples} samples of the lattice volume (min ${fmt(d.min)}): the model folds.`
+        : `det J on the lattice volume: min ${fmt(d.min)}, max ${fmt(d.max)} (${d.samples} samples), no fold.`;
+    this.warnDet.className = `ffd3d-warn ${d.folded > 0 ? 'bad' : 'ok'}`;
+  }
+
+  setStatus(text: string): void {
+    if (this.status.textContent !== text) this.status.textContent = text;
+  }
+}
