@@ -1,7 +1,7 @@
-/** The frame model (src/ui/compute/frame-model.ts): what each pane shows, against the core evaluators directly. */
+/** The frame model (src/ui/editor/compute/frame-model.ts): what each pane shows, against the core evaluators directly. */
 import { describe, expect, it } from 'vitest';
 import { controlIndex, evaluateGrid, gridCounts } from '../../src/core';
-import { computeFrame, EXACT_DISPLACEMENT_POINTS, MAX_REFERENCE_POINTS, viewCounts, type GridOverride } from '../../src/ui/compute/frame-model';
+import { computeFrame, EXACT_DISPLACEMENT_POINTS, MAX_REFERENCE_POINTS, viewCounts, type GridOverride } from '../../src/ui/editor/compute/frame-model';
 import { presetById } from '../../src/ui/state/presets';
 import { Store } from '../../src/ui/state/store';
 import { MAX_GRID_AXIS } from '../../src/ui/state/view';

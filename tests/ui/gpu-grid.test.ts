@@ -1,11 +1,11 @@
 /**
- * The page's GPU grid source (src/ui/compute/gpu-grid.ts) against a fake evaluator whose evaluations resolve when
+ * The page's GPU grid source (src/ui/editor/compute/gpu-grid.ts) against a fake evaluator whose evaluations resolve when
  * the test says so: the in-flight flag, results keyed by the lattice state and grid size, the cached undeformed
  * grid, reset, input stamps and failures.
  */
 import { describe, expect, it } from 'vitest';
 import { createLattice, type Lattice, type OutputKind } from '../../src/core';
-import { GpuGrid, type GridEvaluator } from '../../src/ui/compute/gpu-grid';
+import { GpuGrid, type GridEvaluator } from '../../src/ui/editor/compute/gpu-grid';
 
 interface Call {
   readonly lattice: Lattice;

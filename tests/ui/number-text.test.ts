@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { checkRange, readNumberText, steppedValue } from '../../src/ui/panels/number-text';
+import { checkRange, readNumberText, steppedValue } from '../../src/ui/forms/number-text';
 
 describe('readNumberText', () => {
   it.each([

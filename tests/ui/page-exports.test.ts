@@ -1,13 +1,13 @@
 /**
- * The page's export files (src/ui/export/page-exports.ts) and the table the page shows (panels/table-panel.ts):
+ * The page's export files (src/ui/editor/export/page-exports.ts) and the table the page shows (panels/table-panel.ts):
  * f64 numbers equal to the core evaluators even when the frame came from the GPU, the thesis's table cells, and
  * file names made safe.
  */
 import { describe, expect, it } from 'vitest';
 import { evaluateGrid, parseGridCsv } from '../../src/core';
-import { computeFrame, viewCounts } from '../../src/ui/compute/frame-model';
-import { figureFile, fileStem, tableFile } from '../../src/ui/export/page-exports';
-import { shownCells, shownTable } from '../../src/ui/panels/table-panel';
+import { computeFrame, viewCounts } from '../../src/ui/editor/compute/frame-model';
+import { figureFile, fileStem, tableFile } from '../../src/ui/editor/export/page-exports';
+import { shownCells, shownTable } from '../../src/ui/editor/panels/table-panel';
 import { presetById } from '../../src/ui/state/presets';
 import { Store } from '../../src/ui/state/store';
 

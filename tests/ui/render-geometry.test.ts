@@ -1,11 +1,11 @@
 /**
- * The geometry both 2D renderers draw (src/ui/render/geometry.ts): the stroked grid segments are exactly the
+ * The geometry both 2D renderers draw (src/ui/editor/render/geometry.ts): the stroked grid segments are exactly the
  * polylines of the strided rows and columns, the heat mesh carries the texture coordinates heat-texture.ts
  * promises, arrows point from the undeformed to the deformed sample with the head at the tip.
  */
 import { describe, expect, it } from 'vitest';
-import { displacementArrows, dotIndices, dotShape, gridSegments, heatMesh, pictureTex } from '../../src/ui/render/geometry';
-import { strideIndices } from '../../src/ui/render/pane-scene';
+import { displacementArrows, dotIndices, dotShape, gridSegments, heatMesh, pictureTex } from '../../src/ui/editor/render/geometry';
+import { strideIndices } from '../../src/ui/editor/render/pane-scene';
 
 describe('gridSegments', () => {
   it('joins neighbours along every u-line and v-line of a small grid', () => {

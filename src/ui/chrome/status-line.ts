@@ -3,7 +3,7 @@
  * reason when it is the Canvas2D fallback), the frame time and the grid.
  */
 import { h } from '../dom';
-import type { RenderState } from '../render/renderer-choice';
+import type { RenderState } from '../renderer-choice';
 
 export interface BackendState {
   readonly active: 'webgpu' | 'cpu';

@@ -3,7 +3,7 @@ import { h } from '../dom';
 import { PRESETS } from '../state/presets';
 import { MODES, type Mode } from '../state/view';
 import type { Store } from '../state/store';
-import { button } from '../panels/form';
+import { button } from '../forms/form';
 
 export interface ToolbarActions {
   setMode(m: Mode): void;

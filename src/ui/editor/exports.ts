@@ -3,9 +3,9 @@
  * pane as files (export/page-exports.ts makes them with the CLI's functions), or a message saying why there is none.
  */
 import { download, errorText } from '../dom';
-import { figureFile, tableFile, type ExportFile, type FigureKind, type TableKind } from '../export/page-exports';
-import type { TableData } from '../export/table-text';
-import type { FrameModel } from '../compute/frame-model';
+import { figureFile, tableFile, type ExportFile, type FigureKind, type TableKind } from './export/page-exports';
+import type { TableData } from './export/table-text';
+import type { FrameModel } from './compute/frame-model';
 import type { Store } from '../state/store';
 
 export interface ExportsHost {

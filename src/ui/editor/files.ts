@@ -5,10 +5,10 @@
  */
 import { FfdError, MAX_SCENE_BYTES, parseScene, serializeScene } from '../../core';
 import { download, errorText, h } from '../dom';
-import { fileStem } from '../export/page-exports';
-import { messageLine, showMessage } from '../panels/form';
+import { fileStem } from './export/page-exports';
+import { messageLine, showMessage } from '../forms/form';
 import type { Store } from '../state/store';
-import type { MeshTexture } from '../render/textured-mesh';
+import type { MeshTexture } from './render/textured-mesh';
 
 export interface FilesHost {
   /** A transient message in the status line. */

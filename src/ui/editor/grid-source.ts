@@ -5,12 +5,12 @@
  */
 import { cloneLattice, type Lattice } from '../../core';
 import type { AutoEvaluator } from '../../gpu';
-import { computeFrame, viewCounts, type FrameModel, type GridOverride } from '../compute/frame-model';
-import { GpuGrid } from '../compute/gpu-grid';
+import { computeFrame, viewCounts, type FrameModel, type GridOverride } from './compute/frame-model';
+import { GpuGrid } from './compute/gpu-grid';
 import { errorText } from '../dom';
 import type { Store } from '../state/store';
 import { COMPARE_DENSITY_MAX } from '../state/view';
-import { GPU_MIN_POINTS } from './backend';
+import { GPU_MIN_POINTS } from '../backend';
 
 export interface GridSourceHost {
   /** The evaluator of the backend now (null: CPU only). */

@@ -1,18 +1,18 @@
 /**
- * The editor's side of pointer and keyboard input (interaction/host.ts): the panes and their handles, focus and
+ * The editor's side of pointer and keyboard input (input/host.ts): the panes and their handles, focus and
  * spoken descriptions of control and surface points, the keys on the primary pane's points, and the surface
  * handles' world positions, computed once per frame.
  */
 import { controlMultiIndex, type Lattice } from '../../core';
 import type { Announcer } from '../a11y/announcer';
-import { controlPosition } from '../edit/control-ops';
-import { handlePosition, type DirectDrag } from '../edit/direct-ops';
-import type { InteractionHost } from '../interaction/host';
-import { KeyboardInput } from '../interaction/keyboard';
-import { PointerInput } from '../interaction/pointer';
-import { controlPointLabel, surfaceHandleLabel } from '../overlay/labels';
+import { controlPosition } from './edit/control-ops';
+import { handlePosition, type DirectDrag } from './edit/direct-ops';
+import type { InteractionHost } from './input/host';
+import { KeyboardInput } from './input/keyboard';
+import { PointerInput } from './input/pointer';
+import { controlPointLabel, surfaceHandleLabel } from '../a11y/labels';
 import type { Store } from '../state/store';
-import type { Pane } from '../view/pane';
+import type { Pane } from './view/pane';
 import type { GridSource } from './grid-source';
 import type { PaneLayout } from './pane-layout';
 

@@ -5,17 +5,17 @@
  */
 import { deformedControlPoints } from '../../core';
 import type { GpuEvaluator } from '../../gpu';
-import type { FrameModel } from '../compute/frame-model';
-import type { PointerInput } from '../interaction/pointer';
-import type { Palette } from '../render/palette';
-import { Canvas2DRenderer } from '../render/canvas2d';
-import type { Renderer } from '../render/pane-scene';
-import { DETECTING, RendererChoice, type RenderState } from '../render/renderer-choice';
-import { WebGpu2DRenderer } from '../render/webgpu2d';
-import { SceneBuilder } from '../render/scene-builder';
+import type { FrameModel } from './compute/frame-model';
+import type { PointerInput } from './input/pointer';
+import type { Palette } from './render/palette';
+import { Canvas2DRenderer } from './render/canvas2d';
+import type { Renderer } from './render/pane-scene';
+import { DETECTING, RendererChoice, type RenderState } from '../renderer-choice';
+import { WebGpu2DRenderer } from './render/webgpu2d';
+import { SceneBuilder } from './render/scene-builder';
 import type { Store } from '../state/store';
-import { Pane } from '../view/pane';
-import { boundsOf, padBox, unionBox, type Box, type Margins } from '../view/viewport';
+import { Pane } from './view/pane';
+import { boundsOf, padBox, unionBox, type Box, type Margins } from './view/viewport';
 
 /** Drawn radius of a control point, CSS px (presentation mode: larger). */
 const POINT_RADIUS = { normal: 6, presentation: 9 } as const;

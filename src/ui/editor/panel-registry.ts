@@ -2,14 +2,14 @@
  * The editor's panels as data: each entry says where the panel goes, in which modes it is shown (and updated), and
  * whether presentation mode folds it away. Adding a panel is adding one entry here.
  */
-import { ComparePanel } from '../panels/compare-panel';
-import { DirectPanel } from '../panels/direct-panel';
-import { FilePanel } from '../panels/file-panel';
-import { LatticePanel } from '../panels/lattice-panel';
-import { LayersPanel } from '../panels/layers-panel';
-import type { Panel } from '../panels/panel';
-import { PointPanel } from '../panels/point-panel';
-import { TablePanel } from '../panels/table-panel';
+import { ComparePanel } from './panels/compare-panel';
+import { DirectPanel } from './panels/direct-panel';
+import { FilePanel } from './panels/file-panel';
+import { LatticePanel } from './panels/lattice-panel';
+import { LayersPanel } from './panels/layers-panel';
+import type { Panel } from './panels/panel';
+import { PointPanel } from './panels/point-panel';
+import { TablePanel } from './panels/table-panel';
 import type { Mode } from '../state/view';
 import type { Store } from '../state/store';
 import type { EditorExports } from './exports';

@@ -3,7 +3,7 @@
  * file, a link). Loading a preset, and the caption under the plot that says what the scene is.
  */
 import { sceneToObject, type Lattice } from '../../core';
-import type { FrameModel } from '../compute/frame-model';
+import type { FrameModel } from './compute/frame-model';
 import { presetById, PRESETS, type Preset } from '../state/presets';
 import type { Change, Store } from '../state/store';
 

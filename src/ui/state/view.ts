@@ -3,7 +3,7 @@
  * direct-manipulation handles). It travels in the URL with the scene, so a shared link reproduces the exact page.
  */
 import { FfdError, METHODS, type Method } from '../../core';
-import { SCHEME_IDS, type SchemeId } from '../compute/schemes';
+import { SCHEME_IDS, type SchemeId } from '../editor/compute/schemes';
 
 export type Mode = 'compare' | 'lattice' | 'direct';
 export const MODES: readonly Mode[] = ['compare', 'lattice', 'direct'];

@@ -6,7 +6,7 @@
 import { meshBounds } from '../../core';
 import type { AutoEvaluator } from '../../gpu';
 import { h } from '../dom';
-import { DETECTING, REBUILDING, RendererChoice, STARTING, type RenderState, type RenderTarget } from '../render/renderer-choice';
+import { DETECTING, REBUILDING, RendererChoice, STARTING, type RenderState, type RenderTarget } from '../renderer-choice';
 import { eye, fitCamera, projectPoints, viewProjection, type OrbitCamera, type Viewport } from './camera';
 import type { Deformation } from './deformation';
 import { LatticeOverlay } from './overlay';

@@ -5,7 +5,7 @@
  * Escape leaves the point; Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo. One drag is one undo step.
  */
 import { controlMultiIndex } from '../../core';
-import { controlPointLabel3d } from '../overlay/labels';
+import { controlPointLabel3d } from '../a11y/labels';
 import { orbit, pan, screenRay, viewDirection, zoom, type OrbitCamera, type Ray } from './camera';
 import { dragDelta, type Axis } from './drag';
 import type { Deformation } from './deformation';

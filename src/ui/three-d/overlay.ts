@@ -9,7 +9,7 @@
  * input; the focused one's dot is drawn with a focus ring.
  */
 import { controlMultiIndex, type Lattice } from '../../core';
-import { controlPointLabel3d } from '../overlay/labels';
+import { controlPointLabel3d } from '../a11y/labels';
 
 const SVG = 'http://www.w3.org/2000/svg';
 

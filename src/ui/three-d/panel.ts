@@ -1,10 +1,10 @@
 /**
- * The 3D mode's side panel, built with the editor's form helpers (panels/form.ts): the model (built-in or a file),
+ * The 3D mode's side panel, built with the page's form helpers (forms/form.ts): the model (built-in or a file),
  * the lattice's shape, the tool, the selected point's coordinates and weight, the injectivity warnings, the exports
  * and the status. It shows the view's state (sync*) and sends the user's intents back; it holds no state of its own.
  */
 import { h } from '../dom';
-import { button, checkField, messageLine, numberField, section, selectField, showMessage, showValue, type NumberField } from '../panels/form';
+import { button, checkField, messageLine, numberField, section, selectField, showMessage, showValue, type NumberField } from '../forms/form';
 import type { Scene3D, Warnings } from './scene3d';
 import { BUILTIN_MODELS, type BuiltinModel } from './models';
 import type { LatticeShape } from './scene3d';

@@ -5,7 +5,7 @@
  * messages name the file's lines and are recorded with the compute shaders'. Its buffers grow on demand
  * (GrowableBuffer). A shader that does not compile or invalid pipelines reject `create`; a validation or
  * out-of-memory error in a frame calls `onFailure` once, with the reason; the view then draws with Canvas2D (the
- * renderer choice, render/renderer-choice.ts) and says why.
+ * renderer choice, ui/renderer-choice.ts) and says why.
  */
 import { GrowableBuffer, WGSL_FILES, type GpuDevice } from '../../gpu';
 

@@ -1,0 +1,167 @@
+/**
+ * Everything one frame shows, computed from the store: the surface grid of each pane (deformed, undeformed,
+ * displacement), the difference between Compare mode's two schemes, and the fold field. Undeformed grids depend
+ * only on the lattice's structure and are cached per lattice object.
+ */
+import { evaluateGrid, FfdError, gridCounts, isBezierLattice, type Lattice, type Method } from '../../../core';
+import type { Store } from '../../state/store';
+import { MAX_GRID_AXIS, MAX_GRID_TOTAL } from '../../state/view';
+import { foldField, type FoldField } from './folds';
+import { schemeById, type Scheme } from './schemes';
+import { differenceStats, magnitudes, type DifferenceStats } from './stats';
+
+export interface SideResult {
+  readonly key: string;
+  readonly label: string;
+  readonly detail: string;
+  readonly method: Method;
+  /** The lattice this side evaluates (Compare mode may re-read the scene's control points with another basis). */
+  readonly lattice: Lattice | null;
+  /** Deformed samples: f64 from the CPU evaluators, f32 from the GPU. */
+  readonly surface: Float64Array | Float32Array | null;
+  readonly ghost: Float64Array | Float32Array | null;
+  readonly displacement: Float64Array | Float32Array | null;
+  /** Why this side shows no surface (an FfdError message), else null. */
+  readonly error: string | null;
+  /** Wall time of the deformed-grid evaluation, ms. */
+  readonly evalMs: number;
+}
+
+export interface FrameModel {
+  readonly counts: number[];
+  readonly sides: SideResult[];
+  /** Compare mode: |left − right| per sample. Lattice/Direct: |method − de Boor| when the difference layer is on. */
+  readonly difference: DifferenceStats | null;
+  readonly differenceNote: string | null;
+  /** σ·det J of the primary side (analytic Jacobian, sampled), when asked for. */
+  readonly folds: FoldField | null;
+  /** The same per side (Compare mode draws det J in both panes). */
+  readonly sideFolds: (FoldField | null)[];
+  /** Total compute time, ms. */
+  readonly computeMs: number;
+}
+
+/** Largest grid for which the de Boor reference of the difference layer is computed in Lattice/Direct mode. */
+export const MAX_REFERENCE_POINTS = 200_000;
+
+/** Grids up to this many samples get their displacements evaluated directly (see evaluateSide). */
+export const EXACT_DISPLACEMENT_POINTS = 129 * 129;
+
+const ghostCache = new WeakMap<Lattice, Map<string, Float64Array>>();
+
+function ghostOf(lattice: Lattice, counts: number[], method: Method): Float64Array {
+  let m = ghostCache.get(lattice);
+  if (!m) ghostCache.set(lattice, (m = new Map()));
+  const key = `${counts.join('x')}`;
+  let g = m.get(key);
+  if (!g) {
+    // The undeformed map is the same whichever evaluator draws it; `fast` unless Bernstein is the only one asked.
+    g = evaluateGrid(lattice, counts, { method: method === 'bernstein' ? 'bernstein' : 'fast', output: 'undeformed' }) as Float64Array;
+    m.set(key, g);
+  }
+  return g;
+}
+
+/** The grid counts of the view's density on this lattice, refused above MAX_GRID_AXIS / MAX_GRID_TOTAL. */
+export function viewCounts(lattice: Lattice, density: number): number[] {
+  const counts = gridCounts(lattice, density);
+  for (let a = 0; a < counts.length; a++)
+    if (counts[a] > MAX_GRID_AXIS)
+      throw new FfdError('density', density, `gives ${counts[a]} samples along ${'uv'[a]}; at most ${MAX_GRID_AXIS} per axis are drawn`);
+  if (counts[0] * counts[1] > MAX_GRID_TOTAL)
+    throw new FfdError('density', density, `gives ${counts[0] * counts[1]} samples; at most ${MAX_GRID_TOTAL} are drawn`);
+  return counts;
+}
+
+function evaluateSide(key: string, label: string, detail: string, method: Method, make: () => Lattice, counts: number[]): SideResult {
+  let lattice: Lattice | null = null;
+  try {
+    lattice = make();
+    if (method === 'bernstein' && !isBezierLattice(lattice))
+      throw new FfdError(
+        'method',
+        'bernstein',
+        `needs a Bézier lattice (size = degree + 1 on every axis, clamped knots); this one is ${lattice.size.join('×')} of degree ${lattice.degree.join(',')}`,
+      );
+    const sideCounts = counts;
+    const ghost = ghostOf(lattice, sideCounts, method);
+    const t0 = performance.now();
+    const surface = evaluateGrid(lattice, sideCounts, { method }) as Float64Array;
+    const evalMs = performance.now() - t0;
+    // Up to table size, Σ N ΔP itself (the numbers `ffd eval --output displacements` prints, bit for bit); on
+    // larger grids, which only feed the drawing, deformed − undeformed (the same to ~1e-15) saves an evaluation.
+    let displacement: Float64Array | Float32Array;
+    if (sideCounts[0] * sideCounts[1] <= EXACT_DISPLACEMENT_POINTS)
+      displacement = evaluateGrid(lattice, sideCounts, { method, output: 'displacement' }) as Float64Array;
+    else {
+      displacement = new Float64Array(surface.length);
+      for (let i = 0; i < surface.length; i++) displacement[i] = surface[i] - ghost[i];
+    }
+    return { key, label, detail, method, lattice, surface, ghost, displacement, error: null, evalMs };
+  } catch (e) {
+    const error = e instanceof Error ? e.message : String(e);
+    return { key, label, detail, method, lattice, surface: null, ghost: null, displacement: null, error, evalMs: 0 };
+  }
+}
+
+const METHOD_LABEL: Record<Method, string> = { deboor: 'de Boor', bernstein: 'Bernstein', fast: 'separable', pointwise: 'pointwise' };
+
+/** A grid evaluated elsewhere (the GPU) for the primary side of Lattice/Direct mode. */
+export interface GridOverride {
+  readonly surface: Float32Array;
+  readonly ghost: Float32Array;
+  readonly displacement: Float32Array;
+  readonly evalMs: number;
+  readonly label: string;
+  readonly detail: string;
+}
+
+export function computeFrame(store: Store, counts: number[], wantFolds: boolean, override: GridOverride | null = null): FrameModel {
+  const t0 = performance.now();
+  const v = store.view;
+  const scene = store.lattice;
+  const sides: SideResult[] = [];
+  let difference: DifferenceStats | null = null;
+  let differenceNote: string | null = null;
+  if (v.mode === 'compare') {
+    for (const id of [v.compare.left, v.compare.right]) {
+      const sc: Scheme = schemeById(id);
+      sides.push(evaluateSide(id, sc.label, sc.detail, sc.method, () => sc.lattice(scene), counts));
+    }
+    const [a, b] = sides;
+    if (a.surface && b.surface) difference = differenceStats(a.surface, b.surface);
+    else differenceNote = 'one side has no surface';
+  } else {
+    if (override)
+      sides.push({
+        key: 'webgpu',
+        label: override.label,
+        detail: override.detail,
+        method: v.method,
+        lattice: scene,
+        surface: override.surface,
+        ghost: override.ghost,
+        displacement: override.displacement,
+        error: null,
+        evalMs: override.evalMs,
+      });
+    else sides.push(evaluateSide(v.method, METHOD_LABEL[v.method], '', v.method, () => scene, counts));
+    if (v.layers.heat === 'difference' && sides[0].surface) {
+      if (v.method === 'deboor') differenceNote = 'the evaluator is de Boor itself: pick another one to compare';
+      else if (counts[0] * counts[1] > MAX_REFERENCE_POINTS)
+        differenceNote = `the de Boor reference is computed up to ${MAX_REFERENCE_POINTS.toLocaleString('en')} samples (this grid has ${(counts[0] * counts[1]).toLocaleString('en')})`;
+      else difference = differenceStats(sides[0].surface, evaluateGrid(scene, counts, { method: 'deboor' }));
+    }
+  }
+  const sideFolds = sides.map((s) => (wantFolds && s.surface && s.lattice ? foldField(s.lattice, counts) : null));
+  return { counts, sides, difference, differenceNote, folds: sideFolds[0], sideFolds, computeMs: performance.now() - t0 };
+}
+
+/** |displacement| per sample of a side, and its maximum. Allocates. */
+export function displacementMagnitude(side: SideResult): { values: Float64Array; max: number } | null {
+  if (!side.displacement) return null;
+  const values = magnitudes(side.displacement);
+  let max = 0;
+  for (const x of values) if (x > max) max = x;
+  return { values, max };
+}

@@ -1,0 +1,92 @@
+/**
+ * The evaluation schemes Compare mode puts side by side (thesis FFD1: de Boor | Bernstein). A scheme is an
+ * evaluator applied either to the scene's lattice as it is, or to the same control points read with another basis
+ * (Bézier of degree size − 1, or the uniform cubic B-spline of Lee et al.), so both sides always show the same
+ * control lattice.
+ */
+import { createLattice, FfdError, type Lattice, type Method } from '../../../core';
+
+export type SchemeId = 'deboor' | 'bernstein' | 'fast' | 'pointwise' | 'bezier' | 'uniform-cubic';
+
+export interface Scheme {
+  readonly id: SchemeId;
+  /** Short name for the pane title and the selector. */
+  readonly label: string;
+  /** One line for the pane caption. */
+  readonly detail: string;
+  readonly method: Method;
+  /** The lattice this scheme evaluates (the scene's own, or the same control points with another basis). */
+  lattice(scene: Lattice): Lattice;
+}
+
+function sameLattice(scene: Lattice): Lattice {
+  return scene;
+}
+
+/** The control points of `scene` read with other basis options (same base points and displacements). */
+function reread(scene: Lattice, options: { basis: 'bernstein' | 'bspline'; degree?: number[]; knots: 'clamped' | 'uniform' }): Lattice {
+  if (scene.dim !== 2) throw new FfdError('scheme', 'dim', 'is 2D only');
+  if (scene.weights) throw new FfdError('basis', 'nurbs', 'must be polynomial to be read with another basis (the weights would be dropped)');
+  return createLattice({
+    size: scene.size,
+    basis: options.basis,
+    degree: options.degree,
+    knots: options.knots,
+    frame: { origin: scene.frame.origin, axes: [scene.frame.axes.subarray(0, 2), scene.frame.axes.subarray(2, 4)] },
+    points: scene.base,
+    displacements: scene.displacements,
+  });
+}
+
+export const SCHEMES: readonly Scheme[] = [
+  {
+    id: 'deboor',
+    label: 'de Boor',
+    detail: "de Boor's algorithm on every row, then on the column (thesis §2.1.2)",
+    method: 'deboor',
+    lattice: sameLattice,
+  },
+  {
+    id: 'bernstein',
+    label: 'Bernstein',
+    detail: 'precomputed Bernstein polynomials, every control point summed (thesis FFD1)',
+    method: 'bernstein',
+    lattice: sameLattice,
+  },
+  {
+    id: 'fast',
+    label: 'separable',
+    detail: 'basis values once per grid row and column, control rows collapsed once per sample row',
+    method: 'fast',
+    lattice: sameLattice,
+  },
+  {
+    id: 'pointwise',
+    label: 'pointwise',
+    detail: 'spans and basis values per point (NURBS Book A2.1 + A2.2)',
+    method: 'pointwise',
+    lattice: sameLattice,
+  },
+  {
+    id: 'bezier',
+    label: 'Bézier basis',
+    detail: 'the same control points as one Bézier patch of degree size − 1',
+    method: 'bernstein',
+    lattice: (l) => reread(l, { basis: 'bernstein', knots: 'clamped' }),
+  },
+  {
+    id: 'uniform-cubic',
+    label: 'uniform cubic B-spline',
+    detail: 'the same control points, uniform (unclamped) cubic knots as in Lee et al. (thesis §2.3.2)',
+    method: 'fast',
+    lattice: (l) => reread(l, { basis: 'bspline', degree: [3, 3], knots: 'uniform' }),
+  },
+];
+
+export const SCHEME_IDS: readonly SchemeId[] = SCHEMES.map((s) => s.id);
+
+export function schemeById(id: SchemeId): Scheme {
+  const s = SCHEMES.find((x) => x.id === id);
+  if (!s) throw new FfdError('scheme', id, `must be one of ${SCHEME_IDS.join(', ')}`);
+  return s;
+}

@@ -1,0 +1,102 @@
+/**
+ * Direct manipulation edits (FFD3): surface handles at fixed parameters (u, v), dragged or nudged; the lattice
+ * follows by the minimum-norm solution ΔP = B⁺ΔQ of src/core/manip (thesis eq. 3.14 for one point). The moved
+ * handles get ΔQ = the drag vector, pinned handles ΔQ = 0 (they stay), other handles are free and ride along.
+ */
+import { evaluatePoint, solveDirectManipulation, type Lattice, type ManipResult } from '../../../core';
+import type { Store } from '../../state/store';
+import type { DirectHandle } from '../../state/view';
+
+/** The thesis's bound on the surface point's displacement (FFD3 accepts ΔQ ∈ [−0.48, 0.48]², §3.3.3). */
+export const GUARD = 0.48;
+
+/** World length of one lattice step along axis a (the unit of the 0.48 guard). */
+export function spacing(l: Lattice, a: number): number {
+  const ax = l.frame.axes;
+  return Math.hypot(ax[a * 2], ax[a * 2 + 1]) / (l.size[a] - 1);
+}
+
+export interface DirectDrag {
+  /** Control displacements when the drag began (every step solves from here). */
+  readonly start: Float64Array;
+  /** Indices of the moving handles. */
+  readonly moving: number[];
+  readonly constraints: { at: [number, number]; moving: boolean }[];
+  /** Last applied ΔQ (after the guard) and whether the guard clipped it. */
+  delta: [number, number];
+  clipped: boolean;
+  /** The last solve (rank, residual, the 0.48 report on the control displacements). */
+  result: ManipResult | null;
+}
+
+export function handlePosition(l: Lattice, hd: DirectHandle): Float64Array {
+  return evaluatePoint(l, [hd.u, hd.v]);
+}
+
+/** Starts moving handles `moving` while the pinned ones stay. */
+export function beginDirectDrag(store: Store, moving: number[]): DirectDrag {
+  const moveSet = new Set(moving);
+  const constraints: DirectDrag['constraints'] = [];
+  store.view.direct.handles.forEach((hd, k) => {
+    if (moveSet.has(k)) constraints.push({ at: [hd.u, hd.v], moving: true });
+    else if (hd.pinned) constraints.push({ at: [hd.u, hd.v], moving: false });
+  });
+  return { start: Float64Array.from(store.lattice.displacements), moving, constraints, delta: [0, 0], clipped: false, result: null };
+}
+
+/** Applies the drag vector (world units), limited to ±0.48 lattice steps per axis when the guard is on. */
+export function applyDirectDrag(store: Store, drag: DirectDrag, dx: number, dy: number): void {
+  const l = store.lattice;
+  let cx = dx;
+  let cy = dy;
+  if (store.view.direct.guard) {
+    const gx = GUARD * spacing(l, 0);
+    const gy = GUARD * spacing(l, 1);
+    cx = Math.max(-gx, Math.min(gx, dx));
+    cy = Math.max(-gy, Math.min(gy, dy));
+  }
+  drag.clipped = cx !== dx || cy !== dy;
+  drag.delta = [cx, cy];
+  const from: Lattice = { ...l, displacements: drag.start };
+  const result = solveDirectManipulation(
+    from,
+    drag.constraints.map((c) => ({ at: c.at, by: c.moving ? [cx, cy] : [0, 0] })),
+    { limit: GUARD },
+  );
+  drag.result = result;
+  l.displacements.set(result.displacements);
+}
+
+/** One keyboard nudge (or typed move) of the selected handles: one undo step. */
+export function nudgeHandles(store: Store, moving: number[], dx: number, dy: number): DirectDrag | null {
+  if (moving.length === 0) return null;
+  let drag: DirectDrag | null = null;
+  store.edit(() => {
+    drag = beginDirectDrag(store, moving);
+    applyDirectDrag(store, drag, dx, dy);
+  });
+  return drag;
+}
+
+export function addHandle(store: Store, u: number, v: number): number {
+  const handles = [...store.view.direct.handles, { u, v, pinned: false }];
+  store.setHandles(handles);
+  return handles.length - 1;
+}
+
+export function removeHandles(store: Store, indices: number[]): void {
+  const drop = new Set(indices);
+  store.edit(() => {
+    store.setHandles(store.view.direct.handles.filter((_, k) => !drop.has(k)));
+    store.selectHandles([]);
+  }, ['view']);
+}
+
+export function togglePins(store: Store, indices: number[]): void {
+  if (indices.length === 0) return;
+  const set = new Set(indices);
+  const allPinned = indices.every((k) => store.view.direct.handles[k]?.pinned);
+  store.edit(() => {
+    store.setHandles(store.view.direct.handles.map((hd, k) => (set.has(k) ? { ...hd, pinned: !allPinned } : hd)));
+  }, ['view']);
+}
