@@ -7,8 +7,8 @@ import { createRequire } from 'node:module';
 export const SYSTEM_CHROMIUM = '/usr/bin/chromium';
 
 /**
- * Headless Chromium with WebGPU (compute and <canvas>) on SwiftShader, no GPU needed: the flag set measured in
- * shared/ENVIRONMENT.md. With only --enable-unsafe-webgpu, compute works but canvas rendering throws. Frozen:
+ * Headless Chromium with WebGPU (compute and <canvas>) on SwiftShader, no GPU needed: the flag set of
+ * docs/architecture.md#headless-chromium-and-webgpu. With only --enable-unsafe-webgpu, compute works but canvas rendering throws. Frozen:
  * pass a copy (`[...CHROMIUM_ARGS]`) where a mutable list is wanted.
  */
 export const CHROMIUM_ARGS = Object.freeze([

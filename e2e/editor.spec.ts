@@ -324,7 +324,7 @@ test('a bad scene file is refused with the field it fails on, and the scene is k
 test('export-latex and export-csv download the table of the thesis (table 3.1/3.2 preset)', async ({ page }) => {
   await page.getByTestId('presets').selectOption('table-3-1');
   await settle(page);
-  // Thesis table 3.1 with the tie cell (row 4, column 3) printed 0.08;0.05 for every method (SPEC §3).
+  // Thesis table 3.1 with the tie cell (row 4, column 3) printed 0.08;0.05 for every method (docs/thesis.md#the-tie-cell).
   const thesis = [
     '0;0 0;0 0;0 0;0 0;0 0;0 0;0',
     '0;0 0.11;0.07 0.14;0.09 0.12;0.08 0.07;0.05 0.02;0.01 0;0',

@@ -1,4 +1,4 @@
-/** The layering rule of STYLE.md: core ← gpu ← ui, core ← cli; only src/gpu imports WGSL. */
+/** The rules of docs/architecture.md: core ← gpu ← ui, core ← cli; only src/gpu imports WGSL; the shape of the code. */
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -43,5 +43,51 @@ describe('architecture', () => {
     for (const f of files(join(ROOT, 'src')))
       for (const spec of imports(f))
         if (spec.includes('.wgsl')) expect(relative(join(ROOT, 'src'), f).split(/[\\/]/)[0], relative(ROOT, f)).toBe('gpu');
+  });
+});
+
+describe('the shape of the code', () => {
+  it('no file under src/ is over 400 lines (one concept per file)', () => {
+    const long = files(join(ROOT, 'src'))
+      .map((f) => ({ f: relative(ROOT, f), n: readFileSync(f, 'utf8').split('\n').length }))
+      .filter((x) => x.n > 400);
+    expect(long).toEqual([]);
+  });
+
+  it('comments cite docs/ in this repository, never a file outside it', () => {
+    const dirs = ['src', 'tests', 'e2e'].map((d) => join(ROOT, d));
+    const all = (dir: string): string[] =>
+      readdirSync(dir).flatMap((name) => {
+        const p = join(dir, name);
+        return statSync(p).isDirectory() ? (name.endsWith('-snapshots') ? [] : all(p)) : /\.(ts|mjs|css|wgsl)$/.test(name) ? [p] : [];
+      });
+    // (Written in pieces so that this file does not match itself.)
+    const outside = new RegExp(['SPEC ' + '\u00a7', 'STYLE' + '\\.md', '\\.\\.' + '/shared', 'shared/' + '(ENVIRONMENT|SPEC|STYLE)'].join('|'));
+    for (const f of dirs.flatMap(all)) expect(readFileSync(f, 'utf8'), relative(ROOT, f)).not.toMatch(outside);
+  });
+
+  it('the page never reads its state back from <body>: body attributes are written from the store only', () => {
+    for (const f of files(join(ROOT, 'src/ui'))) {
+      const src = readFileSync(f, 'utf8');
+      expect(src, relative(ROOT, f)).not.toMatch(/document\.body\.(dataset\.\w+\s*(?:[!=]==?|\?\?|\)|;|,)|classList\.contains)/);
+      expect(src, relative(ROOT, f)).not.toMatch(/MutationObserver/);
+    }
+  });
+});
+
+describe('the docs match the folders', () => {
+  const dirs = (d: string): string[] => readdirSync(join(ROOT, d)).filter((n) => statSync(join(ROOT, d, n)).isDirectory());
+  it('docs/architecture.md names every folder of src/, src/core, src/ui and src/ui/editor', () => {
+    const doc = readFileSync(join(ROOT, 'docs/architecture.md'), 'utf8');
+    for (const d of dirs('src')) expect(doc, `src/${d}`).toContain(`\`src/${d}\``);
+    for (const parent of ['src/core', 'src/ui', 'src/ui/editor'])
+      for (const d of dirs(parent)) expect(doc, `${parent}/${d}`).toMatch(new RegExp(`\`${d}/\``));
+  });
+  it("the README's layout section names every folder of src/ and src/ui", () => {
+    const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
+    const layout = readme.slice(readme.indexOf('## Layout'));
+    expect(layout.length).toBeGreaterThan(100);
+    for (const d of dirs('src')) expect(layout, `src/${d}`).toContain(`src/${d}/`);
+    for (const d of dirs('src/ui')) expect(layout, `src/ui/${d}`).toMatch(new RegExp(`\\b${d}/`));
   });
 });

@@ -19,7 +19,7 @@ function ffd(args: string[], input?: string) {
 const tmp = mkdtempSync(join(tmpdir(), 'ffd-cli-'));
 
 describe('ffd eval', () => {
-  it('reproduces thesis table 3.1 (ties rounded half away from zero, see SPEC §3)', () => {
+  it('reproduces thesis table 3.1 (ties rounded half away from zero, docs/thesis.md#the-tie-cell)', () => {
     const r = ffd(['eval', '--move', '1,1=0.9,0.6', '--output', 'displacements', '--format', 'table']);
     expect(r.code).toBe(0);
     const rows = r.out.trim().split('\n').map((l) => l.split('\t'));

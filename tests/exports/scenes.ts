@@ -1,4 +1,4 @@
-/** Scenes the export tests share: the thesis's examples (SPEC §3) and a few awkward cases. */
+/** Scenes the export tests share: the thesis's examples (docs/thesis.md#figures-as-presets) and a few awkward cases. */
 import { controlIndex, createLattice, evaluateGrid, gridCounts, type Lattice, type Method } from '../../src/core';
 
 /** Moves control point (i, j[, k]) by d, adding up like `--move`. */

@@ -1,6 +1,6 @@
 /**
  * WebGPU in Node for the GPU tests: Dawn from the npm package `webgpu`, on SwiftShader's Vulkan driver when there
- * is no GPU (shared/ENVIRONMENT.md). Dawn needs a Vulkan loader (libvulkan.so.1). Debian's Chromium ships one
+ * is no GPU (docs/architecture.md#headless-chromium-and-webgpu). Dawn needs a Vulkan loader (libvulkan.so.1). Debian's Chromium ships one
  * beside its SwiftShader driver, outside the library path, and the library path cannot change inside a running
  * process; Dawn also looks beside its own binary, so when the system has no loader the binary is staged
  * (hard-linked, or copied) into node_modules/.cache/ffd-lab-dawn next to a link to Chromium's loader.

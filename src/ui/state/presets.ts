@@ -1,5 +1,5 @@
 /**
- * The thesis's figures, one click away (SPEC §3; thesis §3.3, §3.5). Each preset is a scene plus the view it is
+ * The thesis's figures, one click away (thesis §3.3, §3.5; docs/thesis.md#figures-as-presets). Each preset is a scene plus the view it is
  * shown in. Control point [i;j] and displacements are the thesis's; the figures themselves are missing from the
  * thesis text, so densities are the ones the text names (figs. 3.11/3.12: 4 and 8; table 3.1: 2) or the
  * program's range (FFD1: 1..10, FFD2: 1..4).

@@ -9,7 +9,7 @@ const unit = fc.double({ min: 0, max: 1, noNaN: true });
 const coord = fc.double({ min: -10, max: 10, noNaN: true }).map((x) => x + 0);
 const point2 = fc.tuple(coord, coord);
 
-/** Q(t) = Σ P_i F_i(t) for 2D points P0..P3 (SPEC §2, thesis eq. 2.1). */
+/** Q(t) = Σ P_i F_i(t) for 2D points P0..P3 (thesis eq. 2.1; docs/mathematics.md#classic-cubic-bases). */
 function ferguson(P: [number, number][], t: number): [number, number] {
   const F = fergusonBasis(t, new Float64Array(4));
   let x = 0;
@@ -22,7 +22,7 @@ function ferguson(P: [number, number][], t: number): [number, number] {
 }
 
 describe('Ferguson cubic (thesis eq. 2.1, corrected)', () => {
-  test('basis polynomials as in SPEC §2 at t = 0.5', () => {
+  test('basis polynomials as in docs/mathematics.md#classic-cubic-bases at t = 0.5', () => {
     const F = fergusonBasis(0.5, new Float64Array(4));
     expect(Array.from(F)).toEqual([0.125 - 0.25 - 0.5 + 1, 0.125 - 0.5 + 0.5, -0.375 + 1, 0.125 - 0.25]);
   });

@@ -229,7 +229,7 @@ describe('special cases', () => {
     );
 
   test.prop([bezierCase], { seed: SEED, numRuns: 200 })(
-    'clamped with n = p + 1 (knots 0^(p+1) 1^(p+1)) is the Bézier curve (SPEC §2, property 6)',
+    'clamped with n = p + 1 (knots 0^(p+1) 1^(p+1)) is the Bézier curve (docs/mathematics.md#bezier-lattices-as-b-splines)',
     ({ dim, p, t, points }) => {
       const curve = createBSplineCurve({ dim, degree: p, points });
       expect(Array.from(curve.knots)).toEqual([...new Array(p + 1).fill(0), ...new Array(p + 1).fill(1)]);

@@ -11,7 +11,7 @@ import {
 } from '../../../src/core';
 import { thesisDisplacements } from '../../exports/scenes';
 
-/** Thesis table 3.1 with the tie cells (3,4) and (4,3) printed 0.08 (SPEC §3), as "dx;dy" rows. */
+/** Thesis table 3.1 with the tie cells (3,4) and (4,3) printed 0.08 (docs/thesis.md#the-tie-cell), as "dx;dy" rows. */
 const TABLE_3_1 = [
   '0;0 0;0 0;0 0;0 0;0 0;0 0;0',
   '0;0 0.11;0.07 0.14;0.09 0.12;0.08 0.07;0.05 0.02;0.01 0;0',
