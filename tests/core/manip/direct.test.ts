@@ -69,22 +69,25 @@ describe('basisRow', () => {
   });
 });
 
+/** The random case of the property below: a lattice and k constraints drawn from the seed. */
+function randomCase(seed: number, k: number, useTo: boolean): { l: Lattice; cons: ManipConstraint[] } {
+  const l = randomLattice(seed);
+  return { l, cons: randomConstraints(l, mulberry32(seed ^ 0x9e3779b9), k, useTo) };
+}
+
+const landArbs = [seedArb, fc.integer({ min: 1, max: 4 }), fc.boolean()] as const;
+const LAND_RUNS = { seed: SEED + 1, numRuns: 150 };
+
 describe('solveDirectManipulation: the constrained points land where asked', () => {
-  let fullRank = 0;
-  let cases = 0;
-  test.prop([seedArb, fc.integer({ min: 1, max: 4 }), fc.boolean()], { seed: SEED + 1, numRuns: 150 })(
+  test.prop([...landArbs], LAND_RUNS)(
     'random lattices (all bases, 2D and 3D), random constraints, "by" and "to": |F_new(u_c) − target_c| ≤ 1e-10',
     (seed, k, useTo) => {
-      const l = randomLattice(seed);
-      const rand = mulberry32(seed ^ 0x9e3779b9);
-      const cons = randomConstraints(l, rand, k, useTo);
+      const { l, cons } = randomCase(seed, k, useTo);
       const before = cons.map((c) => pointAt(l, c.at));
       const targets = cons.map((c, i) => (c.to ? Float64Array.from(c.to) : before[i].map((x, a) => x + c.by![a])));
       const r = solveDirectManipulation(l, cons);
-      cases++;
       expect(r.rank).toBeLessThanOrEqual(Math.min(k, r.unknowns));
       if (r.rank < k) return; // dependent constraints (e.g. degree 1 on few spans): checked in the conflict tests
-      fullRank++;
       expect(r.exact).toBe(true);
       expect(r.conflicts).toEqual([]);
       const moved = cloneLattice(l);
@@ -97,8 +100,14 @@ describe('solveDirectManipulation: the constrained points land where asked', () 
     },
   );
   it('most random cases had full row rank (the property above was not vacuous)', () => {
-    expect(cases).toBe(150);
-    expect(fullRank).toBeGreaterThan(120);
+    // The same cases as the property (fc.sample draws them from the same seed).
+    const cases = fc.sample(fc.tuple(...landArbs), LAND_RUNS);
+    expect(cases.length).toBe(150);
+    const fullRank = cases.filter(([seed, k, useTo]) => {
+      const { l, cons } = randomCase(seed, k, useTo);
+      return solveDirectManipulation(l, cons).rank === k;
+    });
+    expect(fullRank.length).toBeGreaterThan(120);
   });
   it('3D NURBS with non-unit weights hits its targets exactly (weights fixed ⇒ the map is linear in P)', () => {
     const l = createLattice({

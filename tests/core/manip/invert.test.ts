@@ -13,9 +13,17 @@ function gentle(seed: number, dim: 2 | 3): Lattice {
   return l;
 }
 
+/** Where the sampled det J keeps one sign (with a margin), the preimage is unique: the parameters come back. */
+function clearlyUnfolded(l: Lattice): boolean {
+  const jac = sampleJacobian(l, { density: 4 });
+  return jac.foldedSamples === 0 && jac.min * jac.orientation > 1e-3 * Math.abs(jac.max);
+}
+
+const roundTripArbs = [seedArb, fc.constantFrom<2 | 3>(2, 3)] as const;
+const ROUND_TRIP_RUNS = { seed: SEED, numRuns: 120 };
+
 describe('invertPoint', () => {
-  let roundTrips = 0;
-  test.prop([seedArb, fc.constantFrom<2 | 3>(2, 3)], { seed: SEED, numRuns: 120 })(
+  test.prop([...roundTripArbs], ROUND_TRIP_RUNS)(
     'round trip (u, v[, w]) → X = F(u) → u on random unfolded lattices of every basis',
     (seed, dim) => {
       const l = gentle(seed, dim);
@@ -27,15 +35,15 @@ describe('invertPoint', () => {
       expect(r.status).toBe('converged');
       expect(r.distance).toBeLessThanOrEqual(1e-12 * extent(l));
       expect(Math.hypot(...Array.from(evaluatePoint(l, r.params), (x, c) => x - X[c]))).toBeLessThanOrEqual(1e-12 * extent(l));
-      // Unique preimage where the sampled det J keeps one sign: the parameters themselves come back.
-      const jac = sampleJacobian(l, { density: 4 });
-      if (jac.foldedSamples === 0 && jac.min * jac.orientation > 1e-3 * Math.abs(jac.max)) {
-        roundTrips++;
-        for (let a = 0; a < dim; a++) expect(Math.abs(r.params[a] - u[a])).toBeLessThan(1e-8);
-      }
+      if (clearlyUnfolded(l)) for (let a = 0; a < dim; a++) expect(Math.abs(r.params[a] - u[a])).toBeLessThan(1e-8);
     },
   );
-  it('most lattices above were unfolded, so parameters were compared', () => expect(roundTrips).toBeGreaterThan(90));
+  it('most lattices above were unfolded, so parameters were compared', () => {
+    // The same cases as the property (fc.sample draws them from the same seed).
+    const cases = fc.sample(fc.tuple(...roundTripArbs), ROUND_TRIP_RUNS);
+    expect(cases.length).toBe(120);
+    expect(cases.filter(([seed, dim]) => clearlyUnfolded(gentle(seed, dim))).length).toBeGreaterThan(90);
+  });
   it('exact at the corners of the domain and on a thesis lattice', () => {
     const l = createLattice({ size: [4, 4], basis: 'bernstein', displacements: Array.from({ length: 32 }, (_, i) => (i === 10 ? 0.9 : i === 11 ? 0.6 : 0)) });
     for (const u of [[0, 0], [1, 0], [0, 1], [1, 1], [0.37, 0.81]]) {
