@@ -22,7 +22,9 @@ export { type Svd, svd, svdReconstruct, EPS, MAX_SWEEPS } from './svd';
 export {
   type PenroseResiduals,
   pinv,
+  pinvOfSvd,
   rank,
+  rankOfSingularValues,
   defaultRankTol,
   pinvFullRowRank,
   pinvFullColRank,

@@ -4,7 +4,7 @@
  */
 import { FfdError } from '../errors';
 import { assertFinite, assertMatrix, matrix, maxAbs, multiply, shapeOf, sub, transpose, type Matrix } from './matrix';
-import { EPS, svd } from './svd';
+import { EPS, svd, type Svd } from './svd';
 
 /** Default rank tolerance max(m, n)·ε·σ₁ (as NumPy `pinv`/`matrix_rank` and MATLAB `rank`); 0 for the zero matrix. */
 export function defaultRankTol(rows: number, cols: number, sigma1: number): number {
@@ -16,6 +16,13 @@ function checkTol(tol: number | undefined): void {
     throw new FfdError('tol', tol, 'must be a finite non-negative number');
 }
 
+/** The number of singular values (descending) above tol. Allocates nothing. */
+export function rankOfSingularValues(S: Float64Array, tol: number): number {
+  let r = 0;
+  while (r < S.length && S[r] > tol) r++;
+  return r;
+}
+
 /**
  * A⁺ = V·diag(1/σ_i)·Uᵀ over the σ_i > tol (SVD). `tol` defaults to max(m, n)·ε·σ₁. The zero matrix gives the
  * zero n×m matrix. Entries are ±Infinity (never NaN) where 1/σ overflows, i.e. for σ below ~5.6e-309 above `tol`.
@@ -23,13 +30,17 @@ function checkTol(tol: number | undefined): void {
  */
 export function pinv(a: Matrix, tol?: number): Matrix {
   checkTol(tol);
-  const { U, S, V } = svd(a);
-  const m = a.rows;
-  const n = a.cols;
+  const dec = svd(a);
+  return pinvOfSvd(dec, a.rows, a.cols, tol ?? defaultRankTol(a.rows, a.cols, dec.S.length > 0 ? dec.S[0] : 0));
+}
+
+/**
+ * `pinv` from the SVD of an m×n matrix already at hand (`svd(A)`), with the rank tolerance given: for callers
+ * that also need the rank or the singular values, so the matrix is decomposed once. Allocates the n×m result.
+ */
+export function pinvOfSvd({ U, S, V }: Svd, m: number, n: number, tol: number): Matrix {
   const k = S.length;
-  const t = tol ?? defaultRankTol(m, n, k > 0 ? S[0] : 0);
-  let r = 0;
-  while (r < k && S[r] > t) r++;
+  const r = rankOfSingularValues(S, tol);
   const x = matrix(n, m);
   const xd = x.data;
   for (let l = 0; l < r; l++) {
@@ -51,10 +62,7 @@ export function pinv(a: Matrix, tol?: number): Matrix {
 export function rank(a: Matrix, tol?: number): number {
   checkTol(tol);
   const { S } = svd(a);
-  const t = tol ?? defaultRankTol(a.rows, a.cols, S.length > 0 ? S[0] : 0);
-  let r = 0;
-  while (r < S.length && S[r] > t) r++;
-  return r;
+  return rankOfSingularValues(S, tol ?? defaultRankTol(a.rows, a.cols, S.length > 0 ? S[0] : 0));
 }
 
 /**

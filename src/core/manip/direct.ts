@@ -16,7 +16,7 @@ import { evaluateAtParameters } from '../lattice/eval-pointwise';
 import { evaluationControl, knotParameter } from '../lattice/grid';
 import { AXIS_NAMES, controlCount, controlMultiIndex, type Lattice } from '../lattice/lattice';
 import { matrix, multiply } from '../linalg/matrix';
-import { defaultRankTol, pinv } from '../linalg/pinv';
+import { defaultRankTol, pinvOfSvd, rankOfSingularValues } from '../linalg/pinv';
 import { svd } from '../linalg/svd';
 import { latticeSpacing, maxDisplacement, type MaxDisplacement } from '../check/spacing';
 import { basisSupport, supportSize, validateParameters } from './basis-row';
@@ -221,11 +221,11 @@ export function solveDirectManipulation(
       if (j >= 0) B.data[c * n + j] += rowVal[c * S + e];
     }
   const Q = matrix(k, dim, dq.slice());
-  const { S: sv } = svd(B);
+  const dec = svd(B);
+  const sv = dec.S;
   const tol = tolOpt ?? defaultRankTol(k, n, sv.length > 0 ? sv[0] : 0);
-  let rank = 0;
-  while (rank < sv.length && sv[rank] > tol) rank++;
-  const X = multiply(pinv(B, tol), Q); // n × dim
+  const rank = rankOfSingularValues(sv, tol);
+  const X = multiply(pinvOfSvd(dec, k, n, tol), Q); // n × dim
 
   const delta = new Float64Array(N * dim);
   for (let j = 0; j < n; j++) for (let a = 0; a < dim; a++) delta[cols[j] * dim + a] = X.data[j * dim + a];

@@ -21,7 +21,9 @@ import {
   pinv,
   pinvFullColRank,
   pinvFullRowRank,
+  pinvOfSvd,
   rank,
+  rankOfSingularValues,
   solveMinNorm,
 } from '../../../src/core/linalg/pinv';
 import { svd } from '../../../src/core/linalg/svd';
@@ -185,6 +187,18 @@ describe('Penrose conditions (fixed seed)', () => {
     expect(maxAbsDiff(pinv(transpose(A)), transpose(X)) / s).toBeLessThanOrEqual(1e-11);
     if (r > 0) expect(maxAbsDiff(pinv(X), A) / maxAbs(A)).toBeLessThanOrEqual(1e-10);
   });
+});
+
+describe('pinv and rank from one SVD', () => {
+  test.prop([anyMatrix(8), fc.constantFrom(undefined, 1e-6, 0.5)], { seed: SEED, numRuns: 200 })(
+    'pinvOfSvd(svd(A)) and rankOfSingularValues are bit for bit pinv(A) and rank(A)',
+    (A, given) => {
+      const dec = svd(A);
+      const tol = given ?? defaultRankTol(A.rows, A.cols, dec.S.length > 0 ? dec.S[0] : 0);
+      expect(Array.from(pinvOfSvd(dec, A.rows, A.cols, tol).data)).toEqual(Array.from(pinv(A, given).data));
+      expect(rankOfSingularValues(dec.S, tol)).toBe(rank(A, given));
+    },
+  );
 });
 
 describe('full-rank formulas (eqs. 2.43, 2.44)', () => {
