@@ -5,8 +5,7 @@
  * table and the page says what its GPU numbers are worth.
  */
 import type { Page } from '@playwright/test';
-import { evaluateGrid, localToWorld, mapPoints, type Lattice, type LatticeOptions } from '../src/core';
-import { jacobianGridCpu } from '../src/gpu/jacobian-cpu';
+import { evaluateGrid, jacobianGrid, localToWorld, mapPoints, type Lattice, type LatticeOptions } from '../src/core';
 import { jacobianTolerance, POSITION_TOL } from '../tests/gpu/scales';
 import { extent, maxAbsDiff, mulberry32, randomLattice } from '../tests/util/random-lattice';
 import { expect, test } from './fixtures';
@@ -70,7 +69,7 @@ test('the page evaluates on the backend of its project and matches the f64 CPU r
       expect(maxAbsDiff(got, ref), `${output}, seed ${seed}`).toBeLessThan(POSITION_TOL * extent(l));
     }
     const jac = await page.evaluate(([sp, c]) => window.ffdBench.jacobian(sp, c), [s, counts] as const);
-    expect(maxAbsDiff(jac, jacobianGridCpu(l, counts)), `Jacobian, seed ${seed}`).toBeLessThan(jacobianTolerance(l, counts));
+    expect(maxAbsDiff(jac, jacobianGrid(l, counts, { respectTo: 'world', summation: 'separable' })), `Jacobian, seed ${seed}`).toBeLessThan(jacobianTolerance(l, counts));
 
     // Points well inside or well outside the frame (the border band is the Vitest suite's business).
     const rand = mulberry32(seed);

@@ -13,7 +13,7 @@ export * from './lattice/lattice';
 export * from './lattice/grid';
 export { axisBasisTable, type AxisBasisTable } from './lattice/basis-table';
 export { evaluateGrid, METHODS, type Method, type EvaluateOptions } from './lattice/evaluate';
-export { evaluateAtParameters } from './lattice/eval-pointwise';
+export { evaluateAtKnotParameters } from './lattice/eval-pointwise';
 export { assertBezierLattice } from './lattice/eval-bernstein';
 export * from './lattice/map';
 export * from './io/number-format';

@@ -2,9 +2,8 @@
  * The CPU backend with the GPU evaluator's interface: the core's f64 evaluators, results rounded to f32 like the
  * GPU's. It is what createEvaluator() returns without WebGPU, and what the GPU path falls back to.
  */
-import { evaluateGrid, mapPoints, validateCounts, type Lattice, type Method } from '../core';
+import { evaluateGrid, jacobianGrid, mapPoints, validateCounts, type Lattice, type Method } from '../core';
 import type { GridOptions, MapResult32 } from './gpu-evaluator';
-import { jacobianGridCpu } from './jacobian-cpu';
 
 /** The core's f64 evaluators behind the GPU evaluator's interface, f32 results. */
 export class CpuEvaluator {
@@ -28,10 +27,12 @@ export class CpuEvaluator {
     return out;
   }
 
-  /** Jacobian determinants (see jacobian-cpu.ts): one float per point. Allocates the result. */
+  /** det ∂X/∂x per point in the GPU pass's separable order (the core's jacobianGrid): one float per point. Allocates the result. */
   async jacobianGrid(lattice: Lattice, counts: readonly number[]): Promise<Float32Array> {
     validateCounts(lattice, counts);
-    return jacobianGridCpu(lattice, counts, new Float32Array(counts.reduce((a, b) => a * b, 1))) as Float32Array;
+    const out = new Float32Array(counts.reduce((a, b) => a * b, 1));
+    jacobianGrid(lattice, counts, { respectTo: 'world', summation: 'separable', out });
+    return out;
   }
 
   /** The core's mapPoints (inside tolerance 1e-12), rounded to f32. Allocates the result. */

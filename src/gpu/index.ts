@@ -27,6 +27,5 @@ export {
   type GpuMessageKind,
   type GpuState,
 } from './device';
-export { jacobianGridCpu } from './jacobian-cpu';
 export { GRID_PARAMS, MAP_PARAMS, writeStruct, type StructLayout } from './layout';
 export { assembleWgsl, formatCompilationMessages, WGSL_FILES, SHADER_PARTS, type WgslPart } from './wgsl';

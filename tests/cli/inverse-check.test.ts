@@ -4,7 +4,7 @@ import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { bernstein, CHOI_LEE_3D_BOUND, evaluatePoint, parseScene } from '../../src/core';
+import { bernstein, CHOI_LEE_3D_BOUND, evaluateAtNormalised, parseScene } from '../../src/core';
 
 const ROOT = resolve(__dirname, '../..');
 function ffd(args: string[]) {
@@ -30,7 +30,7 @@ describe('ffd inverse', SLOW, () => {
     const b12 = bernstein(3, 1, 0.3) * bernstein(3, 2, 0.6);
     expect(lattice.displacements[(1 * 4 + 2) * 2]).toBeCloseTo((b12 * 0.2) / s, 14);
     expect(lattice.displacements[(1 * 4 + 2) * 2 + 1]).toBeCloseTo((b12 * -0.1) / s, 14);
-    const p = evaluatePoint(lattice, [0.3, 0.6]);
+    const p = evaluateAtNormalised(lattice, [0.3, 0.6]);
     expect(p[0]).toBeCloseTo(0.9 + 0.2, 12);
     expect(p[1]).toBeCloseTo(1.8 - 0.1, 12);
     expect(r.err).toMatch(/1 constraint, 16 free control points in reach \(0 pinned\), rank 1/);
@@ -44,11 +44,11 @@ describe('ffd inverse', SLOW, () => {
     expect(r.err).toMatch(/2 constraints, .* \(18 pinned\), rank 2/);
     const file = join(tmp, 'moved.json');
     writeFileSync(file, r.out);
-    const target = evaluatePoint(lattice, [0.4, 0.5]);
+    const target = evaluateAtNormalised(lattice, [0.4, 0.5]);
     const r2 = ffd(['inverse', '--scene', file, '--point', `${target[0]},${target[1]}`, '--to', `${target[0] + 0.05},${target[1]}`]);
     expect(r2.code).toBe(0);
     const moved = parseScene(r2.out).lattice;
-    const p = evaluatePoint(moved, [0.4, 0.5]);
+    const p = evaluateAtNormalised(moved, [0.4, 0.5]);
     expect(p[0]).toBeCloseTo(target[0] + 0.05, 10);
     expect(p[1]).toBeCloseTo(target[1], 10);
     expect(r2.err).toMatch(/--point .*parameters \(0\.4, 0\.5\)/);
@@ -60,7 +60,7 @@ describe('ffd inverse', SLOW, () => {
     expect(r.code).toBe(0);
     const scene = parseScene(r.out);
     expect(scene.name).toBe('thesis fig. 3.8');
-    expect(evaluatePoint(scene.lattice, [0.5, 0.5])[0]).toBeCloseTo(1.5 + 0.1, 12);
+    expect(evaluateAtNormalised(scene.lattice, [0.5, 0.5])[0]).toBeCloseTo(1.5 + 0.1, 12);
     const unnamed = ffd(['inverse', '--at', '0.5,0.5', '--by', '0.1,0']);
     expect(parseScene(unnamed.out).name).toBeUndefined();
   });

@@ -9,7 +9,8 @@ import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import {
   createLattice,
   evaluateGrid,
-  evaluatePoint,
+  evaluateAtNormalised,
+  jacobianGrid,
   localToWorld,
   mapPoints,
   worldToLocal,
@@ -17,7 +18,7 @@ import {
   type Lattice,
   type OutputKind,
 } from '../../src/core';
-import { createGpuEvaluator, GpuEvaluator, jacobianGridCpu } from '../../src/gpu';
+import { createGpuEvaluator, GpuEvaluator } from '../../src/gpu';
 import { extent, maxAbsDiff, mulberry32, randomKnots, randomLattice } from '../util/random-lattice';
 import { nodeGpu } from './dawn';
 import { derivativeScale, controlRadius, jacobianTolerance, POSITION_TOL, rationalFactor } from './scales';
@@ -76,7 +77,7 @@ async function checkGrid(ev: GpuEvaluator, l: Lattice, counts: number[], outputs
 
 async function checkJacobian(ev: GpuEvaluator, l: Lattice, counts: number[]): Promise<void> {
   const got = await ev.jacobianGrid(l, counts);
-  const ref = jacobianGridCpu(l, counts);
+  const ref = jacobianGrid(l, counts, { respectTo: 'world', summation: 'separable' });
   expect(got.length).toBe(ref.length);
   const ratio = maxAbsDiff(got, ref) / jacobianTolerance(l, counts);
   worst.jacobian = Math.max(worst.jacobian, ratio);
@@ -297,7 +298,7 @@ describe('point mapping matches src/core mapPoints', () => {
         else if (outside > 1e-4) expect(got.inside[i], what).toBe(0);
         if (got.inside[i]) {
           const clamped = Array.from(local.subarray(0, dim), (s) => Math.min(1, Math.max(0, s)));
-          const expected = evaluatePoint(l, clamped);
+          const expected = evaluateAtNormalised(l, clamped);
           for (let c = 0; c < dim; c++) {
             const err = Math.abs(got.points[i * dim + c] - expected[c]);
             worst.map = Math.max(worst.map, err / tol);

@@ -16,16 +16,17 @@ export {
   type LatticeSpacing,
   type MaxDisplacement,
 } from './spacing';
+export { evaluateJacobian, jacobianAt, frameOrientation, type JacobianAt } from './jacobian';
 export {
-  evaluateJacobian,
-  jacobianAt,
-  frameOrientation,
+  jacobianGrid,
   sampleJacobian,
-  type JacobianAt,
+  JACOBIAN_SUMMATIONS,
+  type JacobianGridOptions,
+  type JacobianSummation,
   type FoldedSample,
   type JacobianSampleOptions,
   type JacobianSampleReport,
-} from './jacobian';
+} from './jacobian-grid';
 export {
   CERTIFY_TOLERANCE,
   certifyJacobian,

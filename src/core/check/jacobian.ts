@@ -7,11 +7,12 @@
  * Layout of a Jacobian: row-major dim×dim, jac[c*dim + a] = ∂x_c/∂u_a (row = coordinate, column = parameter).
  * "Folded" means σ·det J ≤ 0, with σ = the orientation (sign of the frame's determinant unless given): the
  * undeformed map of a placed lattice has the frame's orientation, so σ·det J > 0 is "not folded".
+ * This file: J at one point; det J on a grid is jacobian-grid.ts.
  */
 import { FfdError } from '../errors';
-import { axisBasisTable, type AxisBasisTable } from '../lattice/basis-table';
+import type { AxisBasisTable } from '../lattice/basis-table';
 import { frameDeterminant } from '../lattice/frame';
-import { evaluationControl, gridCounts, sampleAt, validateCounts } from '../lattice/grid';
+import { evaluationControl } from '../lattice/grid';
 import type { Lattice } from '../lattice/lattice';
 import { pointBasis, POINT_BASIS_STRIDE as STRIDE } from '../lattice/point-basis';
 
@@ -49,14 +50,14 @@ export function evaluateJacobian(
   jOff: number,
 ): number {
   pointBasis(lattice, uvw, uOff, spans, nu, du);
-  return jacobianOfBasis(lattice, ctrl, comps, point, pOff, jac, jOff);
+  return jacobianOfLoadedBasis(lattice, ctrl, comps, point, pOff, jac, jOff);
 }
 
 /**
- * evaluateJacobian from the basis already in spans / nu / du: writes dim numbers to point[pOff ..] and dim² to
- * jac[jOff ..]; returns det J. Allocates nothing.
+ * evaluateJacobian from the basis already loaded (loadTableSample, one sample per axis): writes dim numbers to
+ * point[pOff ..] and dim² to jac[jOff ..]; returns det J. Allocates nothing.
  */
-function jacobianOfBasis(
+export function jacobianOfLoadedBasis(
   lattice: Lattice,
   ctrl: Float64Array,
   comps: number,
@@ -124,8 +125,11 @@ function jacobianOfBasis(
   return det(jac, dim, jOff);
 }
 
-/** Copies sample i of an axis's basis table (derivatives included) into the slots of axis a of spans / nu / du. */
-function loadSample(table: AxisBasisTable, i: number, a: number): void {
+/**
+ * Loads sample i of an axis's basis table (derivatives included) as axis a of the basis jacobianOfLoadedBasis
+ * reads. Allocates nothing.
+ */
+export function loadTableSample(table: AxisBasisTable, i: number, a: number): void {
   const p1 = table.degree + 1;
   spans[a] = table.spans[i];
   for (let r = 0; r < p1; r++) {
@@ -159,127 +163,3 @@ export function frameOrientation(lattice: Lattice): 1 | -1 {
   return frameDeterminant(lattice.frame) < 0 ? -1 : 1;
 }
 
-export interface FoldedSample {
-  /** Normalised parameters of the sample. */
-  params: number[];
-  det: number;
-}
-
-export interface JacobianSampleOptions {
-  /** Thesis density rule: (size − 1)·H + 1 samples per axis (default 8). Ignored when `counts` is given. */
-  density?: number;
-  /** Samples per axis (≥ 2 each), instead of `density`. */
-  counts?: readonly number[];
-  /** Orientation σ (default: sign of the frame determinant). */
-  orientation?: 1 | -1;
-  /** How many folded samples to list (default 20). */
-  maxLocations?: number;
-}
-
-export interface JacobianSampleReport {
-  counts: number[];
-  samples: number;
-  orientation: 1 | -1;
-  /** Smallest and largest det J over the samples (raw, not multiplied by σ). */
-  min: number;
-  max: number;
-  minAt: number[];
-  maxAt: number[];
-  /** Samples with σ·det J ≤ 0. */
-  foldedSamples: number;
-  foldedFraction: number;
-  /** Grid cells (between neighbouring samples) with at least one folded corner. */
-  cells: number;
-  foldedCells: number;
-  foldedCellFraction: number;
-  /** The first `maxLocations` folded samples, in grid order. */
-  locations: FoldedSample[];
-}
-
-/**
- * det J on a dense grid of normalised parameters (analytic derivatives; NURBS by the quotient rule): its range,
- * and the fraction and location of folded samples and cells. A sampled test: it can miss a fold between samples
- * (see certifyJacobian for a proof). Allocates the basis tables and one flag per sample; the loop allocates nothing.
- */
-export function sampleJacobian(lattice: Lattice, options: JacobianSampleOptions = {}): JacobianSampleReport {
-  const dim = lattice.dim;
-  let counts: number[];
-  if (options.counts !== undefined) {
-    counts = Array.from(options.counts);
-    validateCounts(lattice, counts);
-    counts.forEach((c, a) => {
-      if (c < 2) throw new FfdError(`counts[${a}]`, c, 'must be at least 2 (the grid must have cells)');
-    });
-  } else counts = gridCounts(lattice, options.density ?? 8);
-  const sigma = options.orientation ?? frameOrientation(lattice);
-  if (sigma !== 1 && sigma !== -1) throw new FfdError('orientation', sigma, 'must be 1 or -1');
-  const maxLocations = options.maxLocations ?? 20;
-  const { ctrl, comps } = evaluationControl(lattice, 'deformed');
-  const tables = counts.map((n, a) => axisBasisTable(lattice, a, n, true));
-  const nw = dim === 3 ? counts[2] : 1;
-  const total = counts[0] * counts[1] * nw;
-  const folded = new Uint8Array(total);
-  const jac = new Float64Array(9);
-  const point = new Float64Array(3);
-  let min = Infinity, max = -Infinity, minI = 0, maxI = 0, nFolded = 0;
-  const locations: FoldedSample[] = [];
-  let i = 0;
-  for (let a = 0; a < counts[0]; a++) {
-    loadSample(tables[0], a, 0);
-    for (let b = 0; b < counts[1]; b++) {
-      loadSample(tables[1], b, 1);
-      for (let c = 0; c < nw; c++, i++) {
-        if (dim === 3) loadSample(tables[2], c, 2);
-        const d = jacobianOfBasis(lattice, ctrl, comps, point, 0, jac, 0);
-        if (d < min) {
-          min = d;
-          minI = i;
-        }
-        if (d > max) {
-          max = d;
-          maxI = i;
-        }
-        if (!(sigma * d > 0)) {
-          folded[i] = 1;
-          nFolded++;
-          if (locations.length < maxLocations) locations.push({ params: sampleParams(counts, i), det: d });
-        }
-      }
-    }
-  }
-  let cells = 0, foldedCells = 0;
-  const cw = dim === 3 ? counts[2] - 1 : 1;
-  for (let a = 0; a + 1 < counts[0]; a++)
-    for (let b = 0; b + 1 < counts[1]; b++)
-      for (let c = 0; c < cw; c++) {
-        cells++;
-        let any = 0;
-        for (let corner = 0; corner < (dim === 3 ? 8 : 4) && !any; corner++) {
-          const aa = a + (corner & 1), bb = b + ((corner >> 1) & 1), cc = dim === 3 ? c + ((corner >> 2) & 1) : 0;
-          any = folded[(aa * counts[1] + bb) * nw + cc];
-        }
-        if (any) foldedCells++;
-      }
-  return {
-    counts,
-    samples: total,
-    orientation: sigma,
-    min,
-    max,
-    minAt: sampleParams(counts, minI),
-    maxAt: sampleParams(counts, maxI),
-    foldedSamples: nFolded,
-    foldedFraction: nFolded / total,
-    cells,
-    foldedCells,
-    foldedCellFraction: foldedCells / cells,
-    locations,
-  };
-}
-
-function sampleParams(counts: readonly number[], i: number): number[] {
-  if (counts.length === 2) return [sampleAt(Math.floor(i / counts[1]), counts[0]), sampleAt(i % counts[1], counts[1])];
-  const c = i % counts[2];
-  const ab = Math.floor(i / counts[2]);
-  return [sampleAt(Math.floor(ab / counts[1]), counts[0]), sampleAt(ab % counts[1], counts[1]), sampleAt(c, counts[2])];
-}

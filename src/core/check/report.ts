@@ -2,7 +2,7 @@
 import type { Lattice } from '../lattice/lattice';
 import { displacementBound, type DisplacementBoundReport } from './bound';
 import { certifyJacobian, type CertifiedReport, type CertifyOptions } from './certify';
-import { sampleJacobian, type JacobianSampleOptions, type JacobianSampleReport } from './jacobian';
+import { sampleJacobian, type JacobianSampleOptions, type JacobianSampleReport } from './jacobian-grid';
 
 export interface InjectivityReport {
   /** The sufficient displacement bound (Theorem 17 / Choi & Lee), or why it does not apply. */

@@ -17,7 +17,7 @@ const acc = new Float64Array(4);
  * Evaluates the lattice at knot-domain parameters (u, v[, w]) = params[pOffset ..] and writes dim numbers to
  * out[o ..]. Allocates nothing.
  */
-export function evaluateAtParameters(
+export function evaluateAtKnotParameters(
   lattice: Lattice,
   ctrl: Float64Array,
   comps: number,
@@ -84,7 +84,7 @@ export function evaluateGridPointwise(
         params[0] = pu[a];
         params[1] = pv[b];
         if (pw) params[2] = pw[c];
-        evaluateAtParameters(lattice, ctrl, comps, params, 0, out, o);
+        evaluateAtKnotParameters(lattice, ctrl, comps, params, 0, out, o);
         o += dim;
       }
 }

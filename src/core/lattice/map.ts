@@ -5,7 +5,7 @@
  */
 import { FfdError } from '../errors';
 import { worldToLocal } from './frame';
-import { evaluateAtParameters } from './eval-pointwise';
+import { evaluateAtKnotParameters } from './eval-pointwise';
 import { evaluationControl, knotParameter, type OutputKind } from './grid';
 import type { Lattice } from './lattice';
 
@@ -38,7 +38,7 @@ export function mapPoints(lattice: Lattice, points: ArrayLike<number>, out?: Flo
       params[a] = knotParameter(lattice, a, Math.min(1, Math.max(0, s)));
     }
     if (ok) {
-      evaluateAtParameters(lattice, ctrl, comps, params, 0, result, i * dim);
+      evaluateAtKnotParameters(lattice, ctrl, comps, params, 0, result, i * dim);
       inside[i] = 1;
     } else for (let c = 0; c < dim; c++) result[i * dim + c] = points[i * dim + c];
   }
@@ -49,7 +49,7 @@ export function mapPoints(lattice: Lattice, points: ArrayLike<number>, out?: Flo
  * The lattice at normalised parameters uvw ∈ [0, 1]^dim. Allocates the control data and the result; use the
  * grid evaluators for many points.
  */
-export function evaluatePoint(lattice: Lattice, uvw: ArrayLike<number>, output: OutputKind = 'deformed'): Float64Array {
+export function evaluateAtNormalised(lattice: Lattice, uvw: ArrayLike<number>, output: OutputKind = 'deformed'): Float64Array {
   const dim = lattice.dim;
   if (uvw.length !== dim) throw new FfdError('parameters', Array.from(uvw), `must have ${dim} entries`);
   const params = new Float64Array(dim);
@@ -60,6 +60,6 @@ export function evaluatePoint(lattice: Lattice, uvw: ArrayLike<number>, output: 
   }
   const { ctrl, comps } = evaluationControl(lattice, output);
   const out = new Float64Array(dim);
-  evaluateAtParameters(lattice, ctrl, comps, params, 0, out, 0);
+  evaluateAtKnotParameters(lattice, ctrl, comps, params, 0, out, 0);
   return out;
 }

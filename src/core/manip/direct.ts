@@ -12,7 +12,7 @@
  * rational basis R_i (see basis-row.ts); nothing is linearised.
  */
 import { FfdError } from '../errors';
-import { evaluateAtParameters } from '../lattice/eval-pointwise';
+import { evaluateAtKnotParameters } from '../lattice/eval-pointwise';
 import { evaluationControl, knotParameter } from '../lattice/grid';
 import { AXIS_NAMES, controlCount, controlMultiIndex, type Lattice } from '../lattice/lattice';
 import { matrix, multiply } from '../linalg/matrix';
@@ -155,7 +155,7 @@ function prepare(lattice: Lattice, constraints: readonly ManipConstraint[]): Pre
     else {
       ctrl ??= evaluationControl(lattice, 'deformed');
       for (let a = 0; a < dim; a++) knotPar[a] = knotParameter(lattice, a, con.at[a]);
-      evaluateAtParameters(lattice, ctrl.ctrl, ctrl.comps, knotPar, 0, cur, 0);
+      evaluateAtKnotParameters(lattice, ctrl.ctrl, ctrl.comps, knotPar, 0, cur, 0);
       for (let a = 0; a < dim; a++) dq[c * dim + a] = v[a] - cur[a];
     }
   }

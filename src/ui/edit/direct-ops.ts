@@ -3,7 +3,7 @@
  * follows by the minimum-norm solution ΔP = B⁺ΔQ of src/core/manip (thesis eq. 3.14 for one point). The moved
  * handles get ΔQ = the drag vector, pinned handles ΔQ = 0 (they stay), other handles are free and ride along.
  */
-import { evaluatePoint, solveDirectManipulation, type Lattice, type ManipResult } from '../../core';
+import { evaluateAtNormalised, solveDirectManipulation, type Lattice, type ManipResult } from '../../core';
 import type { Store } from '../state/store';
 import type { DirectHandle } from '../state/view';
 
@@ -30,7 +30,7 @@ export interface DirectDrag {
 }
 
 export function handlePosition(l: Lattice, hd: DirectHandle): Float64Array {
-  return evaluatePoint(l, [hd.u, hd.v]);
+  return evaluateAtNormalised(l, [hd.u, hd.v]);
 }
 
 /** Starts moving handles `moving` while the pinned ones stay. */

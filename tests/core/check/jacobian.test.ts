@@ -6,7 +6,7 @@ import {
   certifyJacobian,
   createLattice,
   evaluatePatch,
-  evaluatePoint,
+  evaluateAtNormalised,
   FfdError,
   frameDeterminant,
   jacobianAt,
@@ -43,7 +43,7 @@ describe('the analytic Jacobian', () => {
     const h = 1e-6;
     const u = Array.from({ length: l.dim }, () => h + (1 - 2 * h) * rand());
     const J = jacobianAt(l, u);
-    const P = evaluatePoint(l, u);
+    const P = evaluateAtNormalised(l, u);
     for (let c = 0; c < l.dim; c++) expect(Math.abs(J.point[c] - P[c])).toBeLessThan(1e-13 * extent(l));
     let scale = 1;
     for (const x of J.jacobian) scale = Math.max(scale, Math.abs(x));
@@ -51,7 +51,7 @@ describe('the analytic Jacobian', () => {
       const up = [...u], dn = [...u];
       up[a] += h;
       dn[a] -= h;
-      const fp = evaluatePoint(l, up), fm = evaluatePoint(l, dn);
+      const fp = evaluateAtNormalised(l, up), fm = evaluateAtNormalised(l, dn);
       for (let c = 0; c < l.dim; c++) {
         const fd = (fp[c] - fm[c]) / (2 * h);
         // A knot inside [u − h, u + h] makes the difference quotient meaningless; skip those rare cases.

@@ -7,7 +7,7 @@ import {
   controlMultiIndex,
   createLattice,
   evaluateGrid,
-  evaluatePoint,
+  evaluateAtNormalised,
   gridCounts,
   localToWorld,
   sampleAt,
@@ -207,13 +207,13 @@ describe('special cases', () => {
       expect(pos[last]).toBe(5.25);
       expect(pos[last + 1]).toBe(4);
     }
-    expect(Array.from(evaluatePoint(lat, [1, 1]))).toEqual([5.25, 4]);
+    expect(Array.from(evaluateAtNormalised(lat, [1, 1]))).toEqual([5.25, 4]);
   });
   it('FFD1 4×4 cubic: the displacement of [1;1] spreads as Δ·B1(u)·B1(v) (Bézier patch)', () => {
     const lat = createLattice({ size: [4, 4] });
     lat.displacements[controlIndex(lat, 1, 1) * 2] = 0.3;
     lat.displacements[controlIndex(lat, 1, 1) * 2 + 1] = 0.4;
-    const d = evaluatePoint(lat, [0.25, 0.6], 'displacement');
+    const d = evaluateAtNormalised(lat, [0.25, 0.6], 'displacement');
     const w = bernstein(3, 1, 0.25) * bernstein(3, 1, 0.6);
     expect(d[0]).toBeCloseTo(0.3 * w, 15);
     expect(d[1]).toBeCloseTo(0.4 * w, 15);
@@ -226,6 +226,6 @@ describe('special cases', () => {
     expect(() => evaluateGrid(lat, [4, 4], { method: 'magic' as never })).toThrow(/method must be one of deboor, bernstein, fast, pointwise \(got "magic"\)/);
     expect(() => evaluateGrid(lat, [4, 4], { out: new Float64Array(3) })).toThrow(/out must have room for 32 numbers \(got 3\)/);
     expect(() => gridCounts(lat, 0)).toThrow(/density\[u\] must be an integer from 1 to 4096 \(got 0\)/);
-    expect(() => evaluatePoint(lat, [0.5, 1.5])).toThrow(/parameters\[1\] must be a number in \[0, 1\] \(got 1.5\)/);
+    expect(() => evaluateAtNormalised(lat, [0.5, 1.5])).toThrow(/parameters\[1\] must be a number in \[0, 1\] \(got 1.5\)/);
   });
 });

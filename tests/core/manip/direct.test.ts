@@ -10,7 +10,7 @@ import {
   controlCount,
   controlIndex,
   createLattice,
-  evaluatePoint,
+  evaluateAtNormalised,
   FfdError,
   pinMask,
   solveDirectManipulation,
@@ -24,7 +24,7 @@ const SEED = 20171031;
 const seedArb = fc.integer({ min: 1, max: 2 ** 31 - 1 });
 
 function pointAt(l: Lattice, at: ArrayLike<number>): Float64Array {
-  return evaluatePoint(l, at);
+  return evaluateAtNormalised(l, at);
 }
 
 /** k constraints at well separated random parameters (a jittered grid, so that B is well conditioned). */

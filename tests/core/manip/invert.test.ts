@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { fc, test } from '@fast-check/vitest';
-import { createLattice, evaluatePoint, FfdError, invertPoint, sampleJacobian, type Lattice } from '../../../src/core';
+import { createLattice, evaluateAtNormalised, FfdError, invertPoint, sampleJacobian, type Lattice } from '../../../src/core';
 import { extent, mulberry32, randomLattice } from '../../util/random-lattice';
 
 const SEED = 20171101;
@@ -29,12 +29,12 @@ describe('invertPoint', () => {
       const l = gentle(seed, dim);
       const rand = mulberry32(seed ^ 0x1234);
       const u = Array.from({ length: dim }, () => rand());
-      const X = evaluatePoint(l, u);
+      const X = evaluateAtNormalised(l, u);
       const r = invertPoint(l, X);
       expect(r.converged).toBe(true);
       expect(r.status).toBe('converged');
       expect(r.distance).toBeLessThanOrEqual(1e-12 * extent(l));
-      expect(Math.hypot(...Array.from(evaluatePoint(l, r.params), (x, c) => x - X[c]))).toBeLessThanOrEqual(1e-12 * extent(l));
+      expect(Math.hypot(...Array.from(evaluateAtNormalised(l, r.params), (x, c) => x - X[c]))).toBeLessThanOrEqual(1e-12 * extent(l));
       if (clearlyUnfolded(l)) for (let a = 0; a < dim; a++) expect(Math.abs(r.params[a] - u[a])).toBeLessThan(1e-8);
     },
   );
@@ -47,7 +47,7 @@ describe('invertPoint', () => {
   it('exact at the corners of the domain and on a thesis lattice', () => {
     const l = createLattice({ size: [4, 4], basis: 'bernstein', displacements: Array.from({ length: 32 }, (_, i) => (i === 10 ? 0.9 : i === 11 ? 0.6 : 0)) });
     for (const u of [[0, 0], [1, 0], [0, 1], [1, 1], [0.37, 0.81]]) {
-      const r = invertPoint(l, evaluatePoint(l, u));
+      const r = invertPoint(l, evaluateAtNormalised(l, u));
       expect(r.converged).toBe(true);
       expect(Math.abs(r.params[0] - u[0]) + Math.abs(r.params[1] - u[1])).toBeLessThan(1e-10);
     }

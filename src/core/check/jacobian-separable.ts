@@ -1,32 +1,39 @@
 /**
- * The f64 reference of the Jacobian pass (shaders/ffd_jacobian.wgsl), and the CPU backend's Jacobian:
- * J = det(∂X/∂x) of the map from the undeformed world point x = X0 + Σ s_a·axis_a to the deformed point X, i.e.
- * det(∂X/∂s) / det(frame axes) (1 for the identity map, ≤ 0 at a fold). NURBS: X = A/W and
- * ∂X/∂s = (∂A/∂s − X ∂W/∂s) / W. Separable like the core's `fast` evaluator: axes 0 and 1 of the 3-axis form are
- * collapsed once per output row, then each point sums degree + 1 terms.
- *
- * It is not written in terms of src/core/check/jacobian.ts (sampleJacobian: the same det J times det(frame), as a
- * per-point tensor sum): the two agree to ~1e-15 relative but round differently, and this separable form is the one
- * the GPU pass mirrors and the CPU backend needs fast. It uses src/core only.
+ * det J on a grid in the separable order of the core's `fast` evaluator and of the GPU Jacobian pass
+ * (shaders/ffd_jacobian.wgsl): the lattice in a 3-axis form (a 2D lattice gets a trivial leading axis of degree 0),
+ * axes 0 and 1 collapsed once per output row into value, ∂/∂s0 and ∂/∂s1 per control column, then each point sums
+ * degree + 1 terms of the last axis. NURBS: X = A/W and ∂X/∂s = (∂A/∂s − X ∂W/∂s) / W. The same det J as the
+ * per-point tensor sum to ~1e-15 relative, rounded differently: the f64 reference the GPU pass is checked against.
  */
-import { frameDeterminant, validateCounts, type Lattice } from '../core';
-import { gridTables } from './tables';
+import { axisBasisTable } from '../lattice/basis-table';
+import type { Lattice } from '../lattice/lattice';
+
+/** One axis of the 3-axis form: per sample its span and degree + 1 basis values and derivatives d/ds. */
+interface Axis {
+  readonly degree: number;
+  /** Control points along the axis. */
+  readonly size: number;
+  /** Samples along the axis. */
+  readonly count: number;
+  readonly spans: Int32Array;
+  readonly values: Float64Array;
+  readonly derivs: Float64Array;
+}
+
+const TRIVIAL: Axis = { degree: 0, size: 1, count: 1, spans: new Int32Array([0]), values: new Float64Array([1]), derivs: new Float64Array([0]) };
+
+function axis(lattice: Lattice, a: number, count: number): Axis {
+  const t = axisBasisTable(lattice, a, count, true);
+  return { degree: t.degree, size: lattice.size[a], count, spans: t.spans, values: t.values, derivs: t.derivs! };
+}
 
 /**
- * Jacobian determinants on a counts grid (same point order as evaluateGrid). Writes out (one number per point) or
- * allocates a Float64Array; returns it. Allocates the basis tables and two row buffers.
+ * Writes det(∂X/∂s) · scale for every sample of the counts grid (validated by the caller) into out, in the order
+ * of evaluateGrid. Allocates the basis tables, the homogeneous control points and one row buffer.
  */
-export function jacobianGridCpu(
-  lattice: Lattice,
-  counts: readonly number[],
-  out?: Float64Array | Float32Array,
-): Float64Array | Float32Array {
-  validateCounts(lattice, counts);
-  const total = counts.reduce((a, b) => a * b, 1);
-  const dst = out ?? new Float64Array(total);
-  if (dst.length < total) throw new RangeError(`out must have room for ${total} numbers (has ${dst.length})`);
-  const [t0, t1, t2] = gridTables(lattice, counts, true);
+export function separableJacobianGrid(lattice: Lattice, counts: readonly number[], scale: number, out: Float64Array | Float32Array): void {
   const dim = lattice.dim;
+  const [t0, t1, t2] = dim === 2 ? [TRIVIAL, axis(lattice, 0, counts[0]), axis(lattice, 1, counts[1])] : [0, 1, 2].map((a) => axis(lattice, a, counts[a]));
   const n1 = t1.size;
   const n2 = t2.size;
   const p0 = t0.degree;
@@ -43,7 +50,6 @@ export function jacobianGridCpu(
   // One row: value, ∂/∂s0, ∂/∂s1 for every control column k (4 numbers each).
   const line = new Float64Array(n2 * 12);
   const rational = lattice.weights !== null;
-  const invDet = 1 / frameDeterminant(lattice.frame);
   const x = new Float64Array(4);
   const dx = new Float64Array(16);
   let o = 0;
@@ -54,10 +60,10 @@ export function jacobianGridCpu(
       line.fill(0);
       for (let i = 0; i <= p0; i++) {
         const ni = t0.values[a * (p0 + 1) + i];
-        const di = t0.derivs![a * (p0 + 1) + i];
+        const di = t0.derivs[a * (p0 + 1) + i];
         for (let j = 0; j <= p1; j++) {
           const nj = t1.values[b * (p1 + 1) + j];
-          const dj = t1.derivs![b * (p1 + 1) + j];
+          const dj = t1.derivs[b * (p1 + 1) + j];
           const wv = ni * nj;
           const w0 = di * nj;
           const w1 = ni * dj;
@@ -77,7 +83,7 @@ export function jacobianGridCpu(
         dx.fill(0);
         for (let k = 0; k <= p2; k++) {
           const n = t2.values[c2 * (p2 + 1) + k];
-          const d = t2.derivs![c2 * (p2 + 1) + k];
+          const d = t2.derivs[c2 * (p2 + 1) + k];
           const l = (k0 + k) * 12;
           for (let c = 0; c < 4; c++) {
             x[c] += n * line[l + c];
@@ -99,9 +105,8 @@ export function jacobianGridCpu(
             dx[1] * (dx[4] * dx[10] - dx[6] * dx[8]) +
             dx[2] * (dx[4] * dx[9] - dx[5] * dx[8]);
         } else det = dx[4] * dx[9] - dx[8] * dx[5];
-        dst[o++] = det * invDet;
+        out[o++] = det * scale;
       }
     }
   }
-  return dst;
 }
