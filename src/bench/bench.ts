@@ -5,7 +5,7 @@
  * readback). Every figure is the median of several runs; ratios are against CPU `fast` measured in the same run.
  * DOM-free: the page and the headless runner both call runBenchmark.
  */
-import { createLattice, evaluateGrid, type Lattice, type Method } from '../core';
+import { benchmarkLattice, DEBOOR_GRID_CAP, evaluateGrid, median, type Method } from '../core';
 import type { AutoEvaluator } from '../gpu';
 
 /** 'smoke': tiny grids for the end-to-end tests; 'quick': up to 256² and 32³; 'full': up to 4096² and 256³. */
@@ -46,21 +46,6 @@ export function benchCases(mode: BenchMode): BenchCase[] {
 /** On a software adapter, GPU rows above this many points are skipped unless asked for (they take minutes). */
 export const SOFTWARE_GPU_MAX_POINTS = 1 << 18;
 /** deboor runs on at most this many points per axis (2D / 3D), then is scaled by throughput. */
-const DEBOOR_CAP = { 2: 256, 3: 24 } as const;
-
-export function median(xs: readonly number[]): number {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
-}
-
-/** A deterministic deformed lattice (the same displacements as `ffd bench`). */
-export function benchLattice(c: BenchCase): Lattice {
-  const lattice = createLattice({ size: c.lattice.size, degree: c.lattice.degree });
-  const d = lattice.displacements;
-  for (let i = 0; i < d.length; i++) d[i] = 0.3 * Math.sin(1.7 * i + 0.3);
-  return lattice;
-}
 
 /**
  * Browsers coarsen performance.now() (Chromium: 0.1 ms without cross-origin isolation), so a sample repeats fn
@@ -111,12 +96,12 @@ export async function runBenchmark(opts: BenchOptions): Promise<BenchRow[]> {
   };
   const gpu = opts.evaluator.gpu;
   for (const c of benchCases(opts.mode)) {
-    const lattice = benchLattice(c);
+    const lattice = benchmarkLattice(c.lattice.size, c.lattice.degree);
     const dim = lattice.dim;
     const points = c.grid.reduce((a, b) => a * b, 1);
     const base = { case: c.label, grid: c.grid, points };
 
-    const cap = DEBOOR_CAP[dim];
+    const cap = DEBOOR_GRID_CAP[dim];
     const small = c.grid.map((n) => Math.min(n, cap));
     const smallPoints = small.reduce((a, b) => a * b, 1);
     const cpu = (method: Method, grid: number[]) => {

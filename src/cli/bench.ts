@@ -4,7 +4,7 @@
  * `fast` evaluator (f64 and f32 output) in one run: warm-up, then the median of several runs. The slow methods
  * run on a smaller grid (printed) so the benchmark stays short; throughput (points/s) makes them comparable.
  */
-import { createLattice, isBezierLattice, THESIS_TIMING, thesisTimingComparison, timeEvaluation, type Lattice, type Method, type Timing } from '../core';
+import { benchmarkLattice, DEBOOR_GRID_CAP, isBezierLattice, THESIS_TIMING, thesisTimingComparison, timeEvaluation, type Method, type Timing } from '../core';
 import { CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } from './args';
 
 export const BENCH_FLAGS: Record<string, FlagSpec> = {
@@ -42,21 +42,13 @@ function row(t: Timing): Omit<BenchRow, 'vsDeboor'> {
   };
 }
 
-/** Deterministic non-trivial displacements so the benchmark evaluates a deformed lattice. */
-function benchLattice(size: number[], degree: number | number[] | undefined): Lattice {
-  const lattice = createLattice({ size, degree });
-  const d = lattice.displacements;
-  for (let i = 0; i < d.length; i++) d[i] = 0.3 * Math.sin(1.7 * i + 0.3);
-  return lattice;
-}
-
 export function runBenchmark(size: number[], gridPerAxis: number[], runs: number, degree?: number | number[]): BenchRow[] {
-  const lattice = benchLattice(size, degree);
+  const lattice = benchmarkLattice(size, degree);
   const dim = lattice.dim;
   const full = gridPerAxis.length === 1 ? new Array<number>(dim).fill(gridPerAxis[0]) : gridPerAxis;
   const cap = (n: number) => full.map((g) => Math.min(g, n));
   const plan: [Method, number[], boolean][] = [
-    ['deboor', cap(dim === 2 ? 256 : 24), false],
+    ['deboor', cap(DEBOOR_GRID_CAP[dim]), false],
     ['pointwise', cap(dim === 2 ? 1024 : 96), false],
   ];
   if (isBezierLattice(lattice)) plan.push(['bernstein', cap(dim === 2 ? 1024 : 96), false]);

@@ -3,6 +3,7 @@ import {
   assertBezierLattice,
   evaluateGrid,
   gridCounts,
+  MAX_DENSITY,
   METHODS,
   surfaceValues,
   type FigureFormat,
@@ -27,6 +28,8 @@ export const EVAL_FLAGS: Record<string, FlagSpec> = {
 // csv, json, text, table first: the order the error message has always listed.
 const FORMATS = ['csv', 'json', ...VALUE_FORMATS.filter((f) => f !== 'csv'), ...FIGURE_FORMATS] as const;
 const OUTPUTS = ['positions', 'displacements'] as const;
+/** Samples per axis `--grid` accepts. */
+const MAX_GRID_COUNT = 65536;
 
 export function gridFromArgs(lattice: Lattice, args: ParsedArgs): number[] {
   const gridText = flag(args, 'grid');
@@ -37,11 +40,11 @@ export function gridFromArgs(lattice: Lattice, args: ParsedArgs): number[] {
       throw new CliError(`--grid must give 1 or ${lattice.dim} counts for a ${lattice.dim}D lattice (got "${gridText}")`);
     const counts = g.length === 1 ? new Array<number>(lattice.dim).fill(g[0]) : g;
     counts.forEach((c) => {
-      if (c < 1 || c > 65536) throw new CliError(`--grid counts must be from 1 to 65536 (got ${c})`);
+      if (c < 1 || c > MAX_GRID_COUNT) throw new CliError(`--grid counts must be from 1 to ${MAX_GRID_COUNT} (got ${c})`);
     });
     return counts;
   }
-  return gridCounts(lattice, intFlag(args, 'density', 2, 1, 4096));
+  return gridCounts(lattice, intFlag(args, 'density', 2, 1, MAX_DENSITY));
 }
 
 export function runEval(lattice: Lattice, args: ParsedArgs): void {

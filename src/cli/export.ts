@@ -33,7 +33,7 @@ import { choice, CliError, flag, intFlag, type FlagSpec, type ParsedArgs } from 
 import { stdoutWriter, type LineWriter } from './output';
 
 export { FIGURE_FORMATS, VALUE_FORMATS };
-export const TERMINALS = ['png', 'svg', 'wxt'] as const;
+const TERMINALS = ['png', 'svg', 'wxt'] as const;
 const TERMINAL_NAMES: Record<(typeof TERMINALS)[number], GnuplotTerminal> = { png: 'pngcairo', svg: 'svg', wxt: 'wxt' };
 const OUTPUTS = ['positions', 'displacements'] as const;
 const TABLES = ['latex', 'latex-tabular', 'latex-booktabs'];
@@ -59,7 +59,7 @@ export const EXPORT_FLAGS: Record<string, FlagSpec> = {
 };
 
 /** Throws unless every flag in `names` is absent: "--x applies to … only". */
-export function rejectFlags(args: ParsedArgs, names: readonly string[], appliesTo: string): void {
+function rejectFlags(args: ParsedArgs, names: readonly string[], appliesTo: string): void {
   for (const n of names) if (flag(args, n) !== undefined) throw new CliError(`--${n} applies to ${appliesTo} only`);
 }
 

@@ -12,7 +12,7 @@ import { INVERSE_FLAGS, runInverse } from './inverse';
 import { MAP_FLAGS, runMap } from './map';
 import { SCENE_FLAGS, sceneFromArgs } from './scene-options';
 
-export const HELP = `ffd — FFD Lab on the command line (free-form deformation: Bernstein, B-spline, NURBS)
+const HELP = `ffd — FFD Lab on the command line (free-form deformation: Bernstein, B-spline, NURBS)
 
 Usage: npm run --silent ffd -- <command> [options]
 

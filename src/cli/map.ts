@@ -31,11 +31,11 @@ export const MAP_FLAGS: Record<string, FlagSpec> = {
   'mesh-format': { value: true },
   fit: { value: true },
 };
-export const MAX_MAP_POINTS = 10_000_000;
+const MAX_MAP_POINTS = 10_000_000;
 const MESH_FORMATS = ['obj', 'stl', 'stl-ascii'] as const;
 
 /** Parses "x,y[,z]" lines: blank lines and '#' comments are skipped, a first line without numbers is a header. */
-export function parsePointsCsv(text: string, dim: number, source: string): Float64Array {
+function parsePointsCsv(text: string, dim: number, source: string): Float64Array {
   const lines = text.split(/\r?\n/);
   const values: number[] = [];
   let seenData = false;

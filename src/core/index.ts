@@ -1,42 +1,184 @@
-/** FFD Lab core: the public API (pure TypeScript, f64 reference). */
+/**
+ * FFD Lab core: the public API (pure TypeScript, f64 reference). Everything here is documented in the README's
+ * "The library" section; what is not listed is internal to src/core. Parameters are normalised (u ∈ [0, 1] per
+ * axis) wherever a function takes parameters.
+ */
+
+// Errors and limits.
 export { FfdError } from './errors';
-export * from './basis/bernstein';
-export * from './basis/classic';
-export * from './basis/bspline';
-export * from './basis/knots';
+export {
+  MAX_INPUT_BYTES,
+  MAX_MESH_FILE_CHARS,
+  MAX_MESH_VERTICES,
+  MAX_MESH_TRIANGLES,
+  MAX_SIZE_PER_AXIS,
+  MAX_CONTROL_POINTS,
+  MAX_DEGREE,
+  MAX_CURVE_DIM,
+  MAX_DENSITY,
+  MAX_GRID_POINTS,
+  MAX_NAME_CHARS,
+} from './limits';
+
+// Basis functions: Bernstein, the classic cubics, B-splines.
+export { binomial, bernstein, bernsteinAll, bernsteinDerivAll } from './basis/bernstein';
+export { fergusonBasis, bezierCubicBasis, coonsBasis, coonsBasisDeriv } from './basis/classic';
+export { findSpan, findSpanUniform, lastSpan, basisFuns, basisFunsDeriv, coxDeBoor } from './basis/bspline';
+
+// Knot vectors.
+export {
+  clampedUniformKnots,
+  uniformKnots,
+  validateKnots,
+  validateDegreeAndSize,
+  knotDomain,
+  knotMultiplicity,
+  grevilleAbscissae,
+  hasUniformDomain,
+} from './basis/knots';
+
+// Curves: Bézier, B-spline and NURBS, de Boor's algorithm, knot insertion.
 export { deBoorPoint } from './curve/deboor';
-export * from './curve/bezier';
-export * from './curve/bspline-curve';
-export * from './curve/knot-insertion';
-export * from './lattice/frame';
-export * from './lattice/lattice';
-export * from './lattice/grid';
-export { axisBasisTable, type AxisBasisTable } from './lattice/basis-table';
+export { bezierPoint, deCasteljau, deCasteljauLevels } from './curve/bezier';
+export {
+  createBSplineCurve,
+  curveDomain,
+  curvePoint,
+  curvePointDeBoor,
+  curveDerivative,
+  type BSplineCurve,
+  type BSplineCurveInit,
+} from './curve/bspline-curve';
+export { insertKnot, deBoorLevels, type DeBoorScheme } from './curve/knot-insertion';
+
+// Lattices and frames.
+export {
+  createLattice,
+  cloneLattice,
+  controlCount,
+  controlIndex,
+  controlMultiIndex,
+  deformedControlPoints,
+  isBezierLattice,
+  BASIS_KINDS,
+  PLACEMENTS,
+  type BasisKind,
+  type KnotKind,
+  type Placement,
+  type Lattice,
+  type LatticeOptions,
+} from './lattice/lattice';
+export { createFrame, defaultFrame, frameDeterminant, worldToLocal, localToWorld, type Frame } from './lattice/frame';
+
+// Evaluation: dense grids of normalised parameters, one point, the per-axis basis tables.
+export { gridCounts, validateCounts, sampleAt, OUTPUT_KINDS, type OutputKind } from './lattice/grid';
 export { evaluateGrid, METHODS, type Method, type EvaluateOptions } from './lattice/evaluate';
-export { evaluateAtKnotParameters } from './lattice/eval-pointwise';
 export { assertBezierLattice } from './lattice/eval-bernstein';
-export * from './lattice/map';
-export * from './io/number-format';
-export * from './io/scene';
+export { axisBasisTable, type AxisBasisTable } from './lattice/basis-table';
+
+// Mapping: world points through the deformation, one point at normalised parameters.
+export { mapPoints, evaluateAtNormalised, type MapResult } from './lattice/map';
+
+// Linear algebra (also as the `linalg` namespace, with the matrix helpers).
 export * as linalg from './linalg/index';
 export { pinv, rank, solveMinNorm, penroseResiduals } from './linalg/pinv';
 export { svd } from './linalg/svd';
 export { skeleton, rref, THESIS_SKELETON_EXAMPLE } from './linalg/skeleton';
 export type { Matrix } from './linalg/matrix';
-export * from './timing/timing';
-export * from './mesh/mesh';
-export * from './mesh/primitives';
-export * from './mesh/obj';
-export * from './mesh/stl';
-export * from './mesh/deform';
-export * from './manip/index';
-export * from './check/index';
-export * from './io/export-text';
-export * from './io/export-csv';
-export * from './io/export-matlab';
-export * from './io/export-latex';
-export * from './io/export-figure';
-export * from './io/export-gnuplot';
-export * from './io/export-tikz';
-export * from './io/export-svg';
-export * from './io/export-values';
+
+// Manipulation: direct manipulation (inverse FFD), point inversion, pinned control points.
+export { basisRow, basisSupport } from './manip/basis-row';
+export {
+  solveDirectManipulation,
+  applyDirectManipulation,
+  type ManipConstraint,
+  type ManipOptions,
+  type ManipResult,
+  type ManipLimitReport,
+  type ConstraintConflict,
+  type LimitViolation,
+  type InfeasibleConstraint,
+} from './manip/direct';
+export { invertPoint, type InvertOptions, type InvertResult, type InvertStatus } from './manip/invert';
+export { pinMask, borderControlMask, boundaryControlMask, type PinSpec } from './manip/pins';
+
+// Injectivity checks: displacement bounds, the Jacobian (at a point, on a grid, certified), the report.
+export { displacementBound, LEE_2D_BOUND, CHOI_LEE_K3, CHOI_LEE_3D_BOUND, type DisplacementBoundReport } from './check/bound';
+export { latticeSpacing, maxDisplacement, type LatticeSpacing, type MaxDisplacement } from './check/spacing';
+export { jacobianAt, frameOrientation, type JacobianAt } from './check/jacobian';
+export {
+  jacobianGrid,
+  sampleJacobian,
+  type JacobianGridOptions,
+  type JacobianSummation,
+  type FoldedSample,
+  type JacobianSampleOptions,
+  type JacobianSampleReport,
+} from './check/jacobian-grid';
+export { certifyJacobian, type CertifiedVerdict, type CertifyOptions, type CertifiedReport } from './check/certify';
+export { checkInjectivity, type InjectivityOptions, type InjectivityReport } from './check/report';
+
+// Meshes: primitives, OBJ/STL, bounds, deformation.
+export { validateMesh, meshBounds, frameAroundBounds, vertexNormals, meshVolume, type Mesh } from './mesh/mesh';
+export { uvSphere, torus, cylinder, subdividedBox, weld } from './mesh/primitives';
+export { parseObj, serializeObj } from './mesh/obj';
+export { parseStl, serializeBinaryStl, serializeAsciiStl } from './mesh/stl';
+export { deformMesh, type DeformedMesh } from './mesh/deform';
+
+// Scene files and numbers.
+export { parseScene, sceneFromObject, sceneToObject, serializeScene, SCENE_FORMAT, SCENE_VERSION, type Scene } from './io/scene';
+export { roundHalfAway, formatFixed, formatExact } from './io/number-format';
+
+// Exports: one entry point per kind (the page and the CLI write the same bytes), then the building blocks.
+export {
+  surfaceValues,
+  controlValues,
+  exportValues,
+  valueExportLines,
+  exportFigure,
+  exportBundle,
+  VALUE_FORMATS,
+  DECIMAL_COMMA_FORMATS,
+  FIGURE_FORMATS,
+  type ValueFormat,
+  type FigureFormat,
+  type ValueGrid,
+  type ValueExportOptions,
+  type FigureExportOptions,
+  type BundleOptions,
+  type BundleFile,
+} from './io/export-values';
+export { figureFromLattice, niceStep, type FigureData } from './io/export-figure';
+export { type DecimalSeparator } from './io/export-text';
+export { exportCsv, csvCell, parseCsv, exportGridCsv, parseGridCsv, type CsvCell, type GridCsv, type GridCsvOptions } from './io/export-csv';
+export {
+  escapeLatex,
+  latexLabel,
+  latexNumber,
+  exportDisplacementTableLatex,
+  exportMatrixLatex,
+  latexTabularLines,
+  type LatexTabular,
+  type LatexNumberOptions,
+  type LatexTableStyle,
+  type LatexTableOptions,
+  type LatexMatrixEnv,
+  type LatexMatrixOptions,
+} from './io/export-latex';
+export { exportMatlab, type MatlabOptions } from './io/export-matlab';
+export { exportGnuplot, gnuplotData, type GnuplotTerminal, type GnuplotOptions, type GnuplotExport } from './io/export-gnuplot';
+export { exportTikz, type TikzOptions } from './io/export-tikz';
+export { exportSvgFigure, escapeXml, type SvgFigureOptions } from './io/export-svg';
+
+// Timing: the evaluators against a clock the caller passes in (tables 3.3–3.5).
+export {
+  timeEvaluation,
+  thesisTimingComparison,
+  thesisTimingLattice,
+  benchmarkLattice,
+  median,
+  THESIS_TIMING,
+  DEBOOR_GRID_CAP,
+  type Clock,
+  type Timing,
+} from './timing/timing';

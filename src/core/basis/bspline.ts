@@ -5,11 +5,11 @@
  * n + p + 1 entries and the parameter domain is [U[p], U[n]]. The right end u = U[n] belongs to the last
  * non-empty span, so the basis there is not all zero.
  */
+import { BASIS_SCRATCH_DEGREE } from '../limits';
 
-const MAX_SCRATCH = 64;
-const left = new Float64Array(MAX_SCRATCH + 1);
-const right = new Float64Array(MAX_SCRATCH + 1);
-const lower = new Float64Array(MAX_SCRATCH + 1);
+const left = new Float64Array(BASIS_SCRATCH_DEGREE + 1);
+const right = new Float64Array(BASIS_SCRATCH_DEGREE + 1);
+const lower = new Float64Array(BASIS_SCRATCH_DEGREE + 1);
 
 /** Index of the last non-empty span at or below n−1 (the span that owns the domain's right end). */
 export function lastSpan(knots: ArrayLike<number>, p: number, n: number): number {
@@ -38,6 +38,16 @@ export function findSpan(knots: ArrayLike<number>, p: number, n: number, u: numb
     mid = (low + high) >> 1;
   }
   return mid;
+}
+
+/**
+ * The multiplicity s of u as a knot of its span k (the times u = U[k] = U[k−1] = …; 0 when u ≠ U[k]), at most p:
+ * de Boor's algorithm inserts u p − s times. Allocates nothing.
+ */
+export function spanMultiplicity(knots: ArrayLike<number>, p: number, k: number, u: number): number {
+  let s = 0;
+  if (u === knots[k]) for (let i = k; i >= 0 && knots[i] === u; i--) s++;
+  return s > p ? p : s;
 }
 
 /**
@@ -125,11 +135,11 @@ export function basisFunsDeriv(
 /**
  * One basis function N_i^p(u) by the Cox–de Boor recursion (thesis eq. 2.12) with 0/0 := 0. Exponential in p:
  * the definition, kept as a reference for tests and teaching. `n` (number of control points) fixes the domain's
- * right end, which belongs to the last non-empty span.
+ * right end, which belongs to the last non-empty span; without `n` every span is the half-open [t_i, t_(i+1)) of
+ * the textbook definition, so all N are 0 at the last knot.
  */
-export function coxDeBoor(knots: ArrayLike<number>, i: number, p: number, u: number, n: number): number {
-  const end = knots[n];
-  const owner = u >= end ? lastSpan(knots, p, n) : -1;
+export function coxDeBoor(knots: ArrayLike<number>, i: number, p: number, u: number, n?: number): number {
+  const owner = n !== undefined && u >= knots[n] ? lastSpan(knots, p, n) : -1;
   return coxRec(knots, i, p, u, owner);
 }
 

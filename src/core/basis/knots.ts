@@ -3,8 +3,8 @@
  * A knot vector for n control points of degree p has n + p + 1 entries; the parameter domain is [U[p], U[n]].
  */
 import { FfdError } from '../errors';
+import { MAX_DEGREE } from '../limits';
 
-export const MAX_DEGREE = 10;
 
 /**
  * Clamped uniform knots (the thesis's generator): p+1 zeros, n−p−1 equidistant interior knots j/(n−p), p+1 ones.

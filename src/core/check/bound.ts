@@ -19,8 +19,6 @@ import { latticeSpacing, maxDisplacement, type LatticeSpacing, type MaxDisplacem
 
 /** Lee et al. 1996 / thesis Theorem 17: 2D bound, inclusive (|ΔP|∞ ≤ 0.48). */
 export const LEE_2D_BOUND = 0.48;
-/** Choi & Lee 2000, the constant K₂ of the 2D condition (as reproduced by implementations, see the module doc). */
-export const CHOI_LEE_K2 = 2.046392675;
 /** Choi & Lee 2000, the constant K₃ of the 3D condition (as reproduced by implementations, see the module doc). */
 export const CHOI_LEE_K3 = 2.479472335;
 /** Choi & Lee 2000: 3D bound 1/K₃ ≈ 0.4033116, strict (|Δ| < 1/K₃). */
@@ -44,7 +42,7 @@ export interface DisplacementBoundReport {
 }
 
 /** Why the bound does not apply to this lattice, or null when it does. */
-export function boundNotApplicableReason(lattice: Lattice, spacing: LatticeSpacing = latticeSpacing(lattice)): string | null {
+function boundNotApplicableReason(lattice: Lattice, spacing: LatticeSpacing = latticeSpacing(lattice)): string | null {
   if (lattice.basis === 'bernstein') return 'the bound is for uniform cubic B-spline lattices; this is a Bernstein (Bézier) lattice';
   if (lattice.basis === 'nurbs') {
     const w = lattice.weights!;

@@ -26,7 +26,6 @@
  * with det J_F > 0 the degree counts preimages, so F is one-to-one (the planar case is Meisters & Olech, Duke
  * Math. J. 30 (1963) 63–80: locally one-to-one and one-to-one on the boundary ⇒ one-to-one).
  */
-import { basisFuns, findSpan } from '../basis/bspline';
 import { FfdError } from '../errors';
 import { controlCount, type Lattice } from '../lattice/lattice';
 import { boundaryControlMask } from '../manip/pins';
@@ -42,7 +41,7 @@ import {
 import { frameOrientation } from './jacobian';
 
 /** Relative rounding allowance τ: a coefficient counts as positive only above τ·m. */
-export const CERTIFY_TOLERANCE = 1e-11;
+const CERTIFY_TOLERANCE = 1e-11;
 
 export type CertifiedVerdict = 'proven-injective-locally' | 'folded' | 'undecided';
 
@@ -95,7 +94,7 @@ function nonEmptySpans(knots: Float64Array, p: number, n: number): number[] {
  * d_i ← (1 − α) d_(i−1) + α d_i, α = (x_l − U[i]) / (U[i+p+1−l] − U[i]), i = k down to k−p+l (NURBS Book eq. 5.18).
  * Allocates the matrix.
  */
-export function spanExtraction(knots: Float64Array, p: number, k: number): Float64Array {
+function spanExtraction(knots: Float64Array, p: number, k: number): Float64Array {
   const C = new Float64Array((p + 1) * (p + 1));
   const a = knots[k], b = knots[k + 1];
   const d = new Float64Array(p + 1);

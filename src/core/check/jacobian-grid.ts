@@ -18,7 +18,7 @@ import { separableJacobianGrid } from './jacobian-separable';
  * relative and round differently.
  */
 export type JacobianSummation = 'pointwise' | 'separable';
-export const JACOBIAN_SUMMATIONS: readonly JacobianSummation[] = ['pointwise', 'separable'];
+const JACOBIAN_SUMMATIONS: readonly JacobianSummation[] = ['pointwise', 'separable'];
 
 export interface JacobianGridOptions {
   /**

@@ -24,7 +24,7 @@ const du = new Float64Array(3 * STRIDE);
 const acc = new Float64Array(16);
 
 /** det of a row-major 2×2 or 3×3 block at m[o ..]. Allocates nothing. */
-export function det(m: ArrayLike<number>, dim: number, o = 0): number {
+function det(m: ArrayLike<number>, dim: number, o = 0): number {
   if (dim === 2) return m[o] * m[o + 3] - m[o + 1] * m[o + 2];
   return (
     m[o] * (m[o + 4] * m[o + 8] - m[o + 5] * m[o + 7]) -

@@ -19,7 +19,7 @@ export interface LatticeSpacing {
 }
 
 /** Relative tolerance for "the undeformed points form an affine grid". */
-export const GRID_TOLERANCE = 1e-9;
+const GRID_TOLERANCE = 1e-9;
 
 /** The spacing vectors of the lattice (see LatticeSpacing). Allocates the result. */
 export function latticeSpacing(lattice: Lattice): LatticeSpacing {
@@ -87,7 +87,7 @@ function invert(vectors: Float64Array, dim: number): Float64Array | null {
  * ΔP in spacing units: out[i*dim + a] = (E⁻¹ ΔP_i)_a. Reads `displacements` (default the lattice's); writes `out`
  * (allocated when omitted) and returns it; `out` may alias `displacements`.
  */
-export function displacementInSpacingUnits(
+function displacementInSpacingUnits(
   lattice: Lattice,
   spacing: LatticeSpacing = latticeSpacing(lattice),
   displacements: Float64Array = lattice.displacements,

@@ -3,12 +3,12 @@
  * C(u) = Σ N_i^p(u) P_i, and for NURBS C(u) = Σ N_i^p(u) w_i P_i / Σ N_i^p(u) w_i, on the domain [U[p], U[n]].
  */
 import { basisFuns, basisFunsDeriv, findSpan } from '../basis/bspline';
-import { clampedUniformKnots, MAX_DEGREE, validateDegreeAndSize, validateKnots } from '../basis/knots';
+import { clampedUniformKnots, validateDegreeAndSize, validateKnots } from '../basis/knots';
 import { FfdError } from '../errors';
+import { MAX_CURVE_DIM, MAX_DEGREE } from '../limits';
 import { deBoorPoint } from './deboor';
 
 /** Largest number of coordinates per control point (the evaluators' scratch buffers are sized for it). */
-export const MAX_CURVE_DIM = 16;
 
 /**
  * A B-spline curve of `degree` p with n = points.length/dim control points; point i is points[i*dim .. i*dim+dim−1].

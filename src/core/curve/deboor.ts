@@ -2,15 +2,16 @@
  * de Boor's algorithm (thesis §2.1.2, eqs. 2.25–2.29): the curve point C(u) obtained by inserting u until its
  * multiplicity equals the degree. This is the kernel every de Boor evaluation of the library runs.
  */
-import { findSpan } from '../basis/bspline';
+import { findSpan, spanMultiplicity } from '../basis/bspline';
+import { DE_BOOR_SCRATCH } from '../limits';
 
-const scratch = new Float64Array(64 * 8);
+const scratch = new Float64Array(DE_BOOR_SCRATCH);
 
 /**
  * Point of the B-spline curve of degree p with n control points at u, by de Boor's algorithm.
  * Control point j has its `comps` coordinates at ctrl[offset + j*stride + c], c = 0 .. comps−1 (pass homogeneous
  * coordinates w·P, w for NURBS and divide afterwards). Writes `comps` numbers to out[outOffset ..]; returns out.
- * Allocates nothing (uses a module scratch buffer; comps·(p+1) ≤ 512).
+ * Allocates nothing (uses a module scratch buffer; comps·(p+1) ≤ DE_BOOR_SCRATCH).
  */
 export function deBoorPoint(
   knots: ArrayLike<number>,
@@ -29,12 +30,7 @@ export function deBoorPoint(
   if (u < a) u = a;
   else if (u > b) u = b;
   const k = findSpan(knots, p, n, u);
-  let s = 0;
-  if (u === knots[k]) {
-    for (let i = k; i >= 0 && knots[i] === u; i--) s++;
-  }
-  if (s > p) s = p;
-  const h = p - s;
+  const h = p - spanMultiplicity(knots, p, k, u);
   const first = k - p;
   for (let j = 0; j <= h; j++) {
     const src = offset + (first + j) * stride;

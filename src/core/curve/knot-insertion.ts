@@ -2,7 +2,7 @@
  * Knot insertion (Boehm; thesis eqs. 2.25–2.29, fig. 2.10; The NURBS Book §5.2, A5.1) and the triangular scheme of
  * de Boor's algorithm, which is knot insertion repeated until the multiplicity of u equals the degree.
  */
-import { findSpan } from '../basis/bspline';
+import { findSpan, spanMultiplicity } from '../basis/bspline';
 import { knotMultiplicity } from '../basis/knots';
 import { FfdError } from '../errors';
 import type { BSplineCurve } from './bspline-curve';
@@ -128,9 +128,7 @@ export function deBoorLevels(curve: BSplineCurve, u: number): DeBoorScheme {
   if (u < a) u = a;
   else if (u > b) u = b;
   const k = findSpan(knots, p, n, u);
-  let s = 0;
-  if (u === knots[k]) for (let i = k; i >= 0 && knots[i] === u; i--) s++;
-  if (s > p) s = p;
+  const s = spanMultiplicity(knots, p, k, u);
   const h = p - s;
   const first = k - p;
   const { data: Pw, comps } = toHomogeneous(curve);

@@ -27,7 +27,7 @@ export function csvCell(value: CsvCell): string {
 }
 
 /** One CSV record (no line end). */
-export function csvRow(cells: readonly CsvCell[]): string {
+function csvRow(cells: readonly CsvCell[]): string {
   return cells.map(csvCell).join(',');
 }
 
@@ -107,7 +107,7 @@ export interface GridCsvOptions {
 }
 
 /** The grid CSV header: index names, then u, v[, w] (if parameters), x, y[, z], dx, dy[, dz]. */
-export function gridCsvHeader(dim: 2 | 3, options: GridCsvOptions = {}): string[] {
+function gridCsvHeader(dim: 2 | 3, options: GridCsvOptions = {}): string[] {
   const idx = options.indexNames ?? ['a', 'b', 'c'];
   if (idx.length < dim) throw new FfdError('indexNames', Array.from(idx), `must have ${dim} names`);
   const axes = dim === 2 ? ['x', 'y'] : ['x', 'y', 'z'];

@@ -140,13 +140,17 @@ export function figureBounds(fig: FigureData): FigureBounds {
   return { min, max };
 }
 
+/** The smallest "nice" step 1, 2 or 5 × 10^k that is at least raw (> 0). */
+export function niceStep(raw: number): number {
+  const mag = 10 ** Math.floor(Math.log10(raw));
+  return [1, 2, 5, 10].map((m) => m * mag).find((st) => st >= raw) ?? 10 * mag;
+}
+
 /** Tick positions 1, 2 or 5 × 10^k apart covering [lo, hi], about `target` of them. Allocates. */
 export function niceTicks(lo: number, hi: number, target = 6): number[] {
   const span = hi - lo;
   if (!(span > 0)) return [lo];
-  const raw = span / Math.max(1, target);
-  const mag = 10 ** Math.floor(Math.log10(raw));
-  const step = [1, 2, 5, 10].map((m) => m * mag).find((st) => st >= raw) ?? 10 * mag;
+  const step = niceStep(span / Math.max(1, target));
   const ticks: number[] = [];
   const first = Math.ceil(lo / step - 1e-9);
   const last = Math.floor(hi / step + 1e-9);

@@ -18,7 +18,7 @@ import { controlDisplacement, figureBounds, gridLines, movedControlPoints, valid
 import { singleLine } from './export-text';
 
 export type GnuplotTerminal = 'pngcairo' | 'svg' | 'wxt';
-export const GNUPLOT_TERMINALS: readonly GnuplotTerminal[] = ['pngcairo', 'svg', 'wxt'];
+const GNUPLOT_TERMINALS: readonly GnuplotTerminal[] = ['pngcairo', 'svg', 'wxt'];
 
 export interface GnuplotOptions {
   /** Data as datablocks inside the script (default true); false: the script reads `dataFile`. */

@@ -10,6 +10,7 @@
  * nothing, `booktabs` \usepackage{booktabs}.
  */
 import { FfdError } from '../errors';
+import { MAX_NAME_CHARS } from '../limits';
 import {
   countsTotal,
   formatNumber,
@@ -43,6 +44,8 @@ const GREEK_LATIN: Record<string, string> = { Α: 'A', Β: 'B', Ε: 'E', Ζ: 'Z'
 const MATH_SIGNS: Record<string, string> = {
   '×': '\\times', '·': '\\cdot', '−': '-', '≤': '\\le', '≥': '\\ge', '≠': '\\ne', '≈': '\\approx', '→': '\\to',
   '←': '\\leftarrow', '∞': '\\infty', '∈': '\\in', '∑': '\\sum', '∂': '\\partial', '√': '\\surd', '⁺': '^{+}', '²': '^{2}', '³': '^{3}',
+  '⁰': '^{0}', '⁴': '^{4}', '⁵': '^{5}', '⁶': '^{6}', '⁷': '^{7}', '⁸': '^{8}', '⁹': '^{9}', '⁻': '^{-}',
+  '₀': '_{0}', '₁': '_{1}', '₂': '_{2}', '₃': '_{3}', '₄': '_{4}', '₅': '_{5}', '₆': '_{6}', '₇': '_{7}', '₈': '_{8}', '₉': '_{9}',
 };
 
 function unicodeToLatex(c: string): string {
@@ -55,20 +58,54 @@ function unicodeToLatex(c: string): string {
 
 /**
  * Text-mode LaTeX for user text: & % $ # _ { } ~ ^ \ (and < > |, which the default OT1 fonts misprint) become
- * their commands; Greek letters and the signs × · − ≤ ≥ ≠ ≈ → ← ∞ ∈ ∑ ∂ √ ⁺ ² ³ become math (\ensuremath, so
- * they work in text and math); line breaks and control characters become spaces (a blank line would end a
- * paragraph inside a caption). Other Unicode passes through: pdflatex reads UTF-8 and knows Latin letters with
- * accents (Czech included); other scripts need the document's own font setup.
+ * their commands; Greek letters, the signs × · − ≤ ≥ ≠ ≈ → ← ∞ ∈ ∑ ∂ √ and the super- and subscript digits
+ * (⁰ ² ³ ⁴ … ⁹ ⁺ ⁻, ₀ … ₉; pdflatex knows ¹) become math (\ensuremath, so they work in text and math); line
+ * breaks and control characters become spaces (a blank line would end a paragraph inside a caption). Other
+ * Unicode passes through: pdflatex reads UTF-8 and knows Latin letters with accents (Czech included); other
+ * scripts need the document's own font setup.
  */
 export function escapeLatex(text: string): string {
-  return singleLine(String(text))
-    .replace(/[&%$#_{}~^\\<>|]/g, (c) => LATEX_SPECIALS[c])
-    .replace(/[\u0391-\u03a9\u03b1-\u03c9×·−≤≥≠≈→←∞∈∑∂√⁺²³]/g, unicodeToLatex);
+  return escapeLatexChars(singleLine(String(text)));
 }
 
+function escapeLatexChars(text: string): string {
+  return text
+    .replace(/[&%$#_{}~^\\<>|]/g, (c) => LATEX_SPECIALS[c])
+    .replace(/[\u0391-\u03a9\u03b1-\u03c9×·−≤≥≠≈→←∞∈∑∂√⁺²³⁰⁴-⁹⁻₀-₉]/g, unicodeToLatex);
+}
+
+/** `_x` / `^x`: x one run of letters and digits (an optional sign first) or a {braced} group. */
+const SCRIPT = /([_^])(\{[^{}]*\}|[+\-−]?[A-Za-z0-9]+)/g;
+
+/**
+ * A figure label in plain notation with sub- and superscripts — `P_i^r`, `P3^1`, `B_i^3(t)`, `10^-2 ms` — as
+ * LaTeX text: each run of scripts is set in math mode (`P$_{i}^{r}$`), the rest goes through escapeLatex; a `_`
+ * or `^` with nothing after it is text. Line breaks become spaces.
+ */
+export function latexLabel(text: string): string {
+  const s = singleLine(String(text));
+  let out = '';
+  let math = '';
+  let last = 0;
+  for (const m of s.matchAll(SCRIPT)) {
+    if (m.index > last) {
+      if (math) out += `$${math}$`;
+      math = '';
+      out += escapeLatexChars(s.slice(last, m.index));
+    }
+    const body = m[2].startsWith('{') ? m[2].slice(1, -1) : m[2];
+    math += `${m[1]}{${escapeLatexChars(body)}}`;
+    last = m.index + m[0].length;
+  }
+  if (math) out += `$${math}$`;
+  return out + escapeLatexChars(s.slice(last));
+}
+
+const LABEL_KEY = new RegExp(`^[A-Za-z0-9:._/-]{1,${MAX_NAME_CHARS}}$`);
+
 /** Throws FfdError unless key is usable in \label{…}: letters, digits and : . _ / - only. */
-export function validateLatexLabel(key: string, field = 'label'): void {
-  if (typeof key !== 'string' || !/^[A-Za-z0-9:._/-]{1,200}$/.test(key))
+function validateLatexLabel(key: string, field = 'label'): void {
+  if (typeof key !== 'string' || !LABEL_KEY.test(key))
     throw new FfdError(field, key, 'must be a LaTeX label key: letters, digits and : . _ / - only');
 }
 
@@ -90,7 +127,7 @@ export function latexNumber(x: number, options: LatexNumberOptions = {}): string
 }
 
 export type LatexTableStyle = 'thesis' | 'tabular' | 'booktabs';
-export const LATEX_TABLE_STYLES: readonly LatexTableStyle[] = ['thesis', 'tabular', 'booktabs'];
+const LATEX_TABLE_STYLES: readonly LatexTableStyle[] = ['thesis', 'tabular', 'booktabs'];
 
 export interface LatexTableOptions extends LatexNumberOptions {
   /**
@@ -170,39 +207,71 @@ export function exportDisplacementTableLatex(
 
   const headers = options.headers ?? true;
   const booktabs = style === 'booktabs';
-  const rule = (kind: 'top' | 'mid' | 'bottom') => (booktabs ? `\\${kind}rule` : '\\hline');
-  const float = options.caption !== undefined || options.label !== undefined;
-  if (float) {
-    out.push('\\begin{table}[htbp]', '\\centering');
-    if (options.caption !== undefined) out.push(`\\caption{${escapeLatex(options.caption)}}`);
-    if (options.label !== undefined) out.push(`\\label{${options.label}}`);
-  }
   const rowHead = is3d ? `${names[0]},${names[1]}` : names[0];
   // booktabs convention: no space outside the first and last column (@{}).
   const body = headers ? (booktabs ? 'r' : 'r|') + 'c'.repeat(cols) : 'c'.repeat(cols);
-  const colSpec = booktabs ? `@{}${body}@{}` : body;
-  out.push(`\\begin{tabular}{${colSpec}}`, rule('top'));
-  if (headers) {
-    const head = [`$${rowHead} \\backslash ${is3d ? names[2] : names[1]}$`];
-    for (let b = 0; b < cols; b++) head.push(String(b));
-    out.push(head.join(' & ') + ' \\\\', rule('mid'));
-  }
+  const head = [`$${rowHead} \\backslash ${is3d ? names[2] : names[1]}$`];
+  for (let b = 0; b < cols; b++) head.push(String(b));
+  const rows: (string[] | null)[] = [];
   let i = 0;
   for (let a = 0; a < counts[0]; a++) {
-    if (is3d && a > 0) out.push(rule('mid'));
+    if (is3d && a > 0) rows.push(null);
     for (let r = 0; r < rowsPerBlock; r++) {
       const cells: string[] = headers ? [is3d ? `${a},${r}` : String(a)] : [];
       for (let b = 0; b < cols; b++, i++) cells.push(`$${cell(i)}$`);
-      out.push(cells.join(' & ') + ' \\\\');
+      rows.push(cells);
     }
   }
-  out.push(rule('bottom'), '\\end{tabular}');
-  if (float) out.push('\\end{table}');
+  out.push(
+    ...latexTabularLines({
+      columns: booktabs ? `@{}${body}@{}` : body,
+      rules: booktabs ? 'booktabs' : 'hline',
+      header: headers ? head : undefined,
+      rows,
+      caption: options.caption,
+      label: options.label,
+    }),
+  );
   return joinLines(out);
 }
 
+/** A table for latexTabularLines: cells are LaTeX as given (escape text with escapeLatex first). */
+export interface LatexTabular {
+  /** Column specification, e.g. `rrr` or `@{}r|cc@{}`. */
+  readonly columns: string;
+  /** `hline`: \\hline rules (LaTeX base); `booktabs`: \\toprule, \\midrule, \\bottomrule (\\usepackage{booktabs}). */
+  readonly rules: 'hline' | 'booktabs';
+  /** Header row; a mid rule follows it. */
+  readonly header?: readonly string[];
+  /** Body rows; null draws a mid rule between two groups of rows. */
+  readonly rows: readonly (readonly string[] | null)[];
+  /** Caption text (escaped); with a caption or a label the tabular goes in a `table` float. */
+  readonly caption?: string;
+  /** \\label key (letters, digits and : . _ / - only). */
+  readonly label?: string;
+}
+
+/** The lines (no line ends) of a `tabular`, in a `table` float when it has a caption or a label. Allocates. */
+export function latexTabularLines(table: LatexTabular): string[] {
+  if (table.label !== undefined) validateLatexLabel(table.label);
+  const rule = (kind: 'top' | 'mid' | 'bottom') => (table.rules === 'booktabs' ? `\\${kind}rule` : '\\hline');
+  const out: string[] = [];
+  const float = table.caption !== undefined || table.label !== undefined;
+  if (float) {
+    out.push('\\begin{table}[htbp]', '\\centering');
+    if (table.caption !== undefined) out.push(`\\caption{${escapeLatex(table.caption)}}`);
+    if (table.label !== undefined) out.push(`\\label{${table.label}}`);
+  }
+  out.push(`\\begin{tabular}{${table.columns}}`, rule('top'));
+  if (table.header) out.push(table.header.join(' & ') + ' \\\\', rule('mid'));
+  for (const r of table.rows) out.push(r === null ? rule('mid') : r.join(' & ') + ' \\\\');
+  out.push(rule('bottom'), '\\end{tabular}');
+  if (float) out.push('\\end{table}');
+  return out;
+}
+
 export type LatexMatrixEnv = 'pmatrix' | 'bmatrix';
-export const LATEX_MATRIX_ENVS: readonly LatexMatrixEnv[] = ['pmatrix', 'bmatrix'];
+const LATEX_MATRIX_ENVS: readonly LatexMatrixEnv[] = ['pmatrix', 'bmatrix'];
 
 export interface LatexMatrixOptions extends LatexNumberOptions {
   /** amsmath environment: `pmatrix` ( ) or `bmatrix` [ ]. Default pmatrix. */

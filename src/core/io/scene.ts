@@ -9,19 +9,13 @@
  * Lists of points are row-major with the lattice index (first axis slowest).
  */
 import { FfdError } from '../errors';
-import {
-  createLattice,
-  MAX_CONTROL_POINTS,
-  MAX_SIZE_PER_AXIS,
-  type Lattice,
-  type LatticeOptions,
-} from '../lattice/lattice';
+import { createLattice, type Lattice, type LatticeOptions } from '../lattice/lattice';
+import { MAX_CONTROL_POINTS, MAX_INPUT_BYTES, MAX_NAME_CHARS, MAX_SIZE_PER_AXIS } from '../limits';
 import { formatExact } from './number-format';
 
 export const SCENE_FORMAT = 'ffd-lab-scene';
 export const SCENE_VERSION = 1;
 /** A scene file larger than this is refused before parsing. */
-export const MAX_SCENE_BYTES = 64 * 1024 * 1024;
 
 const KEYS = [
   'format', 'version', 'dim', 'size', 'degree', 'basis', 'knots', 'weights', 'frame', 'placement', 'points',
@@ -37,7 +31,7 @@ export interface Scene {
 /** Parses and validates scene JSON text. Throws FfdError naming the field (e.g. "scene.size[u]"). */
 export function parseScene(text: string): Scene {
   if (typeof text !== 'string') throw new FfdError('scene', typeof text, 'must be JSON text');
-  if (text.length > MAX_SCENE_BYTES) throw new FfdError('scene', `${text.length} characters`, `must be at most ${MAX_SCENE_BYTES} characters`);
+  if (text.length > MAX_INPUT_BYTES) throw new FfdError('scene', `${text.length} characters`, `must be at most ${MAX_INPUT_BYTES} characters`);
   let doc: unknown;
   try {
     doc = JSON.parse(text);
@@ -101,7 +95,7 @@ export function sceneFromObject(doc: unknown): Scene {
   if (doc.displacements !== undefined) options.displacements = pointList(doc.displacements, 'scene.displacements', dim, count);
   let name: string | undefined;
   if (doc.name !== undefined) {
-    if (typeof doc.name !== 'string' || doc.name.length > 200) throw new FfdError('scene.name', doc.name, 'must be a string of at most 200 characters');
+    if (typeof doc.name !== 'string' || doc.name.length > MAX_NAME_CHARS) throw new FfdError('scene.name', doc.name, `must be a string of at most ${MAX_NAME_CHARS} characters`);
     name = doc.name;
   }
   try {

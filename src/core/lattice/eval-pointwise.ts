@@ -4,13 +4,13 @@
  * (point mapping, direct manipulation) and is the "per-point basis" side of the benchmark.
  */
 import { basisFuns, findSpan } from '../basis/bspline';
+import { MAX_DEGREE } from '../limits';
 import { axisParameters, storePoint } from './grid';
 import type { Lattice } from './lattice';
 
-const MAXP = 11;
-const bu = new Float64Array(MAXP);
-const bv = new Float64Array(MAXP);
-const bw = new Float64Array(MAXP);
+const bu = new Float64Array(MAX_DEGREE + 1);
+const bv = new Float64Array(MAX_DEGREE + 1);
+const bw = new Float64Array(MAX_DEGREE + 1);
 const acc = new Float64Array(4);
 
 /**

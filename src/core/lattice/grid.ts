@@ -6,11 +6,11 @@
  * `(a * n_v + b) * dim` (3D: `((a * n_v + b) * n_w + c) * dim`), first axis slowest like the control points.
  */
 import { FfdError } from '../errors';
+import { MAX_DENSITY, MAX_GRID_POINTS } from '../limits';
 import { AXIS_NAMES, type Lattice } from './lattice';
 
 export type OutputKind = 'deformed' | 'undeformed' | 'displacement';
 export const OUTPUT_KINDS: readonly OutputKind[] = ['deformed', 'undeformed', 'displacement'];
-export const MAX_GRID_POINTS = 1 << 28;
 
 /** The thesis's density rule: h per axis gives (size − 1)·h + 1 samples (FFD1: (3h+1)² on 4×4). */
 export function gridCounts(lattice: { size: readonly number[] }, density: number | readonly number[]): number[] {
@@ -18,8 +18,8 @@ export function gridCounts(lattice: { size: readonly number[] }, density: number
   const counts: number[] = [];
   for (let a = 0; a < dim; a++) {
     const h = typeof density === 'number' ? density : density.length === 1 ? density[0] : density[a];
-    if (!Number.isInteger(h) || h < 1 || h > 4096)
-      throw new FfdError(`density[${AXIS_NAMES[a]}]`, h, 'must be an integer from 1 to 4096');
+    if (!Number.isInteger(h) || h < 1 || h > MAX_DENSITY)
+      throw new FfdError(`density[${AXIS_NAMES[a]}]`, h, `must be an integer from 1 to ${MAX_DENSITY}`);
     counts.push((lattice.size[a] - 1) * h + 1);
   }
   return counts;

@@ -6,6 +6,7 @@
  * (first axis slowest). `weights` (NURBS) use the same index without the `* dim`.
  */
 import { FfdError, formatValue } from '../errors';
+import { MAX_CONTROL_POINTS, MAX_SIZE_PER_AXIS } from '../limits';
 import {
   clampedUniformKnots,
   grevilleAbscissae,
@@ -22,8 +23,6 @@ export type Placement = 'grid' | 'greville';
 export const BASIS_KINDS: readonly BasisKind[] = ['bernstein', 'bspline', 'nurbs'];
 export const PLACEMENTS: readonly Placement[] = ['grid', 'greville'];
 /** Upper bounds that keep a scene file from asking for unbounded memory. */
-export const MAX_SIZE_PER_AXIS = 4096;
-export const MAX_CONTROL_POINTS = 1_000_000;
 export const AXIS_NAMES = ['u', 'v', 'w'] as const;
 
 export interface Lattice {
@@ -221,7 +220,7 @@ function readPoints(
  * clamped knots the surface points then bunch at the border, fig. 3.6). `greville`: local coordinate = the
  * Greville abscissa normalised to the knot domain, so the undeformed map is the identity (linear precision).
  */
-export function placeControlPoints(
+function placeControlPoints(
   dim: 2 | 3,
   size: readonly number[],
   degree: readonly number[],

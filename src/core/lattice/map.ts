@@ -10,7 +10,7 @@ import { evaluationControl, knotParameter, type OutputKind } from './grid';
 import type { Lattice } from './lattice';
 
 /** How far (in local units) outside [0, 1] a point may lie and still count as inside (rounding at the border). */
-export const INSIDE_TOLERANCE = 1e-12;
+const INSIDE_TOLERANCE = 1e-12;
 
 export interface MapResult {
   points: Float64Array;

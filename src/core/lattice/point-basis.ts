@@ -5,7 +5,7 @@
  * at a · POINT_BASIS_STRIDE.
  */
 import { basisFuns, basisFunsDeriv, findSpan } from '../basis/bspline';
-import { MAX_DEGREE } from '../basis/knots';
+import { MAX_DEGREE } from '../limits';
 import { knotParameter } from './grid';
 import type { Lattice } from './lattice';
 

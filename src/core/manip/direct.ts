@@ -111,7 +111,7 @@ export interface ManipResult {
   residual: number;
   /** Per constraint ‖(B ΔP − ΔQ)_c‖₂. */
   residuals: Float64Array;
-  /** Every constraint met to EXACT_TOLERANCE. */
+  /** Every constraint met: residual ≤ EXACT_TOLERANCE·max(1, max |ΔQ|) = 1e-10·max(1, max |ΔQ|). */
   exact: boolean;
   conflicts: ConstraintConflict[];
   /** Largest total control displacement in spacing units (after the solve). */
@@ -120,7 +120,7 @@ export interface ManipResult {
 }
 
 /** A constraint counts as met when its residual is ≤ EXACT_TOLERANCE·max(1, max |ΔQ|). */
-export const EXACT_TOLERANCE = 1e-10;
+const EXACT_TOLERANCE = 1e-10;
 
 interface Prepared {
   k: number;

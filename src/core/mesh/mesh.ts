@@ -10,8 +10,6 @@ export interface Mesh {
   indices: Uint32Array;
 }
 
-export const MAX_MESH_VERTICES = 5_000_000;
-export const MAX_MESH_TRIANGLES = 10_000_000;
 
 /** Throws unless every index is in range and every coordinate finite. */
 export function validateMesh(mesh: Mesh, field = 'mesh'): void {

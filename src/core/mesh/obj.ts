@@ -4,9 +4,9 @@
  */
 import { FfdError } from '../errors';
 import { formatExact } from '../io/number-format';
-import { MAX_MESH_TRIANGLES, MAX_MESH_VERTICES, type Mesh } from './mesh';
+import { MAX_MESH_FILE_CHARS, MAX_MESH_TRIANGLES, MAX_MESH_VERTICES } from '../limits';
+import type { Mesh } from './mesh';
 
-export const MAX_MESH_FILE_CHARS = 256 * 1024 * 1024;
 const IGNORED = new Set(['vt', 'vn', 'vp', 'g', 'o', 's', 'usemtl', 'mtllib', 'l', 'p', 'cstype', 'deg', 'curv', 'surf', 'parm', 'end']);
 
 export function parseObj(text: string, source = 'OBJ'): Mesh {

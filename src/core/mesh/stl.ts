@@ -5,8 +5,8 @@
  */
 import { FfdError } from '../errors';
 import { formatExact } from '../io/number-format';
-import { MAX_MESH_TRIANGLES, type Mesh } from './mesh';
-import { MAX_MESH_FILE_CHARS } from './obj';
+import { MAX_MESH_FILE_CHARS, MAX_MESH_TRIANGLES } from '../limits';
+import type { Mesh } from './mesh';
 import { weld } from './primitives';
 
 /** True when the bytes are a binary STL (size matches the triangle count); ASCII STL starts with "solid". */

@@ -80,6 +80,17 @@ export const THESIS_TIMING: readonly { density: number; points: number; deboorMs
   { density: 8, points: 625, deboorMs: 275, bernsteinMs: 54 },
 ];
 
+/** Samples per axis the per-point `deboor` reference is timed on at most (2D, 3D); benchmarks scale it by throughput. */
+export const DEBOOR_GRID_CAP: Readonly<Record<2 | 3, number>> = { 2: 256, 3: 24 };
+
+/** The benchmarks' lattice: every coordinate of ΔP set to 0.3·sin(1.7 i + 0.3), deterministic. Allocates it. */
+export function benchmarkLattice(size: readonly number[], degree?: number | readonly number[]): Lattice {
+  const lattice = createLattice({ size: Array.from(size), degree: typeof degree === 'number' || degree === undefined ? degree : Array.from(degree) });
+  const d = lattice.displacements;
+  for (let i = 0; i < d.length; i++) d[i] = 0.3 * Math.sin(1.7 * i + 0.3);
+  return lattice;
+}
+
 /** The thesis's timing lattice: 4×4 cubic, [1;1] moved by (0.9, 0.6) (table 3.4's transformed lattice). */
 export function thesisTimingLattice(): Lattice {
   const lat = createLattice({ size: [4, 4] });

@@ -2,6 +2,7 @@
  * World ↔ screen mapping of one plot pane: equal scale on both axes, y up, the world box fitted into the pane
  * with pixel margins (room for tick labels), centred. Screen units are CSS pixels.
  */
+import { niceStep } from '../../core';
 
 export interface Box {
   x0: number;
@@ -95,18 +96,12 @@ export function unionBox(a: Box, b: Box): Box {
   return { x0: Math.min(a.x0, b.x0), y0: Math.min(a.y0, b.y0), x1: Math.max(a.x1, b.x1), y1: Math.max(a.y1, b.y1) };
 }
 
-export function containsBox(outer: Box, inner: Box): boolean {
-  return inner.x0 >= outer.x0 && inner.x1 <= outer.x1 && inner.y0 >= outer.y0 && inner.y1 <= outer.y1;
-}
-
 /**
  * Tick values in [lo, hi] at a "nice" step (1, 2 or 5 × 10^k) so that ticks are at least `minPx` pixels apart at
  * `scale` pixels per unit. Lattice units: on the thesis lattices the step is 1 and ticks fall on control points.
  */
 export function niceTicks(lo: number, hi: number, scale: number, minPx: number): { step: number; values: number[] } {
-  const raw = minPx / Math.max(scale, 1e-12);
-  const e = 10 ** Math.floor(Math.log10(raw));
-  const step = [1, 2, 5, 10].map((m) => m * e).find((s) => s >= raw) ?? 10 * e;
+  const step = niceStep(minPx / Math.max(scale, 1e-12));
   const values: number[] = [];
   const start = Math.ceil(lo / step - 1e-9);
   for (let k = start; k * step <= hi + 1e-9 * step && values.length < 200; k++) values.push(Math.abs(k * step) < 1e-12 ? 0 : k * step);

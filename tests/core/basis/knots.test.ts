@@ -8,11 +8,11 @@ import {
   hasUniformDomain,
   knotDomain,
   knotMultiplicity,
-  MAX_DEGREE,
   uniformKnots,
   validateDegreeAndSize,
   validateKnots,
 } from '../../../src/core/basis/knots';
+import { MAX_DEGREE } from '../../../src/core/limits';
 import { knotVectorArb } from '../../util/knot-arbitrary';
 
 const SEED = 2017;

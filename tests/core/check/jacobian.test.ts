@@ -2,19 +2,18 @@ import { describe, expect, it } from 'vitest';
 import { fc, test } from '@fast-check/vitest';
 import {
   basisRow,
-  cellCounts,
   certifyJacobian,
   createLattice,
-  evaluatePatch,
   evaluateAtNormalised,
   FfdError,
   frameDeterminant,
   jacobianAt,
-  jacobianDeterminantPatch,
   sampleJacobian,
   type CertifiedReport,
   type Lattice,
 } from '../../../src/core';
+import { evaluatePatch } from '../../../src/core/check/bernstein-patch';
+import { cellCounts, jacobianDeterminantPatch } from '../../../src/core/check/certify';
 import { extent, mulberry32, randomLattice } from '../../util/random-lattice';
 
 const SEED = 20171103;

@@ -1,7 +1,7 @@
 import { describe, expect } from 'vitest';
 import { test, fc } from '@fast-check/vitest';
 import { FfdError } from '../../../src/core/errors';
-import { clampedUniformKnots, validateKnots } from '../../../src/core/basis/knots';
+import { clampedUniformKnots } from '../../../src/core/basis/knots';
 import {
   type BSplineCurve,
   createBSplineCurve,
@@ -10,8 +10,8 @@ import {
   curvePoint,
   curvePointDeBoor,
   curveSize,
-  MAX_CURVE_DIM,
 } from '../../../src/core/curve/bspline-curve';
+import { MAX_CURVE_DIM } from '../../../src/core/limits';
 import { bezierPoint, deCasteljau } from '../../../src/core/curve/bezier';
 import { knotVectorArb } from '../../util/knot-arbitrary';
 

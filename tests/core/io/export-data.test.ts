@@ -6,15 +6,14 @@ import {
   evaluateGrid,
   exportCsv,
   exportGridCsv,
-  exportGridTable,
   exportMatlab,
-  exportText,
   gridCounts,
   parseCsv,
   parseGridCsv,
-  validateMatlabName,
   deformedControlPoints,
 } from '../../../src/core';
+import { exportGridTable, exportText } from '../../../src/core/io/export-text';
+import { validateMatlabName } from '../../../src/core/io/export-matlab';
 import { randomLattice } from '../../util/random-lattice';
 import { thesisDisplacements } from '../../exports/scenes';
 

@@ -2,17 +2,16 @@
 import { describe, expect, it } from 'vitest';
 import {
   createLattice,
-  escapeXml,
   exportGnuplot,
   exportSvgFigure,
   exportTikz,
   figureFromLattice,
   gnuplotData,
-  gnuplotString,
   gridCounts,
-  gridLines,
-  niceTicks,
 } from '../../../src/core';
+import { gridLines, niceTicks } from '../../../src/core/io/export-figure';
+import { gnuplotString } from '../../../src/core/io/export-gnuplot';
+import { escapeXml } from '../../../src/core/io/export-svg';
 import { fig33, move } from '../../exports/scenes';
 
 const fig = () => {

@@ -7,7 +7,9 @@ import {
   evaluateGrid,
   exportDisplacementTableLatex,
   exportMatrixLatex,
+  latexLabel,
   latexNumber,
+  latexTabularLines,
 } from '../../../src/core';
 import { thesisDisplacements } from '../../exports/scenes';
 
@@ -35,6 +37,41 @@ describe('escapeLatex', () => {
   it('Greek letters and common math signs become \\ensuremath', () => {
     expect(escapeLatex('ΔP ≤ 0.48 × h, α')).toBe('\\ensuremath{\\Delta}P \\ensuremath{\\le} 0.48 \\ensuremath{\\times} h, \\ensuremath{\\alpha}');
     expect(escapeLatex('ΑΒ\u03a2ω')).toBe('AB\u03a2\\ensuremath{\\omega}');
+  });
+});
+
+describe('escapeLatex: super- and subscript digits', () => {
+  it('become math (pdflatex knows only ¹ ² ³ of them), other text unchanged', () => {
+    expect(escapeLatex('C⁰ C⁻¹ C⁴ x₁₂ s¹')).toBe('C\\ensuremath{^{0}} C\\ensuremath{^{-}}¹ C\\ensuremath{^{4}} x\\ensuremath{_{1}}\\ensuremath{_{2}} s¹');
+  });
+});
+
+describe('latexLabel', () => {
+  it('sets runs of _x and ^x scripts in math mode, the rest as escaped text', () => {
+    expect(latexLabel('P_i^r')).toBe('P$_{i}^{r}$');
+    expect(latexLabel('P5^3')).toBe('P5$^{3}$');
+    expect(latexLabel('10^-2 ms')).toBe('10$^{-2}$ ms');
+    expect(latexLabel('C^{k-s}, N_{i,p}')).toBe('C$^{k-s}$, N$_{i,p}$');
+    expect(latexLabel('Bernstein B_i^3(t), t ∈ [0,1]: 50% & more')).toBe('Bernstein B$_{i}^{3}$(t), t \\ensuremath{\\in} [0,1]: 50\\% \\& more');
+  });
+  it('a lone ^ or _ and plain text are escapeLatex', () => {
+    expect(latexLabel('a ^ b _')).toBe(escapeLatex('a ^ b _'));
+    expect(latexLabel('(P0+4P1+P2)/6')).toBe('(P0+4P1+P2)/6');
+    expect(latexLabel('two\nlines')).toBe('two lines');
+  });
+});
+
+describe('latexTabularLines', () => {
+  it('booktabs rules, a header, a mid rule between groups, no float without caption or label', () => {
+    expect(latexTabularLines({ columns: 'rr', rules: 'booktabs', header: ['a', 'b'], rows: [['1', '2'], null, ['3', '4']] })).toEqual([
+      '\\begin{tabular}{rr}', '\\toprule', 'a & b \\\\', '\\midrule', '1 & 2 \\\\', '\\midrule', '3 & 4 \\\\', '\\bottomrule', '\\end{tabular}',
+    ]);
+  });
+  it('\\hline rules; caption (escaped) and label make a table float; the label is validated', () => {
+    expect(latexTabularLines({ columns: 'c', rules: 'hline', rows: [['x']], caption: '50%', label: 'tab:x' })).toEqual([
+      '\\begin{table}[htbp]', '\\centering', '\\caption{50\\%}', '\\label{tab:x}', '\\begin{tabular}{c}', '\\hline', 'x \\\\', '\\hline', '\\end{tabular}', '\\end{table}',
+    ]);
+    expect(() => latexTabularLines({ columns: 'c', rules: 'hline', rows: [], label: 'a b' })).toThrow(/label must be a LaTeX label key/);
   });
 });
 

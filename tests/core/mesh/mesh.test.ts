@@ -5,7 +5,6 @@ import {
   deformMesh,
   FfdError,
   frameAroundBounds,
-  isBinaryStl,
   meshBounds,
   meshVolume,
   parseObj,
@@ -20,6 +19,7 @@ import {
   vertexNormals,
   type Mesh,
 } from '../../../src/core';
+import { isBinaryStl } from '../../../src/core/mesh/stl';
 
 /** Every undirected edge is shared by exactly two triangles, in opposite directions (closed, consistently oriented). */
 function expectClosedOriented(mesh: Mesh) {
