@@ -5,7 +5,7 @@
  * \parindent to 0 (a fragment is not a paragraph of text); a fragment with a \label is compiled twice, as LaTeX
  * asks on the first run ("Label(s) may have changed").
  */
-import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { expect, it, vi } from 'vitest';
@@ -21,7 +21,7 @@ import {
 } from '../../src/core';
 import { ffd } from './cli';
 import { fig33, fig38, move, thesisDisplacements } from './scenes';
-import { describeWithTool, run } from './tools';
+import { describeWithTool, latexCompiler } from './tools';
 
 
 // Real programs and CLI child processes: seconds, not milliseconds, on a busy machine.
@@ -31,38 +31,8 @@ const tmp = mkdtempSync(join(tmpdir(), 'ffd-latex-'));
 const NASTY = 'Posunutí bodů: 50% & $x_1$ #2 {a} ~b^c \\end{document} <x> |y|';
 const PACKAGES: Record<LatexTableStyle, string[]> = { thesis: ['amsmath'], tabular: [], booktabs: ['booktabs'] };
 
-/** The text of the files a document \\inputs (absolute paths). */
-function inputs(doc: string): string {
-  return [...doc.matchAll(/\\input\{([^}]+)\}/g)].map((m) => readFileSync(m[1], 'utf8')).join('\n');
-}
-
 describeWithTool('pdflatex compiles the exported LaTeX', 'pdflatex', ['--version'], (tool) => {
-  let n = 0;
-  /** Compiles the fragment in a minimal article; returns the log. */
-  const compile = (fragment: string, packages: string[], opts: { overfull?: boolean } = {}) => {
-    const name = `doc${++n}`;
-    const doc = [
-      '\\documentclass{article}',
-      ...packages.map((p) => `\\usepackage{${p}}`),
-      '\\setlength{\\parindent}{0pt}',
-      '\\begin{document}',
-      fragment.trimEnd(),
-      '\\end{document}',
-      '',
-    ].join('\n');
-    writeFileSync(join(tmp, `${name}.tex`), doc);
-    const pdflatex = () => run(tool.command, ['-interaction=nonstopmode', '-halt-on-error', '-no-shell-escape', `${name}.tex`], { cwd: tmp });
-    let r = pdflatex();
-    if (r.status === 0 && /\\label\{/.test(doc + (/\\input\{/.test(doc) ? inputs(doc) : ''))) r = pdflatex();
-    const log = existsSync(join(tmp, `${name}.log`)) ? readFileSync(join(tmp, `${name}.log`), 'latin1') : '';
-    const errors = log.split('\n').filter((l) => l.startsWith('!')).join('\n');
-    expect(r.status, `pdflatex ${name}.tex failed:\n${errors}\n${r.stdout.slice(-2000)}`).toBe(0);
-    expect(readFileSync(join(tmp, `${name}.pdf`)).subarray(0, 5).toString()).toBe('%PDF-');
-    expect(log).not.toMatch(/(LaTeX|Package \w+) Warning/);
-    expect(log).not.toMatch(/Missing character/);
-    if (opts.overfull !== false) expect(log, `${name}.tex`).not.toMatch(/Overfull \\[hv]box/);
-    return log;
-  };
+  const compile = latexCompiler(tool, tmp);
 
   for (const style of ['thesis', 'tabular', 'booktabs'] as LatexTableStyle[])
     for (const decimal of ['.', ','] as const)

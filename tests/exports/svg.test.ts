@@ -1,31 +1,18 @@
 /** The SVG figure is a document a real SVG renderer (librsvg's rsvg-convert) reads and draws at its size. */
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { expect, it, vi } from 'vitest';
 import { exportSvgFigure, figureFromLattice, gridCounts } from '../../src/core';
 import { ffd } from './cli';
 import { fig33, fig38 } from './scenes';
-import { describeWithTool, run } from './tools';
+import { describeWithTool, renderSvg } from './tools';
 
 vi.setConfig({ testTimeout: 120_000 });
 const tmp = mkdtempSync(join(tmpdir(), 'ffd-svg-'));
 
-/** Width and height from a PNG's IHDR chunk; throws unless the file is a PNG. */
-function pngSize(path: string): [number, number] {
-  const b = readFileSync(path);
-  expect(b.subarray(1, 4).toString()).toBe('PNG');
-  return [b.readUInt32BE(16), b.readUInt32BE(20)];
-}
-
 describeWithTool('rsvg-convert renders the SVG figure', 'rsvg-convert', ['--version'], (tool) => {
-  const render = (svg: string, name: string) => {
-    writeFileSync(join(tmp, `${name}.svg`), svg);
-    const r = run(tool.command, ['-o', join(tmp, `${name}.png`), join(tmp, `${name}.svg`)]);
-    expect(r.stderr).toBe('');
-    expect(r.status).toBe(0);
-    return pngSize(join(tmp, `${name}.png`));
-  };
+  const render = (svg: string, name: string) => renderSvg(tool, tmp, svg, name);
   it('fig. 3.3 with a title full of markup characters, fig. 3.8 at another size', () => {
     const f33 = figureFromLattice(fig33(), gridCounts(fig33(), 4));
     expect(render(exportSvgFigure(f33, { title: `a < b & "c" 'd' </svg> ]]> \u0007` }), 'fig33')).toEqual([800, 600]);

@@ -4,7 +4,9 @@
  * them); elsewhere the checks are skipped with a printed reason — never silently.
  */
 import { spawnSync, type SpawnSyncReturns } from 'node:child_process';
-import { describe, it } from 'vitest';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
 
 export interface Tool {
   readonly command: string;
@@ -65,4 +67,59 @@ export function describeWithTool(
 /** Runs a command with a time limit; returns status, stdout and stderr as text. */
 export function run(command: string, args: readonly string[], options: { cwd?: string; input?: string } = {}): SpawnSyncReturns<string> {
   return spawnSync(command, args, { encoding: 'utf8', timeout: 120_000, maxBuffer: 64 << 20, ...options });
+}
+
+/** The text of the files a document \\inputs (absolute paths). */
+function inputs(doc: string): string {
+  return [...doc.matchAll(/\\input\{([^}]+)\}/g)].map((m) => readFileSync(m[1], 'utf8')).join('\n');
+}
+
+/**
+ * A pdflatex run on LaTeX fragments in `dir`: each fragment goes into a minimal article that loads only the given
+ * packages (-interaction=nonstopmode -halt-on-error), \\parindent 0 (a fragment is not a paragraph of text), and
+ * must compile with no warning, no missing glyph and — unless `overfull: false` — no overfull box; a fragment
+ * with a \\label is compiled twice, as LaTeX asks on the first run. Returns the log.
+ */
+export function latexCompiler(tool: Tool, dir: string): (fragment: string, packages: string[], opts?: { overfull?: boolean }) => string {
+  let n = 0;
+  return (fragment, packages, opts = {}) => {
+    const name = `doc${++n}`;
+    const doc = [
+      '\\documentclass{article}',
+      ...packages.map((p) => `\\usepackage{${p}}`),
+      '\\setlength{\\parindent}{0pt}',
+      '\\begin{document}',
+      fragment.trimEnd(),
+      '\\end{document}',
+      '',
+    ].join('\n');
+    writeFileSync(join(dir, `${name}.tex`), doc);
+    const pdflatex = () => run(tool.command, ['-interaction=nonstopmode', '-halt-on-error', '-no-shell-escape', `${name}.tex`], { cwd: dir });
+    let r = pdflatex();
+    if (r.status === 0 && /\\label\{/.test(doc + (/\\input\{/.test(doc) ? inputs(doc) : ''))) r = pdflatex();
+    const log = existsSync(join(dir, `${name}.log`)) ? readFileSync(join(dir, `${name}.log`), 'latin1') : '';
+    const errors = log.split('\n').filter((l) => l.startsWith('!')).join('\n');
+    expect(r.status, `pdflatex ${name}.tex failed:\n${errors}\n${r.stdout.slice(-2000)}`).toBe(0);
+    expect(readFileSync(join(dir, `${name}.pdf`)).subarray(0, 5).toString()).toBe('%PDF-');
+    expect(log).not.toMatch(/(LaTeX|Package \w+) Warning/);
+    expect(log).not.toMatch(/Missing character/);
+    if (opts.overfull !== false) expect(log, `${name}.tex`).not.toMatch(/Overfull \\[hv]box/);
+    return log;
+  };
+}
+
+/** Width and height from a PNG's IHDR chunk; throws unless the file is a PNG. */
+function pngSize(path: string): [number, number] {
+  const b = readFileSync(path);
+  expect(b.subarray(1, 4).toString()).toBe('PNG');
+  return [b.readUInt32BE(16), b.readUInt32BE(20)];
+}
+
+/** Renders an SVG document with rsvg-convert in `dir` (no message on stderr, status 0); returns the PNG's size. */
+export function renderSvg(tool: Tool, dir: string, svg: string, name: string): [number, number] {
+  writeFileSync(join(dir, `${name}.svg`), svg);
+  const r = run(tool.command, ['-o', join(dir, `${name}.png`), join(dir, `${name}.svg`)]);
+  expect(r.stderr).toBe('');
+  expect(r.status).toBe(0);
+  return pngSize(join(dir, `${name}.png`));
 }

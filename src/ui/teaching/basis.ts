@@ -1,16 +1,77 @@
 /** Panel 2: B-spline basis functions N_i^k on an editable knot vector (figs. 2.4–2.8), with the Bernstein basis. */
-import { bernsteinAll } from '../../core';
-import { exportButtons, Figure, fmt, htmlEl } from './figure';
-import { coxDeBoorHalfOpen, knotContinuity, knotPreset, parseKnots, type Pt } from './math';
+import { bernsteinAll, coxDeBoor } from '../../core';
+import { exportButtons, Figure, htmlEl } from './figure';
+import { fmt, knotContinuity, knotPreset, parseKnots, type KnotContinuity, type Pt } from './math';
 import { num, readList, type Panel } from './panel';
+import type { Sketch, SketchOptions } from './sketch';
+
+export const BASIS_FIGURE: SketchOptions = { world: [0, 5, -0.25, 1.15], width: 640, height: 340, label: 'B-spline basis functions' };
+export const BERNSTEIN_FIGURE: SketchOptions = { world: [0, 1, -0.1, 1.1], width: 640, height: 200, label: 'Bernstein basis' };
+
+/** The panel's state from its URL parameters: knot vector, degree k, Bernstein figure shown. */
+export function basisState(params: URLSearchParams): { knots: number[]; k: number; bern: boolean } {
+  return {
+    knots: readList(params, 'knots', [0, 1, 2, 3, 4, 5], 2),
+    k: Math.min(5, Math.max(0, Number(params.get('k') ?? 3) | 0)),
+    bern: params.get('bern') === '1',
+  };
+}
+
+/**
+ * N_i^k on the knot vector (Cox–de Boor on half-open spans), their sum, the domain shaded, the continuity at each
+ * knot; sets the figure's world to the knots' range. Returns the continuity table.
+ */
+export function drawBasis(fig: Sketch, knots: readonly number[], k: number): KnotContinuity[] {
+  const lo = knots[0], hi = knots[knots.length - 1];
+  const padW = Math.max(0.5, (hi - lo) * 0.05);
+  fig.world = [lo - padW, hi + padW, -0.25, 1.15];
+  const m = knots.length - 1;
+  const nFun = m - k;
+  fig.path([[lo - padW, 0], [hi + padW, 0]], 'tp-axis');
+  fig.path([[lo - padW, 1], [hi + padW, 1]], 'tp-grid');
+  if (nFun > 0 && knots[k] < knots[m - k]) fig.rect(knots[k], -0.02, knots[m - k], 1.05, { class: 'tp-domain' });
+  const S = 240;
+  const sum: Pt[] = [];
+  const curves: Pt[][] = Array.from({ length: Math.max(0, nFun) }, () => []);
+  for (let s = 0; s <= S; s++) {
+    const u = lo + ((hi - lo) * s) / S - (s === S ? 1e-9 * Math.max(1, hi - lo) : 0);
+    let t = 0;
+    for (let i = 0; i < nFun; i++) {
+      const v = coxDeBoor(knots, i, k, u);
+      curves[i].push([u, v]);
+      t += v;
+    }
+    sum.push([u, t]);
+  }
+  curves.forEach((c, i) => fig.path(c, `tp-c${i % 6} tp-solid`, 'draw,thick'));
+  if (nFun > 0) fig.path(sum, 'tp-sum', 'draw,dashed');
+  const cont = knotContinuity(knots, k);
+  cont.forEach((c) => {
+    fig.path([[c.knot, -0.03], [c.knot, 0.03]], 'tp-axis');
+    fig.text(c.knot, 1.05, superscript(c.label), 'tp-label tp-cont', -8, 0);
+    if (c.multiplicity > 1) fig.text(c.knot, -0.2, `×${c.multiplicity}`, 'tp-label tp-small', 6, 4);
+  });
+  return cont;
+}
+
+/** The Bernstein basis B_i^k on [0, 1] (the clamped B-splines of k + 1 points). */
+export function drawBernstein(fig: Sketch, k: number): void {
+  fig.path([[0, 0], [1, 0]], 'tp-axis');
+  const b = new Float64Array(k + 1);
+  const cs: Pt[][] = Array.from({ length: k + 1 }, () => []);
+  for (let s = 0; s <= 100; s++) {
+    bernsteinAll(k, s / 100, b);
+    for (let i = 0; i <= k; i++) cs[i].push([s / 100, b[i]]);
+  }
+  cs.forEach((c, i) => fig.path(c, `tp-c${i % 6} tp-solid`, 'draw,thick'));
+  fig.text(0, 1, `Bernstein B_i^${k}(t), t ∈ [0,1]: = clamped B-splines with ${k + 1} points`, 'tp-label', 4, 12);
+}
 
 export const basisPanel: Panel = {
   id: 'basis',
   title: 'Basis functions',
   mount(root, ctx) {
-    let knots = readList(ctx.params, 'knots', [0, 1, 2, 3, 4, 5], 2);
-    let k = Math.min(5, Math.max(0, Number(ctx.params.get('k') ?? 3) | 0));
-    let bern = ctx.params.get('bern') === '1';
+    let { knots, k, bern } = basisState(ctx.params);
     let selected = 0;
 
     htmlEl('h2', {}, 'B-spline basis functions N_i^k', root);
@@ -57,10 +118,11 @@ export const basisPanel: Panel = {
 
     const row = htmlEl('div', { class: 'tp-row' }, undefined, root);
     const left = htmlEl('div', {}, undefined, row);
-    const fig = new Figure(left, { world: [0, 5, -0.25, 1.15], width: 640, height: 340, label: 'B-spline basis functions', onChange: () => redraw() });
+    const fig = new Figure(left, { ...BASIS_FIGURE, onChange: () => redraw() });
     exportButtons(left, 'ffd-basis', () => fig);
     const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, row);
     let bfig: Figure | null = null;
+    let bbox: HTMLElement | null = null;
     const bwrap = htmlEl('div', {}, undefined, left);
 
     function rebuildHandles(): void {
@@ -84,53 +146,22 @@ export const basisPanel: Panel = {
     function redraw(): void {
       ctx.presentation();
       kin.value = knots.map(fmt).join(', ');
-      const lo = knots[0], hi = knots[knots.length - 1];
-      const padW = Math.max(0.5, (hi - lo) * 0.05);
-      fig.world = [lo - padW, hi + padW, -0.25, 1.15];
-      fig.clear();
+      const cont = fig.draw((f) => drawBasis(f, knots, k));
       const m = knots.length - 1;
       const nFun = m - k;
-      fig.path([[lo - padW, 0], [hi + padW, 0]], 'tp-axis');
-      fig.path([[lo - padW, 1], [hi + padW, 1]], 'tp-grid');
-      if (nFun > 0 && knots[k] < knots[m - k]) fig.rect(knots[k], -0.02, knots[m - k], 1.05, { class: 'tp-domain' });
-      const S = 240;
-      const sum: Pt[] = [];
-      const curves: Pt[][] = Array.from({ length: Math.max(0, nFun) }, () => []);
-      for (let s = 0; s <= S; s++) {
-        const u = lo + ((hi - lo) * s) / S - (s === S ? 1e-9 * Math.max(1, hi - lo) : 0);
-        let t = 0;
-        for (let i = 0; i < nFun; i++) {
-          const v = coxDeBoorHalfOpen(knots, i, k, u);
-          curves[i].push([u, v]);
-          t += v;
-        }
-        sum.push([u, t]);
-      }
-      curves.forEach((c, i) => fig.path(c, `tp-c${i % 6} tp-solid`, 'draw,thick'));
-      if (nFun > 0) fig.path(sum, 'tp-sum', 'draw,dashed');
-      const cont = knotContinuity(knots, k);
-      cont.forEach((c) => {
-        fig.path([[c.knot, -0.03], [c.knot, 0.03]], 'tp-axis');
-        fig.text(c.knot, 1.05, superscript(c.label), 'tp-label tp-cont', -8, 0);
-        if (c.multiplicity > 1) fig.text(c.knot, -0.2, `×${c.multiplicity}`, 'tp-label tp-small', 6, 4);
-      });
-      fig.place();
 
       if (bern) {
-        if (!bfig) bfig = new Figure(bwrap, { world: [0, 1, -0.1, 1.1], width: 640, height: 200, label: 'Bernstein basis' });
-        bfig.clear();
-        bfig.path([[0, 0], [1, 0]], 'tp-axis');
-        const b = new Float64Array(k + 1);
-        const cs: Pt[][] = Array.from({ length: k + 1 }, () => []);
-        for (let s = 0; s <= 100; s++) {
-          bernsteinAll(k, s / 100, b);
-          for (let i = 0; i <= k; i++) cs[i].push([s / 100, b[i]]);
+        if (!bfig) {
+          bbox = htmlEl('div', {}, undefined, bwrap);
+          bfig = new Figure(bbox, BERNSTEIN_FIGURE);
+          const shown = bfig;
+          exportButtons(bbox, 'ffd-bernstein', () => shown);
         }
-        cs.forEach((c, i) => bfig!.path(c, `tp-c${i % 6} tp-solid`, 'draw,thick'));
-        bfig.text(0, 1, `Bernstein B_i^${k}(t), t ∈ [0,1]: = clamped B-splines with ${k + 1} points`, 'tp-label', 4, 12);
+        bfig.draw((f) => drawBernstein(f, k));
       } else if (bfig) {
-        bfig.svg.remove();
+        bbox?.remove();
         bfig = null;
+        bbox = null;
       }
 
       readout.replaceChildren();

@@ -1,8 +1,9 @@
 /** Panel 3: de Boor's algorithm step by step as repeated knot insertion (fig. 2.10, eqs. 2.25–2.29), curve and surface. */
-import { createBSplineCurve, curvePoint, deBoorLevels, insertKnot, type DeBoorScheme } from '../../core';
-import { exportButtons, Figure, fmt, htmlEl } from './figure';
-import type { Pt } from './math';
+import { createBSplineCurve, curvePoint, deBoorLevels, insertKnot, type BSplineCurve, type DeBoorScheme } from '../../core';
+import { exportButtons, Figure, htmlEl } from './figure';
+import { fmt, type Pt } from './math';
 import { num, readList, type Panel } from './panel';
+import type { Sketch, SketchOptions } from './sketch';
 
 const DEFAULT = [0, 0, 1, 2, 2.5, 2.6, 4, 0.4, 5, 2.2, 6.5, 1];
 const KNOTS = [0, 0, 0, 0, 1, 2, 3, 3, 3, 3];
@@ -11,18 +12,98 @@ const LEVEL_CLS = ['tp-c5', 'tp-c1', 'tp-c2', 'tp-c4'];
 /** 4×4 bicubic net (Bézier) for the surface part; point (i, j) at NET[j][i]. */
 const netPoint = (i: number, j: number): Pt => [i * 1.2 + j * 0.55 + (i === 1 && j === 2 ? 0.5 : 0), j * 0.75 + Math.sin(i * 1.3) * 0.35 + (i === 2 && j === 1 ? -0.4 : 0)];
 
+export const CURVE_FIGURE: SketchOptions = { world: [-0.5, 7, -0.6, 3.2], width: 580, height: 330, label: 'de Boor levels on a cubic B-spline' };
+export const SURFACE_FIGURE: SketchOptions = { world: [-0.3, 5.6, -0.8, 2.8], width: 580, height: 330, label: 'de Boor on a surface' };
+
+/** The panel's state from its URL parameters: the curve's control points, u, and the surface's (u, v). */
+export function deboorState(params: URLSearchParams): { pts: Pt[]; u: number; su: number; v: number } {
+  const p = readList(params, 'pts', DEFAULT, 12).slice(0, 12);
+  return {
+    pts: Array.from({ length: 6 }, (_, i) => [p[2 * i], p[2 * i + 1]] as Pt),
+    u: Math.min(3, Math.max(0, Number(params.get('u') ?? 1.4) || 0)),
+    v: Math.min(1, Math.max(0, Number(params.get('v') ?? 0.4) || 0)),
+    su: Math.min(1, Math.max(0, Number(params.get('su') ?? 0.6) || 0)),
+  };
+}
+
+/** The 4×4 net of the surface figure, row j = net[j] (Bézier in both directions). */
+export function deboorNet(): Pt[][] {
+  return Array.from({ length: 4 }, (_, j) => Array.from({ length: 4 }, (_, i) => netPoint(i, j)));
+}
+
+/** de Boor's scheme of the cubic through p at t (knots KNOTS unless given). */
+function scheme(p: readonly Pt[], t: number, knots: number[] = KNOTS): DeBoorScheme {
+  return deBoorLevels(createBSplineCurve({ dim: 2, degree: 3, knots, points: p.flat() }), t);
+}
+
+function levelPts(s: DeBoorScheme): Pt[][] {
+  return s.levels.map((l) => Array.from({ length: l.length / 2 }, (_, i) => [l[2 * i], l[2 * i + 1]] as Pt));
+}
+
+/** The curve, its control polygon and every level of de Boor's scheme at u, labelled P_i^r. Returns the curve and the scheme. */
+export function drawDeBoorCurve(fig: Sketch, pts: readonly Pt[], u: number): { curve: BSplineCurve; scheme: DeBoorScheme; levels: Pt[][] } {
+  const curve = createBSplineCurve({ dim: 2, degree: 3, knots: KNOTS, points: pts.flat() });
+  const q = new Float64Array(2);
+  const samp: Pt[] = [];
+  for (let s = 0; s <= 150; s++) {
+    curvePoint(curve, (3 * s) / 150, q);
+    samp.push([q[0], q[1]]);
+  }
+  fig.path(pts, 'tp-poly', 'draw,dashed');
+  fig.path(samp, 'tp-c0', 'draw,thick');
+  const sch = scheme(pts, u);
+  const L = levelPts(sch);
+  L.forEach((lv, r) => {
+    if (r > 0 && lv.length > 1) fig.path(lv, LEVEL_CLS[r % 4], 'draw');
+    lv.forEach((p, i) => {
+      fig.dot(p[0], p[1], r === L.length - 1 ? 6 : 4, `tp-dot ${LEVEL_CLS[r % 4]}-fill`);
+      if (r > 0) fig.text(p[0], p[1], `P${sch.first + r + i}^${r}`, 'tp-label tp-small', 6, 14);
+    });
+  });
+  pts.forEach((p, i) => fig.text(p[0], p[1], `P${i}`));
+  return { curve, scheme: sch, levels: L };
+}
+
+/** The bicubic patch of the net: iso-lines, rows evaluated at u (Q_j), then the column at v (S). */
+export function drawDeBoorSurface(fig: Sketch, net: readonly Pt[][], su: number, v: number): { rows: Pt[]; point: Pt } {
+  const bk = [0, 0, 0, 0, 1, 1, 1, 1];
+  for (let j = 0; j < 4; j++) fig.path(net[j], 'tp-poly', 'draw,dashed');
+  for (let i = 0; i < 4; i++) fig.path(net.map((r) => r[i]), 'tp-poly', 'draw,dashed');
+  const rowsAt = (a: number): Pt[] => net.map((r) => { const l = scheme(r, a, bk).levels; const last = l[l.length - 1]; return [last[0], last[1]] as Pt; });
+  const iso = (fix: 'u' | 'v', t: number): Pt[] => {
+    const out: Pt[] = [];
+    for (let s = 0; s <= 40; s++) {
+      const a = fix === 'u' ? t : s / 40, b = fix === 'u' ? s / 40 : t;
+      const l = scheme(rowsAt(a), b, bk).levels;
+      const last = l[l.length - 1];
+      out.push([last[0], last[1]]);
+    }
+    return out;
+  };
+  for (let g = 0; g <= 4; g++) {
+    fig.path(iso('u', g / 4), 'tp-grid2', 'draw,gray');
+    fig.path(iso('v', g / 4), 'tp-grid2', 'draw,gray');
+  }
+  const Q = rowsAt(su);
+  fig.path(iso('u', su), 'tp-c1', 'draw,thick,red');
+  fig.path(Q, 'tp-c4', 'draw,orange');
+  Q.forEach((p, j) => { fig.dot(p[0], p[1], 5, 'tp-dot tp-c4-fill'); fig.text(p[0], p[1], `Q${j}`, 'tp-label tp-small', 6, 14); });
+  const col = levelPts(scheme(Q, v, bk));
+  col.forEach((lv, r) => { if (r > 0 && lv.length > 1) fig.path(lv, LEVEL_CLS[r % 4], 'draw'); });
+  const S = col[col.length - 1][0];
+  fig.dot(S[0], S[1], 7, 'tp-dot tp-c2-fill');
+  fig.text(S[0], S[1], 'S(u,v)', 'tp-label', 8, -8);
+  return { rows: Q, point: S };
+}
+
 export const deboorPanel: Panel = {
   id: 'deboor',
   title: 'de Boor step by step',
   mount(root, ctx) {
-    const pts: Pt[] = (() => {
-      const v = readList(ctx.params, 'pts', DEFAULT, 12).slice(0, 12);
-      return Array.from({ length: 6 }, (_, i) => [v[2 * i], v[2 * i + 1]] as Pt);
-    })();
-    let u = Math.min(3, Math.max(0, Number(ctx.params.get('u') ?? 1.4) || 0));
-    let v = Math.min(1, Math.max(0, Number(ctx.params.get('v') ?? 0.4) || 0));
-    let su = Math.min(1, Math.max(0, Number(ctx.params.get('su') ?? 0.6) || 0));
-    const net: Pt[][] = Array.from({ length: 4 }, (_, j) => Array.from({ length: 4 }, (_, i) => netPoint(i, j)));
+    const state = deboorState(ctx.params);
+    const pts = state.pts;
+    let { u, v, su } = state;
+    const net = deboorNet();
 
     htmlEl('h2', {}, "de Boor's triangular scheme", root);
     htmlEl('p', { class: 'tp-note' }, 'Cubic B-spline, knots 0,0,0,0,1,2,3,3,3,3. Level r holds P_i^r = (1 − α) P_(i−1)^(r−1) + α P_i^(r−1), α = (u − t_i)/(t_(i+p−r+1) − t_i): the control points that inserting u r times creates. Level p − s is the curve point C(u).', root);
@@ -34,7 +115,7 @@ export const deboorPanel: Panel = {
     us.addEventListener('input', () => { u = Number(us.value); redraw(); });
     const row = htmlEl('div', { class: 'tp-row' }, undefined, root);
     const left = htmlEl('div', {}, undefined, row);
-    const fig = new Figure(left, { world: [-0.5, 7, -0.6, 3.2], width: 580, height: 330, label: 'de Boor levels on a cubic B-spline', step: 0.05, onChange: () => redraw() });
+    const fig = new Figure(left, { ...CURVE_FIGURE, step: 0.05, onChange: () => redraw() });
     exportButtons(left, 'ffd-deboor', () => fig);
     const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, row);
     pts.forEach((_, i) => fig.addHandle({ label: `P${i}`, get: () => pts[i], set: (x, y) => (pts[i] = [x, y]) }));
@@ -52,42 +133,16 @@ export const deboorPanel: Panel = {
     vs.addEventListener('input', () => { v = Number(vs.value); redraw(); });
     const row2 = htmlEl('div', { class: 'tp-row' }, undefined, root);
     const left2 = htmlEl('div', {}, undefined, row2);
-    const fig2 = new Figure(left2, { world: [-0.3, 5.6, -0.8, 2.8], width: 580, height: 330, label: 'de Boor on a surface', step: 0.05, onChange: () => redraw() });
+    const fig2 = new Figure(left2, { ...SURFACE_FIGURE, step: 0.05, onChange: () => redraw() });
     exportButtons(left2, 'ffd-deboor-surface', () => fig2);
     const readout2 = htmlEl('div', { class: 'tp-readout' }, undefined, row2);
     for (let j = 0; j < 4; j++) for (let i = 0; i < 4; i++) fig2.addHandle({ label: `P${i},${j}`, get: () => net[j][i], set: (x, y) => (net[j][i] = [x, y]) });
 
     let auto: Record<string, unknown> = {};
-    function scheme(p: Pt[], t: number, knots: number[] = KNOTS): DeBoorScheme {
-      return deBoorLevels(createBSplineCurve({ dim: 2, degree: 3, knots, points: p.flat() }), t);
-    }
-    function levelPts(s: DeBoorScheme): Pt[][] {
-      return s.levels.map((l) => Array.from({ length: l.length / 2 }, (_, i) => [l[2 * i], l[2 * i + 1]] as Pt));
-    }
     function redraw(): void {
       ctx.presentation();
       uo.textContent = fmt(u, 2);
-      const curve = createBSplineCurve({ dim: 2, degree: 3, knots: KNOTS, points: pts.flat() });
-      const q = new Float64Array(2);
-      const samp: Pt[] = [];
-      for (let s = 0; s <= 150; s++) {
-        curvePoint(curve, (3 * s) / 150, q);
-        samp.push([q[0], q[1]]);
-      }
-      fig.clear();
-      fig.path(pts, 'tp-poly', 'draw,dashed');
-      fig.path(samp, 'tp-c0', 'draw,thick');
-      const sch = scheme(pts, u);
-      const L = levelPts(sch);
-      L.forEach((lv, r) => {
-        if (r > 0 && lv.length > 1) fig.path(lv, LEVEL_CLS[r % 4], 'draw');
-        lv.forEach((p, i) => {
-          fig.dot(p[0], p[1], r === L.length - 1 ? 6 : 4, `tp-dot ${LEVEL_CLS[r % 4]}-fill`);
-          if (r > 0) fig.text(p[0], p[1], `P${sch.first + r + i}^${r}`, 'tp-label tp-small', 6, 14);
-        });
-      });
-      pts.forEach((p, i) => fig.text(p[0], p[1], `P${i}`));
-      fig.place();
+      const { curve, scheme: sch, levels: L } = fig.draw((f) => drawDeBoorCurve(f, pts, u));
       readout.replaceChildren();
       htmlEl('p', {}, `span k = ${sch.span} (t_${sch.span} ≤ u < t_${sch.span + 1}), multiplicity s = ${sch.multiplicity}, levels 0…${L.length - 1}`, readout);
       // Knot insertion view: inserting u (p − s) times makes C(u) a control point of the refined curve.
@@ -110,36 +165,7 @@ export const deboorPanel: Panel = {
         htmlEl('td', {}, lv.map((p, i) => `P${sch.first + r + i}^${r} = (${fmt(p[0], 4)}, ${fmt(p[1], 4)})`).join('; '), tr);
       });
 
-      // Surface: rows in u, then the column in v (Bézier knots on [0, 1]).
-      const bk = [0, 0, 0, 0, 1, 1, 1, 1];
-      fig2.clear();
-      for (let j = 0; j < 4; j++) fig2.path(net[j], 'tp-poly', 'draw,dashed');
-      for (let i = 0; i < 4; i++) fig2.path(net.map((r) => r[i]), 'tp-poly', 'draw,dashed');
-      const iso = (fix: 'u' | 'v', t: number): Pt[] => {
-        const out: Pt[] = [];
-        for (let s = 0; s <= 40; s++) {
-          const a = fix === 'u' ? t : s / 40, b = fix === 'u' ? s / 40 : t;
-          const Q = net.map((r) => { const l = scheme(r, a, bk).levels; const last = l[l.length - 1]; return [last[0], last[1]] as Pt; });
-          const l = scheme(Q, b, bk).levels;
-          const last = l[l.length - 1];
-          out.push([last[0], last[1]]);
-        }
-        return out;
-      };
-      for (let g = 0; g <= 4; g++) {
-        fig2.path(iso('u', g / 4), 'tp-grid2', 'draw,gray');
-        fig2.path(iso('v', g / 4), 'tp-grid2', 'draw,gray');
-      }
-      const Q = net.map((r) => { const l = scheme(r, su, bk).levels; const last = l[l.length - 1]; return [last[0], last[1]] as Pt; });
-      fig2.path(iso('u', su), 'tp-c1', 'draw,thick,red');
-      fig2.path(Q, 'tp-c4', 'draw,orange');
-      Q.forEach((p, j) => { fig2.dot(p[0], p[1], 5, 'tp-dot tp-c4-fill'); fig2.text(p[0], p[1], `Q${j}`, 'tp-label tp-small', 6, 14); });
-      const col = levelPts(scheme(Q, v, bk));
-      col.forEach((lv, r) => { if (r > 0 && lv.length > 1) fig2.path(lv, LEVEL_CLS[r % 4], 'draw'); });
-      const S = col[col.length - 1][0];
-      fig2.dot(S[0], S[1], 7, 'tp-dot tp-c2-fill');
-      fig2.text(S[0], S[1], 'S(u,v)', 'tp-label', 8, -8);
-      fig2.place();
+      const { rows: Q, point: S } = fig2.draw((f) => drawDeBoorSurface(f, net, su, v));
       readout2.replaceChildren();
       const t2 = htmlEl('table', { class: 'tp-table', 'data-table': 'surface' }, undefined, readout2);
       const h2 = htmlEl('tr', {}, undefined, htmlEl('thead', {}, undefined, t2));

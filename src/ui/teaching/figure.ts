@@ -1,12 +1,11 @@
 /**
- * Shared figure machinery of the theory panels: an SVG in world coordinates, draggable points (pointer and
- * keyboard), and a record of what was drawn so the same figure exports as SVG and TikZ.
+ * The page side of a theory figure: an SVG element that shows a Sketch (sketch.ts: what the panel drew, as data)
+ * and draggable points on top (pointer and keyboard), and the export buttons.
  */
-import { tikzDocument, type TikzItem } from './tikz';
+import { fmt } from './math';
+import { sketchSvg, Sketch, type Attrs, type SketchNode, type SketchOptions } from './sketch';
 
 const SVG = 'http://www.w3.org/2000/svg';
-
-export type Attrs = Record<string, string | number>;
 
 /** Creates an SVG element with attributes. */
 export function svgEl<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Attrs = {}, parent?: Element): SVGElementTagNameMap[K] {
@@ -36,33 +35,27 @@ export interface Handle {
   cls?: string;
 }
 
-export interface FigureOptions {
-  /** World rectangle [xmin, xmax, ymin, ymax]. */
-  world: [number, number, number, number];
-  width: number;
-  height: number;
-  label: string;
+export interface FigureOptions extends SketchOptions {
   /** Keyboard nudge in world units (shift: ×10). */
   step?: number;
   onChange?: () => void;
 }
 
-/** An SVG figure: world→screen mapping, a content group redrawn by the panel, persistent handles on top. */
+/** Radius of a handle in the viewBox (CSS may restyle it). */
+const HANDLE_R = 7;
+/** Computed style properties the SVG export writes inline. */
+const EXPORTED_STYLE = ['fill', 'fill-opacity', 'stroke', 'stroke-width', 'stroke-dasharray', 'opacity', 'font-size', 'font-family', 'font-weight'];
+
+/** An SVG figure: the sketch's nodes in a content group, persistent handles on top. */
 export class Figure {
   readonly svg: SVGSVGElement;
-  readonly content: SVGGElement;
+  readonly sketch: Sketch;
+  private readonly content: SVGGElement;
   private readonly handleLayer: SVGGElement;
   private readonly handles: { h: Handle; node: SVGCircleElement }[] = [];
-  private items: TikzItem[] = [];
-  world: [number, number, number, number];
-  readonly width: number;
-  readonly height: number;
-  private readonly pad = 24;
 
   constructor(parent: HTMLElement, private readonly opts: FigureOptions) {
-    this.world = opts.world;
-    this.width = opts.width;
-    this.height = opts.height;
+    this.sketch = new Sketch(opts);
     this.svg = svgEl('svg', { viewBox: `0 0 ${opts.width} ${opts.height}`, role: 'group', 'aria-label': opts.label, class: 'tp-figure' });
     this.svg.style.width = `${opts.width}px`;
     parent.appendChild(this.svg);
@@ -70,67 +63,26 @@ export class Figure {
     this.handleLayer = svgEl('g', {}, this.svg);
   }
 
-  X(x: number): number {
-    const [x0, x1] = this.world;
-    return this.pad + ((x - x0) / (x1 - x0)) * (this.width - 2 * this.pad);
-  }
-  Y(y: number): number {
-    const [, , y0, y1] = this.world;
-    return this.height - this.pad - ((y - y0) / (y1 - y0)) * (this.height - 2 * this.pad);
-  }
-  private toWorld(sx: number, sy: number): [number, number] {
-    const [x0, x1, y0, y1] = this.world;
-    return [x0 + ((sx - this.pad) / (this.width - 2 * this.pad)) * (x1 - x0), y0 + ((this.height - this.pad - sy) / (this.height - 2 * this.pad)) * (y1 - y0)];
-  }
-
-  /** Empties the content group and the TikZ record. */
-  clear(): void {
-    this.content.replaceChildren();
-    this.items = [];
-  }
-
-  /** A polyline through world points; recorded for TikZ. */
-  path(pts: readonly (readonly [number, number])[], cls: string, tikz = 'draw', closed = false): SVGPathElement {
-    const d = pts.map((p, i) => `${i ? 'L' : 'M'}${this.X(p[0]).toFixed(2)},${this.Y(p[1]).toFixed(2)}`).join('') + (closed ? 'Z' : '');
-    this.items.push({ kind: 'path', pts: pts.map((p) => [p[0], p[1]]), style: tikz, closed });
-    return svgEl('path', { d, class: cls }, this.content);
-  }
-
-  /** A dot at a world point. */
-  dot(x: number, y: number, r: number, cls: string, tikz = 'fill'): SVGCircleElement {
-    this.items.push({ kind: 'dot', pts: [[x, y]], style: tikz, r });
-    return svgEl('circle', { cx: this.X(x).toFixed(2), cy: this.Y(y).toFixed(2), r, class: cls }, this.content);
-  }
-
-  /** A text label at a world point (offset in px). */
-  text(x: number, y: number, s: string, cls = 'tp-label', dx = 6, dy = -6): SVGTextElement {
-    this.items.push({ kind: 'text', pts: [[x, y]], style: '', text: s });
-    const t = svgEl('text', { x: (this.X(x) + dx).toFixed(2), y: (this.Y(y) + dy).toFixed(2), class: cls }, this.content);
-    t.textContent = s;
-    return t;
-  }
-
-  /** An arrow from a to b. */
-  arrow(a: readonly [number, number], b: readonly [number, number], cls: string): void {
-    this.path([a, b], cls, 'draw,->');
-    const ax = this.X(a[0]), ay = this.Y(a[1]), bx = this.X(b[0]), by = this.Y(b[1]);
-    const len = Math.hypot(bx - ax, by - ay);
-    if (len < 1) return;
-    const ux = (bx - ax) / len, uy = (by - ay) / len, s = 9;
-    const p = `${bx},${by} ${bx - s * ux - s * 0.45 * uy},${by - s * uy + s * 0.45 * ux} ${bx - s * ux + s * 0.45 * uy},${by - s * uy - s * 0.45 * ux}`;
-    svgEl('polygon', { points: p, class: cls + ' tp-head' }, this.content);
-  }
-
-  /** Screen-space rectangle in world coordinates (filled), not recorded for TikZ. */
-  rect(x0: number, y0: number, x1: number, y1: number, attrs: Attrs): SVGRectElement {
-    const sx = Math.min(this.X(x0), this.X(x1)), sy = Math.min(this.Y(y0), this.Y(y1));
-    return svgEl('rect', { x: sx, y: sy, width: Math.abs(this.X(x1) - this.X(x0)), height: Math.abs(this.Y(y1) - this.Y(y0)), ...attrs }, this.content);
+  /** Redraws: clears the sketch, lets `paint` draw on it, shows the result and moves the handles. Returns paint's result. */
+  draw<T>(paint: (s: Sketch) => T): T {
+    this.sketch.clear();
+    const result = paint(this.sketch);
+    this.content.replaceChildren(
+      ...this.sketch.nodes.map((n) => {
+        const e = svgEl(n.tag, n.attrs);
+        if (n.text !== undefined) e.textContent = n.text;
+        return e;
+      }),
+    );
+    this.place();
+    return result;
   }
 
   /** Adds a draggable, focusable point. */
   addHandle(h: Handle): SVGCircleElement {
-    const node = svgEl('circle', { r: 7, class: 'tp-handle ' + (h.cls ?? ''), tabindex: 0, role: 'button', 'aria-roledescription': 'draggable point' }, this.handleLayer);
-    const step = this.opts.step ?? (this.world[1] - this.world[0]) / 100;
+    const node = svgEl('circle', { r: HANDLE_R, class: 'tp-handle ' + (h.cls ?? ''), tabindex: 0, role: 'button', 'aria-roledescription': 'draggable point' }, this.handleLayer);
+    const [x0, x1] = this.sketch.world;
+    const step = this.opts.step ?? (x1 - x0) / 100;
     node.addEventListener('pointerdown', (e) => {
       node.setPointerCapture(e.pointerId);
       node.focus();
@@ -141,7 +93,7 @@ export class Figure {
       const m = this.svg.getScreenCTM();
       if (!m) return;
       const p = new DOMPoint(e.clientX, e.clientY).matrixTransform(m.inverse());
-      const [x, y] = this.toWorld(p.x, p.y);
+      const [x, y] = this.sketch.toWorld(p.x, p.y);
       h.set(x, h.axis === 'x' ? h.get()[1] : y);
       this.opts.onChange?.();
     });
@@ -174,52 +126,29 @@ export class Figure {
   place(): void {
     for (const { h, node } of this.handles) {
       const [x, y] = h.get();
-      node.setAttribute('cx', this.X(x).toFixed(2));
-      node.setAttribute('cy', this.Y(y).toFixed(2));
+      node.setAttribute('cx', this.sketch.X(x).toFixed(2));
+      node.setAttribute('cy', this.sketch.Y(y).toFixed(2));
       node.setAttribute('aria-label', `${h.label} at (${fmt(x)}, ${h.axis === 'x' ? '' : fmt(y)}); arrow keys move it`.replace(', )', ')'));
     }
   }
 
-  /** The figure as a standalone SVG document: the computed styles (theme, presentation) written inline. */
+  /** The figure as a standalone SVG document, with the computed styles (theme, presentation) written inline. */
   toSvg(): string {
-    const clone = this.svg.cloneNode(true) as SVGSVGElement;
-    clone.setAttribute('xmlns', SVG);
-    clone.setAttribute('width', String(this.width));
-    clone.setAttribute('height', String(this.height));
-    clone.removeAttribute('style');
-    clone.removeAttribute('class');
-    const live = [this.svg, ...this.svg.querySelectorAll('*')];
-    const copies = [clone, ...clone.querySelectorAll('*')];
-    live.forEach((e, i) => {
-      const c = copies[i];
-      if (!(c instanceof SVGElement) || e === this.svg) return;
+    const handles: SketchNode[] = this.handles.map(({ node }) => ({ tag: 'circle', attrs: { cx: node.getAttribute('cx') ?? 0, cy: node.getAttribute('cy') ?? 0, r: HANDLE_R } }));
+    const live = [...this.content.children, ...this.handles.map((x) => x.node)];
+    const style = (i: number): { style: string; r?: string } => {
+      const e = live[i];
       const cs = getComputedStyle(e);
-      const props = ['fill', 'fill-opacity', 'stroke', 'stroke-width', 'stroke-dasharray', 'opacity', 'font-size', 'font-family', 'font-weight'];
-      c.setAttribute('style', props.map((p) => `${p}:${cs.getPropertyValue(p)}`).join(';'));
-      if (e instanceof SVGCircleElement) c.setAttribute('r', cs.getPropertyValue('r').replace('px', '') || c.getAttribute('r') || '3');
-      c.removeAttribute('tabindex');
-      c.removeAttribute('class');
-    });
-    const bg = document.createElementNS(SVG, 'rect');
-    bg.setAttribute('width', '100%');
-    bg.setAttribute('height', '100%');
-    bg.setAttribute('fill', getComputedStyle(this.svg).backgroundColor || '#fff');
-    clone.insertBefore(bg, clone.firstChild);
-    return '<?xml version="1.0" encoding="UTF-8"?>\n' + new XMLSerializer().serializeToString(clone);
+      const r = e instanceof SVGCircleElement ? cs.getPropertyValue('r').replace('px', '') || undefined : undefined;
+      return { style: EXPORTED_STYLE.map((p) => `${p}:${cs.getPropertyValue(p)}`).join(';'), r };
+    };
+    return sketchSvg(this.sketch, handles, style, getComputedStyle(this.svg).backgroundColor || '#fff');
   }
 
   /** The figure as a TikZ picture in world coordinates. */
   toTikz(): string {
-    return tikzDocument(this.items, this.world);
+    return this.sketch.toTikz();
   }
-}
-
-/** Number for labels: up to 3 decimals, no trailing zeros. */
-export function fmt(x: number, digits = 3): string {
-  if (!Number.isFinite(x)) return String(x);
-  let s = x.toFixed(digits);
-  if (s.includes('.')) s = s.replace(/\.?0+$/, '');
-  return s === '-0' ? '0' : s;
 }
 
 /** Starts a file download of text. */

@@ -12,6 +12,14 @@ import {
 
 export type Pt = [number, number];
 
+/** Number for labels and readouts: up to `digits` decimals (toFixed), no trailing zeros, never "-0". */
+export function fmt(x: number, digits = 3): string {
+  if (!Number.isFinite(x)) return String(x);
+  let s = x.toFixed(digits);
+  if (s.includes('.')) s = s.replace(/\.?0+$/, '');
+  return s === '-0' ? '0' : s;
+}
+
 /** Which cubic of thesis §2.1.1 a 4-point polygon is read as. */
 export type CubicKind = 'ferguson' | 'bezier' | 'coons' | 'bspline';
 
@@ -69,17 +77,6 @@ export function straightSpans(pts: readonly Pt[], tol = 1e-6): number[] {
 export function collinearTriples(pts: readonly Pt[], tol = 1e-6): number[] {
   const r: number[] = [];
   for (let j = 0; j + 2 < pts.length; j++) if (collinearity(pts.slice(j, j + 3)) <= tol) r.push(j);
-  return r;
-}
-
-/** N_i^k(u) by the Cox–de Boor recursion on half-open spans [t_i, t_(i+1)) (thesis eq. 2.12), 0/0 := 0. */
-export function coxDeBoorHalfOpen(knots: readonly number[], i: number, k: number, u: number): number {
-  if (k === 0) return knots[i] <= u && u < knots[i + 1] ? 1 : 0;
-  let r = 0;
-  const d1 = knots[i + k] - knots[i];
-  if (d1 > 0) r += ((u - knots[i]) / d1) * coxDeBoorHalfOpen(knots, i, k - 1, u);
-  const d2 = knots[i + k + 1] - knots[i + 1];
-  if (d2 > 0) r += ((knots[i + k + 1] - u) / d2) * coxDeBoorHalfOpen(knots, i + 1, k - 1, u);
   return r;
 }
 
@@ -171,7 +168,7 @@ export function commonDenominator(values: ArrayLike<number>, maxDen = 10000): nu
   return l;
 }
 
-/** max over t ∈ [0,1] samples of | |C(t)| − 1 | for the quadratic NURBS on 3 points and weights. */
+/** C(t) of the quadratic NURBS curve on 3 points and weights (clamped knots 0,0,0,1,1,1). Allocates. */
 export function nurbsQuadratic(points: readonly Pt[], weights: readonly number[], t: number): Pt {
   const curve = createBSplineCurve({ dim: 2, degree: 2, points: points.flat(), weights });
   const q = new Float64Array(2);
@@ -212,44 +209,4 @@ export function minNormSingle(b: ArrayLike<number>, dQ: Pt, j: number, t = 1): {
     res[1] += b[i] * other[i][1];
   }
   return { bplus, dP, other, z, normMin: norm(dP), normOther: norm(other), residualOther: [res[0] - dQ[0], res[1] - dQ[1]] };
-}
-
-/** Median, min and max of a list (the timing table's spread). */
-export function spread(xs: readonly number[]): { median: number; min: number; max: number } {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return { median: s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2, min: s[0], max: s[s.length - 1] };
-}
-
-export interface TimingRow {
-  density: number;
-  points: number;
-  thesisDeboorMs: number | null;
-  thesisBernsteinMs: number | null;
-  /** method → median ms, min, max (null until measured). */
-  ours: Record<string, { median: number; min: number; max: number } | null>;
-}
-
-/** The timing table as CSV (one row per density / grid, median and spread per method). */
-export function timingCsv(rows: readonly TimingRow[], methods: readonly string[]): string {
-  const head = ['density', 'points', 'thesis_deboor_ms', 'thesis_bernstein_ms', ...methods.flatMap((m) => [`${m}_median_ms`, `${m}_min_ms`, `${m}_max_ms`])];
-  const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '' : String(+x.toPrecision(6)));
-  const lines = [head.join(',')];
-  for (const r of rows)
-    lines.push([r.density, r.points, cell(r.thesisDeboorMs), cell(r.thesisBernsteinMs), ...methods.flatMap((m) => [cell(r.ours[m]?.median), cell(r.ours[m]?.min), cell(r.ours[m]?.max)])].join(','));
-  return lines.join('\n') + '\n';
-}
-
-/** The timing table as a LaTeX booktabs tabular (medians in ms; thesis columns beside ours). */
-export function timingLatex(rows: readonly TimingRow[], methods: readonly string[]): string {
-  const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '--' : +x.toPrecision(3) + '');
-  const lines = [
-    `\\begin{tabular}{rr${'r'.repeat(2 + methods.length)}}`,
-    '\\toprule',
-    `H & points & 2017 de Boor & 2017 Bernstein & ${methods.map((m) => m.replace(/_/g, '\\_')).join(' & ')} \\\\`,
-    '\\midrule',
-  ];
-  for (const r of rows) lines.push(`${r.density} & ${r.points} & ${cell(r.thesisDeboorMs)} & ${cell(r.thesisBernsteinMs)} & ${methods.map((m) => cell(r.ours[m]?.median)).join(' & ')} \\\\`);
-  lines.push('\\bottomrule', '\\end{tabular}');
-  return lines.join('\n') + '\n';
 }

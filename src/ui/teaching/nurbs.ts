@@ -1,20 +1,52 @@
 /** Panel 4: NURBS weights (thesis Def. 7) and the exact quarter circle. */
 import { createBSplineCurve, curvePoint } from '../../core';
-import { exportButtons, Figure, fmt, htmlEl } from './figure';
-import { radiusError, type Pt } from './math';
+import { exportButtons, Figure, htmlEl } from './figure';
+import { fmt, nurbsQuadratic, radiusError, type Pt } from './math';
 import { num, readList, type Panel } from './panel';
+import type { Sketch, SketchOptions } from './sketch';
 
 const QUARTER: Pt[] = [[1, 0], [1, 1], [0, 1]];
 const QW = [1, Math.SQRT1_2, 1];
+
+export const NURBS_FIGURE: SketchOptions = { world: [-0.3, 1.5, -0.3, 1.4], width: 440, height: 420, label: 'Quadratic NURBS curve' };
+
+/** The panel's state from its URL parameters: three control points, their weights, the marked parameter t. */
+export function nurbsState(params: URLSearchParams): { pts: Pt[]; w: number[]; t: number } {
+  const pv = readList(params, 'pts', QUARTER.flat(), 6).slice(0, 6);
+  return {
+    pts: [0, 1, 2].map((i) => [pv[2 * i], pv[2 * i + 1]] as Pt),
+    w: readList(params, 'w', QW, 3).slice(0, 3),
+    t: Math.min(1, Math.max(0, Number(params.get('at') ?? 0.5) || 0)),
+  };
+}
+
+/** The quadratic NURBS curve of pts and w, the unit circle for comparison, C(t) marked. Returns C(t). */
+export function drawNurbs(fig: Sketch, pts: readonly Pt[], w: readonly number[], t: number): Pt {
+  const curve = createBSplineCurve({ dim: 2, degree: 2, points: pts.flat(), weights: w });
+  const q = new Float64Array(2);
+  const samp: Pt[] = [];
+  for (let s = 0; s <= 100; s++) { curvePoint(curve, s / 100, q); samp.push([q[0], q[1]]); }
+  curvePoint(curve, t, q);
+  const at: Pt = [q[0], q[1]];
+  fig.path([[-0.3, 0], [1.5, 0]], 'tp-axis');
+  fig.path([[0, -0.3], [0, 1.4]], 'tp-axis');
+  const circle: Pt[] = Array.from({ length: 91 }, (_, i) => [Math.cos((i * Math.PI) / 180), Math.sin((i * Math.PI) / 180)]);
+  fig.path(circle, 'tp-grid2', 'draw,gray');
+  fig.path(pts, 'tp-poly', 'draw,dashed');
+  fig.path(samp, 'tp-c0', 'draw,thick');
+  fig.dot(at[0], at[1], 6, 'tp-dot tp-c1-fill');
+  fig.text(at[0], at[1], `C(${fmt(t, 2)})`, 'tp-label', 8, 14);
+  pts.forEach((p, i) => fig.text(p[0], p[1], `P${i} w=${fmt(w[i], 3)}`));
+  return at;
+}
 
 export const nurbsPanel: Panel = {
   id: 'nurbs',
   title: 'NURBS',
   mount(root, ctx) {
-    const pv = readList(ctx.params, 'pts', QUARTER.flat(), 6).slice(0, 6);
-    const pts: Pt[] = [0, 1, 2].map((i) => [pv[2 * i], pv[2 * i + 1]] as Pt);
-    const w = readList(ctx.params, 'w', QW, 3).slice(0, 3);
-    let t = Math.min(1, Math.max(0, Number(ctx.params.get('at') ?? 0.5) || 0));
+    const state = nurbsState(ctx.params);
+    const { pts, w } = state;
+    let t = state.t;
 
     htmlEl('h2', {}, 'NURBS: weights pull the curve', root);
     htmlEl('p', { class: 'tp-note' }, 'C(t) = Σ N_i(t) w_i P_i / Σ N_i(t) w_i, quadratic, clamped knots 0,0,0,1,1,1. With P = (1,0), (1,1), (0,1) and w = 1, √2/2, 1 the curve is exactly a quarter of the unit circle (drawn thin): C(0.5) = (√2/2, √2/2) ≈ (0.707107, 0.707107).', root);
@@ -38,7 +70,7 @@ export const nurbsPanel: Panel = {
 
     const row = htmlEl('div', { class: 'tp-row' }, undefined, root);
     const left = htmlEl('div', {}, undefined, row);
-    const fig = new Figure(left, { world: [-0.3, 1.5, -0.3, 1.4], width: 440, height: 420, label: 'Quadratic NURBS curve', step: 0.01, onChange: () => redraw() });
+    const fig = new Figure(left, { ...NURBS_FIGURE, step: 0.01, onChange: () => redraw() });
     exportButtons(left, 'ffd-nurbs', () => fig);
     const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, row);
     pts.forEach((_, i) => fig.addHandle({ label: `P${i}`, get: () => pts[i], set: (x, y) => (pts[i] = [x, y]) }));
@@ -47,26 +79,9 @@ export const nurbsPanel: Panel = {
     function redraw(): void {
       ctx.presentation();
       sliders.forEach(({ s, o }, i) => { s.value = String(w[i]); o.textContent = fmt(w[i], 4); });
-      const curve = createBSplineCurve({ dim: 2, degree: 2, points: pts.flat(), weights: w });
-      const q = new Float64Array(2);
-      const samp: Pt[] = [];
-      for (let s = 0; s <= 100; s++) { curvePoint(curve, s / 100, q); samp.push([q[0], q[1]]); }
-      curvePoint(curve, t, q);
-      const at: Pt = [q[0], q[1]];
-      curvePoint(curve, 0.5, q);
-      const half: Pt = [q[0], q[1]];
+      const at = fig.draw((f) => drawNurbs(f, pts, w, t));
+      const half = nurbsQuadratic(pts, w, 0.5);
       const err = radiusError(pts, w, 2);
-      fig.clear();
-      fig.path([[-0.3, 0], [1.5, 0]], 'tp-axis');
-      fig.path([[0, -0.3], [0, 1.4]], 'tp-axis');
-      const circle: Pt[] = Array.from({ length: 91 }, (_, i) => [Math.cos((i * Math.PI) / 180), Math.sin((i * Math.PI) / 180)]);
-      fig.path(circle, 'tp-grid2', 'draw,gray');
-      fig.path(pts, 'tp-poly', 'draw,dashed');
-      fig.path(samp, 'tp-c0', 'draw,thick');
-      fig.dot(at[0], at[1], 6, 'tp-dot tp-c1-fill');
-      fig.text(at[0], at[1], `C(${fmt(t, 2)})`, 'tp-label', 8, 14);
-      pts.forEach((p, i) => fig.text(p[0], p[1], `P${i} w=${fmt(w[i], 3)}`));
-      fig.place();
       readout.replaceChildren();
       const dl = htmlEl('dl', {}, undefined, readout);
       const item = (k: string, v: string, key: string): void => { htmlEl('dt', {}, k, dl); htmlEl('dd', { 'data-value': key }, v, dl); };

@@ -1,27 +1,76 @@
 /** Panel 6: one-to-one deformations — Theorem 17's 0.48 bound (sufficient) against the Jacobian (where a fold
  * really appears). */
 import { controlIndex, createLattice, deformedControlPoints, displacementBound, evaluateGrid, jacobianAt, LEE_2D_BOUND, sampleJacobian, type Lattice } from '../../core';
-import { exportButtons, Figure, fmt, htmlEl } from './figure';
-import type { Pt } from './math';
+import { exportButtons, Figure, htmlEl } from './figure';
+import { fmt, type Pt } from './math';
 import { readList, type Panel } from './panel';
+import type { Sketch, SketchOptions } from './sketch';
 
 const SIZE = 6;
 const SAMPLES = 41;
+
+/** The panel's lattice: uniform cubic SIZE×SIZE, with the displacements of the URL (control index, ΔP in spacings). */
+export function oneToOneLattice(params: URLSearchParams): { lat: Lattice; H: number } {
+  const lat: Lattice = createLattice({ size: [SIZE, SIZE], degree: 3, knots: 'uniform' });
+  // Lattice spacing (the grid placement is affine, so one step along u gives it).
+  const H = Math.abs(lat.base[controlIndex(lat, 1, 0) * 2] - lat.base[0]) || 1;
+  const saved = readList(params, 'd', [], 3);
+  for (let k = 0; k + 3 <= saved.length; k += 3) {
+    const idx = saved[k] | 0;
+    if (idx >= 0 && idx < SIZE * SIZE) { lat.displacements[2 * idx] = saved[k + 1] * H; lat.displacements[2 * idx + 1] = saved[k + 2] * H; }
+  }
+  return { lat, H };
+}
+
+/** The figure's world: the undeformed lattice with one spacing H around. */
+export function oneToOneFigure(lat: Lattice, H: number): SketchOptions {
+  const xs = lat.base.filter((_, k) => k % 2 === 0), ys = lat.base.filter((_, k) => k % 2 === 1);
+  return { world: [Math.min(...xs) - H, Math.max(...xs) + H, Math.min(...ys) - H, Math.max(...ys) + H], width: 480, height: 480, label: 'Deformed lattice with det J map' };
+}
+
+/** The deformed surface's cells coloured by det J (folds red, on top), its grid, the control net, the 0.48 h boxes. */
+export function drawOneToOne(fig: Sketch, lat: Lattice, H: number): void {
+  const pos = evaluateGrid(lat, [SAMPLES, SAMPLES]);
+  const P = (i: number, j: number): Pt => [pos[2 * (i * SAMPLES + j)], pos[2 * (i * SAMPLES + j) + 1]];
+  const dets: number[] = [];
+  let scale = 0;
+  for (let i = 0; i < SAMPLES - 1; i++)
+    for (let j = 0; j < SAMPLES - 1; j++) {
+      const d = jacobianAt(lat, [(i + 0.5) / (SAMPLES - 1), (j + 0.5) / (SAMPLES - 1)]).det;
+      dets.push(d);
+      scale = Math.max(scale, Math.abs(d));
+    }
+  for (const pass of [0, 1])
+    for (let i = 0; i < SAMPLES - 1; i++)
+      for (let j = 0; j < SAMPLES - 1; j++) {
+        const d = dets[i * (SAMPLES - 1) + j];
+        if ((d <= 0) !== (pass === 1)) continue; // folded cells last, on top
+        const quad = [P(i, j), P(i + 1, j), P(i + 1, j + 1), P(i, j + 1)];
+        const opacity = d > 0 ? `fill-opacity: ${0.1 + 0.5 * (1 - Math.min(1, d / scale))};` : undefined;
+        fig.path(quad, d <= 0 ? 'tp-fold' : 'tp-jac', 'fill', true, opacity);
+      }
+  for (let g = 0; g < SAMPLES; g += 5) {
+    fig.path(Array.from({ length: SAMPLES }, (_, j) => P(g, j)), 'tp-grid2', 'draw,gray');
+    fig.path(Array.from({ length: SAMPLES }, (_, i) => P(i, g)), 'tp-grid2', 'draw,gray');
+  }
+  const dp = deformedControlPoints(lat);
+  for (let i = 0; i < SIZE; i++) {
+    fig.path(Array.from({ length: SIZE }, (_, j) => [dp[2 * (i * SIZE + j)], dp[2 * (i * SIZE + j) + 1]] as Pt), 'tp-poly', 'draw,dashed');
+    fig.path(Array.from({ length: SIZE }, (_, j) => [dp[2 * (j * SIZE + i)], dp[2 * (j * SIZE + i) + 1]] as Pt), 'tp-poly', 'draw,dashed');
+  }
+  // The 0.48 h box around each moved point's rest position.
+  for (let k = 0; k < SIZE * SIZE; k++)
+    if (lat.displacements[2 * k] || lat.displacements[2 * k + 1]) {
+      const x = lat.base[2 * k], y = lat.base[2 * k + 1], b = LEE_2D_BOUND * H;
+      fig.path([[x - b, y - b], [x + b, y - b], [x + b, y + b], [x - b, y + b]], 'tp-boundbox', 'draw,dotted', true);
+    }
+}
 
 export const oneToOnePanel: Panel = {
   id: 'onetoone',
   title: 'One-to-one',
   mount(root, ctx) {
-    const lat: Lattice = createLattice({ size: [SIZE, SIZE], degree: 3, knots: 'uniform' });
-    // Lattice spacing (the grid placement is affine, so one step along u gives it).
-    const H = Math.abs(lat.base[controlIndex(lat, 1, 0) * 2] - lat.base[0]) || 1;
-    const bx = [Math.min(...lat.base.filter((_, k) => k % 2 === 0)), Math.max(...lat.base.filter((_, k) => k % 2 === 0))];
-    const by = [Math.min(...lat.base.filter((_, k) => k % 2 === 1)), Math.max(...lat.base.filter((_, k) => k % 2 === 1))];
-    const saved = readList(ctx.params, 'd', [], 3);
-    for (let k = 0; k + 3 <= saved.length; k += 3) {
-      const idx = saved[k] | 0;
-      if (idx >= 0 && idx < SIZE * SIZE) { lat.displacements[2 * idx] = saved[k + 1] * H; lat.displacements[2 * idx + 1] = saved[k + 2] * H; }
-    }
+    const { lat, H } = oneToOneLattice(ctx.params);
 
     htmlEl('h2', {}, 'When is FFD one-to-one?', root);
     htmlEl('p', { class: 'tp-note' }, `Uniform cubic B-spline lattice ${SIZE}×${SIZE}, spacing h = ${fmt(H, 3)}. Theorem 17: if every control point moves by at most ${LEE_2D_BOUND}·h in each coordinate, the map is one-to-one. Dragging further is allowed and flagged — the bound is sufficient, not necessary: the colour map of det J shows whether a fold (det J ≤ 0, red) really appears.`, root);
@@ -35,7 +84,7 @@ export const oneToOnePanel: Panel = {
 
     const row = htmlEl('div', { class: 'tp-row' }, undefined, root);
     const left = htmlEl('div', {}, undefined, row);
-    const fig = new Figure(left, { world: [bx[0] - H, bx[1] + H, by[0] - H, by[1] + H], width: 480, height: 480, label: 'Deformed lattice with det J map', step: H / 20, onChange: () => redraw() });
+    const fig = new Figure(left, { ...oneToOneFigure(lat, H), step: H / 20, onChange: () => redraw() });
     exportButtons(left, 'ffd-onetoone', () => fig);
     const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, row);
     for (let i = 0; i < SIZE; i++)
@@ -53,42 +102,7 @@ export const oneToOnePanel: Panel = {
       ctx.presentation();
       const bound = displacementBound(lat);
       const sj = sampleJacobian(lat, { density: 8 });
-      const pos = evaluateGrid(lat, [SAMPLES, SAMPLES]);
-      const P = (i: number, j: number): Pt => [pos[2 * (i * SAMPLES + j)], pos[2 * (i * SAMPLES + j) + 1]];
-      fig.clear();
-      const dets: number[] = [];
-      let scale = 0;
-      for (let i = 0; i < SAMPLES - 1; i++)
-        for (let j = 0; j < SAMPLES - 1; j++) {
-          const d = jacobianAt(lat, [(i + 0.5) / (SAMPLES - 1), (j + 0.5) / (SAMPLES - 1)]).det;
-          dets.push(d);
-          scale = Math.max(scale, Math.abs(d));
-        }
-      for (const pass of [0, 1])
-      for (let i = 0; i < SAMPLES - 1; i++)
-        for (let j = 0; j < SAMPLES - 1; j++) {
-          const d = dets[i * (SAMPLES - 1) + j];
-          if ((d <= 0) !== (pass === 1)) continue; // folded cells last, on top
-          const quad = [P(i, j), P(i + 1, j), P(i + 1, j + 1), P(i, j + 1)];
-          const e = fig.path(quad, d <= 0 ? 'tp-fold' : 'tp-jac', 'fill', true);
-          if (d > 0) e.style.fillOpacity = String(0.1 + 0.5 * (1 - Math.min(1, d / scale)));
-        }
-      for (let g = 0; g < SAMPLES; g += 5) {
-        fig.path(Array.from({ length: SAMPLES }, (_, j) => P(g, j)), 'tp-grid2', 'draw,gray');
-        fig.path(Array.from({ length: SAMPLES }, (_, i) => P(i, g)), 'tp-grid2', 'draw,gray');
-      }
-      const dp = deformedControlPoints(lat);
-      for (let i = 0; i < SIZE; i++) {
-        fig.path(Array.from({ length: SIZE }, (_, j) => [dp[2 * (i * SIZE + j)], dp[2 * (i * SIZE + j) + 1]] as Pt), 'tp-poly', 'draw,dashed');
-        fig.path(Array.from({ length: SIZE }, (_, j) => [dp[2 * (j * SIZE + i)], dp[2 * (j * SIZE + i) + 1]] as Pt), 'tp-poly', 'draw,dashed');
-      }
-      // The 0.48 h box around each moved point's rest position.
-      for (let k = 0; k < SIZE * SIZE; k++)
-        if (lat.displacements[2 * k] || lat.displacements[2 * k + 1]) {
-          const x = lat.base[2 * k], y = lat.base[2 * k + 1], b = LEE_2D_BOUND * H;
-          fig.path([[x - b, y - b], [x + b, y - b], [x + b, y + b], [x - b, y + b]], 'tp-boundbox', 'draw,dotted', true);
-        }
-      fig.place();
+      fig.draw((f) => drawOneToOne(f, lat, H));
       const flagged = bound.holds === false;
       const folded = sj.foldedSamples > 0;
       readout.replaceChildren();

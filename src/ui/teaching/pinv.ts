@@ -1,9 +1,10 @@
 /** Panel 5: the pseudoinverse — the worked example of §2.2.4 step by step, Penrose conditions, and the
  * min-norm direct-manipulation solution on the editor's lattice. */
 import { basisRow, deformedControlPoints, linalg, penroseResiduals, pinv, skeleton, THESIS_SKELETON_EXAMPLE, type Lattice, type Matrix } from '../../core';
-import { exportButtons, Figure, fmt, htmlEl } from './figure';
-import { commonDenominator, fractionText, minNormSingle, type Pt } from './math';
+import { exportButtons, Figure, htmlEl } from './figure';
+import { commonDenominator, fmt, fractionText, minNormSingle, type Pt } from './math';
 import { num, readNumbers, type Panel } from './panel';
+import type { Sketch, SketchOptions } from './sketch';
 
 /** A matrix as an HTML table of fractions, optionally with a common factor 1/d in front. */
 function matrixTable(parent: HTMLElement, name: string, m: Matrix, key: string, factor = false): void {
@@ -20,16 +21,78 @@ function matrixTable(parent: HTMLElement, name: string, m: Matrix, key: string, 
   }
 }
 
+/** The panel's state from its URL parameters: A (3×3, row-major), the point's (u, v), ΔQ, and z's control point (−1: automatic). */
+export function pinvState(params: URLSearchParams): { a: number[]; uv: Pt; dQ: Pt; zj: number } {
+  return {
+    a: readNumbers(params, 'A', THESIS_SKELETON_EXAMPLE.A.flat()),
+    uv: readNumbers(params, 'uv', [0.5, 0.5]) as Pt,
+    dQ: readNumbers(params, 'dq', [0.3, 0.2]) as Pt,
+    zj: params.has('z') ? Number(params.get('z')) | 0 : -1,
+  };
+}
+
+/**
+ * The min-norm figure's world: the control points (base, x y pairs) with a quarter of their extent around; the
+ * handle's keyboard step is 4 % of that margin.
+ */
+export function minNormFigure(base: Float64Array): SketchOptions & { step: number } {
+  let xs = [Infinity, -Infinity], ys = [Infinity, -Infinity];
+  for (let i = 0; i < base.length; i += 2) { xs = [Math.min(xs[0], base[i]), Math.max(xs[1], base[i])]; ys = [Math.min(ys[0], base[i + 1]), Math.max(ys[1], base[i + 1])]; }
+  const pad = Math.max(xs[1] - xs[0], ys[1] - ys[0]) * 0.25 || 1;
+  return { world: [xs[0] - pad, xs[1] + pad, ys[0] - pad, ys[1] + pad], width: 480, height: 420, label: 'Min-norm direct manipulation', step: 0.01 * pad * 4 };
+}
+
+/** F(u, v) = Σ b_i P_i over the control points base (x y pairs). */
+function pointOf(b: Float64Array, base: Float64Array): Pt {
+  let x = 0, y = 0;
+  for (let i = 0; i < b.length; i++) { x += b[i] * base[2 * i]; y += b[i] * base[2 * i + 1]; }
+  return [x, y];
+}
+
+/**
+ * One constraint on the lattice whose control points are base: the basis row b at uv, the control point z starts
+ * from (zj < 0: the one with the largest basis value; clamped to the last), the min-norm solution and F(u, v).
+ */
+export function minNormProblem(lattice: Lattice, base: Float64Array, uv: Pt, dQ: Pt, zj: number): { b: Float64Array; zj: number; mn: ReturnType<typeof minNormSingle>; F: Pt } {
+  const b = basisRow(lattice, uv);
+  const n = b.length;
+  let j = zj;
+  if (j < 0) { j = 0; for (let i = 1; i < n; i++) if (b[i] > b[j]) j = i; }
+  if (j >= n) j = n - 1;
+  const mn = minNormSingle(b, dQ, j, 0.6 * Math.hypot(dQ[0], dQ[1]) / Math.max(1e-9, 1 - b[j] * mn0(b, j)));
+  return { b, zj: j, mn, F: pointOf(b, base) };
+}
+
+/** The lattice, the min-norm ΔP (green), ΔP + z (orange) and the point's move ΔQ. */
+export function drawMinNorm(fig: Sketch, lattice: Lattice, base: Float64Array, problem: ReturnType<typeof minNormProblem>, dQ: Pt): void {
+  const { b, mn, F } = problem;
+  const n = b.length;
+  const [nu, nv] = lattice.size;
+  for (let i = 0; i < nu; i++) fig.path(Array.from({ length: nv }, (_, j) => [base[2 * (i * nv + j)], base[2 * (i * nv + j) + 1]] as Pt), 'tp-poly', 'draw,dashed');
+  for (let j = 0; j < nv; j++) fig.path(Array.from({ length: nu }, (_, i) => [base[2 * (i * nv + j)], base[2 * (i * nv + j) + 1]] as Pt), 'tp-poly', 'draw,dashed');
+  for (let i = 0; i < n; i++) {
+    const P: Pt = [base[2 * i], base[2 * i + 1]];
+    if (Math.abs(b[i]) > 1e-12) fig.arrow(P, [P[0] + mn.dP[i][0], P[1] + mn.dP[i][1]], 'tp-c2');
+  }
+  for (let i = 0; i < n; i++) {
+    const P: Pt = [base[2 * i], base[2 * i + 1]];
+    if (Math.abs(mn.z[i]) > 1e-12) fig.arrow(P, [P[0] + mn.other[i][0], P[1] + mn.other[i][1]], 'tp-c4 tp-dashed');
+  }
+  fig.dot(F[0], F[1], 5, 'tp-dot');
+  fig.arrow(F, [F[0] + dQ[0], F[1] + dQ[1]], 'tp-c1');
+  fig.text(F[0], F[1], 'F(u,v)');
+}
+
 export const pinvPanel: Panel = {
   id: 'pinv',
   title: 'Pseudoinverse',
   mount(root, ctx) {
     const A0 = THESIS_SKELETON_EXAMPLE.A.flat();
-    const a = readNumbers(ctx.params, 'A', A0);
-    let uv: Pt = readNumbers(ctx.params, 'uv', [0.5, 0.5]) as Pt;
-    let dQ: Pt = readNumbers(ctx.params, 'dq', [0.3, 0.2]) as Pt;
+    const state = pinvState(ctx.params);
+    const a = state.a;
+    let { uv, dQ } = state;
     /** Control point the comparison direction z starts from; −1: the one with the largest basis value. */
-    let zj = ctx.params.has('z') ? Number(ctx.params.get('z')) | 0 : -1;
+    let zj = state.zj;
 
     htmlEl('h2', {}, 'A⁺ by skeleton decomposition (§2.2.4, Examples 1–2)', root);
     htmlEl('p', { class: 'tp-note' }, 'A = B·C with B the independent columns s₁, s₃ of A and C the non-zero rows of its reduced row form; then C⁺ = Cᵀ(CCᵀ)⁻¹, B⁺ = (BᵀB)⁻¹Bᵀ and A⁺ = C⁺B⁺ (Theorem 16). Edit A: the steps and the four Penrose conditions update (residuals against the SVD pseudoinverse too).', root);
@@ -56,18 +119,10 @@ export const pinvPanel: Panel = {
     const left = htmlEl('div', {}, undefined, row);
     const lattice: Lattice = ctx.host.editorLattice();
     const base = deformedControlPoints(lattice);
-    let xs = [Infinity, -Infinity], ys = [Infinity, -Infinity];
-    for (let i = 0; i < base.length; i += 2) { xs = [Math.min(xs[0], base[i]), Math.max(xs[1], base[i])]; ys = [Math.min(ys[0], base[i + 1]), Math.max(ys[1], base[i + 1])]; }
-    const pad = Math.max(xs[1] - xs[0], ys[1] - ys[0]) * 0.25 || 1;
-    const fig = new Figure(left, { world: [xs[0] - pad, xs[1] + pad, ys[0] - pad, ys[1] + pad], width: 480, height: 420, label: 'Min-norm direct manipulation', step: 0.01 * pad * 4, onChange: () => redraw() });
+    const fig = new Figure(left, { ...minNormFigure(base), onChange: () => redraw() });
     exportButtons(left, 'ffd-minnorm', () => fig);
     const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, row);
-    const pointAt = (): Pt => {
-      const b = basisRow(lattice, uv);
-      let x = 0, y = 0;
-      for (let i = 0; i < b.length; i++) { x += b[i] * base[2 * i]; y += b[i] * base[2 * i + 1]; }
-      return [x, y];
-    };
+    const pointAt = (): Pt => pointOf(basisRow(lattice, uv), base);
     fig.addHandle({ label: 'target F(u,v) + ΔQ', cls: 'tp-target', get: () => { const p = pointAt(); return [p[0] + dQ[0], p[1] + dQ[1]]; }, set: (x, y) => { const p = pointAt(); dQ = [x - p[0], y - p[1]]; } });
     const ul = htmlEl('label', {}, ' u ', dmc);
     const us = htmlEl('input', { type: 'range', min: 0, max: 1, step: 0.01, value: uv[0], 'aria-label': 'u of the manipulated point', 'data-role': 'u' }, undefined, ul);
@@ -124,28 +179,12 @@ export const pinvPanel: Panel = {
       }
 
       // Direct manipulation with one constraint.
-      const b = basisRow(lattice, uv);
+      const problem = minNormProblem(lattice, base, uv, dQ, zj);
+      const { b, mn } = problem;
       const n = b.length;
-      if (zj < 0) { zj = 0; for (let i = 1; i < n; i++) if (b[i] > b[zj]) zj = i; zs.value = String(zj); }
-      if (zj >= n) zj = n - 1;
-      const mn = minNormSingle(b, dQ, zj, 0.6 * Math.hypot(dQ[0], dQ[1]) / Math.max(1e-9, 1 - b[zj] * mn0(b, zj)));
-      const F = pointAt();
-      fig.clear();
-      const [nu, nv] = lattice.size;
-      for (let i = 0; i < nu; i++) fig.path(Array.from({ length: nv }, (_, j) => [base[2 * (i * nv + j)], base[2 * (i * nv + j) + 1]] as Pt), 'tp-poly', 'draw,dashed');
-      for (let j = 0; j < nv; j++) fig.path(Array.from({ length: nu }, (_, i) => [base[2 * (i * nv + j)], base[2 * (i * nv + j) + 1]] as Pt), 'tp-poly', 'draw,dashed');
-      for (let i = 0; i < n; i++) {
-        const P: Pt = [base[2 * i], base[2 * i + 1]];
-        if (Math.abs(b[i]) > 1e-12) fig.arrow(P, [P[0] + mn.dP[i][0], P[1] + mn.dP[i][1]], 'tp-c2');
-      }
-      for (let i = 0; i < n; i++) {
-        const P: Pt = [base[2 * i], base[2 * i + 1]];
-        if (Math.abs(mn.z[i]) > 1e-12) fig.arrow(P, [P[0] + mn.other[i][0], P[1] + mn.other[i][1]], 'tp-c4 tp-dashed');
-      }
-      fig.dot(F[0], F[1], 5, 'tp-dot');
-      fig.arrow(F, [F[0] + dQ[0], F[1] + dQ[1]], 'tp-c1');
-      fig.text(F[0], F[1], 'F(u,v)');
-      fig.place();
+      if (zj < 0) zs.value = String(problem.zj);
+      zj = problem.zj;
+      fig.draw((f) => drawMinNorm(f, lattice, base, problem, dQ));
       readout.replaceChildren();
       const support = Array.from(b, (x, i) => [i, x] as [number, number]).filter(([, x]) => x > 1e-12);
       const dl = htmlEl('dl', {}, undefined, readout);

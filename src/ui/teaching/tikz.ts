@@ -1,4 +1,6 @@
 /** TikZ text for a recorded figure (pure: no DOM), in the figure's world coordinates. */
+import { latexLabel } from '../../core';
+import { fmt } from './math';
 
 export interface TikzItem {
   kind: 'path' | 'dot' | 'text';
@@ -7,18 +9,11 @@ export interface TikzItem {
   style: string;
   closed?: boolean;
   r?: number;
+  /** A label in the figures' notation (`P_i^r`: scripts typeset as math, see the core's latexLabel). */
   text?: string;
 }
 
-const n = (x: number): string => {
-  const s = x.toFixed(4).replace(/\.?0+$/, '');
-  return s === '-0' ? '0' : s;
-};
-
-/** Escapes TikZ/LaTeX specials in a label. */
-export function texEscape(s: string): string {
-  return s.replace(/[\\{}#$%&_^~]/g, (c) => (c === '\\' ? '\\textbackslash{}' : `\\${c}`));
-}
+const n = (x: number): string => fmt(x, 4);
 
 /**
  * A `tikzpicture` scaled so the world rectangle is 8 cm wide. Paths become `\draw (x,y) -- …;`, dots
@@ -38,7 +33,7 @@ export function tikzDocument(items: readonly TikzItem[], world: readonly [number
       lines.push(`  \\fill (${n(x)},${n(y)}) circle (${n((it.r ?? 3) * 0.015 / scale)});`);
     } else {
       const [x, y] = it.pts[0];
-      lines.push(`  \\node[above right] at (${n(x)},${n(y)}) {${texEscape(it.text ?? '')}};`);
+      lines.push(`  \\node[above right] at (${n(x)},${n(y)}) {${latexLabel(it.text ?? '')}};`);
     }
   }
   lines.push('\\end{tikzpicture}');

@@ -1,12 +1,47 @@
 /** Panel 7: tables 3.3–3.5 re-run live with performance.now(): de Boor vs Bernstein vs fast vs GPU. */
 import { gridCounts, THESIS_TIMING, thesisTimingLattice, timeEvaluation, type Method } from '../../core';
-import { download, exportButtons, Figure, fmt, htmlEl } from './figure';
-import { spread, timingCsv, timingLatex, type TimingRow } from './math';
+import { download, exportButtons, Figure, htmlEl } from './figure';
+import { fmt } from './math';
 import type { Panel } from './panel';
+import type { Sketch, SketchOptions } from './sketch';
+import { timingCsv, timingLatex, timingSpread, type TimingRow } from './timing-table';
 
 const CPU_METHODS: Method[] = ['deboor', 'bernstein', 'fast'];
 const LARGE_DENSITY = 64;
 const COLORS: Record<string, string> = { thesis_deboor: 'tp-bar-t0', thesis_bernstein: 'tp-bar-t1', deboor: 'tp-bar0', bernstein: 'tp-bar1', fast: 'tp-bar2', gpu: 'tp-bar3' };
+
+export const TIMING_FIGURE: SketchOptions = { world: [0, 5, -3, 3], width: 760, height: 300, label: 'Timing bar chart, log scale' };
+
+/** The rows before any run: the thesis's densities with its 2017 numbers, and the large grid. */
+export function timingRows(): TimingRow[] {
+  const lat = thesisTimingLattice();
+  return [
+    ...THESIS_TIMING.map((t) => ({ density: t.density, points: t.points, thesisDeboorMs: t.deboorMs, thesisBernsteinMs: t.bernsteinMs, ours: {} })),
+    { density: LARGE_DENSITY, points: gridCounts(lat, LARGE_DENSITY).reduce((a, b) => a * b, 1), thesisDeboorMs: null, thesisBernsteinMs: null, ours: {} },
+  ];
+}
+
+/** The bar chart of the rows, log10 ms: the thesis's two columns, then each method's median with its min–max whisker. */
+export function drawTiming(fig: Sketch, rows: readonly TimingRow[], methods: readonly string[]): void {
+  const series = ['thesis_deboor', 'thesis_bernstein', ...methods];
+  const vals = rows.flatMap((r) => [r.thesisDeboorMs, r.thesisBernsteinMs, ...methods.map((m) => r.ours[m]?.median ?? null)]).filter((x): x is number => x !== null && x > 0);
+  const lo = Math.floor(Math.log10(Math.min(...vals, 1))), hi = Math.ceil(Math.log10(Math.max(...vals, 1)));
+  fig.world = [-0.45, rows.length, lo - 0.3, hi + 0.6];
+  for (let e = lo; e <= hi; e++) { fig.path([[0, e], [rows.length, e]], 'tp-grid'); fig.text(-0.45, e, `10^${e} ms`, 'tp-label tp-small', 0, 4); }
+  const w = 0.8 / series.length;
+  rows.forEach((r, gi) => {
+    fig.text(gi + 0.1, lo - 0.3, `H=${r.density}`, 'tp-label tp-small', 0, -4);
+    series.forEach((s, si) => {
+      const v = s === 'thesis_deboor' ? r.thesisDeboorMs : s === 'thesis_bernstein' ? r.thesisBernsteinMs : r.ours[s]?.median ?? null;
+      if (v === null || !(v > 0)) return;
+      const x0 = gi + 0.1 + si * w, y = Math.log10(v);
+      fig.path([[x0, lo - 0.1], [x0 + w * 0.9, lo - 0.1], [x0 + w * 0.9, y], [x0, y]], COLORS[s], 'fill', true);
+      const o = s.startsWith('thesis') ? null : r.ours[s];
+      if (o && o.min > 0) fig.path([[x0 + w * 0.45, Math.log10(o.min)], [x0 + w * 0.45, Math.log10(o.max)]], 'tp-whisker');
+    });
+  });
+  series.forEach((s, si) => { fig.path([[0.1 + si * 0.8, hi + 0.4], [0.25 + si * 0.8, hi + 0.4]], COLORS[s] + ' tp-key', 'draw'); fig.text(0.25 + si * 0.8, hi + 0.4, s === 'thesis_deboor' ? '2017 de Boor' : s === 'thesis_bernstein' ? '2017 Bernstein' : s, 'tp-label tp-small', 4, 4); });
+}
 
 export const timingPanel: Panel = {
   id: 'timing',
@@ -14,10 +49,7 @@ export const timingPanel: Panel = {
   mount(root, ctx) {
     let runs = Math.min(101, Math.max(3, Number(ctx.params.get('runs') ?? 15) | 0));
     const lat = thesisTimingLattice();
-    const rows: TimingRow[] = [
-      ...THESIS_TIMING.map((t) => ({ density: t.density, points: t.points, thesisDeboorMs: t.deboorMs, thesisBernsteinMs: t.bernsteinMs, ours: {} })),
-      { density: LARGE_DENSITY, points: gridCounts(lat, LARGE_DENSITY).reduce((a, b) => a * b, 1), thesisDeboorMs: null, thesisBernsteinMs: null, ours: {} },
-    ];
+    const rows = timingRows();
     let status = 'not run';
     let cancelled = false;
     let ev = ctx.host.evaluator();
@@ -51,7 +83,7 @@ export const timingPanel: Panel = {
     texB.addEventListener('click', () => download('ffd-timing.tex', timingLatex(rows, methods), 'text/x-tex'));
     const tableBox = htmlEl('div', {}, undefined, root);
     const figBox = htmlEl('div', {}, undefined, root);
-    const fig = new Figure(figBox, { world: [0, 5, -3, 3], width: 760, height: 300, label: 'Timing bar chart, log scale' });
+    const fig = new Figure(figBox, TIMING_FIGURE);
     exportButtons(figBox, 'ffd-timing-chart', () => fig);
 
     const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '—' : x < 0.01 ? x.toExponential(2) : fmt(x, x < 1 ? 4 : 2));
@@ -74,26 +106,7 @@ export const timingPanel: Panel = {
           htmlEl('td', { 'data-col': m }, o ? `${cell(o.median)} (${cell(o.min)}–${cell(o.max)})` : '—', tr);
         }
       }
-      // Bar chart, log10 ms.
-      fig.clear();
-      const series = ['thesis_deboor', 'thesis_bernstein', ...methods];
-      const vals = rows.flatMap((r) => [r.thesisDeboorMs, r.thesisBernsteinMs, ...methods.map((m) => r.ours[m]?.median ?? null)]).filter((x): x is number => x !== null && x > 0);
-      const lo = Math.floor(Math.log10(Math.min(...vals, 1))), hi = Math.ceil(Math.log10(Math.max(...vals, 1)));
-      fig.world = [-0.45, rows.length, lo - 0.3, hi + 0.6];
-      for (let e = lo; e <= hi; e++) { fig.path([[0, e], [rows.length, e]], 'tp-grid'); fig.text(-0.45, e, `10^${e} ms`, 'tp-label tp-small', 0, 4); }
-      const w = 0.8 / series.length;
-      rows.forEach((r, gi) => {
-        fig.text(gi + 0.1, lo - 0.3, `H=${r.density}`, 'tp-label tp-small', 0, -4);
-        series.forEach((s, si) => {
-          const v = s === 'thesis_deboor' ? r.thesisDeboorMs : s === 'thesis_bernstein' ? r.thesisBernsteinMs : r.ours[s]?.median ?? null;
-          if (v === null || !(v > 0)) return;
-          const x0 = gi + 0.1 + si * w, y = Math.log10(v);
-          fig.path([[x0, lo - 0.1], [x0 + w * 0.9, lo - 0.1], [x0 + w * 0.9, y], [x0, y]], COLORS[s], 'fill', true);
-          const o = s.startsWith('thesis') ? null : r.ours[s];
-          if (o && o.min > 0) fig.path([[x0 + w * 0.45, Math.log10(o.min)], [x0 + w * 0.45, Math.log10(o.max)]], 'tp-whisker');
-        });
-      });
-      series.forEach((s, si) => { fig.path([[0.1 + si * 0.8, hi + 0.4], [0.25 + si * 0.8, hi + 0.4]], COLORS[s] + ' tp-key', 'draw'); fig.text(0.25 + si * 0.8, hi + 0.4, s === 'thesis_deboor' ? '2017 de Boor' : s === 'thesis_bernstein' ? '2017 Bernstein' : s, 'tp-label tp-small', 4, 4); });
+      fig.draw((f) => drawTiming(f, rows, methods));
     }
 
     const tick = (): Promise<void> => new Promise((r) => setTimeout(r, 0));
@@ -110,7 +123,7 @@ export const timingPanel: Panel = {
           render();
           await tick();
           const tm = timeEvaluation(lat, m, counts, r.density >= LARGE_DENSITY ? Math.min(runs, 7) : runs, now, { repeat });
-          r.ours[m] = spread(tm.times);
+          r.ours[m] = timingSpread(tm.times);
         }
         if (gpuOn && ev?.gpu) {
           status = `H = ${r.density}: gpu…`;
@@ -118,7 +131,7 @@ export const timingPanel: Panel = {
           try {
             const times: number[] = [];
             for (let k = 0; k < Math.min(runs, 7); k++) times.push((await ev.gpu.timeGrid(lat, counts, { repeats: 10 })).kernelMs);
-            r.ours.gpu = spread(times);
+            r.ours.gpu = timingSpread(times);
           } catch (e) {
             status = `GPU timing failed: ${(e as Error).message}`;
           }

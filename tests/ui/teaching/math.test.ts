@@ -3,7 +3,6 @@ import {
   antiCentroid,
   collinearTriples,
   commonDenominator,
-  coxDeBoorHalfOpen,
   fractionText,
   knotContinuity,
   knotPreset,
@@ -12,15 +11,13 @@ import {
   parseKnots,
   radiusError,
   sampleCubic,
-  spread,
   straightSpans,
-  timingCsv,
-  timingLatex,
   toFraction,
   type Pt,
 } from '../../../src/ui/teaching/math';
 import { tikzDocument } from '../../../src/ui/teaching/tikz';
-import { basisRow, createLattice, linalg, skeleton, THESIS_SKELETON_EXAMPLE, THESIS_TIMING } from '../../../src/core';
+import { timingCsv, timingLatex, timingSpread } from '../../../src/ui/teaching/timing-table';
+import { basisRow, coxDeBoor, createLattice, linalg, skeleton, THESIS_SKELETON_EXAMPLE, THESIS_TIMING } from '../../../src/core';
 
 const P: Pt[] = [[0, 0], [1, 2.5], [3, 2.5], [4, 0]];
 
@@ -68,11 +65,11 @@ describe('basis panel math', () => {
     const k = 3;
     for (const u of [3, 3.3, 4.5, 4.99]) {
       let s = 0;
-      for (let i = 0; i < knots.length - k - 1; i++) s += coxDeBoorHalfOpen(knots, i, k, u);
+      for (let i = 0; i < knots.length - k - 1; i++) s += coxDeBoor(knots, i, k, u);
       expect(s).toBeCloseTo(1, 14);
     }
     // the uniform cubic at its middle knot: 2/3
-    expect(coxDeBoorHalfOpen(knots, 0, 3, 2)).toBeCloseTo(2 / 3, 15);
+    expect(coxDeBoor(knots, 0, 3, 2)).toBeCloseTo(2 / 3, 15);
   });
   it('presets and knot parsing', () => {
     expect(knotPreset('uniform', 6, 3)).toEqual([0, 1, 2, 3, 4, 5]);
@@ -126,9 +123,9 @@ describe('pseudoinverse panel math', () => {
 });
 
 describe('timing exports and TikZ', () => {
-  const rows = THESIS_TIMING.map((t) => ({ density: t.density, points: t.points, thesisDeboorMs: t.deboorMs, thesisBernsteinMs: t.bernsteinMs, ours: { fast: spread([3, 1, 2]) } }));
-  it('spread gives median, min and max', () => {
-    expect(spread([5, 1, 3, 2])).toEqual({ median: 2.5, min: 1, max: 5 });
+  const rows = THESIS_TIMING.map((t) => ({ density: t.density, points: t.points, thesisDeboorMs: t.deboorMs, thesisBernsteinMs: t.bernsteinMs, ours: { fast: timingSpread([3, 1, 2]) } }));
+  it('timingSpread gives median, min and max', () => {
+    expect(timingSpread([5, 1, 3, 2])).toEqual({ median: 2.5, min: 1, max: 5 });
   });
   it('CSV has one row per density with the thesis numbers', () => {
     const csv = timingCsv(rows, ['fast', 'gpu']).trim().split('\n');
@@ -146,6 +143,6 @@ describe('timing exports and TikZ', () => {
       { kind: 'dot', pts: [[1, 1]], style: 'fill', r: 3 },
       { kind: 'text', pts: [[0, 1]], style: '', text: 'P_0' },
     ], [0, 8, 0, 4]);
-    expect(t).toBe('\\begin{tikzpicture}[scale=1]\n  \\draw[->] (0,0) -- (1,0.5);\n  \\fill (1,1) circle (0.045);\n  \\node[above right] at (0,1) {P\\_0};\n\\end{tikzpicture}\n');
+    expect(t).toBe('\\begin{tikzpicture}[scale=1]\n  \\draw[->] (0,0) -- (1,0.5);\n  \\fill (1,1) circle (0.045);\n  \\node[above right] at (0,1) {P$_{0}$};\n\\end{tikzpicture}\n');
   });
 });
