@@ -1,7 +1,9 @@
 /** `ffd eval`: a dense grid of surface points (thesis FFD1/FFD2 output) in any export format (see export.ts). */
 import {
   assertBezierLattice,
-  evaluateGrid,
+  exportFormat,
+  exportGridJson,
+  formatIds,
   gridCounts,
   MAX_DENSITY,
   METHODS,
@@ -11,7 +13,7 @@ import {
   type ValueFormat,
 } from '../core';
 import { choice, CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } from './args';
-import { EXPORT_FORMAT_FLAGS, FIGURE_FORMATS, runFigure, VALUE_FORMATS, valueOptions, writeValues } from './export';
+import { EXPORT_FORMAT_FLAGS, runFigure, valueOptions, writeValues } from './export';
 import { stdoutWriter } from './output';
 
 export const EVAL_FLAGS: Record<string, FlagSpec> = {
@@ -25,8 +27,8 @@ export const EVAL_FLAGS: Record<string, FlagSpec> = {
   ...EXPORT_FORMAT_FLAGS,
 };
 
-// csv, json, text, table first: the order the error message has always listed.
-const FORMATS = ['csv', 'json', ...VALUE_FORMATS.filter((f) => f !== 'csv'), ...FIGURE_FORMATS] as const;
+/** What `ffd eval --format` writes: the value formats, the JSON grid and the figure formats, in table order. */
+export const EVAL_FORMATS = formatIds(['values', 'grid', 'figure']);
 const OUTPUTS = ['positions', 'displacements'] as const;
 /** Samples per axis `--grid` accepts. */
 const MAX_GRID_COUNT = 65536;
@@ -49,22 +51,17 @@ export function gridFromArgs(lattice: Lattice, args: ParsedArgs): number[] {
 
 export function runEval(lattice: Lattice, args: ParsedArgs): void {
   const method = choice(args, 'method', METHODS, 'fast');
-  const format = choice(args, 'format', FORMATS, 'csv');
+  const format = choice(args, 'format', EVAL_FORMATS, 'csv');
   if (method === 'bernstein') assertBezierLattice(lattice);
   const counts = gridFromArgs(lattice, args);
-  if ((FIGURE_FORMATS as readonly string[]).includes(format)) return runFigure(lattice, counts, method, format as FigureFormat, args);
-  const dim = lattice.dim;
+  const kind = exportFormat(format).kind;
+  if (kind === 'figure') return runFigure(lattice, counts, method, format as FigureFormat, args);
   const w = stdoutWriter();
-  if (format === 'json') {
+  if (kind === 'grid') {
     if (flag(args, 'decimal') === 'comma') throw new CliError(`--decimal comma applies to the text and LaTeX formats only (json always uses '.')`);
     for (const name of ['title', 'label', 'name', 'terminal', 'out', 'digits'])
       if (flag(args, name) !== undefined) throw new CliError(`--${name} does not apply to --format json`);
-    const output = choice(args, 'output', OUTPUTS, 'positions');
-    const chosen = evaluateGrid(lattice, counts, { method, output: output === 'positions' ? 'deformed' : 'displacement' });
-    const total = counts.reduce((a, b) => a * b, 1);
-    const values: number[][] = [];
-    for (let i = 0; i < total; i++) values.push(Array.from(chosen.subarray(i * dim, (i + 1) * dim)));
-    w.line(JSON.stringify({ format: 'ffd-lab-grid', version: 1, method, output, counts, values }));
+    w.line(exportGridJson(lattice, counts, { method, output: choice(args, 'output', OUTPUTS, 'positions') }).replace(/\n$/, ''));
   } else {
     writeValues(w, surfaceValues(lattice, counts, method), valueOptions(args, format as ValueFormat));
   }

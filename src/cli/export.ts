@@ -14,9 +14,10 @@ import {
   DECIMAL_COMMA_FORMATS,
   exportBundle,
   exportFigure,
+  exportFileName,
   exportGnuplot,
   figureFromLattice,
-  FIGURE_FORMATS,
+  formatIds,
   METHODS,
   valueExportLines,
   VALUE_FORMATS,
@@ -32,11 +33,15 @@ import {
 import { choice, CliError, flag, intFlag, type FlagSpec, type ParsedArgs } from './args';
 import { stdoutWriter, type LineWriter } from './output';
 
-export { FIGURE_FORMATS, VALUE_FORMATS };
 const TERMINALS = ['png', 'svg', 'wxt'] as const;
 const TERMINAL_NAMES: Record<(typeof TERMINALS)[number], GnuplotTerminal> = { png: 'pngcairo', svg: 'svg', wxt: 'wxt' };
 const OUTPUTS = ['positions', 'displacements'] as const;
-const TABLES = ['latex', 'latex-tabular', 'latex-booktabs'];
+/** The formats each format flag applies to, from the format table. */
+const TABLES = formatIds(['values'], 'label');
+const NAMED = formatIds(['values'], 'name');
+const TITLED = formatIds(['values'], 'title');
+const TERMINAL = formatIds(['figure'], 'terminal');
+const FIGURE_DIGITS = formatIds(['figure'], 'digits');
 
 /** Flags of the export formats, shared by `ffd eval` and `ffd export`. */
 export const EXPORT_FORMAT_FLAGS: Record<string, FlagSpec> = {
@@ -76,10 +81,10 @@ function terminalFlag(args: ParsedArgs): GnuplotTerminal | undefined {
 
 /** The value-format flags of `ffd eval` / `ffd export control`, checked against the format. */
 export function valueOptions(args: ParsedArgs, format: ValueFormat): ValueExportOptions {
-  rejectFlags(args, ['terminal', 'out'], '--format gnuplot');
+  rejectFlags(args, ['terminal', 'out'], `--format ${TERMINAL.join('|')}`);
   if (!TABLES.includes(format)) rejectFlags(args, ['label'], `--format ${TABLES.join('|')}`);
-  if (!['pmatrix', 'bmatrix', 'matlab'].includes(format)) rejectFlags(args, ['name'], '--format pmatrix|bmatrix|matlab');
-  if (![...TABLES, 'matlab'].includes(format)) rejectFlags(args, ['title'], `--format ${TABLES.join('|')}|matlab and the figure formats`);
+  if (!NAMED.includes(format)) rejectFlags(args, ['name'], `--format ${NAMED.join('|')}`);
+  if (!TITLED.includes(format)) rejectFlags(args, ['title'], `--format ${TITLED.join('|')} and the figure formats`);
   const digits = intFlag(args, 'digits', -1, 0, 17);
   return {
     format,
@@ -117,8 +122,8 @@ function writeFiles(dir: string, files: readonly BundleFile[]): string[] {
 /** The figure formats of `ffd eval`: one document on stdout, or `--out DIR` (gnuplot: script + data files). */
 export function runFigure(lattice: Lattice, counts: readonly number[], method: Method, format: FigureFormat, args: ParsedArgs): void {
   rejectFlags(args, ['output', 'decimal', 'label', 'name'], `--format ${VALUE_FORMATS.join('|')}`);
-  if (format !== 'gnuplot') rejectFlags(args, ['terminal', 'out'], '--format gnuplot');
-  if (format !== 'tikz') rejectFlags(args, ['digits'], '--format tikz and the value formats');
+  if (!TERMINAL.includes(format)) rejectFlags(args, ['terminal', 'out'], `--format ${TERMINAL.join('|')}`);
+  if (!FIGURE_DIGITS.includes(format)) rejectFlags(args, ['digits'], `--format ${FIGURE_DIGITS.join('|')} and the value formats`);
   if (format !== 'gnuplot' && lattice.dim !== 2)
     throw new CliError(`--format ${format} draws 2D lattices only (--format gnuplot draws 3D lattices with splot)`);
   const fig = figureFromLattice(lattice, counts, method);
@@ -127,8 +132,9 @@ export function runFigure(lattice: Lattice, counts: readonly number[], method: M
   const out = flag(args, 'out');
   const w = stdoutWriter();
   if (out !== undefined) {
-    const g = exportGnuplot(fig, { inline: false, terminal, title, dataFile: 'figure.dat' });
-    for (const p of writeFiles(out, [{ name: 'figure.gp', content: g.script }, { name: 'figure.dat', content: g.data ?? '' }])) w.line(p);
+    const dataFile = exportFileName('figure', 'gnuplot-data');
+    const g = exportGnuplot(fig, { inline: false, terminal, title, dataFile });
+    for (const p of writeFiles(out, [{ name: exportFileName('figure', 'gnuplot'), content: g.script }, { name: dataFile, content: g.data ?? '' }])) w.line(p);
   } else {
     const digits = intFlag(args, 'digits', -1, 0, 17);
     w.line(exportFigure(fig, { format, title, terminal, digits: digits >= 0 ? digits : undefined }).replace(/\n$/, ''));

@@ -2,15 +2,41 @@
  * The `ffd` command: `npm run --silent ffd -- <command> [options]` (runs with tsx, no build step).
  * Errors print one line on stderr and exit with status 2; nothing prints a stack trace.
  */
-import { FfdError, serializeScene } from '../core';
+import { bundleFileNames, exportFileName, exportFormat, FfdError, MESH_FORMATS, serializeScene, type FormatOption } from '../core';
 import { CliError, parseArgs, type FlagSpec } from './args';
 import { BENCH_FLAGS, runBench } from './bench';
 import { CHECK_FLAGS, runCheck } from './check';
-import { EVAL_FLAGS, gridFromArgs, runEval } from './eval';
+import { EVAL_FLAGS, EVAL_FORMATS, gridFromArgs, runEval } from './eval';
 import { EXPORT_FLAGS, runExport } from './export';
 import { INVERSE_FLAGS, runInverse } from './inverse';
 import { MAP_FLAGS, runMap } from './map';
 import { SCENE_FLAGS, sceneFromArgs } from './scene-options';
+
+/** Format flags shown beside a format in the help. */
+const HELP_FLAGS: Partial<Record<FormatOption, string>> = { decimal: '--decimal comma', title: '--title', label: '--label', name: '--name', terminal: '--terminal' };
+
+/** The text, wrapped at 118 columns, each line indented by `indent` spaces. */
+function wrap(text: string, indent: number): string {
+  const lines: string[] = [];
+  let line = '';
+  for (const word of text.split(' ')) {
+    if (line && indent + line.length + 1 + word.length > 118) {
+      lines.push(line);
+      line = word;
+    } else line = line ? `${line} ${word}` : word;
+  }
+  lines.push(line);
+  return lines.map((l) => ' '.repeat(indent) + l).join('\n');
+}
+
+/** One help line per format `ffd eval` writes (the format table), with the flags that apply to it. */
+function formatLines(): string {
+  return EVAL_FORMATS.map((id) => {
+    const f = exportFormat(id);
+    const flags = f.options.flatMap((o) => HELP_FLAGS[o] ?? []);
+    return `            ${id.padEnd(16)}${f.description}${flags.length ? ` (${flags.join(', ')})` : ''}`;
+  }).join('\n');
+}
 
 const HELP = `ffd — FFD Lab on the command line (free-form deformation: Bernstein, B-spline, NURBS)
 
@@ -21,19 +47,16 @@ Commands:
           --density H (default 2: (size−1)·H+1 samples per axis) | --grid N[xM[xK]]
           --output positions|displacements   --digits N   --decimal point|comma
           --method deboor|bernstein|fast|pointwise (default fast)
-          --format csv|json|text|table (default csv; table: the thesis's tables 3.1/3.2, cells dx;dy)
-                   latex|latex-tabular|latex-booktabs  the table in LaTeX (thesis equation*+array, tabular,
-                                     booktabs); --title TEXT caption, --label KEY \\label
-                   pmatrix|bmatrix   one point per matrix row    matlab  S = [ … ]; (--name NAME)
-                   gnuplot|tikz|svg  the figure: lattice + surface (--title TEXT)
+          --format FMT (default csv), one of:
+${formatLines()}
           gnuplot: a self-contained script on stdout that sets no terminal unless --terminal png|svg|wxt;
-                   --out DIR writes DIR/figure.gp + DIR/figure.dat instead (run gnuplot in DIR)
+                   --out DIR writes DIR/${exportFileName('figure', 'gnuplot')} + DIR/${exportFileName('figure', 'gnuplot-data')} instead (run gnuplot in DIR)
   export  control --format FMT   the control points in a value format above (--output positions|displacements)
-          all --out DIR          every export at once: surface.csv/.txt/.m, table*.tex, control.csv/.m/.tex,
-                                 figure.gp + figure.dat (--terminal, default png), figure.tex (TikZ), figure.svg
+          all --out DIR          every export at once (--terminal for the gnuplot script, default png):
+${wrap(bundleFileNames(2).join(', ') + `; 3D lattices: all but ${bundleFileNames(2).filter((n) => !bundleFileNames(3).includes(n)).join(', ')}`, 33)}
   map     deform points: --points FILE.csv (lines x,y[,z]; "-" = standard input); prints x,y,X,Y
           or a mesh through a 3D lattice: --mesh FILE.obj|FILE.stl [--fit MARGIN] [--out FILE.obj|FILE.stl]
-          [--mesh-format obj|stl|stl-ascii] (default: OBJ on standard output)
+          [--mesh-format ${MESH_FORMATS.join('|')}] (default: OBJ on standard output)
   scene   print the scene (JSON) built from the options, e.g. to save and edit it
   bench   time the evaluators: --lattice 25x25 --grid 2048 --runs 7 --degree 3 --json
           --thesis: tables 3.3–3.5 re-run (4×4 lattice, densities 1, 2, 4, 8) beside the thesis's 2017 numbers

@@ -6,17 +6,17 @@ import { writeFileSync } from 'node:fs';
 import { extname } from 'node:path';
 import {
   deformMesh,
+  exportFormat,
+  exportMesh,
   formatExact,
   frameAroundBounds,
   mapPoints,
   meshBounds,
+  MESH_FORMATS,
   parseObj,
   parseStl,
   sceneFromObject,
   sceneToObject,
-  serializeAsciiStl,
-  serializeBinaryStl,
-  serializeObj,
   type Lattice,
   type Mesh,
 } from '../core';
@@ -32,7 +32,6 @@ export const MAP_FLAGS: Record<string, FlagSpec> = {
   fit: { value: true },
 };
 const MAX_MAP_POINTS = 10_000_000;
-const MESH_FORMATS = ['obj', 'stl', 'stl-ascii'] as const;
 
 /** Parses "x,y[,z]" lines: blank lines and '#' comments are skipped, a first line without numbers is a header. */
 function parsePointsCsv(text: string, dim: number, source: string): Float64Array {
@@ -103,13 +102,12 @@ function runMapMesh(lattice: Lattice, args: ParsedArgs, path: string): void {
   }
   const { mesh: deformed, outside } = deformMesh(lattice, mesh);
   const out = flag(args, 'out');
-  const byExt = out === undefined ? undefined : extname(out).toLowerCase() === '.obj' ? 'obj' : extname(out).toLowerCase() === '.stl' ? 'stl' : undefined;
+  const byExt = out === undefined ? undefined : MESH_FORMATS.find((f) => exportFormat(f).extension === extname(out).toLowerCase());
   if (out !== undefined && byExt === undefined && flag(args, 'mesh-format') === undefined)
     throw new CliError(`--out must end in .obj or .stl, or give --mesh-format (got "${out}")`);
   const format = choice(args, 'mesh-format', MESH_FORMATS, byExt ?? 'obj');
-  if (out === undefined && format === 'stl') throw new CliError('binary STL is not written to standard output: give --out FILE.stl, or --mesh-format stl-ascii');
-  const data: string | Uint8Array =
-    format === 'obj' ? serializeObj(deformed, `deformed by FFD Lab from ${path}`) : format === 'stl' ? serializeBinaryStl(deformed) : serializeAsciiStl(deformed);
+  if (out === undefined && exportFormat(format).binary) throw new CliError('binary STL is not written to standard output: give --out FILE.stl, or --mesh-format stl-ascii');
+  const data = exportMesh(deformed, format, `deformed by FFD Lab from ${path}`);
   if (out === undefined) process.stdout.write(data);
   else {
     try {

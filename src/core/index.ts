@@ -129,26 +129,39 @@ export { deformMesh, type DeformedMesh } from './mesh/deform';
 export { parseScene, sceneFromObject, sceneToObject, serializeScene, SCENE_FORMAT, SCENE_VERSION, type Scene } from './io/scene';
 export { roundHalfAway, formatFixed, formatExact } from './io/number-format';
 
-// Exports: one entry point per kind (the page and the CLI write the same bytes), then the building blocks.
+// Exports: the formats as data, one entry point per kind (the page and the CLI write the same bytes), then the
+// building blocks.
+export {
+  EXPORT_FORMATS,
+  VALUE_FORMATS,
+  DECIMAL_COMMA_FORMATS,
+  FIGURE_FORMATS,
+  MESH_FORMATS,
+  exportFormat,
+  exportFileName,
+  formatIds,
+  type ExportFormat,
+  type ExportFormatId,
+  type ExportKind,
+  type FormatOption,
+  type ValueFormat,
+  type FigureFormat,
+  type MeshFormat,
+} from './io/formats';
 export {
   surfaceValues,
   controlValues,
   exportValues,
   valueExportLines,
+  exportGridJson,
   exportFigure,
-  exportBundle,
-  VALUE_FORMATS,
-  DECIMAL_COMMA_FORMATS,
-  FIGURE_FORMATS,
-  type ValueFormat,
-  type FigureFormat,
   type ValueGrid,
   type ValueExportOptions,
   type FigureExportOptions,
-  type BundleOptions,
-  type BundleFile,
 } from './io/export-values';
-export { figureFromLattice, niceStep, type FigureData } from './io/export-figure';
+export { exportBundle, bundleFileNames, type BundleOptions, type BundleFile } from './io/export-bundle';
+export { exportMesh } from './mesh/export-mesh';
+export { figureFromLattice, niceStep, FIGURE_COLOURS, type FigureData } from './io/export-figure';
 export { type DecimalSeparator } from './io/export-text';
 export { exportCsv, csvCell, parseCsv, exportGridCsv, parseGridCsv, type CsvCell, type GridCsv, type GridCsvOptions } from './io/export-csv';
 export {

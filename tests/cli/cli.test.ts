@@ -1,21 +1,11 @@
 /** The `ffd` command as a user runs it: a child process, stdout, stderr and the exit status. */
-import { spawnSync } from 'node:child_process';
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { bernstein, parseScene } from '../../src/core';
+import { ffd } from '../util/ffd';
 
-const ROOT = resolve(__dirname, '../..');
-function ffd(args: string[], input?: string) {
-  const r = spawnSync(process.execPath, ['--import', 'tsx', join(ROOT, 'src/cli/main.ts'), ...args], {
-    cwd: ROOT,
-    encoding: 'utf8',
-    input,
-    env: { ...process.env, FFD_DEBUG: '' },
-  });
-  return { code: r.status, out: r.stdout, err: r.stderr };
-}
 const tmp = mkdtempSync(join(tmpdir(), 'ffd-cli-'));
 
 describe('ffd eval', () => {

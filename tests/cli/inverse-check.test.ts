@@ -1,20 +1,11 @@
 /** `ffd inverse` and `ffd check` as a user runs them: a child process, stdout, stderr and the exit status. */
-import { spawnSync } from 'node:child_process';
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { bernstein, CHOI_LEE_3D_BOUND, evaluateAtNormalised, parseScene } from '../../src/core';
+import { ffd } from '../util/ffd';
 
-const ROOT = resolve(__dirname, '../..');
-function ffd(args: string[]) {
-  const r = spawnSync(process.execPath, ['--import', 'tsx', join(ROOT, 'src/cli/main.ts'), ...args], {
-    cwd: ROOT,
-    encoding: 'utf8',
-    env: { ...process.env, FFD_DEBUG: '' },
-  });
-  return { code: r.status, out: r.stdout, err: r.stderr };
-}
 const tmp = mkdtempSync(join(tmpdir(), 'ffd-inverse-'));
 
 /** Each case spawns tsx (≈ 0.5–1 s); a loaded machine needs more than the 5 s default per test. */

@@ -8,7 +8,7 @@ import { join } from 'node:path';
 import { describe, expect, it, vi } from 'vitest';
 import { deformedControlPoints, evaluateGrid, exportCsv, gridCounts, parseCsv, parseGridCsv, serializeScene } from '../../src/core';
 import { randomLattice } from '../util/random-lattice';
-import { ffd } from './cli';
+import { ffd } from '../util/ffd';
 
 vi.setConfig({ testTimeout: 120_000 });
 const tmp = mkdtempSync(join(tmpdir(), 'ffd-csv-'));

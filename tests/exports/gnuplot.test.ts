@@ -7,7 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { expect, it, vi } from 'vitest';
 import { createLattice, exportGnuplot, figureFromLattice, gridCounts, type FigureData, type GnuplotTerminal } from '../../src/core';
-import { ffd } from './cli';
+import { ffd } from '../util/ffd';
 import { fig33, fig38, move } from './scenes';
 import { describeWithTool, run } from './tools';
 

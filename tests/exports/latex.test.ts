@@ -19,7 +19,7 @@ import {
   gridCounts,
   type LatexTableStyle,
 } from '../../src/core';
-import { ffd } from './cli';
+import { ffd } from '../util/ffd';
 import { fig33, fig38, move, thesisDisplacements } from './scenes';
 import { describeWithTool, latexCompiler } from './tools';
 

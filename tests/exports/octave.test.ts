@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import { describe, expect, it, vi } from 'vitest';
 import { controlValues, evaluateGrid, exportBundle, exportMatlab, gridCounts, surfaceValues, type Lattice } from '../../src/core';
 import { randomLattice } from '../util/random-lattice';
-import { ffd } from './cli';
+import { ffd } from '../util/ffd';
 import { fig38 } from './scenes';
 import { describeWithTool, findTool, installHint, run } from './tools';
 

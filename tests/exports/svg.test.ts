@@ -4,7 +4,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { expect, it, vi } from 'vitest';
 import { exportSvgFigure, figureFromLattice, gridCounts } from '../../src/core';
-import { ffd } from './cli';
+import { ffd } from '../util/ffd';
 import { fig33, fig38 } from './scenes';
 import { describeWithTool, renderSvg } from './tools';
 

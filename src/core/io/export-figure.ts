@@ -10,6 +10,12 @@ import { FfdError } from '../errors';
 import { evaluateGrid, type Method } from '../lattice/evaluate';
 import { deformedControlPoints, type Lattice } from '../lattice/lattice';
 
+/**
+ * The figure exports' palette (SVG, TikZ, gnuplot), the page's light-theme colours: the undeformed lattice, the
+ * deformed surface, the control net and points, and axis text.
+ */
+export const FIGURE_COLOURS = { reference: '#c9ced6', surface: '#1f6fb2', control: '#c0392b', muted: '#5c6675' } as const;
+
 export interface FigureData {
   /** Control points per axis (2 or 3 entries; the figure's dimension is size.length). */
   readonly size: readonly number[];

@@ -14,7 +14,7 @@
  */
 import { FfdError } from '../errors';
 import { formatExact } from './number-format';
-import { controlDisplacement, figureBounds, gridLines, movedControlPoints, validateFigure, type FigureData } from './export-figure';
+import { controlDisplacement, FIGURE_COLOURS, figureBounds, gridLines, movedControlPoints, validateFigure, type FigureData } from './export-figure';
 import { singleLine } from './export-text';
 
 export type GnuplotTerminal = 'pngcairo' | 'svg' | 'wxt';
@@ -48,7 +48,6 @@ export function gnuplotString(text: string): string {
   return `'${singleLine(String(text)).replace(/'/g, "''")}'`;
 }
 
-const COLOURS = { reference: '#c9ced6', surface: '#1f6fb2', control: '#c0392b' };
 
 interface Block {
   readonly name: string;
@@ -161,11 +160,11 @@ export function exportGnuplot(fig: FigureData, options: GnuplotOptions = {}): Gn
   });
 
   const style: Record<string, string> = {
-    undeformed: `with lines lc rgb '${COLOURS.reference}' lw 1`,
-    surface: `with lines lc rgb '${COLOURS.surface}' lw 1.25`,
-    control: `with lines lc rgb '${COLOURS.control}' lw 1.5`,
-    moves: `using ${dim === 2 ? '1:2:3:4' : '1:2:3:4:5:6'} with vectors nohead dt 2 lc rgb '${COLOURS.control}'`,
-    points: `with points pt 6 ps 1.2 lc rgb '${COLOURS.control}'`,
+    undeformed: `with lines lc rgb '${FIGURE_COLOURS.reference}' lw 1`,
+    surface: `with lines lc rgb '${FIGURE_COLOURS.surface}' lw 1.25`,
+    control: `with lines lc rgb '${FIGURE_COLOURS.control}' lw 1.5`,
+    moves: `using ${dim === 2 ? '1:2:3:4' : '1:2:3:4:5:6'} with vectors nohead dt 2 lc rgb '${FIGURE_COLOURS.control}'`,
+    points: `with points pt 6 ps 1.2 lc rgb '${FIGURE_COLOURS.control}'`,
   };
   // Draw order of the page: reference lattice, surface, control polygon, displacements, points on top.
   const order = ['undeformed', 'surface', 'control', 'moves', 'points'];

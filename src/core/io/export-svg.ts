@@ -5,7 +5,7 @@
  * Equal axis scale, y up, the page's margins. 2D figures only.
  */
 import { FfdError } from '../errors';
-import { figureBounds, gridLines, movedControlPoints, niceTicks, validateFigure, type FigureData } from './export-figure';
+import { FIGURE_COLOURS, figureBounds, gridLines, movedControlPoints, niceTicks, validateFigure, type FigureData } from './export-figure';
 import { formatFixed } from './number-format';
 import { singleLine } from './export-text';
 
@@ -26,7 +26,6 @@ export function escapeXml(text: string): string {
 
 const MARGIN = { left: 44, right: 20, top: 20, bottom: 36 };
 const POINT_RADIUS = 5;
-const COLOURS = { reference: '#c9ced6', surface: '#1f6fb2', control: '#c0392b', muted: '#5c6675' };
 
 /** The standalone SVG text of the figure. Throws FfdError for a 3D figure or a bad size. Allocates. */
 export function exportSvgFigure(fig: FigureData, options: SvgFigureOptions = {}): string {
@@ -75,18 +74,18 @@ export function exportSvgFigure(fig: FigureData, options: SvgFigureOptions = {})
   for (const x of niceTicks(box.min[0], box.max[0])) ticks.push(`<text x="${px(x)}" y="${bottom}" text-anchor="middle">${formatFixed(x, 6, true)}</text>`);
   for (const y of niceTicks(box.min[1], box.max[1]))
     ticks.push(`<text x="${left}" y="${py(y)}" text-anchor="end" dominant-baseline="middle">${formatFixed(y, 6, true)}</text>`);
-  out.push(`<g class="axes" fill="${COLOURS.muted}" font-family="sans-serif" font-size="12">`, ...ticks, '</g>');
+  out.push(`<g class="axes" fill="${FIGURE_COLOURS.muted}" font-family="sans-serif" font-size="12">`, ...ticks, '</g>');
 
   out.push(
-    path('undeformed-grid', fig.base, fig.size, COLOURS.reference, 1),
-    path('surface-grid', fig.surface, fig.counts, COLOURS.surface, 1.25),
-    path('control-polygon', fig.control, fig.size, COLOURS.control, 1.5),
+    path('undeformed-grid', fig.base, fig.size, FIGURE_COLOURS.reference, 1),
+    path('surface-grid', fig.surface, fig.counts, FIGURE_COLOURS.surface, 1.25),
+    path('control-polygon', fig.control, fig.size, FIGURE_COLOURS.control, 1.5),
   );
-  out.push(`<g class="control-displacement" stroke="${COLOURS.control}" stroke-width="1" stroke-dasharray="3 3">`);
+  out.push(`<g class="control-displacement" stroke="${FIGURE_COLOURS.control}" stroke-width="1" stroke-dasharray="3 3">`);
   for (const i of movedControlPoints(fig))
     out.push(`<line x1="${px(fig.base[i * 2])}" y1="${py(fig.base[i * 2 + 1])}" x2="${px(fig.control[i * 2])}" y2="${py(fig.control[i * 2 + 1])}"/>`);
   out.push('</g>');
-  out.push(`<g class="control-points" fill="#ffffff" stroke="${COLOURS.control}" stroke-width="2">`);
+  out.push(`<g class="control-points" fill="#ffffff" stroke="${FIGURE_COLOURS.control}" stroke-width="2">`);
   const nj = fig.size[1];
   for (let i = 0; i < fig.control.length / 2; i++) {
     const cx = fig.control[i * 2];

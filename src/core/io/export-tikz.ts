@@ -6,7 +6,7 @@
  * `width` × `height` centimetres. 2D figures only.
  */
 import { FfdError } from '../errors';
-import { figureBounds, gridLines, movedControlPoints, niceTicks, validateFigure, type FigureData } from './export-figure';
+import { FIGURE_COLOURS, figureBounds, gridLines, movedControlPoints, niceTicks, validateFigure, type FigureData } from './export-figure';
 import { formatFixed } from './number-format';
 import { escapeLatex } from './export-latex';
 import { joinLines, validateDigits } from './export-text';
@@ -49,10 +49,7 @@ export function exportTikz(fig: FigureData, options: TikzOptions = {}): string {
   const out: string[] = [
     `% FFD Lab figure: control lattice ${fig.size.join(' x ')}, surface grid ${fig.counts.join(' x ')}. Needs \\usepackage{tikz}.`,
     `\\begin{tikzpicture}[x=${unit}cm, y=${unit}cm]`,
-    '\\definecolor{ffdreference}{HTML}{C9CED6}',
-    '\\definecolor{ffdsurface}{HTML}{1F6FB2}',
-    '\\definecolor{ffdcontrol}{HTML}{C0392B}',
-    '\\definecolor{ffdmuted}{HTML}{5C6675}',
+    ...Object.entries(FIGURE_COLOURS).map(([name, hex]) => `\\definecolor{ffd${name}}{HTML}{${hex.slice(1).toUpperCase()}}`),
   ];
   const grid = (style: string, p: ArrayLike<number>, counts: readonly number[]) => {
     for (const line of gridLines(counts)) out.push(`\\draw[${style}] ${line.map((i) => pt(p, i)).join(' -- ')};`);

@@ -1,28 +1,24 @@
 /**
- * One entry point per kind of export, shared by the CLI and the page so that both write byte-identical files:
+ * One entry point per kind of export (formats.ts lists the formats), shared by the CLI and the page so that both
+ * write byte-identical files:
  * - `exportValues` / `valueExportLines`: a grid of points (the surface samples or the control points) in any of
  *   the value formats (csv, text, table, latex, latex-tabular, latex-booktabs, pmatrix, bmatrix, matlab);
- * - `exportFigure`: the lattice figure as gnuplot (self-contained), tikz or svg;
- * - `exportBundle`: every file of a scene at once (what `ffd export all --out DIR` writes).
+ * - `exportGridJson`: the dense grid as JSON (`ffd eval --format json`);
+ * - `exportFigure`: the lattice figure as gnuplot (self-contained), tikz or svg.
  */
 import { FfdError } from '../errors';
 import { evaluateGrid, type Method } from '../lattice/evaluate';
 import { deformedControlPoints, type Lattice } from '../lattice/lattice';
-import { exportGridCsv, gridCsvLines } from './export-csv';
-import { figureFromLattice, type FigureData } from './export-figure';
+import { gridCsvLines } from './export-csv';
+import type { FigureData } from './export-figure';
 import { exportGnuplot, type GnuplotTerminal } from './export-gnuplot';
 import { exportDisplacementTableLatex, exportMatrixLatex, type LatexTableStyle } from './export-latex';
-import { exportMatlab, matlabLines } from './export-matlab';
+import { matlabLines } from './export-matlab';
 import { exportSvgFigure } from './export-svg';
-import { exportText, gridTableLines, joinLines, textLines, validateDigits, type DecimalSeparator } from './export-text';
+import { gridTableLines, joinLines, textLines, validateDigits, type DecimalSeparator } from './export-text';
 import { exportTikz } from './export-tikz';
+import { DECIMAL_COMMA_FORMATS, FIGURE_FORMATS, VALUE_FORMATS, type FigureFormat, type ValueFormat } from './formats';
 
-export type ValueFormat = 'csv' | 'text' | 'table' | 'latex' | 'latex-tabular' | 'latex-booktabs' | 'pmatrix' | 'bmatrix' | 'matlab';
-export const VALUE_FORMATS: readonly ValueFormat[] = ['csv', 'text', 'table', 'latex', 'latex-tabular', 'latex-booktabs', 'pmatrix', 'bmatrix', 'matlab'];
-/** The value formats that print a decimal comma on request (the others always write '.'). */
-export const DECIMAL_COMMA_FORMATS: readonly ValueFormat[] = ['text', 'table', 'latex', 'latex-tabular', 'latex-booktabs', 'pmatrix', 'bmatrix'];
-export type FigureFormat = 'gnuplot' | 'tikz' | 'svg';
-export const FIGURE_FORMATS: readonly FigureFormat[] = ['gnuplot', 'tikz', 'svg'];
 
 /** A grid of points to export: positions and displacements in the library's grid layout. */
 export interface ValueGrid {
@@ -64,7 +60,8 @@ export function controlValues(lattice: Lattice): ValueGrid {
   return { what: 'control', counts: Array.from(lattice.size), positions: deformedControlPoints(lattice), displacements: Float64Array.from(lattice.displacements) };
 }
 
-function describeGrid(grid: ValueGrid, output: 'positions' | 'displacements'): string {
+/** The comment line of a value grid's files: what the points are. */
+export function describeGrid(grid: ValueGrid, output: 'positions' | 'displacements'): string {
   const what = grid.what === 'surface' ? `surface points (grid ${grid.counts.join(' x ')})` : `control points (lattice ${grid.counts.join(' x ')})`;
   return `FFD Lab: ${output === 'positions' ? 'deformed positions' : 'displacements'} of the ${what}`;
 }
@@ -151,11 +148,28 @@ export function exportValues(grid: ValueGrid, options: ValueExportOptions): stri
   return joinLines(valueExportLines(grid, options));
 }
 
+/**
+ * The lattice sampled on `counts` as the JSON document of `ffd eval --format json`: {"format": "ffd-lab-grid",
+ * "version": 1, method, output, counts, "values": one [x, y(, z)] per sample in the grid's order}. Allocates.
+ */
+export function exportGridJson(lattice: Lattice, counts: readonly number[], options: { method?: Method; output?: 'positions' | 'displacements' } = {}): string {
+  const method = options.method ?? 'fast';
+  const output = options.output ?? 'positions';
+  const dim = lattice.dim;
+  const chosen = evaluateGrid(lattice, counts, { method, output: output === 'positions' ? 'deformed' : 'displacement' });
+  const total = counts.reduce((a, b) => a * b, 1);
+  const values: number[][] = [];
+  for (let i = 0; i < total; i++) values.push(Array.from(chosen.subarray(i * dim, (i + 1) * dim)));
+  return JSON.stringify({ format: 'ffd-lab-grid', version: 1, method, output, counts, values }) + '\n';
+}
+
 export interface FigureExportOptions {
   readonly format: FigureFormat;
   readonly title?: string;
   /** gnuplot: the terminal the script sets (default none). */
   readonly terminal?: GnuplotTerminal;
+  /** gnuplot: the file the terminal writes (default figure.png / figure.svg). */
+  readonly output?: string;
   /** tikz: decimals of the coordinates (default 4). */
   readonly digits?: number;
 }
@@ -164,7 +178,7 @@ export interface FigureExportOptions {
 export function exportFigure(fig: FigureData, options: FigureExportOptions): string {
   switch (options.format) {
     case 'gnuplot':
-      return exportGnuplot(fig, { inline: true, terminal: options.terminal, title: options.title }).script;
+      return exportGnuplot(fig, { inline: true, terminal: options.terminal, output: options.output, title: options.title }).script;
     case 'tikz':
       return exportTikz(fig, { title: options.title, digits: options.digits });
     case 'svg':
@@ -172,71 +186,4 @@ export function exportFigure(fig: FigureData, options: FigureExportOptions): str
     default:
       throw new FfdError('format', options.format, `must be one of ${FIGURE_FORMATS.join(', ')}`);
   }
-}
-
-export interface BundleOptions {
-  readonly method?: Method;
-  /** Decimals of the LaTeX tables (default 2) and matrices (default 4); CSV and .m stay full precision. */
-  readonly digits?: number | null;
-  /** Decimal separator of the LaTeX files. */
-  readonly decimal?: DecimalSeparator;
-  /** Caption of the tables, title of the figures. */
-  readonly title?: string;
-  /** \label key of the thesis table (the tabular/booktabs ones get -tabular/-booktabs appended). */
-  readonly label?: string;
-  /** Terminal of figure.gp. Default pngcairo (writes figure.png). */
-  readonly terminal?: GnuplotTerminal;
-}
-
-/** One file of a bundle. */
-export interface BundleFile {
-  readonly name: string;
-  readonly content: string;
-}
-
-/**
- * Every export of a lattice sampled on `counts`: surface.csv, surface.txt, surface.m (S, dS), table.tex,
- * table-tabular.tex, table-booktabs.tex (surface displacements), control.csv, control.m (P0, P, dP), control.tex
- * (pmatrix of P), figure.gp + figure.dat (gnuplot reads figure.dat from its working directory), and for 2D
- * figure.tex (TikZ) and figure.svg. Allocates.
- */
-export function exportBundle(lattice: Lattice, counts: readonly number[], options: BundleOptions = {}): BundleFile[] {
-  const dim = lattice.dim;
-  const surface = surfaceValues(lattice, counts, options.method);
-  const control = controlValues(lattice);
-  const fig = figureFromLattice(lattice, counts, options.method);
-  const latex = { digits: options.digits, decimal: options.decimal };
-  const table = (format: ValueFormat, label: string | undefined) =>
-    exportValues(surface, { ...latex, format, output: 'displacements', title: options.title, label });
-  const m = (grid: ValueGrid, name: string, output: 'positions' | 'displacements') =>
-    exportMatlab(name, output === 'positions' ? grid.positions : grid.displacements, dim, {
-      comment: `${describeGrid(grid, output)}, one point per row, full precision`,
-    });
-  const label = options.label;
-  const gp = exportGnuplot(fig, { inline: false, terminal: options.terminal ?? 'pngcairo', title: options.title, dataFile: 'figure.dat' });
-  const files: BundleFile[] = [
-    { name: 'surface.csv', content: exportGridCsv(surface.positions, surface.displacements, surface.counts) },
-    { name: 'surface.txt', content: exportText(surface.positions, dim) },
-    { name: 'surface.m', content: m(surface, 'S', 'positions') + m(surface, 'dS', 'displacements') },
-    { name: 'table.tex', content: table('latex', label) },
-    { name: 'table-tabular.tex', content: table('latex-tabular', label === undefined ? undefined : `${label}-tabular`) },
-    { name: 'table-booktabs.tex', content: table('latex-booktabs', label === undefined ? undefined : `${label}-booktabs`) },
-    { name: 'control.csv', content: exportValues(control, { format: 'csv' }) },
-    {
-      name: 'control.m',
-      content:
-        exportMatlab('P0', lattice.base, dim, { comment: 'FFD Lab: undeformed control points, one point per row, full precision' }) +
-        m(control, 'P', 'positions') +
-        m(control, 'dP', 'displacements'),
-    },
-    { name: 'control.tex', content: exportValues(control, { ...latex, format: 'pmatrix' }) },
-    { name: 'figure.gp', content: gp.script },
-    { name: 'figure.dat', content: gp.data ?? '' },
-  ];
-  if (dim === 2)
-    files.push(
-      { name: 'figure.tex', content: exportTikz(fig, { title: options.title }) },
-      { name: 'figure.svg', content: exportSvgFigure(fig, { title: options.title }) },
-    );
-  return files;
 }

@@ -2,6 +2,7 @@
  * The page side of a theory figure: an SVG element that shows a Sketch (sketch.ts: what the panel drew, as data)
  * and draggable points on top (pointer and keyboard), and the export buttons.
  */
+import { exportFileName, exportFormat, type ExportFormatId } from '../../core';
 import { fmt } from './math';
 import { sketchSvg, Sketch, type Attrs, type SketchNode, type SketchOptions } from './sketch';
 
@@ -152,7 +153,7 @@ export class Figure {
 }
 
 /** Starts a file download of text. */
-export function download(name: string, text: string, type: string): void {
+function download(name: string, text: string, type: string): void {
   const url = URL.createObjectURL(new Blob([text], { type }));
   const a = document.createElement('a');
   a.href = url;
@@ -163,14 +164,17 @@ export function download(name: string, text: string, type: string): void {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
-/** A row of export buttons for a figure. */
-export function exportButtons(parent: HTMLElement, name: string, fig: () => Figure, tikz = true): HTMLElement {
+/** Downloads text as a file of an export format (the core's format table gives its extension and MIME type). */
+export function downloadAs(stem: string, format: ExportFormatId, text: string): void {
+  download(exportFileName(stem, format), text, exportFormat(format).mime);
+}
+
+/** A row of export buttons for a figure: SVG and TikZ. */
+export function exportButtons(parent: HTMLElement, name: string, fig: () => Figure): HTMLElement {
   const bar = htmlEl('div', { class: 'tp-exports' }, undefined, parent);
-  const svgB = htmlEl('button', { type: 'button' }, 'Export SVG', bar);
-  svgB.addEventListener('click', () => download(`${name}.svg`, fig().toSvg(), 'image/svg+xml'));
-  if (tikz) {
-    const tB = htmlEl('button', { type: 'button' }, 'Export TikZ', bar);
-    tB.addEventListener('click', () => download(`${name}.tex`, fig().toTikz(), 'text/x-tex'));
-  }
+  const svgB = htmlEl('button', { type: 'button' }, `Export ${exportFormat('svg').label}`, bar);
+  svgB.addEventListener('click', () => downloadAs(name, 'svg', fig().toSvg()));
+  const tB = htmlEl('button', { type: 'button' }, `Export ${exportFormat('tikz').label}`, bar);
+  tB.addEventListener('click', () => downloadAs(name, 'tikz', fig().toTikz()));
   return bar;
 }

@@ -1,6 +1,6 @@
 /** Panel 7: tables 3.3–3.5 re-run live with performance.now(): de Boor vs Bernstein vs fast vs GPU. */
 import { gridCounts, THESIS_TIMING, thesisTimingLattice, timeEvaluation, type Method } from '../../core';
-import { download, exportButtons, Figure, htmlEl } from './figure';
+import { downloadAs, exportButtons, Figure, htmlEl } from './figure';
 import { fmt } from './math';
 import type { Panel } from './panel';
 import type { Sketch, SketchOptions } from './sketch';
@@ -79,8 +79,8 @@ export const timingPanel: Panel = {
     const ex = htmlEl('div', { class: 'tp-buttons' }, undefined, root);
     const csvB = htmlEl('button', { type: 'button', 'data-action': 'csv' }, 'Export CSV', ex);
     const texB = htmlEl('button', { type: 'button', 'data-action': 'latex' }, 'Export LaTeX', ex);
-    csvB.addEventListener('click', () => download('ffd-timing.csv', timingCsv(rows, methods), 'text/csv'));
-    texB.addEventListener('click', () => download('ffd-timing.tex', timingLatex(rows, methods), 'text/x-tex'));
+    csvB.addEventListener('click', () => downloadAs('ffd-timing', 'csv', timingCsv(rows, methods)));
+    texB.addEventListener('click', () => downloadAs('ffd-timing', 'latex-booktabs', timingLatex(rows, methods)));
     const tableBox = htmlEl('div', {}, undefined, root);
     const figBox = htmlEl('div', {}, undefined, root);
     const fig = new Figure(figBox, TIMING_FIGURE);

@@ -1,4 +1,4 @@
-/** The `ffd` command as a child process (as in tests/cli). */
+/** The `ffd` command as a user runs it: a child process, its stdout, stderr and exit status. */
 import { spawnSync } from 'node:child_process';
 import { join, resolve } from 'node:path';
 
