@@ -94,11 +94,9 @@ export {
   type ManipConstraint,
   type ManipOptions,
   type ManipResult,
-  type ManipLimitReport,
-  type ConstraintConflict,
-  type LimitViolation,
-  type InfeasibleConstraint,
 } from './manip/direct';
+export type { ManipLimitReport, LimitViolation, InfeasibleConstraint } from './manip/limit';
+export type { ConstraintConflict } from './manip/conflicts';
 export { invertPoint, type InvertOptions, type InvertResult, type InvertStatus } from './manip/invert';
 export { pinMask, borderControlMask, boundaryControlMask, type PinSpec } from './manip/pins';
 

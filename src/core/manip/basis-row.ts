@@ -88,3 +88,21 @@ export function basisRow(lattice: Lattice, uvw: ArrayLike<number>, out?: Float64
   for (let e = 0; e < m; e++) row[idx[e]] = val[e];
   return row;
 }
+
+/** The sparse basis rows of k constraints: row c holds len[c] entries (control index, value) from c · stride. */
+export interface ConstraintRows {
+  readonly stride: number;
+  readonly idx: Int32Array;
+  readonly val: Float64Array;
+  readonly len: Int32Array;
+}
+
+/** basisSupport at each of the k parameter points params[c · dim ..] (normalised, validated by the caller). Allocates. */
+export function constraintRows(lattice: Lattice, params: Float64Array, k: number): ConstraintRows {
+  const stride = supportSize(lattice);
+  const idx = new Int32Array(k * stride);
+  const val = new Float64Array(k * stride);
+  const len = new Int32Array(k);
+  for (let c = 0; c < k; c++) len[c] = basisSupport(lattice, params, c * lattice.dim, idx.subarray(c * stride), val.subarray(c * stride));
+  return { stride, idx, val, len };
+}

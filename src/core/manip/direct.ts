@@ -14,12 +14,14 @@
 import { FfdError } from '../errors';
 import { evaluateAtKnotParameters } from '../lattice/eval-pointwise';
 import { evaluationControl, knotParameter } from '../lattice/grid';
-import { AXIS_NAMES, controlCount, controlMultiIndex, type Lattice } from '../lattice/lattice';
+import { controlCount, type Lattice } from '../lattice/lattice';
 import { matrix, multiply } from '../linalg/matrix';
 import { defaultRankTol, pinvOfSvd, rankOfSingularValues } from '../linalg/pinv';
 import { svd } from '../linalg/svd';
 import { latticeSpacing, maxDisplacement, type MaxDisplacement } from '../check/spacing';
-import { basisSupport, supportSize, validateParameters } from './basis-row';
+import { constraintRows, validateParameters } from './basis-row';
+import { findConflicts, type ConstraintConflict } from './conflicts';
+import { applyLimit, type ManipLimitReport } from './limit';
 import { borderControlMask, pinMask, type PinSpec } from './pins';
 
 export interface ManipConstraint {
@@ -45,50 +47,6 @@ export interface ManipOptions {
   onLimit?: 'report' | 'scale';
   /** Singular values ≤ this count as zero (default max(k, n)·ε·σ₁, linalg/pinv.ts). */
   rankTolerance?: number;
-}
-
-export interface ConstraintConflict {
-  /** Constraint indices (in the order given). */
-  constraints: number[];
-  reason: string;
-}
-
-export interface LimitViolation {
-  index: number;
-  multiIndex: number[];
-  /** |ΔP|∞ of this control point in spacing units (total displacement). */
-  value: number;
-}
-
-export interface InfeasibleConstraint {
-  constraint: number;
-  axis: string;
-  /** The requested displacement component in spacing units (lattice coordinates). */
-  needed: number;
-  /** What any displacement within the limit can achieve for it: [min, max]. */
-  reachable: [number, number];
-}
-
-export interface ManipLimitReport {
-  bound: number;
-  /**
-   * within: the min-norm solution respects the bound; exceeds: it does not (another solution with a smaller
-   * max-norm may exist — minimising |ΔP|∞ is a linear program this library does not solve), or, with 'scale',
-   * control points were beyond the bound before the request; scaled: onLimit 'scale' shrank ΔP by `scale` until
-   * it fits (the points then move by scale·ΔQ).
-   */
-  status: 'within' | 'exceeds' | 'scaled';
-  /** max |ΔP|∞ in spacing units after the solve (and scaling). */
-  max: number;
-  /** Control points above the bound before scaling (at most 50 listed), and how many there are. */
-  violating: LimitViolation[];
-  violatingCount: number;
-  scale: number;
-  /**
-   * Constraints that NO displacement within the bound can meet (proof: b ≥ 0, so Σ b_i ΔP_i over the free points
-   * lies in Σ b_i [−L − d_i, L − d_i]); empty does not prove feasibility.
-   */
-  infeasible: InfeasibleConstraint[];
 }
 
 export interface ManipResult {
@@ -196,23 +154,18 @@ export function solveDirectManipulation(
   if (nPinned === N) throw new FfdError('pin', `${nPinned} of ${N} control points`, 'leaves no free control point to move');
 
   // Sparse rows, then the column map of free control points in the union of supports.
-  const S = supportSize(lattice);
-  const rowIdx = new Int32Array(k * S);
-  const rowVal = new Float64Array(k * S);
-  const rowLen = new Int32Array(k);
+  const rows = constraintRows(lattice, params, k);
+  const { idx: rowIdx, val: rowVal, len: rowLen, stride: S } = rows;
   const col = new Int32Array(N).fill(-1);
   const cols: number[] = [];
-  for (let c = 0; c < k; c++) {
-    const m = basisSupport(lattice, params, c * dim, rowIdx.subarray(c * S), rowVal.subarray(c * S));
-    rowLen[c] = m;
-    for (let e = 0; e < m; e++) {
+  for (let c = 0; c < k; c++)
+    for (let e = 0; e < rowLen[c]; e++) {
       const i = rowIdx[c * S + e];
       if (!pinned[i] && rowVal[c * S + e] !== 0 && col[i] < 0) {
         col[i] = cols.length;
         cols.push(i);
       }
     }
-  }
   const n = cols.length;
   const B = matrix(k, n);
   for (let c = 0; c < k; c++)
@@ -232,75 +185,7 @@ export function solveDirectManipulation(
 
   // Limit: check, prove infeasibility per constraint, optionally scale.
   const spacing = latticeSpacing(lattice);
-  let limit: ManipLimitReport | null = null;
-  let scale = 1;
-  if (limitValue !== undefined) {
-    const L = limitValue;
-    const inv = spacing.inverse;
-    const d0 = lattice.displacements;
-    const loc = (v: ArrayLike<number>, o: number, a: number): number => {
-      let s = 0;
-      for (let c = 0; c < dim; c++) s += inv[a * dim + c] * v[o + c];
-      return s;
-    };
-    const violating: LimitViolation[] = [];
-    let violatingCount = 0;
-    let sMax = 1;
-    for (let i = 0; i < N; i++) {
-      let worst = 0;
-      for (let a = 0; a < dim; a++) {
-        const old = loc(d0, i * dim, a);
-        const step = loc(delta, i * dim, a);
-        worst = Math.max(worst, Math.abs(old + step));
-        if (step !== 0) {
-          const bound = Math.max(L, Math.abs(old));
-          const s = ((step > 0 ? bound : -bound) - old) / step;
-          if (s < sMax) sMax = Math.max(0, s);
-        }
-      }
-      if (worst > L) {
-        violatingCount++;
-        if (violating.length < 50) violating.push({ index: i, multiIndex: controlMultiIndex(lattice, i), value: worst });
-      }
-    }
-    const infeasible: InfeasibleConstraint[] = [];
-    for (let c = 0; c < k; c++)
-      for (let a = 0; a < dim; a++) {
-        const need = loc(dq, c * dim, a);
-        let lo = 0, hi = 0;
-        for (let e = 0; e < rowLen[c]; e++) {
-          const i = rowIdx[c * S + e];
-          if (pinned[i]) continue;
-          const b = rowVal[c * S + e];
-          const old = loc(d0, i * dim, a);
-          lo += b * (-L - old);
-          hi += b * (L - old);
-        }
-        const slack = 1e-12 * Math.max(1, Math.abs(need));
-        if (need < lo - slack || need > hi + slack) infeasible.push({ constraint: c, axis: AXIS_NAMES[a], needed: need, reachable: [lo, hi] });
-      }
-    let stillViolating = violatingCount;
-    if (onLimit === 'scale' && violatingCount > 0) {
-      scale = sMax;
-      for (let i = 0; i < delta.length; i++) delta[i] *= scale;
-      // What is left above the bound after scaling: displacements that were already there before the request.
-      stillViolating = 0;
-      for (let i = 0; i < N; i++) {
-        let worst = 0;
-        for (let a = 0; a < dim; a++) worst = Math.max(worst, Math.abs(loc(d0, i * dim, a) + loc(delta, i * dim, a)));
-        if (worst > L * (1 + 1e-12)) stillViolating++;
-      }
-    }
-    limit = {
-      bound: L,
-      status: violatingCount === 0 ? 'within' : stillViolating === 0 ? 'scaled' : 'exceeds',
-      max: 0,
-      violating,
-      violatingCount,
-      scale,
-      infeasible,
-    };
-  }
+  const { limit, scale } = limitValue === undefined ? { limit: null, scale: 1 } : applyLimit(lattice, spacing, limitValue, onLimit, delta, dq, rows, pinned);
 
   // Achieved B ΔP and residuals against the request.
   const achieved = new Float64Array(k * dim);
@@ -328,7 +213,7 @@ export function solveDirectManipulation(
   const maxDisp = maxDisplacement(lattice, spacing, displacements);
   if (limit) limit.max = maxDisp.value;
 
-  const conflicts = findConflicts(lattice, constraints, params, dq, rowIdx, rowVal, rowLen, S, pinned, residuals, exactTol, rank, scale);
+  const conflicts = findConflicts(lattice, params, dq, rows, pinned, residuals, exactTol, rank, scale);
   return {
     delta,
     displacements,
@@ -346,73 +231,6 @@ export function solveDirectManipulation(
     maxDisplacement: maxDisp,
     limit,
   };
-}
-
-function findConflicts(
-  lattice: Lattice,
-  constraints: readonly ManipConstraint[],
-  params: Float64Array,
-  dq: Float64Array,
-  rowIdx: Int32Array,
-  rowVal: Float64Array,
-  rowLen: Int32Array,
-  S: number,
-  pinned: Uint8Array,
-  residuals: Float64Array,
-  tol: number,
-  rank: number,
-  scale: number,
-): ConstraintConflict[] {
-  const dim = lattice.dim;
-  const k = constraints.length;
-  const conflicts: ConstraintConflict[] = [];
-  const covered = new Uint8Array(k);
-  const fmt = (c: number) => Array.from(params.subarray(c * dim, (c + 1) * dim)).join(', ');
-  // The same parameters asked to move differently.
-  for (let c = 0; c < k; c++) {
-    if (covered[c]) continue;
-    const group = [c];
-    for (let d = c + 1; d < k; d++) {
-      let same = true;
-      for (let a = 0; a < dim && same; a++) same = params[c * dim + a] === params[d * dim + a];
-      if (same) group.push(d);
-    }
-    if (group.length < 2) continue;
-    let differ = false;
-    for (const d of group)
-      for (let a = 0; a < dim; a++) if (Math.abs(dq[d * dim + a] - dq[c * dim + a]) > tol) differ = true;
-    if (differ) {
-      group.forEach((d) => (covered[d] = 1));
-      conflicts.push({
-        constraints: group,
-        reason: `the same point (${fmt(c)}) is asked to move by different displacements; the least-squares answer moves it by their mean`,
-      });
-    }
-  }
-  for (let c = 0; c < k; c++) {
-    if (covered[c]) continue;
-    let free = 0;
-    for (let e = 0; e < rowLen[c]; e++) if (!pinned[rowIdx[c * S + e]] && rowVal[c * S + e] !== 0) free++;
-    let moving = false;
-    for (let a = 0; a < dim; a++) if (dq[c * dim + a] !== 0) moving = true;
-    if (free === 0 && moving) {
-      covered[c] = 1;
-      conflicts.push({
-        constraints: [c],
-        reason: `no free control point influences the point at (${fmt(c)}): every control point of its support is pinned`,
-      });
-    }
-  }
-  if (scale === 1) {
-    const rest: number[] = [];
-    for (let c = 0; c < k; c++) if (!covered[c] && residuals[c] > tol) rest.push(c);
-    if (rest.length > 0)
-      conflicts.push({
-        constraints: rest,
-        reason: `these constraints are linearly dependent (rank ${rank} < ${k} constraints) with inconsistent targets; the least-squares answer misses them`,
-      });
-  }
-  return conflicts;
 }
 
 /**

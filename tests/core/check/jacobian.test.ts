@@ -13,7 +13,7 @@ import {
   type Lattice,
 } from '../../../src/core';
 import { evaluatePatch } from '../../../src/core/check/bernstein-patch';
-import { cellCounts, jacobianDeterminantPatch } from '../../../src/core/check/certify';
+import { cellCounts, jacobianDeterminantPatch } from '../../../src/core/check/jacobian-patch';
 import { extent, mulberry32, randomLattice } from '../../util/random-lattice';
 
 const SEED = 20171103;
