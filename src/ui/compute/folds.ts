@@ -7,7 +7,7 @@
 import { frameOrientation, jacobianGrid, type Lattice } from '../../core';
 
 /** The field is sampled on at most this many points per axis (the heat texture is 256² at most). */
-export const MAX_FOLD_SAMPLES = 257;
+const MAX_FOLD_SAMPLES = 257;
 
 export interface FoldField {
   /** σ·det J per sample, flat (a * counts[1] + b). */

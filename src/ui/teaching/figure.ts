@@ -9,7 +9,7 @@ import { sketchSvg, Sketch, type Attrs, type SketchNode, type SketchOptions } fr
 const SVG = 'http://www.w3.org/2000/svg';
 
 /** Creates an SVG element with attributes. */
-export function svgEl<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Attrs = {}, parent?: Element): SVGElementTagNameMap[K] {
+function svgEl<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Attrs = {}, parent?: Element): SVGElementTagNameMap[K] {
   const e = document.createElementNS(SVG, tag);
   for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
   parent?.appendChild(e);

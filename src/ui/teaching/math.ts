@@ -51,7 +51,7 @@ export function antiCentroid(a: Pt, b: Pt, c: Pt): Pt {
 }
 
 /** Largest distance of the points from the line through the first and last (0 for fewer than 3 points). */
-export function collinearity(pts: readonly Pt[]): number {
+function collinearity(pts: readonly Pt[]): number {
   const a = pts[0], b = pts[pts.length - 1];
   const dx = b[0] - a[0], dy = b[1] - a[1];
   const len = Math.hypot(dx, dy);
