@@ -3,7 +3,7 @@ import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { bernstein, parseScene } from '../../src/core';
+import { bernstein, cylinder, parseScene, serializeObj } from '../../src/core';
 import { ffd } from '../util/ffd';
 
 const tmp = mkdtempSync(join(tmpdir(), 'ffd-cli-'));
@@ -188,7 +188,8 @@ describe('ffd map --mesh', () => {
     expect(meshBounds(m.positions)[5]).toBeCloseTo(1 + 0.5 * (2.1 / 2.2) ** 3, 12);
   });
   it('refuses a 2D lattice, binary STL on stdout and unknown extensions', () => {
-    const src = join(tmp, 'bar.obj');
+    const src = join(tmp, 'bar-refused.obj');
+    writeFileSync(src, serializeObj(cylinder(0.25, 2, 16, 8)));
     expect(ffd(['map', '--mesh', src]).err).toMatch(/--mesh needs a 3D lattice/);
     expect(ffd(['map', '--mesh', src, '--size', '3x3x3', '--mesh-format', 'stl']).err).toMatch(/binary STL is not written to standard output/);
     expect(ffd(['map', '--mesh', join(tmp, 'bar.ply'), '--size', '3x3x3']).err).toMatch(/--mesh must name an .obj or .stl file/);
