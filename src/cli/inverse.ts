@@ -7,6 +7,7 @@
  */
 import {
   applyDirectManipulation,
+  formatSignificant,
   invertPoint,
   serializeScene,
   type Lattice,
@@ -26,7 +27,7 @@ export const INVERSE_FLAGS: Record<string, FlagSpec> = {
   strict: { value: false },
 };
 
-const fmt = (x: number) => (x === 0 ? '0' : Math.abs(x) >= 1e-3 && Math.abs(x) < 1e6 ? String(+x.toPrecision(6)) : x.toExponential(3));
+const fmt = (x: number) => (x === 0 ? '0' : Math.abs(x) >= 1e-3 && Math.abs(x) < 1e6 ? formatSignificant(x, 6) : x.toExponential(3));
 const tuple = (v: ArrayLike<number>) => `(${Array.from(v, fmt).join(', ')})`;
 
 function parsePin(lattice: Lattice, text: string): ManipOptions['pin'] {

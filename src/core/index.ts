@@ -125,7 +125,7 @@ export { deformMesh, type DeformedMesh } from './mesh/deform';
 
 // Scene files and numbers.
 export { parseScene, sceneFromObject, sceneToObject, serializeScene, SCENE_FORMAT, SCENE_VERSION, type Scene } from './io/scene';
-export { roundHalfAway, formatFixed, formatExact } from './io/number-format';
+export { roundHalfAway, formatFixed, formatExact, formatSignificant } from './io/number-format';
 
 // Exports: the formats as data, one entry point per kind (the page and the CLI write the same bytes), then the
 // building blocks.

@@ -13,7 +13,7 @@
  * write `output`, `wxt` opens a window (thesis: `wxt size 600,400 persist`).
  */
 import { FfdError } from '../errors';
-import { formatExact } from './number-format';
+import { formatExact, formatSignificant } from './number-format';
 import { controlDisplacement, FIGURE_COLOURS, figureBounds, gridLines, movedControlPoints, validateFigure, type FigureData } from './export-figure';
 import { singleLine } from './export-text';
 
@@ -106,7 +106,7 @@ export function gnuplotData(fig: FigureData): string {
 }
 
 function round6(x: number): string {
-  return formatExact(Number(x.toPrecision(6)));
+  return formatSignificant(x, 6);
 }
 
 /** The script (and, when not inline, the data file) that draws the figure. Allocates the strings. */

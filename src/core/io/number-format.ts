@@ -26,6 +26,11 @@ export function formatFixed(x: number, digits: number, trim = false, decimal: '.
   return decimal === ',' ? s.replace('.', ',') : s;
 }
 
+/** x rounded to `digits` significant digits (1..21), in shortest form: 0.000123456 → "0.000123", 1234567 → "1.23e+6" at 3. */
+export function formatSignificant(x: number, digits: number): string {
+  return formatExact(Number(x.toPrecision(digits)));
+}
+
 /** Shortest text that reads back as the same double (JSON/CSV full precision); -0 prints as 0. */
 export function formatExact(x: number): string {
   return Object.is(x, -0) ? '0' : String(x);

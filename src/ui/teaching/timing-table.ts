@@ -2,7 +2,7 @@
  * The timing panel's table — tables 3.3–3.5 of the thesis beside this browser's runs — and its CSV and LaTeX
  * exports, written by the core's CSV and LaTeX writers. Pure (no DOM).
  */
-import { escapeLatex, exportCsv, latexTabularLines, median } from '../../core';
+import { escapeLatex, exportCsv, formatSignificant, latexTabularLines, median } from '../../core';
 
 /** Median, min and max of the runs of one cell, in ms. */
 export interface TimingSpread {
@@ -37,7 +37,7 @@ export function timingCsv(rows: readonly TimingRow[], methods: readonly string[]
 
 /** The timing table as a LaTeX booktabs tabular (medians in ms, 3 significant digits; thesis columns beside ours). */
 export function timingLatex(rows: readonly TimingRow[], methods: readonly string[]): string {
-  const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '--' : String(+x.toPrecision(3)));
+  const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '--' : formatSignificant(x, 3));
   const lines = latexTabularLines({
     columns: `rr${'r'.repeat(2 + methods.length)}`,
     rules: 'booktabs',
