@@ -13,12 +13,12 @@
  * write `output`, `wxt` opens a window (thesis: `wxt size 600,400 persist`).
  */
 import { FfdError } from '../errors';
-import { formatExact } from './number-format';
-import { controlDisplacement, figureBounds, gridLines, movedControlPoints, validateFigure, type FigureData } from './export-figure';
+import { formatExact, formatSignificant } from './number-format';
+import { controlDisplacement, FIGURE_COLOURS, figureBounds, gridLines, movedControlPoints, validateFigure, type FigureData } from './export-figure';
 import { singleLine } from './export-text';
 
 export type GnuplotTerminal = 'pngcairo' | 'svg' | 'wxt';
-export const GNUPLOT_TERMINALS: readonly GnuplotTerminal[] = ['pngcairo', 'svg', 'wxt'];
+const GNUPLOT_TERMINALS: readonly GnuplotTerminal[] = ['pngcairo', 'svg', 'wxt'];
 
 export interface GnuplotOptions {
   /** Data as datablocks inside the script (default true); false: the script reads `dataFile`. */
@@ -48,7 +48,6 @@ export function gnuplotString(text: string): string {
   return `'${singleLine(String(text)).replace(/'/g, "''")}'`;
 }
 
-const COLOURS = { reference: '#c9ced6', surface: '#1f6fb2', control: '#c0392b' };
 
 interface Block {
   readonly name: string;
@@ -107,7 +106,7 @@ export function gnuplotData(fig: FigureData): string {
 }
 
 function round6(x: number): string {
-  return formatExact(Number(x.toPrecision(6)));
+  return formatSignificant(x, 6);
 }
 
 /** The script (and, when not inline, the data file) that draws the figure. Allocates the strings. */
@@ -161,11 +160,11 @@ export function exportGnuplot(fig: FigureData, options: GnuplotOptions = {}): Gn
   });
 
   const style: Record<string, string> = {
-    undeformed: `with lines lc rgb '${COLOURS.reference}' lw 1`,
-    surface: `with lines lc rgb '${COLOURS.surface}' lw 1.25`,
-    control: `with lines lc rgb '${COLOURS.control}' lw 1.5`,
-    moves: `using ${dim === 2 ? '1:2:3:4' : '1:2:3:4:5:6'} with vectors nohead dt 2 lc rgb '${COLOURS.control}'`,
-    points: `with points pt 6 ps 1.2 lc rgb '${COLOURS.control}'`,
+    undeformed: `with lines lc rgb '${FIGURE_COLOURS.reference}' lw 1`,
+    surface: `with lines lc rgb '${FIGURE_COLOURS.surface}' lw 1.25`,
+    control: `with lines lc rgb '${FIGURE_COLOURS.control}' lw 1.5`,
+    moves: `using ${dim === 2 ? '1:2:3:4' : '1:2:3:4:5:6'} with vectors nohead dt 2 lc rgb '${FIGURE_COLOURS.control}'`,
+    points: `with points pt 6 ps 1.2 lc rgb '${FIGURE_COLOURS.control}'`,
   };
   // Draw order of the page: reference lattice, surface, control polygon, displacements, points on top.
   const order = ['undeformed', 'surface', 'control', 'moves', 'points'];

@@ -4,20 +4,20 @@
  * (point mapping, direct manipulation) and is the "per-point basis" side of the benchmark.
  */
 import { basisFuns, findSpan } from '../basis/bspline';
+import { MAX_DEGREE } from '../limits';
 import { axisParameters, storePoint } from './grid';
 import type { Lattice } from './lattice';
 
-const MAXP = 11;
-const bu = new Float64Array(MAXP);
-const bv = new Float64Array(MAXP);
-const bw = new Float64Array(MAXP);
+const bu = new Float64Array(MAX_DEGREE + 1);
+const bv = new Float64Array(MAX_DEGREE + 1);
+const bw = new Float64Array(MAX_DEGREE + 1);
 const acc = new Float64Array(4);
 
 /**
  * Evaluates the lattice at knot-domain parameters (u, v[, w]) = params[pOffset ..] and writes dim numbers to
  * out[o ..]. Allocates nothing.
  */
-export function evaluateAtParameters(
+export function evaluateAtKnotParameters(
   lattice: Lattice,
   ctrl: Float64Array,
   comps: number,
@@ -84,7 +84,7 @@ export function evaluateGridPointwise(
         params[0] = pu[a];
         params[1] = pv[b];
         if (pw) params[2] = pw[c];
-        evaluateAtParameters(lattice, ctrl, comps, params, 0, out, o);
+        evaluateAtKnotParameters(lattice, ctrl, comps, params, 0, out, o);
         o += dim;
       }
 }

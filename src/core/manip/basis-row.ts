@@ -15,7 +15,7 @@ const bu = new Float64Array(3 * STRIDE);
 const spans = new Int32Array(3);
 
 /** Largest number of non-zero basis products at one point: Π (p_a + 1). */
-export function supportSize(lattice: Lattice): number {
+function supportSize(lattice: Lattice): number {
   let s = 1;
   for (let a = 0; a < lattice.dim; a++) s *= lattice.degree[a] + 1;
   return s;
@@ -87,4 +87,22 @@ export function basisRow(lattice: Lattice, uvw: ArrayLike<number>, out?: Float64
   const m = basisSupport(lattice, uvw, 0, idx, val);
   for (let e = 0; e < m; e++) row[idx[e]] = val[e];
   return row;
+}
+
+/** The sparse basis rows of k constraints: row c holds len[c] entries (control index, value) from c · stride. */
+export interface ConstraintRows {
+  readonly stride: number;
+  readonly idx: Int32Array;
+  readonly val: Float64Array;
+  readonly len: Int32Array;
+}
+
+/** basisSupport at each of the k parameter points params[c · dim ..] (normalised, validated by the caller). Allocates. */
+export function constraintRows(lattice: Lattice, params: Float64Array, k: number): ConstraintRows {
+  const stride = supportSize(lattice);
+  const idx = new Int32Array(k * stride);
+  const val = new Float64Array(k * stride);
+  const len = new Int32Array(k);
+  for (let c = 0; c < k; c++) len[c] = basisSupport(lattice, params, c * lattice.dim, idx.subarray(c * stride), val.subarray(c * stride));
+  return { stride, idx, val, len };
 }

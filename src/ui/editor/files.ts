@@ -3,7 +3,7 @@
  * on the page; a bad file is refused with the field it fails on and the current scene stays), and the picture the
  * deformable-picture layer warps (it stays on this computer).
  */
-import { FfdError, MAX_SCENE_BYTES, parseScene, serializeScene } from '../../core';
+import { FfdError, MAX_INPUT_BYTES, parseScene, serializeScene } from '../../core';
 import { download, errorText, h } from '../dom';
 import { fileStem } from './export/page-exports';
 import { messageLine, showMessage } from '../forms/form';
@@ -61,7 +61,7 @@ export class Files {
 
   async openScene(file: File): Promise<void> {
     try {
-      if (file.size > MAX_SCENE_BYTES) throw new Error(`${file.name} is ${file.size} bytes; scene files are at most ${MAX_SCENE_BYTES / 2 ** 20} MiB`);
+      if (file.size > MAX_INPUT_BYTES) throw new Error(`${file.name} is ${file.size} bytes; scene files are at most ${MAX_INPUT_BYTES / 2 ** 20} MiB`);
       this.setSceneText(await file.text());
       showMessage(this.message, null);
       this.host.say(`Opened ${file.name}.`);

@@ -4,13 +4,13 @@
  * (panel.ts). This module composes them, owns the section's state (the model, the lattice's shape, the wireframe),
  * its URL state, exports and automation surface.
  */
-import { serializeAsciiStl, serializeBinaryStl, serializeObj, serializeScene, type Mesh } from '../../core';
+import { MAX_INPUT_BYTES, serializeAsciiStl, serializeBinaryStl, serializeObj, serializeScene, type Mesh } from '../../core';
 import { download, errorText, h } from '../dom';
 import type { MountedSection, SectionHost } from '../sections/section';
 import { Deformation } from './deformation';
 import { ThreeDFrame } from './frame';
 import { ThreeDInput } from './input';
-import { builtinMesh, isBuiltinModel, MAX_USER_FILE_BYTES, readModelFile, type BuiltinModel } from './models';
+import { builtinMesh, isBuiltinModel, readModelFile, type BuiltinModel } from './models';
 import { ThreeDPanel } from './panel';
 import { DEFAULT_SHAPE, fitLattice, Scene3D, type LatticeShape } from './scene3d';
 import { decodeState, encodeState } from './state';
@@ -194,7 +194,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
 
   async function openFile(f: File): Promise<void> {
     try {
-      if (f.size > MAX_USER_FILE_BYTES) throw new Error(`${f.name}: ${(f.size / 2 ** 20).toFixed(1)} MiB is more than the ${MAX_USER_FILE_BYTES / 2 ** 20} MiB this page reads`);
+      if (f.size > MAX_INPUT_BYTES) throw new Error(`${f.name}: ${(f.size / 2 ** 20).toFixed(1)} MiB is more than the ${MAX_INPUT_BYTES / 2 ** 20} MiB this page reads`);
       const mesh = readModelFile(f.name, new Uint8Array(await f.arrayBuffer()));
       state.fileName = f.name;
       panel.fileError.textContent = '';

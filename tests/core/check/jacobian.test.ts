@@ -2,19 +2,18 @@ import { describe, expect, it } from 'vitest';
 import { fc, test } from '@fast-check/vitest';
 import {
   basisRow,
-  cellCounts,
   certifyJacobian,
   createLattice,
-  evaluatePatch,
-  evaluatePoint,
+  evaluateAtNormalised,
   FfdError,
   frameDeterminant,
   jacobianAt,
-  jacobianDeterminantPatch,
   sampleJacobian,
   type CertifiedReport,
   type Lattice,
 } from '../../../src/core';
+import { evaluatePatch } from '../../../src/core/check/bernstein-patch';
+import { cellCounts, jacobianDeterminantPatch } from '../../../src/core/check/jacobian-patch';
 import { extent, mulberry32, randomLattice } from '../../util/random-lattice';
 
 const SEED = 20171103;
@@ -43,7 +42,7 @@ describe('the analytic Jacobian', () => {
     const h = 1e-6;
     const u = Array.from({ length: l.dim }, () => h + (1 - 2 * h) * rand());
     const J = jacobianAt(l, u);
-    const P = evaluatePoint(l, u);
+    const P = evaluateAtNormalised(l, u);
     for (let c = 0; c < l.dim; c++) expect(Math.abs(J.point[c] - P[c])).toBeLessThan(1e-13 * extent(l));
     let scale = 1;
     for (const x of J.jacobian) scale = Math.max(scale, Math.abs(x));
@@ -51,7 +50,7 @@ describe('the analytic Jacobian', () => {
       const up = [...u], dn = [...u];
       up[a] += h;
       dn[a] -= h;
-      const fp = evaluatePoint(l, up), fm = evaluatePoint(l, dn);
+      const fp = evaluateAtNormalised(l, up), fm = evaluateAtNormalised(l, dn);
       for (let c = 0; c < l.dim; c++) {
         const fd = (fp[c] - fm[c]) / (2 * h);
         // A knot inside [u − h, u + h] makes the difference quotient meaningless; skip those rare cases.
