@@ -211,21 +211,26 @@ const HIDE_CANVAS = fileURLToPath(new URL('./overlay-only.css', import.meta.url)
  */
 const OVERLAY_DIFF = 0.002;
 
-test('overlay screenshots: compare (fig. 3.3), lattice (fig. 3.8), direct with a held point', async ({ page }) => {
-  await settle(page);
-  await expect(page.getByTestId('overlay-left')).toHaveScreenshot('overlay-compare-fig-3-3.png', { maxDiffPixelRatio: OVERLAY_DIFF, stylePath: HIDE_CANVAS });
-  await page.getByTestId('presets').selectOption('fig-3-8');
-  await settle(page);
-  await expect(page.getByTestId('overlay-left')).toHaveScreenshot('overlay-lattice-fig-3-8.png', { maxDiffPixelRatio: OVERLAY_DIFF, stylePath: HIDE_CANVAS });
-  await page.getByTestId('presets').selectOption('fig-3-3');
-  await page.getByTestId('mode-direct').click();
-  await page.evaluate(() => {
-    const text = JSON.stringify(window.ffdLab.scene());
-    window.ffdLab.setScene(text);
+// The screenshots hide the canvas with a stylesheet Playwright injects (stylePath), an inline <style> the page's
+// Content-Security-Policy refuses: this test alone runs with the CSP bypassed (e2e/csp.spec.ts checks the CSP).
+test.describe('overlay baselines', () => {
+  test.use({ bypassCSP: true });
+  test('overlay screenshots: compare (fig. 3.3), lattice (fig. 3.8), direct with a held point', async ({ page }) => {
+    await settle(page);
+    await expect(page.getByTestId('overlay-left')).toHaveScreenshot('overlay-compare-fig-3-3.png', { maxDiffPixelRatio: OVERLAY_DIFF, stylePath: HIDE_CANVAS });
+    await page.getByTestId('presets').selectOption('fig-3-8');
+    await settle(page);
+    await expect(page.getByTestId('overlay-left')).toHaveScreenshot('overlay-lattice-fig-3-8.png', { maxDiffPixelRatio: OVERLAY_DIFF, stylePath: HIDE_CANVAS });
+    await page.getByTestId('presets').selectOption('fig-3-3');
+    await page.getByTestId('mode-direct').click();
+    await page.evaluate(() => {
+      const text = JSON.stringify(window.ffdLab.scene());
+      window.ffdLab.setScene(text);
+    });
+    await settle(page);
+    const box = (await page.getByTestId('overlay-left').boundingBox())!;
+    await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+    await settle(page);
+    await expect(page.getByTestId('overlay-left')).toHaveScreenshot('overlay-direct.png', { maxDiffPixelRatio: OVERLAY_DIFF, stylePath: HIDE_CANVAS });
   });
-  await settle(page);
-  const box = (await page.getByTestId('overlay-left').boundingBox())!;
-  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
-  await settle(page);
-  await expect(page.getByTestId('overlay-left')).toHaveScreenshot('overlay-direct.png', { maxDiffPixelRatio: OVERLAY_DIFF, stylePath: HIDE_CANVAS });
 });

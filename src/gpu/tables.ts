@@ -143,7 +143,7 @@ export function inverseFrameRows(lattice: Lattice): Axes3<[number, number, numbe
       [-m[1] / det, m[0] / det, 0],
     ];
   }
-  // Columns S, T, U; rows of the inverse are (T×U, U×S, S×T) / det (thesis eqs. 2.68–2.70).
+  // Columns S, T, U; rows of the inverse are (T×U, U×S, S×T) / det (thesis eqs. 2.69–2.71).
   const S = [m[0], m[1], m[2]];
   const T = [m[3], m[4], m[5]];
   const U = [m[6], m[7], m[8]];

@@ -4,7 +4,7 @@
  * file names made safe.
  */
 import { describe, expect, it } from 'vitest';
-import { evaluateGrid, parseGridCsv } from '../../src/core';
+import { evaluateGrid, exportFormat, exportValues, parseGridCsv, surfaceValues, VALUE_FORMATS } from '../../src/core';
 import { computeFrame, viewCounts } from '../../src/ui/editor/compute/frame-model';
 import { figureFile, fileStem, tableFile } from '../../src/ui/editor/export/page-exports';
 import { shownCells, shownTable } from '../../src/ui/editor/panels/table-panel';
@@ -54,7 +54,7 @@ describe('tableFile', () => {
   it('CSV: the ffd eval layout with the exact f64 grid of the side the table shows', () => {
     const s = open('table-3-1');
     const f = frameOf(s);
-    const file = tableFile('csv', f, shownTable(s, f), 0, s.name, '.')!;
+    const file = tableFile('csv', f, 0, s.name, '.')!;
     expect(file.filename).toBe('table-3.1-3.2-1-1-by-0.9-0.6-density-2-displacements.csv');
     expect(file.mime).toBe('text/csv');
     const back = parseGridCsv(file.text);
@@ -68,7 +68,7 @@ describe('tableFile', () => {
     const counts = [5, 6];
     const f32 = () => new Float32Array(60).fill(7); // what a GPU grid could hold: not the f64 numbers
     const f = computeFrame(s, counts, false, { surface: f32(), ghost: f32(), displacement: f32(), evalMs: 1, label: 'WebGPU (f32)', detail: '' });
-    const file = tableFile('csv', f, shownTable(s, f), 0, s.name, '.')!;
+    const file = tableFile('csv', f, 0, s.name, '.')!;
     expect(file.message).toMatch(/separable, CPU f64/);
     const back = parseGridCsv(file.text);
     expect(Array.from(back.positions)).toEqual(Array.from(evaluateGrid(s.lattice, counts, { method: 'fast' })));
@@ -77,20 +77,38 @@ describe('tableFile', () => {
   it('LaTeX: the thesis form with the caption and the chosen decimal separator; Matlab: Posuny', () => {
     const s = open('table-3-1');
     const f = frameOf(s);
-    const tex = tableFile('latex', f, shownTable(s, f), 0, s.name, ',')!;
+    const tex = tableFile('latex', f, 0, s.name, ',')!;
     expect(tex.filename.endsWith('-displacements.tex')).toBe(true);
     expect(tex.text).toContain('0{,}11;0{,}07');
     expect(tex.text).toContain('7x7 surface points');
-    const m = tableFile('matlab', f, shownTable(s, f), 0, s.name, '.')!;
+    const m = tableFile('matlab', f, 0, s.name, '.')!;
     const rows = m.text.split('\n').filter((l) => !l.startsWith('%') && l.trim() !== '');
     expect(rows[0]).toBe('Posuny = [0 0');
     expect(rows).toHaveLength(49); // one row per sample, the closing bracket on the last
     expect(rows[8]).toBe(`${evaluateGrid(s.lattice, [7, 7], { method: 'deboor', output: 'displacement' })[16]} ${evaluateGrid(s.lattice, [7, 7], { method: 'deboor', output: 'displacement' })[17]}`);
   });
 
+  it('every value format of the core table: its extension and type, the bytes of the CLI writer for the same grid', () => {
+    const s = open('table-3-1');
+    const f = frameOf(s);
+    for (const id of VALUE_FORMATS) {
+      const file = tableFile(id, f, 0, s.name, '.')!;
+      const fmt = exportFormat(id);
+      expect(file.filename.endsWith(`-displacements${fmt.extension}`), id).toBe(true);
+      expect(file.mime, id).toBe(fmt.mime);
+      expect(file.message, id).toContain(fmt.label);
+      // What `ffd eval --method deboor --output displacements --format <id>` writes for this scene (titles aside).
+      const cli = exportValues(surfaceValues(s.lattice, [7, 7], 'deboor'), { format: id, output: 'displacements', name: fmt.options.includes('name') ? 'Posuny' : undefined });
+      const body = (t: string) => t.split('\n').filter((l) => !l.startsWith('%') && !l.includes('caption') && !l.startsWith('\\begin{table}') && !l.startsWith('\\end{table}') && !l.startsWith('\\centering'));
+      expect(body(file.text), id).toEqual(body(cli));
+    }
+    const comma = tableFile('table', f, 0, s.name, ',')!;
+    expect(comma.text.split('\n')[1]).toContain('0,11;0,07');
+  });
+
   it('is null when there is nothing to export', () => {
     const s = open('fig-3-3');
-    expect(tableFile('csv', null, null, 0, s.name, '.')).toBeNull();
+    expect(tableFile('csv', null, 0, s.name, '.')).toBeNull();
     expect(figureFile('svg', null, s.name)).toBeNull();
   });
 });

@@ -1,5 +1,5 @@
 /**
- * The classic cubic bases of thesis §2.1.1, with the thesis's typos corrected (SPEC §2).
+ * The classic cubic bases of thesis §2.1.1, with the thesis's typos corrected (docs/thesis.md#corrected-typos).
  * Each writes four values into out[offset..offset+3] and returns out; nothing is allocated.
  */
 

@@ -1,5 +1,5 @@
 /**
- * The sufficient displacement bounds for uniform cubic B-spline lattices (thesis §2.3.2, Theorem 17; SPEC §2).
+ * The sufficient displacement bounds for uniform cubic B-spline lattices (thesis §2.3.2, Theorem 17; docs/mathematics.md#displacement-bounds).
  *
  * 2D: Lee, Wolberg, Chwa, Shin, "Image metamorphosis with scattered feature constraints", IEEE TVCG 2 (1996):
  *   if every control displacement satisfies |ΔP_ij|∞ ≤ 0.48 (spacing units), the map is one-to-one (the thesis's

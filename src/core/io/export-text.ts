@@ -3,7 +3,7 @@
  * thesis's displacement table (tables 3.1/3.2) with "dx;dy" cells.
  *
  * Numbers: `digits` undefined/null prints the shortest text that reads back as the same double; a number of
- * digits rounds with `roundHalfAway` (exact ties the same way for every evaluator, SPEC §3).
+ * digits rounds with `roundHalfAway` (exact ties the same way for every evaluator, docs/formats.md#rounding-half-away-from-zero).
  * The `…Lines` generators yield one line at a time (no newline) so that a caller can stream millions of points;
  * the `export…` functions join them into one string ending in a newline.
  */

@@ -1,5 +1,5 @@
 /**
- * The lattice frame: the Sederberg–Parry parallelepiped X0 + sS + tT (+ uU) (thesis §2.3.1, eqs. 2.68–2.70).
+ * The lattice frame: the Sederberg–Parry parallelepiped X0 + sS + tT (+ uU) (thesis §2.3.1, eq. 2.68; local coordinates eqs. 2.69–2.71).
  * Layout: `origin` has dim entries; `axes` holds axis a's vector at axes[a*dim .. a*dim+dim−1].
  */
 import { FfdError } from '../errors';
@@ -64,7 +64,7 @@ export function frameDeterminant(frame: Frame): number {
 }
 
 /**
- * Local coordinates (s, t[, u]) of the world point x (thesis eqs. 2.68–2.70):
+ * Local coordinates (s, t[, u]) of the world point x (thesis eqs. 2.69–2.71):
  * s = (T×U)·(X−X0) / ((T×U)·S), t = (S×U)·(X−X0) / ((S×U)·T), u = (S×T)·(X−X0) / ((S×T)·U);
  * in 2D the same by Cramer's rule. Reads x[xOffset ..], writes out[outOffset ..]. Allocates nothing.
  */

@@ -1,5 +1,5 @@
 /**
- * The control lattice of a 2D or 3D FFD (thesis §2.3, §3.3; SPEC §2).
+ * The control lattice of a 2D or 3D FFD (thesis §2.3, §3.3; docs/mathematics.md#the-lattice).
  *
  * Index layout, used everywhere: control point (i, j) of a 2D lattice has its coordinates at
  * `(i * size[1] + j) * dim`, control point (i, j, k) of a 3D lattice at `((i * size[1] + j) * size[2] + k) * dim`

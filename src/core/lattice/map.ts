@@ -1,5 +1,5 @@
 /**
- * Point mapping: an undeformed world point → frame local coordinates (thesis eqs. 2.68–2.70) → deformed point
+ * Point mapping: an undeformed world point → frame local coordinates (thesis eqs. 2.69–2.71) → deformed point
  * X_ffd = Σ N(s) P (eq. 2.73 with any basis). As in Sederberg–Parry, only points inside the frame's
  * parallelepiped are deformed; points outside are returned unchanged.
  */

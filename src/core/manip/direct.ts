@@ -1,5 +1,5 @@
 /**
- * Direct manipulation — inverse FFD (thesis §2.3.3, §3.1.1; Hsu, Hughes, Kaufman 1992; SPEC §2).
+ * Direct manipulation — inverse FFD (thesis §2.3.3, §3.1.1; Hsu, Hughes, Kaufman 1992; docs/mathematics.md#direct-manipulation).
  *
  * k constraints "the point at normalised parameters u_c moves by ΔQ_c" (or "moves to X_c", ΔQ_c = X_c − F(u_c))
  * give the linear system B ΔP = ΔQ, B the k×N matrix of basis products (basis-row.ts), ΔP the N×dim control

@@ -10,7 +10,7 @@ import { byId } from '../dom';
 import { addHandle, nudgeHandles } from './edit/direct-ops';
 import { Legend } from './panels/legend';
 import type { Panel, PanelContext } from './panels/panel';
-import { shownCells, shownTable } from './panels/table-panel';
+import { shownCells } from './panels/table-panel';
 import { readPalette, type Palette } from './render/palette';
 import { DETECTING, REBUILDING, STARTING, type RenderState } from '../renderer-choice';
 import { drawSampleImage, SAMPLE_SIZE } from './render/sample-image';
@@ -93,7 +93,6 @@ export class Editor {
     const exports = new EditorExports(store, {
       model: () => this.grid.model,
       gridError: () => this.grid.gridError,
-      table: () => shownTable(store, this.grid.model),
       say,
     });
     const deps = {

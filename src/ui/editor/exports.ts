@@ -1,18 +1,17 @@
 /**
- * The editor's export actions: the displacement table (of the side the table shows) and the figure of the primary
- * pane as files (export/page-exports.ts makes them with the CLI's functions), or a message saying why there is none.
+ * The editor's export actions: the displacement table (of the side the table shows) in any value format and the
+ * figure of the primary pane in any figure format, as files (export/page-exports.ts makes them with the CLI's
+ * functions), or a message saying why there is none.
  */
+import type { FigureFormat, ValueFormat } from '../../core';
 import { download, errorText } from '../dom';
-import { figureFile, tableFile, type ExportFile, type FigureKind, type TableKind } from './export/page-exports';
-import type { TableData } from './export/table-text';
-import type { FrameModel } from './compute/frame-model';
 import type { Store } from '../state/store';
+import type { FrameModel } from './compute/frame-model';
+import { figureFile, tableFile, type ExportFile } from './export/page-exports';
 
 export interface ExportsHost {
   model(): FrameModel | null;
   gridError(): string | null;
-  /** The displacement table as shown (null: none). */
-  table(): (TableData & { label: string }) | null;
   say(text: string, kind?: 'info' | 'error'): void;
 }
 
@@ -22,18 +21,18 @@ export class EditorExports {
     private readonly host: ExportsHost,
   ) {}
 
-  figure(kind: FigureKind): void {
-    this.deliver(() => figureFile(kind, this.host.model(), this.store.name), kind);
+  figure(id: FigureFormat): void {
+    this.deliver(() => figureFile(id, this.host.model(), this.store.name), id);
   }
 
-  table(kind: TableKind): void {
+  table(id: ValueFormat): void {
     const v = this.store.view;
     const side = v.mode === 'compare' && v.compare.table === 'right' ? 1 : 0;
-    this.deliver(() => tableFile(kind, this.host.model(), this.host.table(), side, this.store.name, v.decimal), kind);
+    this.deliver(() => tableFile(id, this.host.model(), side, this.store.name, v.decimal), id);
   }
 
   /** Downloads an export, or says why there is none. */
-  private deliver(make: () => ExportFile | null, kind: string): void {
+  private deliver(make: () => ExportFile | null, id: string): void {
     try {
       const f = make();
       if (!f) {
@@ -43,7 +42,7 @@ export class EditorExports {
       download(f.filename, f.text, f.mime);
       this.host.say(f.message);
     } catch (e) {
-      this.host.say(`The ${kind} export failed: ${errorText(e)}`, 'error');
+      this.host.say(`The ${id} export failed: ${errorText(e)}`, 'error');
     }
   }
 }

@@ -86,14 +86,8 @@ export const PANELS: readonly PanelEntry[] = [
         {
           save: () => d.files.save(),
           open: () => d.files.chooseScene(),
-          exportLatex: () => d.exports.table('latex'),
-          exportCsv: () => d.exports.table('csv'),
-          more: () => [
-            ['Table → Matlab', () => d.exports.table('matlab')],
-            ['Figure → Gnuplot', () => d.exports.figure('gnuplot')],
-            ['Figure → TikZ', () => d.exports.figure('tikz')],
-            ['Figure → SVG', () => d.exports.figure('svg')],
-          ],
+          table: (id) => d.exports.table(id),
+          figure: (id) => d.exports.figure(id),
         },
         d.files.message,
       ),

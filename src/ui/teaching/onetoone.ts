@@ -46,7 +46,7 @@ export function drawOneToOne(fig: Sketch, lat: Lattice, H: number): void {
         const d = dets[i * (SAMPLES - 1) + j];
         if ((d <= 0) !== (pass === 1)) continue; // folded cells last, on top
         const quad = [P(i, j), P(i + 1, j), P(i + 1, j + 1), P(i, j + 1)];
-        const opacity = d > 0 ? `fill-opacity: ${0.1 + 0.5 * (1 - Math.min(1, d / scale))};` : undefined;
+        const opacity = d > 0 ? 0.1 + 0.5 * (1 - Math.min(1, d / scale)) : undefined;
         fig.path(quad, d <= 0 ? 'tp-fold' : 'tp-jac', 'fill', true, opacity);
       }
   for (let g = 0; g < SAMPLES; g += 5) {

@@ -113,7 +113,7 @@ export const pinvPanel: Panel = {
     htmlEl('p', { class: 'tp-note' }, "On the editor's lattice: the point F(u, v) should move by ΔQ. B is the row of basis products b_i(u, v); every ΔP with B·ΔP = ΔQ moves it there. B⁺ΔQ is the one of least norm: it is orthogonal to the null space of B, so adding any z with Bz = 0 (orange) keeps the target and only adds |z|² to |ΔP|². Drag the target (green) or the point's (u, v).", root);
     const dmc = htmlEl('div', { class: 'tp-controls' }, undefined, root);
     const zl = htmlEl('label', {}, 'null-space direction z from control point ', dmc);
-    const zs = htmlEl('input', { type: 'number', min: 0, step: 1, value: Math.max(0, zj), style: 'width: 4em', 'aria-label': 'null space direction index', 'data-role': 'z' }, undefined, zl);
+    const zs = htmlEl('input', { type: 'number', min: 0, step: 1, value: Math.max(0, zj), class: 'tp-index', 'aria-label': 'null space direction index', 'data-role': 'z' }, undefined, zl);
     zs.addEventListener('change', () => { zj = Math.max(0, Number(zs.value) | 0); redraw(); });
     const row = htmlEl('div', { class: 'tp-row' }, undefined, root);
     const left = htmlEl('div', {}, undefined, row);

@@ -67,11 +67,14 @@ export class Sketch {
     this.items = [];
   }
 
-  /** A polyline through world points; `style` is inline CSS of the SVG node (e.g. a fill opacity). */
-  path(pts: readonly (readonly [number, number])[], cls: string, tikz = 'draw', closed = false, style?: string): void {
+  /**
+   * A polyline through world points; `fillOpacity` sets the node's fill-opacity presentation attribute (not an
+   * inline style, which the page's Content-Security-Policy refuses).
+   */
+  path(pts: readonly (readonly [number, number])[], cls: string, tikz = 'draw', closed = false, fillOpacity?: number): void {
     const d = pts.map((p, i) => `${i ? 'L' : 'M'}${this.X(p[0]).toFixed(2)},${this.Y(p[1]).toFixed(2)}`).join('') + (closed ? 'Z' : '');
     this.items.push({ kind: 'path', pts: pts.map((p) => [p[0], p[1]]), style: tikz, closed });
-    this.nodeList.push({ tag: 'path', attrs: style === undefined ? { d, class: cls } : { d, class: cls, style } });
+    this.nodeList.push({ tag: 'path', attrs: fillOpacity === undefined ? { d, class: cls } : { d, class: cls, 'fill-opacity': fillOpacity.toFixed(3) } });
   }
 
   /** A dot at a world point, radius r px. */

@@ -3,6 +3,7 @@
  * the lattice's shape, the tool, the selected point's coordinates and weight, the injectivity warnings, the exports
  * and the status. It shows the view's state (sync*) and sends the user's intents back; it holds no state of its own.
  */
+import { EXPORT_FORMATS, type ExportFormatId } from '../../core';
 import { h } from '../dom';
 import { button, checkField, messageLine, numberField, section, selectField, showMessage, showValue, type NumberField } from '../forms/form';
 import type { Scene3D, Warnings } from './scene3d';
@@ -29,17 +30,12 @@ export interface ThreeDIntents {
   undo(): void;
   redo(): void;
   reset(): void;
-  /** An export of the panel's list (its id). */
-  download(id: string): void;
+  /** An export of THREE_D_EXPORTS (its format id). */
+  download(id: ExportFormatId): void;
 }
 
-/** The panel's exports: [id, button text, test id]. */
-export const THREE_D_EXPORTS: readonly (readonly [string, string, string])[] = [
-  ['obj', 'OBJ', '3d-export-obj'],
-  ['stl', 'STL (binary)', '3d-export-stl'],
-  ['stl-ascii', 'STL (ASCII)', '3d-export-stl-ascii'],
-  ['scene', 'Lattice (scene JSON)', '3d-export-scene'],
-];
+/** The 3D exports: the deformed mesh in every mesh format of the core's table, and the lattice as a scene. */
+export const THREE_D_EXPORTS = EXPORT_FORMATS.filter((f) => f.kind === 'mesh' || f.kind === 'scene');
 
 const fmt = (x: number) => (Math.abs(x) < 5e-13 ? '0' : String(Number(x.toPrecision(6))));
 
@@ -125,7 +121,10 @@ export class ThreeDPanel {
         row(this.undoBtn, this.redoBtn, button('Reset lattice', () => intents.reset(), { testid: '3d-reset' })),
       ),
       section('Injectivity', this.warnBound, this.warnDet),
-      section('Export', row(...THREE_D_EXPORTS.map(([id, text, testid]) => button(text, () => intents.download(id), { testid })))),
+      section(
+        'Export',
+        row(...THREE_D_EXPORTS.map((f) => button(f.kind === 'scene' ? 'Lattice (scene JSON)' : f.label, () => intents.download(f.id), { testid: `3d-export-${f.id}`, title: f.description }))),
+      ),
       this.status,
     );
   }

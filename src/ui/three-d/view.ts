@@ -4,7 +4,7 @@
  * (panel.ts). This module composes them, owns the section's state (the model, the lattice's shape, the wireframe),
  * its URL state, exports and automation surface.
  */
-import { MAX_INPUT_BYTES, serializeAsciiStl, serializeBinaryStl, serializeObj, serializeScene, type Mesh } from '../../core';
+import { exportFileName, exportFormat, exportMesh, MAX_INPUT_BYTES, serializeScene, type ExportFormatId, type Mesh, type MeshFormat } from '../../core';
 import { download, errorText, h } from '../dom';
 import type { MountedSection, SectionHost } from '../sections/section';
 import { Deformation } from './deformation';
@@ -110,12 +110,13 @@ export function mountThreeD(host: SectionHost): MountedSection {
     return null;
   };
   const base = () => (state.model === 'file' ? state.fileName.replace(/\.[^.]*$/, '') || 'model' : state.model);
-  const deformedMesh = (): Mesh => ({ positions: deformation.positions, indices: scene.mesh.indices });
-  const EXPORTS: Record<string, () => [string, string | Uint8Array, string]> = {
-    obj: () => [`${base()}-deformed.obj`, serializeObj(deformedMesh()), 'model/obj'],
-    stl: () => [`${base()}-deformed.stl`, serializeBinaryStl(deformedMesh()), 'model/stl'],
-    'stl-ascii': () => [`${base()}-deformed-ascii.stl`, serializeAsciiStl(deformedMesh()), 'model/stl'],
-    scene: () => [`${base()}-lattice.json`, serializeScene(scene.lattice, `3D lattice for ${base()}`), 'application/json'],
+  /** The file of a 3D export: the deformed mesh in a mesh format, or the lattice as a scene. */
+  const exportFile = (id: ExportFormatId): [string, string | Uint8Array, string] => {
+    const f = exportFormat(id);
+    if (f.kind === 'scene') return [exportFileName(`${base()}-lattice`, id), serializeScene(scene.lattice, `3D lattice for ${base()}`), f.mime];
+    const mesh = { positions: deformation.positions, indices: scene.mesh.indices };
+    const stem = `${base()}-deformed${id === 'stl-ascii' ? '-ascii' : ''}`;
+    return [exportFileName(stem, id), exportMesh(mesh, id as MeshFormat), f.mime];
   };
 
   const panel = new ThreeDPanel({
@@ -147,10 +148,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
       scene.resetDisplacements();
       changed(true);
     },
-    download: (id) => {
-      const [name, data, type] = EXPORTS[id]();
-      download(name, data, type);
-    },
+    download: (id) => download(...exportFile(id)),
   });
   const deformation = new Deformation(scene, {
     evaluator: () => host.evaluator(),

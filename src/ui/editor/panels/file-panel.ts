@@ -1,20 +1,23 @@
 /**
  * Files: save and open the scene (the scene JSON format; open also by dropping a file on the page), the
- * displacement table as LaTeX and CSV, and the link that reproduces the page.
+ * displacement table in every value format and the figure in every figure format of the core's format table
+ * (the thesis's two, LaTeX and CSV, one click away), and the decimal separator of the table's files.
  */
+import { EXPORT_FORMATS, type FigureFormat, type ValueFormat } from '../../../core';
 import { h } from '../../dom';
-import type { Store } from '../../state/store';
 import { button, section, selectField } from '../../forms/form';
+import type { Store } from '../../state/store';
 import type { Panel, PanelContext } from './panel';
 
 export interface FileActions {
   save(): void;
   open(): void;
-  exportLatex(): void;
-  exportCsv(): void;
-  /** Further exports offered by the core's export functions when present: [label, action]. */
-  more(): readonly (readonly [string, () => void])[];
+  table(id: ValueFormat): void;
+  figure(id: FigureFormat): void;
 }
+
+/** The table exports with a button of their own (the thesis's FFD1 offers these two). */
+const QUICK: readonly ValueFormat[] = ['latex', 'csv'];
 
 export class FilePanel implements Panel {
   readonly root: HTMLElement;
@@ -30,7 +33,14 @@ export class FilePanel implements Panel {
       store.setView((s) => (s.decimal = v as '.' | ',')),
       'decimal',
     );
-    const extra = actions.more().map(([label, fn]) => button(label, fn));
+    const values = EXPORT_FORMATS.filter((f) => f.kind === 'values');
+    const figures = EXPORT_FORMATS.filter((f) => f.kind === 'figure');
+    const quick = QUICK.map((id) => {
+      const f = values.find((x) => x.id === id)!;
+      return button(`Table → ${f.label}`, () => actions.table(id), { testid: `export-${id}`, title: f.description });
+    });
+    const tableFormat = selectField('Table as', values.map((f) => [f.id, `${f.label} (${f.extension})`] as const), () => undefined, 'table-format');
+    const figureFormat = selectField('Figure as', figures.map((f) => [f.id, `${f.label} (${f.extension})`] as const), () => undefined, 'figure-format');
     this.root = section(
       'Files',
       h(
@@ -39,12 +49,14 @@ export class FilePanel implements Panel {
         button('Save scene (JSON)', actions.save, { testid: 'save-scene' }),
         button('Open scene…', actions.open, { testid: 'open-scene', title: 'or drop a .json file on the page' }),
       ),
+      h('div', { class: 'buttons' }, ...quick),
       h(
         'div',
-        { class: 'buttons' },
-        button('Table → LaTeX', actions.exportLatex, { testid: 'export-latex' }),
-        button('Table → CSV', actions.exportCsv, { testid: 'export-csv' }),
-        ...extra,
+        { class: 'row2' },
+        tableFormat.row,
+        button('Export table', () => actions.table(tableFormat.input.value as ValueFormat), { testid: 'export-table' }),
+        figureFormat.row,
+        button('Export figure', () => actions.figure(figureFormat.input.value as FigureFormat), { testid: 'export-figure' }),
       ),
       this.decimal.row,
       message,
