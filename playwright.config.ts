@@ -29,8 +29,9 @@ export default defineConfig<FfdLabTestOptions>({
   projects: [
     { name: 'webgpu', use: { webgpu: true } },
     // WebGPU hidden by an init script (see e2e/fixtures.ts): the page must take its no-WebGPU path.
-    // *.webgpu.spec.ts compare WebGPU with Canvas2D and lose the device: nothing to do without WebGPU.
-    { name: 'cpu', use: { webgpu: false }, testIgnore: '**/*.webgpu.spec.ts' },
+    // *.webgpu.spec.ts compare WebGPU with Canvas2D and lose the device: nothing to do without WebGPU. The layout
+    // and accessibility scans check the page's HTML and CSS, which do not depend on the backend: once is enough.
+    { name: 'cpu', use: { webgpu: false }, testIgnore: ['**/*.webgpu.spec.ts', '**/layout.spec.ts', '**/a11y.spec.ts'] },
   ],
   webServer: {
     // `npm run test:e2e` builds dist/ first; this serves it from the secure 127.0.0.1 origin WebGPU needs.

@@ -5,6 +5,8 @@
  */
 import { Announcer } from './a11y/announcer';
 import { mirrorBodyState } from './chrome/body-state';
+import { firstRunHint } from './chrome/first-run';
+import { Help } from './chrome/help';
 import { Presentation } from './chrome/presentation';
 import { StatusLine } from './chrome/status-line';
 import { installTheme, setTheme } from './chrome/theme';
@@ -28,6 +30,7 @@ export class App {
   readonly url: UrlSync;
   private readonly toolbar: Toolbar;
   private readonly presentation: Presentation;
+  private readonly help = new Help();
 
   constructor() {
     const preset = presetById(DEFAULT_PRESET_ID)!;
@@ -65,7 +68,11 @@ export class App {
       },
       togglePresentation: () => void this.presentation.toggle(),
       share: () => void this.url.share(),
+      toggleControls: () => store.setPage({ controls: !store.page.controls }),
+      help: () => this.help.open(),
     });
+    const hint = firstRunHint(() => this.help.open());
+    if (hint) byId('plots').append(hint);
     byId('toolbar').append(this.toolbar.root);
     this.toolbar.update();
     store.subscribe((c) => {

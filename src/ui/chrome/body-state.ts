@@ -1,6 +1,6 @@
 /**
  * Writes the store's page and view state onto <body> (and <html>) for CSS and for tests to read: data-theme,
- * data-mode, data-view, data-backend, data-renderer, data-ready and the `presentation` class. Nothing in the page
+ * data-mode, data-view, data-backend, data-renderer, data-controls, data-ready and the `presentation` class. Nothing in the page
  * reads these back; state flows store → DOM only.
  */
 import type { Store } from '../state/store';
@@ -17,6 +17,7 @@ export function mirrorBodyState(store: Store, body: HTMLElement = document.body)
     set('view', p.section ?? 'editor');
     set('backend', p.backend);
     set('renderer', p.renderer);
+    set('controls', p.controls ? 'open' : 'closed');
     if (p.ready) set('ready', 'true');
     body.classList.toggle('presentation', p.presentation);
     body.ownerDocument.documentElement.classList.toggle('presentation', p.presentation);

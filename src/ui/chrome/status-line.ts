@@ -59,8 +59,17 @@ export class StatusLine {
 
   /** `where`: what evaluated this frame's grid ("CPU f64", "GPU f32"). */
   setFrame(totalMs: number, computeMs: number, drawMs: number, counts: readonly number[] | null, where: string): void {
-    this.timing.textContent = `frame ${totalMs.toFixed(1)} ms (evaluate ${computeMs.toFixed(1)}, draw ${drawMs.toFixed(1)})`;
-    this.grid.textContent = counts ? `grid ${counts[0]}×${counts[1]} = ${(counts[0] * counts[1]).toLocaleString('en')} points, ${where}` : '';
+    const timing = `frame ${totalMs.toFixed(1)} ms (evaluate ${computeMs.toFixed(1)}, draw ${drawMs.toFixed(1)})`;
+    const grid = counts ? `grid ${counts[0]}×${counts[1]} = ${(counts[0] * counts[1]).toLocaleString('en')} points, ${where}` : '';
+    // Their boxes may cut them with an ellipsis on a narrow screen: the whole text is their title.
+    for (const [el, text] of [
+      [this.timing, timing],
+      [this.grid, grid],
+    ] as const) {
+      el.textContent = text;
+      const box = el.parentElement!;
+      if (box.title !== text) box.title = text;
+    }
   }
 
   /**

@@ -1,4 +1,8 @@
-/** The header: modes (Compare / Lattice / Direct), thesis presets, undo/redo, theme, presentation, share. */
+/**
+ * The header: modes (Compare / Lattice / Direct) and sections, thesis presets, undo/redo, theme, presentation,
+ * share, help. In presentation mode one row stays: the title, the tabs, Controls (opens the controls column),
+ * Help and Present.
+ */
 import { h } from '../dom';
 import { PRESETS } from '../state/presets';
 import { MODES, type Mode } from '../state/view';
@@ -11,6 +15,8 @@ export interface ToolbarActions {
   toggleTheme(): void;
   togglePresentation(): void;
   share(): void;
+  toggleControls(): void;
+  help(): void;
 }
 
 const MODE_TEXT: Record<Mode, [string, string]> = {
@@ -25,6 +31,8 @@ export class Toolbar {
   private readonly undoBtn: HTMLButtonElement;
   /** A toggle: aria-pressed says whether presentation mode is on. */
   private readonly presentBtn: HTMLButtonElement;
+  /** Presentation only: shows or hides the controls column (aria-expanded). */
+  private readonly controlsBtn: HTMLButtonElement;
   private readonly redoBtn: HTMLButtonElement;
   private readonly presets: HTMLSelectElement;
   /** The tab list (sections append their tabs after the modes). */
@@ -50,7 +58,9 @@ export class Toolbar {
       if (this.presets.value) actions.preset(this.presets.value);
     });
     this.presets.addEventListener('blur', () => (this.presets.value = ''));
-    this.presentBtn = button('Present', actions.togglePresentation, { testid: 'presentation', title: 'full screen, large type, thick lines, high contrast' });
+    this.presentBtn = button('Present', actions.togglePresentation, { testid: 'presentation', title: 'full screen, large type, thick lines, high contrast', class: 'stays' });
+    this.controlsBtn = button('Controls', actions.toggleControls, { testid: 'controls', title: 'show or hide the controls beside the figure', class: 'stays presentation-only' });
+    this.controlsBtn.setAttribute('aria-controls', 'side');
     this.undoBtn = button('Undo', () => store.undo(), { testid: 'undo', title: 'Undo (Ctrl+Z)' });
     this.redoBtn = button('Redo', () => store.redo(), { testid: 'redo', title: 'Redo (Ctrl+Shift+Z)' });
     this.tablist = h('div', { class: 'tabs', role: 'tablist', 'aria-label': 'mode' }, ...this.tabs);
@@ -78,8 +88,10 @@ export class Toolbar {
         this.undoBtn,
         this.redoBtn,
         button('Theme', actions.toggleTheme, { testid: 'theme', title: 'light / dark' }),
-        this.presentBtn,
         button('Copy link', actions.share, { testid: 'share', title: 'copy a link that reproduces this exact page' }),
+        this.controlsBtn,
+        button('Help', actions.help, { testid: 'help', title: 'keyboard shortcuts and what each mode does (?)', class: 'stays' }),
+        this.presentBtn,
       ),
     );
   }
@@ -94,6 +106,7 @@ export class Toolbar {
       t.tabIndex = on ? 0 : -1;
     }
     this.presentBtn.setAttribute('aria-pressed', String(this.store.page.presentation));
+    this.controlsBtn.setAttribute('aria-expanded', String(this.store.page.controls));
     this.undoBtn.disabled = !this.store.canUndo;
     this.redoBtn.disabled = !this.store.canRedo;
     // The presets and the editor's history belong to the editor; a section has its own.

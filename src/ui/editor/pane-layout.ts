@@ -19,9 +19,19 @@ import { boundsOf, padBox, unionBox, type Box, type Margins } from './view/viewp
 
 /** Drawn radius of a control point, CSS px (presentation mode: larger). */
 const POINT_RADIUS = { normal: 6, presentation: 9 } as const;
-/** Plot margins around the fitted box, CSS px, before presentation's scale. */
-const MARGINS: Margins = { left: 46, right: 14, top: 26, bottom: 34 };
-const PRESENTATION_MARGIN_SCALE = 1.5;
+/**
+ * The size of the text inside a figure (tick labels, point labels), CSS px: a fraction of the pane's shorter side,
+ * within bounds, so that it scales with the figure — larger in presentation mode (≥ 20 px on a 1920×1080 screen).
+ */
+const FIGURE_TEXT = { normal: { fraction: 0.026, min: 11, max: 18 }, presentation: { fraction: 0.03, min: 18, max: 32 } } as const;
+/** Plot margins around the fitted box, in units of the figure's text size (room for the tick labels). */
+const MARGINS_EM: Margins = { left: 3.8, right: 1.2, top: 2.2, bottom: 2.8 };
+
+/** The figure text size of a pane of width × height CSS px. */
+export function figureTextPx(width: number, height: number, presentation: boolean): number {
+  const t = presentation ? FIGURE_TEXT.presentation : FIGURE_TEXT.normal;
+  return Math.round(Math.min(t.max, Math.max(t.min, t.fraction * Math.min(width, height))));
+}
 /** Room around the undeformed lattice (fraction of its size) and around the drawn content. */
 const LATTICE_PAD = 0.1;
 const CONTENT_PAD = 0.03;
@@ -99,10 +109,11 @@ export class PaneLayout {
     const l = st.lattice;
     const v = st.view;
     const control = deformedControlPoints(l);
-    const k = st.page.presentation ? PRESENTATION_MARGIN_SCALE : 1;
-    const margins: Margins = { left: MARGINS.left * k, right: MARGINS.right * k, top: MARGINS.top * k, bottom: MARGINS.bottom * k };
     const panes = this.panes();
     for (const p of panes) p.measure();
+    // One text size for every pane of the frame (the smallest pane's), so that both sides of Compare read alike.
+    const textPx = Math.min(...panes.map((p) => figureTextPx(p.width, p.height, st.page.presentation)));
+    const margins: Margins = { left: MARGINS_EM.left * textPx, right: MARGINS_EM.right * textPx, top: MARGINS_EM.top * textPx, bottom: MARGINS_EM.bottom * textPx };
     this.renderers.ensure(panes, f.gpu);
     this.renderState = this.renderers.state(panes);
     const dragging = st.inGesture || this.pointer.dragging;
@@ -142,6 +153,7 @@ export class PaneLayout {
         selectedHandles: st.selectedHandles,
         hoverHandle: st.hoverHandle,
         radius: this.radius(),
+        textPx,
       });
     });
     return this.renderState;

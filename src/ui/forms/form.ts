@@ -168,7 +168,8 @@ export function button(text: string, onClick: () => void, attrs: { testid?: stri
 
 /** A collapsible panel section. */
 export function section(title: string, ...children: (Node | null)[]): HTMLDetailsElement {
-  const d = h('details', { class: 'panel-section', open: true }, h('summary', {}, title));
+  // The title is a level-2 heading (under the page's h1), so the sections are in the page's outline.
+  const d = h('details', { class: 'panel-section', open: true }, h('summary', {}, h('h2', { class: 'panel-title' }, title)));
   for (const c of children) if (c) d.append(c);
   return d;
 }

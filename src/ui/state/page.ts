@@ -9,6 +9,8 @@ export interface PageState {
   theme: Theme;
   /** Presentation mode: large type, thick lines, the chrome folded away. */
   presentation: boolean;
+  /** In presentation mode: the controls column is shown beside the figure (hidden by default). */
+  controls: boolean;
   /** The section shown instead of the editor (e.g. 'theory', '3d'), or null for the editor. */
   section: string | null;
   /** What evaluates the dense grids. */
@@ -20,5 +22,5 @@ export interface PageState {
 }
 
 export function defaultPage(): PageState {
-  return { theme: 'light', presentation: false, section: null, backend: 'cpu', renderer: 'canvas2d', ready: false };
+  return { theme: 'light', presentation: false, controls: false, section: null, backend: 'cpu', renderer: 'canvas2d', ready: false };
 }

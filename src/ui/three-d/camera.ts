@@ -30,10 +30,12 @@ export interface Viewport {
 export const PITCH_LIMIT = Math.PI / 2 - 0.01;
 
 /** A camera looking at the centre of the bounds [minX, minY, minZ, maxX, maxY, maxZ] from far enough to see them. */
-export function fitCamera(bounds: ArrayLike<number>, yaw = -0.6, pitch = 0.45, fovY = Math.PI / 4): OrbitCamera {
+export function fitCamera(bounds: ArrayLike<number>, yaw = -0.6, pitch = 0.45, fovY = Math.PI / 4, aspect = 1): OrbitCamera {
   const c: [number, number, number] = [(bounds[0] + bounds[3]) / 2, (bounds[1] + bounds[4]) / 2, (bounds[2] + bounds[5]) / 2];
   const r = Math.max(1e-6, 0.5 * Math.hypot(bounds[3] - bounds[0], bounds[4] - bounds[1], bounds[5] - bounds[2]));
-  return { target: c, distance: (r / Math.sin(fovY / 2)) * 1.2, yaw, pitch, fovY };
+  // The bounding sphere fits the narrower of the two half-angles (a portrait view is narrower than it is tall).
+  const half = Math.min(fovY / 2, Math.atan(Math.tan(fovY / 2) * aspect));
+  return { target: c, distance: (r / Math.sin(half)) * 1.2, yaw, pitch, fovY };
 }
 
 /** Eye position: target + distance·(cos p cos y, cos p sin y, sin p). Writes out. */

@@ -42,6 +42,10 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
   private frameId = 0;
   private lastEvaluator: AutoEvaluator | null;
   private readonly settledWaiters: (() => void)[] = [];
+  /** The view size the camera was fitted to ('' before the view had a size): a first layout or a resize refits. */
+  private fittedTo = '';
+  /** The user moved the camera (orbit, pan, zoom): a resize keeps their view. */
+  moved = false;
 
   constructor(
     private readonly scene: Scene3D,
@@ -70,9 +74,11 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
     return meshBounds(this.scene.controlPoints());
   }
 
-  /** Fits the camera to the lattice again, keeping its direction. */
+  /** Fits the camera to the lattice again (to the view's shape), keeping its direction. */
   refit(): void {
-    this.camera = fitCamera(this.frameBounds(), this.camera.yaw, this.camera.pitch);
+    const vp = this.viewport();
+    this.camera = fitCamera(this.frameBounds(), this.camera.yaw, this.camera.pitch, this.camera.fovY, vp.width / vp.height);
+    this.fittedTo = `${vp.width}x${vp.height}`;
   }
 
   viewport(): Viewport {
@@ -127,6 +133,7 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
     this.choice.ensure([this], ev?.backend === 'webgpu' ? ev.gpu : null);
     this.renderState = this.choice.state([this]);
     const vp = this.viewport();
+    if (!this.moved && this.fittedTo !== `${vp.width}x${vp.height}`) this.refit();
     const dpr = window.devicePixelRatio || 1;
     const vpm = viewProjection(this.camera, vp);
     this.renderer.draw(vpm as Float32Array, eye(this.camera), this.host.wireframe(), vp.width * dpr, vp.height * dpr, dpr);

@@ -140,6 +140,7 @@ export class ThreeDInput {
     this.moved = true;
     const frame = this.frame;
     const vp = frame.viewport();
+    if (d.kind === 'orbit' || d.kind === 'pan') frame.moved = true;
     if (d.kind === 'orbit') frame.camera = orbit(d.cam, e.clientX - d.x, e.clientY - d.y);
     else if (d.kind === 'pan') frame.camera = pan(d.cam, vp, e.clientX - d.x, e.clientY - d.y);
     else if (d.kind === 'points' || d.kind === 'direct') {
@@ -172,6 +173,7 @@ export class ThreeDInput {
 
   private wheel(e: WheelEvent): void {
     e.preventDefault();
+    this.frame.moved = true;
     this.frame.camera = zoom(this.frame.camera, Math.exp(e.deltaY * WHEEL_ZOOM));
     this.frame.request();
   }

@@ -37,6 +37,8 @@ export interface OverlayState {
   hoverHandle: number | null;
   /** Pixel radius of a drawn control point and of its hit area. */
   radius: number;
+  /** Size of the text inside the figure (tick labels), CSS px. */
+  textPx: number;
 }
 
 export class Overlay {
@@ -83,7 +85,7 @@ export class Overlay {
       setAttr(el, 'height', String(h));
       setAttr(el, 'viewBox', `0 0 ${w} ${h}`);
     }
-    this.drawAxes(vp, st.margins);
+    this.drawAxes(vp, st.margins, st.textPx);
 
     const [ni, nj] = st.size;
     // The circles are rebuilt only for a new lattice size: an undo, a cancelled drag or a loaded scene of the same
@@ -228,14 +230,16 @@ export class Overlay {
     }
   }
 
-  private drawAxes(vp: Viewport, m: Margins): void {
-    const key = `${vp.scale.toFixed(4)}|${vp.ox.toFixed(2)}|${vp.oy.toFixed(2)}|${vp.width}|${vp.height}`;
+  private drawAxes(vp: Viewport, m: Margins, textPx: number): void {
+    const key = `${vp.scale.toFixed(4)}|${vp.ox.toFixed(2)}|${vp.oy.toFixed(2)}|${vp.width}|${vp.height}|${textPx}`;
     if (key === this.axesKey) return;
     this.axesKey = key;
+    setAttr(this.axes, 'font-size', `${textPx}px`);
     const left = m.left - 6;
     const bottom = vp.height - m.bottom + 6;
-    const xs = niceTicks(vp.wx(m.left), vp.wx(vp.width - m.right), vp.scale, 44);
-    const ys = niceTicks(vp.wy(vp.height - m.bottom), vp.wy(m.top), vp.scale, 36);
+    // Tick labels at least this far apart: a label is up to ~3 digits wide (x), one line high with a gap (y).
+    const xs = niceTicks(vp.wx(m.left), vp.wx(vp.width - m.right), vp.scale, 3.7 * textPx);
+    const ys = niceTicks(vp.wy(vp.height - m.bottom), vp.wy(m.top), vp.scale, 3 * textPx);
     const decimals = (step: number) => Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
     const parts: SVGElement[] = [];
     let grid = '';
@@ -244,7 +248,7 @@ export class Overlay {
       const sx = vp.sx(x).toFixed(2);
       grid += `M${sx} ${m.top}V${(vp.height - m.bottom).toFixed(2)}`;
       ticks += `M${sx} ${bottom - 6}v6`;
-      const t = s('text', { x: sx, y: (bottom + 8).toFixed(2), 'text-anchor': 'middle', 'dominant-baseline': 'hanging' });
+      const t = s('text', { x: sx, y: (bottom + 0.6 * textPx).toFixed(2), 'text-anchor': 'middle', 'dominant-baseline': 'hanging' });
       t.textContent = x.toFixed(decimals(xs.step));
       parts.push(t);
     }
@@ -252,7 +256,7 @@ export class Overlay {
       const sy = vp.sy(y).toFixed(2);
       grid += `M${m.left} ${sy}H${(vp.width - m.right).toFixed(2)}`;
       ticks += `M${left + 6} ${sy}h-6`;
-      const t = s('text', { x: (left - 4).toFixed(2), y: sy, 'text-anchor': 'end', 'dominant-baseline': 'middle' });
+      const t = s('text', { x: (left - 0.35 * textPx).toFixed(2), y: sy, 'text-anchor': 'end', 'dominant-baseline': 'middle' });
       t.textContent = y.toFixed(decimals(ys.step));
       parts.push(t);
     }

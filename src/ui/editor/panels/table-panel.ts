@@ -51,7 +51,7 @@ export class TablePanel implements Panel {
     this.root = h(
       'details',
       { class: 'table-section', open: true },
-      h('summary', {}, 'Displacement table'),
+      h('summary', {}, h('h2', { class: 'panel-title' }, 'Displacement table')),
       h('div', { class: 'table-tools' }, this.side.row, this.note),
       h('div', { class: 'table-scroll', tabindex: '0', 'aria-label': 'displacement table, scrollable' }, this.table),
     );
