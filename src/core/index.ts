@@ -11,13 +11,35 @@ export {
   MAX_MESH_FILE_CHARS,
   MAX_MESH_VERTICES,
   MAX_MESH_TRIANGLES,
+  MAX_POINTS_FILE_BYTES,
+  MAX_MAP_POINTS,
+  MAX_JSON_DEPTH,
   MAX_SIZE_PER_AXIS,
   MAX_CONTROL_POINTS,
   MAX_DEGREE,
   MAX_CURVE_DIM,
+  MAX_WEIGHT_RATIO,
   MAX_DENSITY,
   MAX_GRID_POINTS,
+  MAX_GRID_COUNT,
+  MAX_WORK_BYTES,
+  MAX_DOCUMENT_CHARS,
+  MAX_JACOBIAN_SAMPLES,
+  MAX_CHECK_DENSITY,
+  MAX_CHECK_SUBDIVISIONS,
   MAX_NAME_CHARS,
+  EDITOR_MAX_SIZE_PER_AXIS,
+  EDITOR_MAX_DEGREE,
+  COMPARE_MAX_DENSITY,
+  EDITOR_MAX_DENSITY,
+  EDITOR_MAX_GRID_AXIS,
+  EDITOR_MAX_GRID_POINTS,
+  PAGE_3D_MAX_SIZE_PER_AXIS,
+  PAGE_3D_MAX_DEGREE,
+  PAGE_3D_MAX_TRIANGLES,
+  EDITOR_SCENE_LIMITS,
+  PAGE_3D_SCENE_LIMITS,
+  type SceneLimits,
 } from './limits';
 
 // Basis functions: Bernstein, the classic cubics, B-splines.
@@ -103,7 +125,7 @@ export { pinMask, borderControlMask, boundaryControlMask, type PinSpec } from '.
 // Injectivity checks: displacement bounds, the Jacobian (at a point, on a grid, certified), the report.
 export { displacementBound, LEE_2D_BOUND, CHOI_LEE_K3, CHOI_LEE_3D_BOUND, type DisplacementBoundReport } from './check/bound';
 export { latticeSpacing, maxDisplacement, type LatticeSpacing, type MaxDisplacement } from './check/spacing';
-export { jacobianAt, frameOrientation, type JacobianAt } from './check/jacobian';
+export { jacobianAt, frameOrientation, mapOrientation, type JacobianAt } from './check/jacobian';
 export {
   jacobianGrid,
   sampleJacobian,
@@ -117,7 +139,8 @@ export { certifyJacobian, type CertifiedVerdict, type CertifyOptions, type Certi
 export { checkInjectivity, type InjectivityOptions, type InjectivityReport } from './check/report';
 
 // Meshes: primitives, OBJ/STL, bounds, deformation.
-export { validateMesh, meshBounds, frameAroundBounds, vertexNormals, meshVolume, type Mesh } from './mesh/mesh';
+export { validateWeights, powerOfTwoScale } from './lattice/weights';
+export { validateMesh, assertTriangles, meshBounds, frameAroundBounds, vertexNormals, meshVolume, type Mesh } from './mesh/mesh';
 export { uvSphere, torus, cylinder, subdividedBox, weld } from './mesh/primitives';
 export { parseObj, serializeObj } from './mesh/obj';
 export { parseStl, serializeBinaryStl, serializeAsciiStl } from './mesh/stl';
@@ -126,6 +149,9 @@ export { deformMesh, type DeformedMesh } from './mesh/deform';
 // Scene files and numbers.
 export { parseScene, sceneFromObject, sceneToObject, serializeScene, SCENE_FORMAT, SCENE_VERSION, type Scene } from './io/scene';
 export { roundHalfAway, formatFixed, formatExact, formatSignificant } from './io/number-format';
+export { parseDecimal, decimalProblem, parseDecimalInteger } from './io/decimal';
+export { parseJson } from './io/json';
+export { stripBom } from './io/text-input';
 
 // Exports: the formats as data, one entry point per kind (the page and the CLI write the same bytes), then the
 // building blocks.
@@ -152,12 +178,14 @@ export {
   exportValues,
   valueExportLines,
   exportGridJson,
+  gridJsonChunks,
   exportFigure,
   type ValueGrid,
   type ValueExportOptions,
   type FigureExportOptions,
 } from './io/export-values';
-export { exportBundle, bundleFileNames, type BundleOptions, type BundleFile } from './io/export-bundle';
+export { exportBundle, bundleFileNames, bundleWorkEstimate, type BundleOptions, type BundleFile } from './io/export-bundle';
+export { exportWorkEstimate, assertExportFits, type ExportWorkEstimate, type GridExportFormat } from './io/export-cost';
 export { exportMesh } from './mesh/export-mesh';
 export { figureFromLattice, niceStep, FIGURE_COLOURS, type FigureData } from './io/export-figure';
 export { type DecimalSeparator } from './io/export-text';

@@ -30,11 +30,18 @@ import { FfdError } from '../errors';
 import { controlCount, type Lattice } from '../lattice/lattice';
 import { boundaryControlMask } from '../manip/pins';
 import { splitHalf } from './bernstein-patch';
-import { frameOrientation } from './jacobian';
-import { cellContext, cellDeterminant } from './jacobian-patch';
+import { mapOrientation } from './jacobian';
+import { cellContext, cellDeterminant, determinantAt } from './jacobian-patch';
 
 /** Relative rounding allowance τ: a coefficient counts as positive only above τ·m. */
 const CERTIFY_TOLERANCE = 1e-11;
+/**
+ * Below this magnitude m a coefficient may have lost its relative precision to underflow (subnormal doubles round
+ * absolutely, to 2⁻¹⁰⁷⁴), so τ·m no longer bounds its rounding: such a box is undecided, as is one with a
+ * non-finite coefficient. The cell expansions are normalised first (jacobian-patch.ts), so only extreme lattices
+ * get here.
+ */
+const MIN_TRUSTED_MAGNITUDE = 2 ** -969;
 
 export type CertifiedVerdict = 'proven-injective-locally' | 'folded' | 'undecided';
 
@@ -43,7 +50,7 @@ export interface CertifyOptions {
   maxSubdivisions?: number;
   /** Total boxes examined before giving up as undecided; default 200 000. */
   maxPatches?: number;
-  /** Orientation σ (default: sign of the frame determinant). */
+  /** Orientation σ (default: mapOrientation — the frame's, or its opposite for a mirrored lattice). */
   orientation?: 1 | -1;
 }
 
@@ -51,7 +58,7 @@ export interface CertifiedReport {
   verdict: CertifiedVerdict;
   /** folded: normalised parameters where σ·det J ≤ 0; undecided: the centre of the first undecided box. */
   location?: number[];
-  /** folded: det J there (NURBS: W^(dim+1)·det J, same sign), the limit from inside `box`. */
+  /** folded: det J there (with respect to the normalised parameters; NURBS too), the limit from inside `box`. */
   value?: number;
   /**
    * folded / undecided: the (sub-)box of normalised parameters where it was found. On a knot line of a lattice
@@ -85,7 +92,7 @@ export function certifyJacobian(lattice: Lattice, options: CertifyOptions = {}):
   if (!Number.isInteger(maxSub) || maxSub < 0 || maxSub > 30)
     throw new FfdError('maxSubdivisions', maxSub, 'must be an integer from 0 to 30');
   if (!Number.isInteger(maxPatches) || maxPatches < 1) throw new FfdError('maxPatches', maxPatches, 'must be a positive integer');
-  const sigma = options.orientation ?? frameOrientation(lattice);
+  const sigma = options.orientation ?? mapOrientation(lattice);
   if (sigma !== 1 && sigma !== -1) throw new FfdError('orientation', sigma, 'must be 1 or -1');
   const ctx = cellContext(lattice);
   const dim = lattice.dim;
@@ -108,6 +115,7 @@ export function certifyJacobian(lattice: Lattice, options: CertifyOptions = {}):
   let patches = 0, deepest = 0;
   let undecided: number[] | null = null;
   let undecidedBox: { lo: number[]; hi: number[] } | undefined;
+  let undecidedRange = false;
   const subBox = (slot: number): { lo: number[]; hi: number[] } => {
     const len = 2 ** -stackDepth[slot];
     const lo: number[] = [], hi: number[] = [];
@@ -162,19 +170,36 @@ export function certifyJacobian(lattice: Lattice, options: CertifyOptions = {}):
       patches++;
       if (depth > deepest) deepest = depth;
       const boxLen = 2 ** -depth;
+      let trusted = true;
+      for (let i = o; i < o + n && trusted; i++) {
+        const m = stackM[i];
+        trusted = Number.isFinite(stackC[i]) && Number.isFinite(m) && !(m > 0 && m < MIN_TRUSTED_MAGNITUDE);
+      }
+      if (!trusted) {
+        if (!undecided) {
+          undecided = [];
+          for (let a = 0; a < dim; a++) undecided.push(cellLo[a] + cellLen[a] * (stackLo[top * 3 + a] + boxLen / 2));
+          undecidedBox = subBox(top);
+          undecidedRange = true;
+        }
+        continue;
+      }
       // Corners: values of det J.
       for (let c = 0; c < children; c++) {
         const i = o + cornerIdx[c];
         if (!(sigma * stackC[i] > CERTIFY_TOLERANCE * stackM[i])) {
           const loc: number[] = [];
-          for (let a = 0; a < dim; a++)
-            loc.push(cellLo[a] + cellLen[a] * (stackLo[top * 3 + a] + ((c >> a) & 1 ? boxLen : 0)));
+          const local = [0, 0, 0];
+          for (let a = 0; a < dim; a++) {
+            local[a] = stackLo[top * 3 + a] + ((c >> a) & 1 ? boxLen : 0);
+            loc.push(cellLo[a] + cellLen[a] * local[a]);
+          }
           const at = loc.map((x) => +x.toPrecision(6)).join(', ');
           const claim =
             sigma * stackC[i] < -CERTIFY_TOLERANCE * stackM[i]
-              ? `σ·det J < 0 at parameters (${at}): the map reverses the frame's orientation there (folded; where it keeps the orientation elsewhere it is not injective)`
+              ? `σ·det J < 0 at parameters (${at}) (σ = ${sigma}): the map reverses its orientation there and folds over (not injective)`
               : `det J = 0 (within rounding) at parameters (${at}): the map degenerates there (not a local diffeomorphism)`;
-          return report('folded', { location: loc, value: stackC[i], box: subBox(top) }, claim);
+          return report('folded', { location: loc, value: determinantAt(ctx, stackC[i], local[0], local[1], local[2]), box: subBox(top) }, claim);
         }
       }
       let positive = true;
@@ -232,7 +257,9 @@ export function certifyJacobian(lattice: Lattice, options: CertifyOptions = {}):
     return report(
       'undecided',
       { location: undecided, box: undecidedBox },
-      patches >= maxPatches
+      undecidedRange
+        ? `undecided near parameters (${undecided.map((x) => +x.toPrecision(6)).join(', ')}): the Bernstein coefficients of det J leave the range where doubles keep their precision`
+        : patches >= maxPatches
         ? `undecided: the budget of ${maxPatches} boxes ran out (first inconclusive box centred at (${undecided.map((x) => +x.toPrecision(6)).join(', ')}))`
         : `undecided after ${maxSub} subdivisions near parameters (${undecided.map((x) => +x.toPrecision(6)).join(', ')}): det J may touch 0 there`,
     );

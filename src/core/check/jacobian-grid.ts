@@ -5,11 +5,12 @@
  * A sampled test: a fold narrower than the grid spacing can slip between samples (certifyJacobian proves).
  */
 import { FfdError } from '../errors';
+import { MAX_JACOBIAN_SAMPLES } from '../limits';
 import { axisBasisTable } from '../lattice/basis-table';
 import { frameDeterminant } from '../lattice/frame';
 import { evaluationControl, gridCounts, sampleAt, validateCounts } from '../lattice/grid';
 import type { Lattice } from '../lattice/lattice';
-import { frameOrientation, jacobianOfLoadedBasis, loadTableSample } from './jacobian';
+import { frameOrientation, jacobianOfLoadedBasis, loadTableSample, mapOrientation } from './jacobian';
 import { separableJacobianGrid } from './jacobian-separable';
 
 /**
@@ -85,7 +86,7 @@ export interface JacobianSampleOptions {
   density?: number;
   /** Samples per axis (≥ 2 each), instead of `density`. */
   counts?: readonly number[];
-  /** Orientation σ (default: sign of the frame determinant). */
+  /** Orientation σ (default: mapOrientation — the frame's, or its opposite for a mirrored lattice). */
   orientation?: 1 | -1;
   /** How many folded samples to list (default 20). */
   maxLocations?: number;
@@ -94,7 +95,10 @@ export interface JacobianSampleOptions {
 export interface JacobianSampleReport {
   counts: number[];
   samples: number;
+  /** σ: folded samples are those with σ·det J ≤ 0. */
   orientation: 1 | -1;
+  /** The frame's orientation; σ = −frameOrientation means the map mirrors the frame (no fold). */
+  frameOrientation: 1 | -1;
   /** Smallest and largest det J over the samples (raw, not multiplied by σ). */
   min: number;
   max: number;
@@ -126,7 +130,14 @@ export function sampleJacobian(lattice: Lattice, options: JacobianSampleOptions 
       if (c < 2) throw new FfdError(`counts[${a}]`, c, 'must be at least 2 (the grid must have cells)');
     });
   } else counts = gridCounts(lattice, options.density ?? 8);
-  const sigma = options.orientation ?? frameOrientation(lattice);
+  const samples = counts.reduce((a, b) => a * b, 1);
+  if (samples > MAX_JACOBIAN_SAMPLES)
+    throw new FfdError(
+      options.counts !== undefined ? 'counts' : 'density',
+      options.counts !== undefined ? counts.join('x') : (options.density ?? 8),
+      `gives ${counts.join('×')} = ${samples} det J samples, more than the ${MAX_JACOBIAN_SAMPLES} the sampled test computes (MAX_JACOBIAN_SAMPLES): sample fewer points`,
+    );
+  const sigma = options.orientation ?? mapOrientation(lattice);
   if (sigma !== 1 && sigma !== -1) throw new FfdError('orientation', sigma, 'must be 1 or -1');
   const maxLocations = options.maxLocations ?? 20;
   const det = jacobianGrid(lattice, counts);
@@ -167,6 +178,7 @@ export function sampleJacobian(lattice: Lattice, options: JacobianSampleOptions 
     counts,
     samples: total,
     orientation: sigma,
+    frameOrientation: frameOrientation(lattice),
     min,
     max,
     minAt: sampleParams(counts, minI),

@@ -6,7 +6,8 @@
  */
 import { FfdError } from '../errors';
 import type { Lattice } from '../lattice/lattice';
-import { accumulatePatch, createPatch, derivativePatch, mulPatch, PatchWorkspace, type Patch } from './bernstein-patch';
+import { inversePowerOfTwo } from '../lattice/weights';
+import { accumulatePatch, createPatch, derivativePatch, evaluatePatch, mulPatch, PatchWorkspace, type Patch } from './bernstein-patch';
 
 /** The non-empty spans k (U[k] < U[k+1]) of an axis, in order. */
 function nonEmptySpans(knots: Float64Array, p: number, n: number): number[] {
@@ -55,6 +56,14 @@ export interface CellContext {
   boxLo: number[][];
   boxHi: number[][];
   ws: PatchWorkspace;
+  /**
+   * The exact power-of-two factors of the last cellDeterminant: the cell's weights were multiplied by
+   * `weightScale` (largest in [1, 2)) and coordinate e (relative to the cell's first control point) by
+   * `coordScale[e]` (largest |·| in [1, 2)); det J (or W^(dim+1)·det J) comes out multiplied by their product
+   * (unscaleDeterminant undoes it). The sign, and the rounding test τ·m, do not change.
+   */
+  weightScale: number;
+  coordScale: Float64Array;
   nets: Patch[];
   /** Rows of the determinant: rows[a][e] = ∂F_e/∂u_a; NURBS: rows[dim] = nets. */
   rows: Patch[][];
@@ -90,7 +99,8 @@ export function cellContext(lattice: Lattice): CellContext {
   if (comps > dim) rows.push(nets);
   return {
     lattice, dim, comps, spans, extraction, scale, boxLo, boxHi,
-    ws: new PatchWorkspace(), nets, rows, tmp1: new Float64Array(len), tmp2: new Float64Array(len),
+    ws: new PatchWorkspace(), weightScale: 1, coordScale: new Float64Array(3).fill(1), nets, rows,
+    tmp1: new Float64Array(len), tmp2: new Float64Array(len),
   };
 }
 
@@ -111,15 +121,34 @@ export function cellDeterminant(ctx: CellContext, cell: readonly number[]): Patc
   // unimodular change of homogeneous coordinates), and smaller numbers round less.
   const first = dim === 2 ? (k0 - p) * size[1] + k1 - q : ((k0 - p) * size[1] + k1 - q) * size[2] + k2 - r;
   const n1 = q + 1, n2 = r + 1;
+  // Scale-invariance (weights: docs/mathematics.md#nurbs-weights; coordinates: det J is multilinear in them):
+  // exact powers of two bring the cell's largest weight and largest relative coordinate to [1, 2).
+  const cs = ctx.coordScale;
+  cs.fill(0);
+  let wmax = 0;
+  for (let i0 = 0; i0 <= p; i0++)
+    for (let i1 = 0; i1 <= q; i1++)
+      for (let i2 = 0; i2 <= r; i2++) {
+        const idx = dim === 2 ? (k0 - p + i0) * size[1] + k1 - q + i1 : ((k0 - p + i0) * size[1] + k1 - q + i1) * size[2] + k2 - r + i2;
+        if (w && w[idx] > wmax) wmax = w[idx];
+        for (let e = 0; e < dim; e++) {
+          const v = Math.abs(base[idx * dim + e] + disp[idx * dim + e] - (base[first * dim + e] + disp[first * dim + e]));
+          if (v > cs[e]) cs[e] = v;
+        }
+      }
+  for (let e = 0; e < dim; e++) cs[e] = inversePowerOfTwo(cs[e]);
+  const wscale = w ? inversePowerOfTwo(wmax) : 1;
+  ctx.weightScale = wscale;
   for (let e = 0; e < comps; e++) {
+    const ce = e < dim ? cs[e] : 1;
     const net = nets[e];
     // Gather (homogeneous) control values: tmp1[(i0*n1 + i1)*n2 + i2].
     for (let i0 = 0; i0 <= p; i0++)
       for (let i1 = 0; i1 <= q; i1++)
         for (let i2 = 0; i2 <= r; i2++) {
           const idx = dim === 2 ? (k0 - p + i0) * size[1] + k1 - q + i1 : ((k0 - p + i0) * size[1] + k1 - q + i1) * size[2] + k2 - r + i2;
-          const wi = w ? w[idx] : 1;
-          const v = e < dim ? base[idx * dim + e] + disp[idx * dim + e] - (base[first * dim + e] + disp[first * dim + e]) : 1;
+          const wi = w ? w[idx] * wscale : 1;
+          const v = e < dim ? (base[idx * dim + e] + disp[idx * dim + e] - (base[first * dim + e] + disp[first * dim + e])) * ce : 1;
           tmp1[(i0 * n1 + i1) * n2 + i2] = wi * v;
         }
     // Extraction per axis: net_j = Σ_r C[r][j] · value_r (three passes; C ≥ 0 so |·| passes give m).
@@ -131,9 +160,9 @@ export function cellDeterminant(ctx: CellContext, cell: readonly number[]): Patc
           for (let i1 = 0; i1 <= q; i1++)
             for (let i2 = 0; i2 <= r; i2++) {
               const idx = dim === 2 ? (k0 - p + i0) * size[1] + k1 - q + i1 : ((k0 - p + i0) * size[1] + k1 - q + i1) * size[2] + k2 - r + i2;
-              const wi = w ? w[idx] : 1;
+              const wi = w ? w[idx] * wscale : 1;
               let mag = 1;
-              if (e < dim) mag = Math.abs(base[idx * dim + e] + disp[idx * dim + e]) + Math.abs(base[first * dim + e] + disp[first * dim + e]);
+              if (e < dim) mag = (Math.abs(base[idx * dim + e] + disp[idx * dim + e]) + Math.abs(base[first * dim + e] + disp[first * dim + e])) * ce;
               src[(i0 * n1 + i1) * n2 + i2] = wi * mag;
             }
       // axis 0: tmp2 = C0ᵀ along i0
@@ -168,6 +197,29 @@ export function cellDeterminant(ctx: CellContext, cell: readonly number[]): Patc
     for (let e = 0; e < comps; e++) derivativePatch(rows[a][e], nets[e], a, f);
   }
   return determinant(ws, rows, comps);
+}
+
+/**
+ * A value of the last cellDeterminant in the lattice's own units: divided by the scale factors one at a time
+ * (each division exact unless the true value over- or underflows). NURBS: W^(dim+1)·det J. Allocates nothing.
+ */
+export function unscaleDeterminant(ctx: CellContext, value: number): number {
+  let v = value;
+  for (let e = 0; e < ctx.dim; e++) v /= ctx.coordScale[e];
+  if (ctx.comps > ctx.dim) for (let e = 0; e < ctx.comps; e++) v /= ctx.weightScale;
+  return v;
+}
+
+/**
+ * det J (with respect to the normalised parameters; NURBS too: the value divided by W^(dim+1) there) of a
+ * coefficient `value` of the last cellDeterminant that is the value at the cell-local point (s, t, r), e.g. a
+ * corner: scale-free, so it is representable whenever det J is. Allocates (evaluatePatch) for NURBS only.
+ */
+export function determinantAt(ctx: CellContext, value: number, s: number, t: number, r: number): number {
+  let v = value;
+  if (ctx.comps > ctx.dim) v /= evaluatePatch(ctx.nets[ctx.dim], s, t, r) ** ctx.comps;
+  for (let e = 0; e < ctx.dim; e++) v /= ctx.coordScale[e];
+  return v;
 }
 
 /** The workspace patch `key` with degrees a.d + b.d (the degrees of a product a·b). */
@@ -233,8 +285,10 @@ export function jacobianDeterminantPatch(lattice: Lattice, cell: readonly number
       throw new FfdError(`cell[${a}]`, cell[a], `must be an integer from 0 to ${ctx.spans[a].length - 1} (the non-empty knot spans)`);
   const src = cellDeterminant(ctx, cell);
   const patch = createPatch(src.d[0], src.d[1], src.d[2]);
-  patch.c.set(src.c);
-  patch.m.set(src.m);
+  for (let i = 0; i < src.c.length; i++) {
+    patch.c[i] = unscaleDeterminant(ctx, src.c[i]);
+    patch.m[i] = unscaleDeterminant(ctx, src.m[i]);
+  }
   const lo: number[] = [], hi: number[] = [];
   for (let a = 0; a < lattice.dim; a++) {
     const [l, h] = cellBox(lattice, a, ctx.spans[a][cell[a]]);

@@ -7,6 +7,7 @@
  */
 import { axisBasisTable } from '../lattice/basis-table';
 import type { Lattice } from '../lattice/lattice';
+import { powerOfTwoScale } from '../lattice/weights';
 
 /** One axis of the 3-axis form: per sample its span and degree + 1 basis values and derivatives d/ds. */
 interface Axis {
@@ -42,8 +43,9 @@ export function separableJacobianGrid(lattice: Lattice, counts: readonly number[
   // Homogeneous deformed control points (w·P, w), 4 numbers each, in the 3-axis index order.
   const count = lattice.base.length / dim;
   const h = new Float64Array(count * 4);
+  const ws = lattice.weights ? powerOfTwoScale(lattice.weights) : 1;
   for (let i = 0; i < count; i++) {
-    const w = lattice.weights ? lattice.weights[i] : 1;
+    const w = lattice.weights ? lattice.weights[i] * ws : 1;
     for (let c = 0; c < dim; c++) h[i * 4 + c] = w * (lattice.base[i * dim + c] + lattice.displacements[i * dim + c]);
     h[i * 4 + 3] = w;
   }

@@ -5,8 +5,8 @@
  * ∂x/∂u = (A_u − x W_u)/W (NURBS Book eq. 4.8).
  *
  * Layout of a Jacobian: row-major dim×dim, jac[c*dim + a] = ∂x_c/∂u_a (row = coordinate, column = parameter).
- * "Folded" means σ·det J ≤ 0, with σ = the orientation (sign of the frame's determinant unless given): the
- * undeformed map of a placed lattice has the frame's orientation, so σ·det J > 0 is "not folded".
+ * "Folded" means σ·det J ≤ 0, with σ = the orientation (mapOrientation unless given: the frame's, the orientation
+ * of the undeformed map of a placed lattice, or its opposite for a mirrored lattice).
  * This file: J at one point; det J on a grid is jacobian-grid.ts.
  */
 import { FfdError } from '../errors';
@@ -158,8 +158,28 @@ export function jacobianAt(lattice: Lattice, uvw: ArrayLike<number>): JacobianAt
   return { point, jacobian, det: d };
 }
 
-/** The orientation σ = sign(det frame) ∈ {1, −1}. */
+/** The frame's orientation: sign(det frame) ∈ {1, −1}. */
 export function frameOrientation(lattice: Lattice): 1 | -1 {
   return frameDeterminant(lattice.frame) < 0 ? -1 : 1;
 }
 
+/**
+ * The orientation σ ∈ {1, −1} the injectivity tests hold det J to: the frame's orientation (that of the undeformed
+ * map of a placed lattice), unless det J has the opposite sign at the centre and at every corner of the domain —
+ * a mirrored lattice (explicit points listed right to left, or every control point moved across): such a map
+ * reverses the frame's orientation without folding, and σ = −frameOrientation. A fold is where σ·det J ≤ 0.
+ * Allocates (the control data once).
+ */
+export function mapOrientation(lattice: Lattice): 1 | -1 {
+  const dim = lattice.dim;
+  const frame = frameOrientation(lattice);
+  const { ctrl, comps } = evaluationControl(lattice, 'deformed');
+  const uvw = new Float64Array(3);
+  const point = new Float64Array(3);
+  const jac = new Float64Array(9);
+  for (let k = 0; k <= 1 << dim; k++) {
+    for (let a = 0; a < dim; a++) uvw[a] = k === 1 << dim ? 0.5 : (k >> a) & 1;
+    if (!(frame * evaluateJacobian(lattice, ctrl, comps, uvw, 0, point, 0, jac, 0) < 0)) return frame;
+  }
+  return frame === 1 ? -1 : 1;
+}

@@ -12,7 +12,8 @@ import { exportSvgFigure } from './export-svg';
 import { exportText, type DecimalSeparator } from './export-text';
 import { exportTikz } from './export-tikz';
 import { controlValues, describeGrid, exportValues, surfaceValues, type ValueGrid } from './export-values';
-import { exportFileName, type ExportFormatId, type ValueFormat } from './formats';
+import { exportWorkEstimate, type ExportWorkEstimate, type GridExportFormat } from './export-cost';
+import { exportFileName, type ValueFormat } from './formats';
 
 export interface BundleOptions {
   readonly method?: Method;
@@ -56,7 +57,7 @@ function table(c: BundleContext, format: ValueFormat, suffix: string): string {
   return exportValues(c.surface, { digits: c.options.digits, decimal: c.options.decimal, format, output: 'displacements', title: c.options.title, label });
 }
 
-const BUNDLE: readonly { readonly stem: string; readonly format: ExportFormatId; readonly only2d?: true; readonly write: (c: BundleContext) => string }[] = [
+const BUNDLE: readonly { readonly stem: string; readonly format: GridExportFormat; readonly only2d?: true; readonly write: (c: BundleContext) => string }[] = [
   { stem: 'surface', format: 'csv', write: (c) => exportGridCsv(c.surface.positions, c.surface.displacements, c.surface.counts) },
   { stem: 'surface', format: 'text', write: (c) => exportText(c.surface.positions, c.lattice.dim) },
   { stem: 'surface', format: 'matlab', write: (c) => matlab(c.surface, 'S', 'positions') + matlab(c.surface, 'dS', 'displacements') },
@@ -78,6 +79,12 @@ const BUNDLE: readonly { readonly stem: string; readonly format: ExportFormatId;
   { stem: 'figure', format: 'tikz', only2d: true, write: (c) => exportTikz(c.fig, { title: c.options.title }) },
   { stem: 'figure', format: 'svg', only2d: true, write: (c) => exportSvgFigure(c.fig, { title: c.options.title }) },
 ];
+
+/** The memory estimate of exportBundle on a grid of `counts` (every file is built whole, all held at once). */
+export function bundleWorkEstimate(dim: 2 | 3, counts: readonly number[]): ExportWorkEstimate {
+  const formats = BUNDLE.filter((f) => dim === 2 || !f.only2d).map((f) => f.format);
+  return exportWorkEstimate(dim, counts, formats, true);
+}
 
 /** The names of the files exportBundle writes for a lattice of dimension dim, in order. */
 export function bundleFileNames(dim: 2 | 3): string[] {

@@ -9,7 +9,9 @@
  */
 import { FfdError } from '../errors';
 import { sampleAt } from '../lattice/grid';
+import { parseDecimal } from './decimal';
 import { formatExact } from './number-format';
+import { stripBom } from './text-input';
 import { countsTotal, formatNumber, joinLines, validateDigits } from './export-text';
 
 export type CsvCell = string | number;
@@ -40,10 +42,11 @@ export function exportCsv(header: readonly string[], rows: Iterable<readonly Csv
 
 /**
  * Parses RFC 4180 CSV into records of text cells: quoted cells may hold ',', '""' and line breaks; records end
- * with CRLF or LF; a final line end is optional. Throws FfdError on an unterminated quote or text after a closing
- * quote. Allocates.
+ * with CRLF or LF; a final line end is optional; a byte order mark before the text is skipped. Throws FfdError on
+ * an unterminated quote or text after a closing quote. Allocates.
  */
 export function parseCsv(text: string): string[][] {
+  text = stripBom(text);
   const rows: string[][] = [];
   let row: string[] = [];
   let cell = '';
@@ -178,7 +181,7 @@ export interface GridCsv {
 /**
  * Reads a grid CSV written by `exportGridCsv` (with or without parameters, any index names) back into the
  * library: the header fixes dim and the columns; the records must list every grid index once, in order.
- * Numbers parse to exactly the doubles that were written. Throws FfdError naming the line. Allocates.
+ * Numbers (decimal notation only) parse to exactly the doubles that were written. Throws FfdError naming the line. Allocates.
  */
 export function parseGridCsv(text: string): GridCsv {
   const rows = parseCsv(text).filter((r) => !(r.length === 1 && r[0] === ''));
@@ -211,7 +214,7 @@ export function parseGridCsv(text: string): GridCsv {
     if (flat !== n) throw new FfdError(`csv line ${n + 2}`, ix.join(','), 'must list the grid points in order, first index slowest');
     for (let k = 0; k < 2 * dim; k++) {
       const s = r[xAt + k];
-      const v = s.trim() === '' ? NaN : Number(s);
+      const v = parseDecimal(s);
       if (!Number.isFinite(v)) throw new FfdError(`csv line ${n + 2}`, s, `must have a finite number in column ${header[xAt + k]}`);
       (k < dim ? positions : displacements)[n * dim + (k % dim)] = v;
     }

@@ -152,7 +152,10 @@ export function exportGnuplot(fig: FigureData, options: GnuplotOptions = {}): Gn
   for (let c = 0; c < dim; c++) extent = Math.max(extent, box.max[c] - box.min[c]);
   const pad = 0.05 * extent;
   const axes = dim === 2 ? ['x', 'y'] : ['x', 'y', 'z'];
-  if (options.title !== undefined) out.push(`set title ${gnuplotString(options.title)} noenhanced`);
+  // `noenhanced` on the title alone is not enough: gnuplot 5.4 still runs the enhanced-text parser over it while
+  // laying out the plot and warns about an unmatched "}". The terminal option turns it off for the whole plot (the
+  // script's own labels use no markup); it follows `set terminal`, which would reset it.
+  if (options.title !== undefined) out.push('set termoption noenhanced', `set title ${gnuplotString(options.title)} noenhanced`);
   out.push(dim === 2 ? 'set size ratio -1' : 'set view equal xyz', 'set grid', dim === 2 ? 'set key below' : 'set key outside right top');
   if (dim === 3) out.push('set xyplane 0');
   axes.forEach((a, c) => {

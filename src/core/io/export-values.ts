@@ -148,19 +148,41 @@ export function exportValues(grid: ValueGrid, options: ValueExportOptions): stri
   return joinLines(valueExportLines(grid, options));
 }
 
+/** Samples per piece of gridJsonChunks. */
+const JSON_CHUNK = 4096;
+
 /**
  * The lattice sampled on `counts` as the JSON document of `ffd eval --format json`: {"format": "ffd-lab-grid",
- * "version": 1, method, output, counts, "values": one [x, y(, z)] per sample in the grid's order}. Allocates.
+ * "version": 1, method, output, counts, "values": one [x, y(, z)] per sample in the grid's order}, on one line,
+ * in pieces of a few thousand samples (JSON.stringify's text, so that any number of samples can be streamed).
+ * Allocates the evaluated grid and the pieces.
  */
-export function exportGridJson(lattice: Lattice, counts: readonly number[], options: { method?: Method; output?: 'positions' | 'displacements' } = {}): string {
+export function* gridJsonChunks(lattice: Lattice, counts: readonly number[], options: { method?: Method; output?: 'positions' | 'displacements' } = {}): Generator<string> {
   const method = options.method ?? 'fast';
   const output = options.output ?? 'positions';
   const dim = lattice.dim;
   const chosen = evaluateGrid(lattice, counts, { method, output: output === 'positions' ? 'deformed' : 'displacement' });
   const total = counts.reduce((a, b) => a * b, 1);
-  const values: number[][] = [];
-  for (let i = 0; i < total; i++) values.push(Array.from(chosen.subarray(i * dim, (i + 1) * dim)));
-  return JSON.stringify({ format: 'ffd-lab-grid', version: 1, method, output, counts, values }) + '\n';
+  const head = JSON.stringify({ format: 'ffd-lab-grid', version: 1, method, output, counts, values: [] });
+  yield head.slice(0, -2);
+  const json = (x: number) => (Number.isFinite(x) ? String(x) : 'null');
+  for (let start = 0; start < total; start += JSON_CHUNK) {
+    let piece = '';
+    for (let i = start; i < Math.min(total, start + JSON_CHUNK); i++) {
+      piece += i === 0 ? '[' : ',[';
+      for (let c = 0; c < dim; c++) piece += (c ? ',' : '') + json(chosen[i * dim + c]);
+      piece += ']';
+    }
+    yield piece;
+  }
+  yield ']}\n';
+}
+
+/** `gridJsonChunks` joined: the whole document. Allocates. */
+export function exportGridJson(lattice: Lattice, counts: readonly number[], options: { method?: Method; output?: 'positions' | 'displacements' } = {}): string {
+  let text = '';
+  for (const piece of gridJsonChunks(lattice, counts, options)) text += piece;
+  return text;
 }
 
 export interface FigureExportOptions {

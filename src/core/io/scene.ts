@@ -10,12 +10,12 @@
  */
 import { FfdError } from '../errors';
 import { createLattice, type Lattice, type LatticeOptions } from '../lattice/lattice';
-import { MAX_CONTROL_POINTS, MAX_INPUT_BYTES, MAX_NAME_CHARS, MAX_SIZE_PER_AXIS } from '../limits';
+import { MAX_CONTROL_POINTS, MAX_INPUT_BYTES, MAX_NAME_CHARS, MAX_SIZE_PER_AXIS, type SceneLimits } from '../limits';
+import { parseJson } from './json';
 import { formatExact } from './number-format';
 
 export const SCENE_FORMAT = 'ffd-lab-scene';
 export const SCENE_VERSION = 1;
-/** A scene file larger than this is refused before parsing. */
 
 const KEYS = [
   'format', 'version', 'dim', 'size', 'degree', 'basis', 'knots', 'weights', 'frame', 'placement', 'points',
@@ -28,21 +28,24 @@ export interface Scene {
   name?: string;
 }
 
-/** Parses and validates scene JSON text. Throws FfdError naming the field (e.g. "scene.size[u]"). */
-export function parseScene(text: string): Scene {
+/**
+ * Parses and validates scene JSON text (the strict reader: a repeated key is refused; a byte order mark is
+ * skipped), with the caller's stricter `limits` if any (see sceneFromObject). Throws FfdError naming the field
+ * (e.g. "scene.size[u]").
+ */
+export function parseScene(text: string, limits?: SceneLimits): Scene {
   if (typeof text !== 'string') throw new FfdError('scene', typeof text, 'must be JSON text');
   if (text.length > MAX_INPUT_BYTES) throw new FfdError('scene', `${text.length} characters`, `must be at most ${MAX_INPUT_BYTES} characters`);
-  let doc: unknown;
-  try {
-    doc = JSON.parse(text);
-  } catch (e) {
-    throw new FfdError('scene', text.slice(0, 40), `must be valid JSON (${(e as Error).message})`);
-  }
-  return sceneFromObject(doc);
+  return sceneFromObject(parseJson(text, 'scene'), limits);
 }
 
-/** Validates an already-parsed scene object (e.g. from the URL state) and builds the lattice. */
-export function sceneFromObject(doc: unknown): Scene {
+/**
+ * Validates an already-parsed scene object (e.g. from the URL state) and builds the lattice. `limits` (e.g.
+ * EDITOR_SCENE_LIMITS) are checked on the raw `dim`, `size` and `degree` fields before anything is allocated:
+ * "scene.size[0] must be at most 64 for the page's 2D editor (got 1000)".
+ */
+export function sceneFromObject(doc: unknown, limits?: SceneLimits): Scene {
+  if (limits && isPlainObject(doc)) checkLimits(doc, limits);
   rejectForbiddenKeys(doc, 'scene');
   if (!isPlainObject(doc)) throw new FfdError('scene', doc, 'must be a JSON object');
   for (const key of Object.keys(doc))
@@ -152,6 +155,35 @@ function formatJson(v: unknown, indent: string): string {
   if (isPlainObject(v))
     return `{${Object.entries(v).map(([k, x]) => `${JSON.stringify(k)}: ${formatJson(x, indent)}`).join(', ')}}`;
   return JSON.stringify(v);
+}
+
+/**
+ * The caller's stricter limits on the raw dim, size and degree (and the degree a missing field implies), read
+ * before anything else of the document; what they do not cover is validated afterwards as always.
+ */
+function checkLimits(doc: Record<string, unknown>, limits: SceneLimits): void {
+  const owner = limits.owner ? ` for ${limits.owner}` : '';
+  if (limits.dim !== undefined && doc.dim !== limits.dim) throw new FfdError('scene.dim', doc.dim, `must be ${limits.dim}${owner}`);
+  const size = Array.isArray(doc.size) ? (doc.size.slice(0, 3) as unknown[]) : [];
+  const maxSize = limits.maxSizePerAxis;
+  if (maxSize !== undefined)
+    size.forEach((n, a) => {
+      if (typeof n === 'number' && n > maxSize) throw new FfdError(`scene.size[${a}]`, n, `must be at most ${maxSize}${owner}`);
+    });
+  const maxDegree = limits.maxDegree;
+  if (maxDegree === undefined) return;
+  const given = doc.degree;
+  size.forEach((n, a) => {
+    let p: unknown;
+    let field = `scene.degree[${a}]`;
+    if (typeof given === 'number') p = given;
+    else if (Array.isArray(given)) p = given.length === 1 ? given[0] : given[a];
+    else if (typeof n === 'number') {
+      p = doc.basis === 'bernstein' ? n - 1 : Math.min(3, n - 1);
+      field = `scene.degree[${a}] (implied by scene.size[${a}]${doc.basis === 'bernstein' ? ' for the bernstein basis' : ''})`;
+    }
+    if (typeof p === 'number' && p > maxDegree) throw new FfdError(field, p, `must be at most ${maxDegree}${owner}`);
+  });
 }
 
 function isPlainObject(v: unknown): v is Record<string, unknown> {

@@ -4,13 +4,19 @@
  */
 import { FfdError } from '../errors';
 
+/** The smallest positive normal double, 2⁻¹⁰²²: below it a determinant has lost its relative precision. */
+const MIN_NORMAL = 2 ** -1022;
+
 export interface Frame {
   readonly dim: 2 | 3;
   readonly origin: Float64Array;
   readonly axes: Float64Array;
 }
 
-/** Builds and validates a frame; the axes must be finite and linearly independent. Allocates the frame. */
+/**
+ * Builds and validates a frame; the axes must be finite, linearly independent (tested on the unit axes, so the test
+ * does not depend on their lengths) and span a volume whose determinant is a normal double. Allocates the frame.
+ */
 export function createFrame(dim: 2 | 3, origin: ArrayLike<number>, axes: ArrayLike<ArrayLike<number>>): Frame {
   if (origin.length !== dim) throw new FfdError('frame.origin', Array.from(origin), `must have ${dim} coordinates`);
   if (axes.length !== dim) throw new FfdError('frame.axes', axes.length, `must list ${dim} axis vectors`);
@@ -31,15 +37,24 @@ export function createFrame(dim: 2 | 3, origin: ArrayLike<number>, axes: ArrayLi
     }
   }
   const frame: Frame = { dim, origin: o, axes: ax };
-  const det = frameDeterminant(frame);
-  let scale = 1;
+  // Independence is scale-free: the determinant of the unit axes (|sin| of the angle in 2D) must exceed 1e-12.
+  const unit = new Float64Array(dim * dim);
+  const lengths: number[] = [];
   for (let a = 0; a < dim; a++) {
-    let len = 0;
-    for (let c = 0; c < dim; c++) len += ax[a * dim + c] ** 2;
-    scale *= Math.sqrt(len);
+    const len = dim === 2 ? Math.hypot(ax[a * 2], ax[a * 2 + 1]) : Math.hypot(ax[a * 3], ax[a * 3 + 1], ax[a * 3 + 2]);
+    lengths.push(len);
+    for (let c = 0; c < dim; c++) unit[a * dim + c] = len > 0 ? ax[a * dim + c] / len : 0;
   }
-  if (!(Math.abs(det) > 1e-12 * scale) || scale === 0)
-    throw new FfdError('frame.axes', Array.from(axes, (v) => Array.from(v)), 'must be linearly independent (the parallelepiped has no volume)');
+  const axesValue = () => Array.from(axes, (v) => Array.from(v));
+  if (!(Math.abs(frameDeterminant({ dim, origin: o, axes: unit })) > 1e-12))
+    throw new FfdError('frame.axes', axesValue(), 'must be linearly independent (the parallelepiped has no volume)');
+  const det = Math.abs(frameDeterminant(frame));
+  if (!(det >= MIN_NORMAL && det < Infinity))
+    throw new FfdError(
+      'frame.axes',
+      axesValue(),
+      `must span a volume a double holds: the axes are independent, but their lengths (${lengths.map((l) => l.toPrecision(3)).join(', ')}) give a determinant that ${det === Infinity ? 'overflows' : 'underflows'} (scale the coordinates ${det === Infinity ? 'down' : 'up'})`,
+    );
   return frame;
 }
 

@@ -8,6 +8,7 @@
 import { FfdError } from '../errors';
 import { MAX_DENSITY, MAX_GRID_POINTS } from '../limits';
 import { AXIS_NAMES, type Lattice } from './lattice';
+import { powerOfTwoScale } from './weights';
 
 export type OutputKind = 'deformed' | 'undeformed' | 'displacement';
 export const OUTPUT_KINDS: readonly OutputKind[] = ['deformed', 'undeformed', 'displacement'];
@@ -63,7 +64,8 @@ export function axisParameters(lattice: Lattice, axis: number, n: number): Float
  * The control data an evaluator reads, for the requested output: `deformed` = base + ΔP, `undeformed` = base,
  * `displacement` = ΔP (the map is linear in the control points, so Σ N ΔP is deformed − undeformed; for NURBS
  * with the same weights Σ N w ΔP / Σ N w). Polynomial bases: comps = dim. NURBS: homogeneous (w·P, w),
- * comps = dim + 1. Allocates the result.
+ * comps = dim + 1, with the weights scaled exactly by a power of two so that the largest is in [1, 2) (weights.ts).
+ * Allocates the result.
  */
 export function evaluationControl(lattice: Lattice, output: OutputKind): { ctrl: Float64Array; comps: number } {
   const dim = lattice.dim;
@@ -75,8 +77,9 @@ export function evaluationControl(lattice: Lattice, output: OutputKind): { ctrl:
   const d = lattice.displacements;
   const useBase = output !== 'displacement';
   const useDisp = output !== 'undeformed';
+  const scale = w ? powerOfTwoScale(w) : 1;
   for (let i = 0; i < n; i++) {
-    const wi = w ? w[i] : 1;
+    const wi = w ? w[i] * scale : 1;
     for (let c = 0; c < dim; c++) {
       const v = (useBase ? b[i * dim + c] : 0) + (useDisp ? d[i * dim + c] : 0);
       ctrl[i * comps + c] = v * wi;

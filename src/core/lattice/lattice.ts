@@ -15,6 +15,7 @@ import {
   validateKnots,
 } from '../basis/knots';
 import { createFrame, defaultFrame, localToWorld, type Frame } from './frame';
+import { validateWeights } from './weights';
 
 export type BasisKind = 'bernstein' | 'bspline' | 'nurbs';
 export type KnotKind = 'clamped' | 'uniform' | 'explicit';
@@ -137,12 +138,8 @@ export function createLattice(options: LatticeOptions): Lattice {
     if (options.weights !== undefined) {
       if (options.weights.length !== count)
         throw new FfdError('weights', options.weights.length, `must have one weight per control point (${count})`);
-      for (let i = 0; i < count; i++) {
-        const w = options.weights[i];
-        if (typeof w !== 'number' || !Number.isFinite(w) || w <= 0)
-          throw new FfdError(`weights[${i}]`, w, 'must be a finite number greater than 0');
-        weights[i] = w;
-      }
+      validateWeights(options.weights);
+      weights.set(options.weights);
     }
   } else if (options.weights !== undefined) {
     throw new FfdError('weights', formatValue(options.weights), `apply to the nurbs basis only (basis is ${basis})`);

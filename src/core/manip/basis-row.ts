@@ -10,6 +10,7 @@
 import { FfdError } from '../errors';
 import { controlCount, type Lattice } from '../lattice/lattice';
 import { pointBasis, POINT_BASIS_STRIDE as STRIDE } from '../lattice/point-basis';
+import { powerOfTwoScale } from '../lattice/weights';
 
 const bu = new Float64Array(3 * STRIDE);
 const spans = new Int32Array(3);
@@ -64,9 +65,11 @@ export function basisSupport(
     }
   const w = lattice.weights;
   if (w) {
+    // Scale-invariant: the support's weights times a power of two (exact), so extreme weights neither over- nor underflow.
+    const s = powerOfTwoScale(w, indices, m);
     let W = 0;
-    for (let e = 0; e < m; e++) W += values[e] * w[indices[e]];
-    for (let e = 0; e < m; e++) values[e] = (values[e] * w[indices[e]]) / W;
+    for (let e = 0; e < m; e++) W += values[e] * (w[indices[e]] * s);
+    for (let e = 0; e < m; e++) values[e] = (values[e] * (w[indices[e]] * s)) / W;
   }
   return m;
 }

@@ -10,6 +10,10 @@ export interface Mesh {
   indices: Uint32Array;
 }
 
+/** Throws unless a mesh file has a triangle: the one rule of every mesh reader (OBJ, binary and ASCII STL). */
+export function assertTriangles(triangles: number, source: string): void {
+  if (triangles === 0) throw new FfdError(source, '0 triangles', 'must contain at least one triangle');
+}
 
 /** Throws unless every index is in range and every coordinate finite. */
 export function validateMesh(mesh: Mesh, field = 'mesh'): void {

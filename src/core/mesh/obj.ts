@@ -3,13 +3,20 @@
  * triangulated as fans). Other statements (vt, vn, g, o, s, usemtl, mtllib, l, p) are accepted and ignored.
  */
 import { FfdError } from '../errors';
+import { parseDecimal, parseDecimalInteger } from '../io/decimal';
 import { formatExact } from '../io/number-format';
+import { stripBom } from '../io/text-input';
 import { MAX_MESH_FILE_CHARS, MAX_MESH_TRIANGLES, MAX_MESH_VERTICES } from '../limits';
-import type { Mesh } from './mesh';
+import { assertTriangles, type Mesh } from './mesh';
 
 const IGNORED = new Set(['vt', 'vn', 'vp', 'g', 'o', 's', 'usemtl', 'mtllib', 'l', 'p', 'cstype', 'deg', 'curv', 'surf', 'parm', 'end']);
 
+/**
+ * Reads OBJ text (numbers in decimal notation only, a byte order mark skipped). Throws FfdError naming the line; a
+ * file without a triangle is refused like an STL without one. Allocates the mesh.
+ */
 export function parseObj(text: string, source = 'OBJ'): Mesh {
+  text = stripBom(text);
   if (text.length > MAX_MESH_FILE_CHARS) throw new FfdError(source, `${text.length} characters`, `must be at most ${MAX_MESH_FILE_CHARS} characters`);
   const pos: number[] = [];
   const idx: number[] = [];
@@ -31,8 +38,8 @@ export function parseObj(text: string, source = 'OBJ'): Mesh {
     if (kw === 'v') {
       if (parts.length < 4) throw new FfdError(`${source} line ${lineNo}`, line, 'must give a vertex as "v x y z"');
       for (let c = 1; c <= 3; c++) {
-        const v = Number(parts[c]);
-        if (!Number.isFinite(v)) throw new FfdError(`${source} line ${lineNo}`, parts[c], 'must give finite vertex coordinates');
+        const v = parseDecimal(parts[c]);
+        if (!Number.isFinite(v)) throw new FfdError(`${source} line ${lineNo}`, parts[c], 'must give finite vertex coordinates in decimal notation');
         pos.push(v);
       }
       if (pos.length / 3 > MAX_MESH_VERTICES) throw new FfdError(source, `more than ${MAX_MESH_VERTICES} vertices`, 'is too large for FFD Lab');
@@ -42,7 +49,7 @@ export function parseObj(text: string, source = 'OBJ'): Mesh {
       const nv = pos.length / 3;
       for (let k = 1; k < parts.length; k++) {
         const ref = parts[k].split('/')[0];
-        const i = Number(ref);
+        const i = parseDecimalInteger(ref);
         if (!Number.isInteger(i) || i === 0) throw new FfdError(`${source} line ${lineNo}`, parts[k], 'must reference vertices by non-zero integers');
         const v = i > 0 ? i - 1 : nv + i;
         if (v < 0 || v >= nv) throw new FfdError(`${source} line ${lineNo}`, parts[k], `must reference one of the ${nv} vertices defined so far`);
@@ -55,6 +62,7 @@ export function parseObj(text: string, source = 'OBJ'): Mesh {
     }
   }
   if (pos.length === 0) throw new FfdError(source, 'no vertices', 'must contain at least one "v x y z" line');
+  assertTriangles(idx.length / 3, source);
   return { positions: Float64Array.from(pos), indices: Uint32Array.from(idx) };
 }
 

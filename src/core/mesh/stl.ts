@@ -4,9 +4,10 @@
  * coordinates back into one indexed mesh.
  */
 import { FfdError } from '../errors';
+import { parseDecimal } from '../io/decimal';
 import { formatExact } from '../io/number-format';
 import { MAX_MESH_FILE_CHARS, MAX_MESH_TRIANGLES } from '../limits';
-import type { Mesh } from './mesh';
+import { assertTriangles, type Mesh } from './mesh';
 import { weld } from './primitives';
 
 /** True when the bytes are a binary STL (size matches the triangle count); ASCII STL starts with "solid". */
@@ -16,13 +17,33 @@ export function isBinaryStl(bytes: Uint8Array): boolean {
   return bytes.length === 84 + 50 * n;
 }
 
+/**
+ * Reads binary or ASCII STL (told apart by size: binary is exactly 84 + 50·n bytes); ASCII numbers in decimal
+ * notation only, a UTF-8 byte order mark skipped. A binary header that starts with "solid" on a file of the wrong
+ * size is named as a truncated (or padded) binary STL. A file without a triangle is refused like an OBJ without one.
+ * Throws FfdError. Allocates the (welded) mesh.
+ */
 export function parseStl(bytes: Uint8Array, source = 'STL'): Mesh {
   if (isBinaryStl(bytes)) return parseBinaryStl(bytes, source);
+  if (bytes.length >= 3 && bytes[0] === 0xef && bytes[1] === 0xbb && bytes[2] === 0xbf) bytes = bytes.subarray(3);
   const head = asciiText(bytes.subarray(0, Math.min(bytes.length, 512))).trimStart();
   if (!head.startsWith('solid'))
     throw new FfdError(source, `${bytes.length} bytes`, 'is neither binary STL (84 + 50·n bytes) nor ASCII STL (starting with "solid")');
   if (bytes.length > MAX_MESH_FILE_CHARS) throw new FfdError(source, `${bytes.length} bytes`, `must be at most ${MAX_MESH_FILE_CHARS} bytes`);
-  return parseAsciiStl(asciiText(bytes), source);
+  try {
+    return parseAsciiStl(asciiText(bytes), source);
+  } catch (e) {
+    const binary = bytes.findIndex((b) => b < 0x20 && b !== 0x09 && b !== 0x0a && b !== 0x0d && b !== 0x0c);
+    if (!(e instanceof FfdError) || binary < 0) throw e;
+    if (bytes.length < 84)
+      throw new FfdError(source, `${bytes.length} bytes`, `is not ASCII STL (a binary byte at offset ${binary}) and too short for a binary STL (84 bytes at least)`);
+    const n = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength).getUint32(80, true);
+    throw new FfdError(
+      source,
+      `${bytes.length} bytes`,
+      `is a truncated or padded binary STL (its header starts with "solid"): the ${n} triangles it announces need 84 + 50·${n} = ${84 + 50 * n} bytes`,
+    );
+  }
 }
 
 /** ASCII STL is 7-bit text: decode bytes one to one (no TextDecoder in the pure core). */
@@ -35,6 +56,7 @@ function asciiText(bytes: Uint8Array): string {
 function parseBinaryStl(bytes: Uint8Array, source: string): Mesh {
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const n = view.getUint32(80, true);
+  assertTriangles(n, source);
   if (n > MAX_MESH_TRIANGLES) throw new FfdError(source, `${n} triangles`, `must have at most ${MAX_MESH_TRIANGLES} triangles`);
   const positions = new Float64Array(n * 9);
   const indices = new Uint32Array(n * 3);
@@ -62,8 +84,8 @@ function parseAsciiStl(text: string, source: string): Mesh {
     if (kw === 'vertex') {
       if (parts.length !== 4) throw new FfdError(`${source} line ${n + 1}`, lines[n].trim(), 'must be "vertex x y z"');
       for (let c = 1; c <= 3; c++) {
-        const v = Number(parts[c]);
-        if (!Number.isFinite(v)) throw new FfdError(`${source} line ${n + 1}`, parts[c], 'must give finite vertex coordinates');
+        const v = parseDecimal(parts[c]);
+        if (!Number.isFinite(v)) throw new FfdError(`${source} line ${n + 1}`, parts[c], 'must give finite vertex coordinates in decimal notation');
         pos.push(v);
       }
       inLoop++;
@@ -74,7 +96,7 @@ function parseAsciiStl(text: string, source: string): Mesh {
     } else if (kw !== '' && kw !== 'solid' && kw !== 'facet' && kw !== 'endfacet' && kw !== 'endsolid')
       throw new FfdError(`${source} line ${n + 1}`, kw, 'is not an ASCII STL keyword');
   }
-  if (pos.length === 0) throw new FfdError(source, 'no facets', 'must contain at least one facet');
+  assertTriangles(pos.length / 9, source);
   const indices = Uint32Array.from({ length: pos.length / 3 }, (_, i) => i);
   return weld({ positions: Float64Array.from(pos), indices });
 }
