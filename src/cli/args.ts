@@ -2,6 +2,7 @@
  * Command-line parsing for `ffd`: `ffd <command> [--flag value | --flag=value | --switch] …`.
  * Unknown flags, missing values and repeated single-valued flags are errors that name the flag.
  */
+import { decimalProblem, parseDecimal } from '../core';
 
 export class CliError extends Error {
   constructor(message: string) {
@@ -89,11 +90,13 @@ export function sizeList(text: string, name: string, minParts: number, maxParts:
   return parts.map(Number);
 }
 
-/** A comma-separated list of finite numbers with an exact count range. */
+/** A comma-separated list of finite decimal numbers (the core's strict reader) with an exact count range. */
 export function numberTuple(text: string, what: string, min: number, max: number): number[] {
   const parts = text.split(',');
-  const nums = parts.map((p) => (p.trim() === '' ? NaN : Number(p)));
-  if (parts.length < min || parts.length > max || nums.some((x) => !Number.isFinite(x)))
-    throw new CliError(`${what} must be ${min === max ? min : `${min} to ${max}`} comma-separated numbers (got "${text}")`);
-  return nums;
+  const rule = `${what} must be ${min === max ? min : `${min} to ${max}`} comma-separated numbers (got "${text}")`;
+  if (parts.length < min || parts.length > max) throw new CliError(rule);
+  const bad = parts.find((p) => decimalProblem(p) !== null);
+  if (bad !== undefined) throw new CliError(`${rule}: "${bad.trim()}" ${decimalProblem(bad)}`);
+  return parts.map(parseDecimal);
 }
+

@@ -4,7 +4,7 @@
  * `fast` evaluator (f64 and f32 output) in one run: warm-up, then the median of several runs. The slow methods
  * run on a smaller grid (printed) so the benchmark stays short; throughput (points/s) makes them comparable.
  */
-import { benchmarkLattice, DEBOOR_GRID_CAP, isBezierLattice, THESIS_TIMING, thesisTimingComparison, timeEvaluation, type Method, type Timing } from '../core';
+import { benchmarkLattice, DEBOOR_GRID_CAP, isBezierLattice, parseDecimalInteger, THESIS_TIMING, thesisTimingComparison, timeEvaluation, type Method, type Timing } from '../core';
 import { CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } from './args';
 
 export const BENCH_FLAGS: Record<string, FlagSpec> = {
@@ -94,7 +94,7 @@ export function runBench(args: ParsedArgs): void {
   if (total > 1 << 26) throw new CliError(`--grid gives ${total} points; the benchmark allows at most ${1 << 26}`);
   const runs = intFlag(args, 'runs', 7, 1, 1000);
   const degreeText = flag(args, 'degree');
-  const degree = degreeText === undefined ? undefined : degreeText.split(',').map(Number);
+  const degree = degreeText === undefined ? undefined : degreeText.split(',').map(parseDecimalInteger);
   if (degree && degree.some((d) => !Number.isInteger(d))) throw new CliError(`--degree must be integers like 3 or 3,2 (got "${degreeText}")`);
   const rows = runBenchmark(size, grid, runs, degree && degree.length === 1 ? degree[0] : degree);
   if (args.flags.has('json')) {

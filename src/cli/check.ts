@@ -3,7 +3,7 @@
  * apply, the sampled Jacobian determinant (`--density H`), and the certified Bernstein-form verdict
  * (`--subdivisions N`).
  */
-import { checkInjectivity, type Lattice } from '../core';
+import { checkInjectivity, MAX_CHECK_DENSITY, MAX_CHECK_SUBDIVISIONS, type Lattice } from '../core';
 import { intFlag, type FlagSpec, type ParsedArgs } from './args';
 
 export const CHECK_FLAGS: Record<string, FlagSpec> = {
@@ -12,8 +12,8 @@ export const CHECK_FLAGS: Record<string, FlagSpec> = {
 };
 
 export function runCheck(lattice: Lattice, args: ParsedArgs): void {
-  const density = intFlag(args, 'density', 8, 1, 1024);
-  const maxSubdivisions = intFlag(args, 'subdivisions', 8, 0, 20);
+  const density = intFlag(args, 'density', 8, 1, MAX_CHECK_DENSITY);
+  const maxSubdivisions = intFlag(args, 'subdivisions', 8, 0, MAX_CHECK_SUBDIVISIONS);
   const r = checkInjectivity(lattice, { density, maxSubdivisions, maxLocations: 10 });
   const b = r.bound;
   const j = r.jacobian;
@@ -40,6 +40,8 @@ export function runCheck(lattice: Lattice, args: ParsedArgs): void {
       counts: j.counts,
       samples: j.samples,
       orientation: j.orientation,
+      frameOrientation: j.frameOrientation,
+      mirrorsFrame: j.orientation !== j.frameOrientation,
       min: j.min,
       max: j.max,
       minAt: j.minAt,

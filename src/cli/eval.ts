@@ -1,14 +1,18 @@
 /** `ffd eval`: a dense grid of surface points (thesis FFD1/FFD2 output) in any export format (see export.ts). */
 import {
   assertBezierLattice,
+  assertExportFits,
   exportFormat,
-  exportGridJson,
+  exportWorkEstimate,
   formatIds,
   gridCounts,
+  gridJsonChunks,
   MAX_DENSITY,
+  MAX_GRID_COUNT,
   METHODS,
   surfaceValues,
   type FigureFormat,
+  type GridExportFormat,
   type Lattice,
   type ValueFormat,
 } from '../core';
@@ -28,10 +32,8 @@ export const EVAL_FLAGS: Record<string, FlagSpec> = {
 };
 
 /** What `ffd eval --format` writes: the value formats, the JSON grid and the figure formats, in table order. */
-export const EVAL_FORMATS = formatIds(['values', 'grid', 'figure']);
+export const EVAL_FORMATS = formatIds(['values', 'grid', 'figure']) as GridExportFormat[];
 const OUTPUTS = ['positions', 'displacements'] as const;
-/** Samples per axis `--grid` accepts. */
-const MAX_GRID_COUNT = 65536;
 
 export function gridFromArgs(lattice: Lattice, args: ParsedArgs): number[] {
   const gridText = flag(args, 'grid');
@@ -54,14 +56,15 @@ export function runEval(lattice: Lattice, args: ParsedArgs): void {
   const format = choice(args, 'format', EVAL_FORMATS, 'csv');
   if (method === 'bernstein') assertBezierLattice(lattice);
   const counts = gridFromArgs(lattice, args);
+  assertExportFits(counts, exportWorkEstimate(lattice.dim, counts, [format]), `--format ${format}`);
   const kind = exportFormat(format).kind;
   if (kind === 'figure') return runFigure(lattice, counts, method, format as FigureFormat, args);
   const w = stdoutWriter();
   if (kind === 'grid') {
     if (flag(args, 'decimal') === 'comma') throw new CliError(`--decimal comma applies to the text and LaTeX formats only (json always uses '.')`);
-    for (const name of ['title', 'label', 'name', 'terminal', 'out', 'digits'])
+    for (const name of ['title', 'label', 'name', 'terminal', 'out', 'force', 'digits'])
       if (flag(args, name) !== undefined) throw new CliError(`--${name} does not apply to --format json`);
-    w.line(exportGridJson(lattice, counts, { method, output: choice(args, 'output', OUTPUTS, 'positions') }).replace(/\n$/, ''));
+    for (const piece of gridJsonChunks(lattice, counts, { method, output: choice(args, 'output', OUTPUTS, 'positions') })) w.text(piece);
   } else {
     writeValues(w, surfaceValues(lattice, counts, method), valueOptions(args, format as ValueFormat));
   }

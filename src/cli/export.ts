@@ -6,10 +6,10 @@
  * - `ffd export control --format …`: the control points in a value format;
  * - `ffd export all --out DIR`: every file at once.
  */
-import { mkdirSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
 import {
   assertBezierLattice,
+  assertExportFits,
+  bundleWorkEstimate,
   controlValues,
   DECIMAL_COMMA_FORMATS,
   exportBundle,
@@ -21,7 +21,6 @@ import {
   METHODS,
   valueExportLines,
   VALUE_FORMATS,
-  type BundleFile,
   type FigureFormat,
   type GnuplotTerminal,
   type Lattice,
@@ -31,6 +30,7 @@ import {
   type ValueGrid,
 } from '../core';
 import { choice, CliError, flag, intFlag, type FlagSpec, type ParsedArgs } from './args';
+import { writeOutputFiles } from './files';
 import { stdoutWriter, type LineWriter } from './output';
 
 const TERMINALS = ['png', 'svg', 'wxt'] as const;
@@ -50,6 +50,7 @@ export const EXPORT_FORMAT_FLAGS: Record<string, FlagSpec> = {
   name: { value: true },
   terminal: { value: true },
   out: { value: true },
+  force: { value: false },
 };
 
 export const EXPORT_FLAGS: Record<string, FlagSpec> = {
@@ -81,7 +82,7 @@ function terminalFlag(args: ParsedArgs): GnuplotTerminal | undefined {
 
 /** The value-format flags of `ffd eval` / `ffd export control`, checked against the format. */
 export function valueOptions(args: ParsedArgs, format: ValueFormat): ValueExportOptions {
-  rejectFlags(args, ['terminal', 'out'], `--format ${TERMINAL.join('|')}`);
+  rejectFlags(args, ['terminal', 'out', 'force'], `--format ${TERMINAL.join('|')}`);
   if (!TABLES.includes(format)) rejectFlags(args, ['label'], `--format ${TABLES.join('|')}`);
   if (!NAMED.includes(format)) rejectFlags(args, ['name'], `--format ${NAMED.join('|')}`);
   if (!TITLED.includes(format)) rejectFlags(args, ['title'], `--format ${TITLED.join('|')} and the figure formats`);
@@ -102,27 +103,10 @@ export function writeValues(w: LineWriter, grid: ValueGrid, options: ValueExport
   for (const line of valueExportLines(grid, options)) w.line(line);
 }
 
-function writeFiles(dir: string, files: readonly BundleFile[]): string[] {
-  try {
-    mkdirSync(dir, { recursive: true });
-  } catch (e) {
-    throw new CliError(`cannot create the directory "${dir}" (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`);
-  }
-  return files.map((f) => {
-    const path = join(dir, f.name);
-    try {
-      writeFileSync(path, f.content);
-    } catch (e) {
-      throw new CliError(`cannot write "${path}" (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`);
-    }
-    return path;
-  });
-}
-
 /** The figure formats of `ffd eval`: one document on stdout, or `--out DIR` (gnuplot: script + data files). */
 export function runFigure(lattice: Lattice, counts: readonly number[], method: Method, format: FigureFormat, args: ParsedArgs): void {
   rejectFlags(args, ['output', 'decimal', 'label', 'name'], `--format ${VALUE_FORMATS.join('|')}`);
-  if (!TERMINAL.includes(format)) rejectFlags(args, ['terminal', 'out'], `--format ${TERMINAL.join('|')}`);
+  if (!TERMINAL.includes(format)) rejectFlags(args, ['terminal', 'out', 'force'], `--format ${TERMINAL.join('|')}`);
   if (!FIGURE_DIGITS.includes(format)) rejectFlags(args, ['digits'], `--format ${FIGURE_DIGITS.join('|')} and the value formats`);
   if (format !== 'gnuplot' && lattice.dim !== 2)
     throw new CliError(`--format ${format} draws 2D lattices only (--format gnuplot draws 3D lattices with splot)`);
@@ -130,11 +114,13 @@ export function runFigure(lattice: Lattice, counts: readonly number[], method: M
   const title = flag(args, 'title');
   const terminal = terminalFlag(args);
   const out = flag(args, 'out');
+  if (out === undefined && args.flags.has('force')) throw new CliError('--force applies with --out only');
   const w = stdoutWriter();
   if (out !== undefined) {
     const dataFile = exportFileName('figure', 'gnuplot-data');
     const g = exportGnuplot(fig, { inline: false, terminal, title, dataFile });
-    for (const p of writeFiles(out, [{ name: exportFileName('figure', 'gnuplot'), content: g.script }, { name: dataFile, content: g.data ?? '' }])) w.line(p);
+    const files = [{ name: exportFileName('figure', 'gnuplot'), content: g.script }, { name: dataFile, content: g.data ?? '' }];
+    for (const p of writeOutputFiles(out, files, args.flags.has('force'))) w.line(p);
   } else {
     const digits = intFlag(args, 'digits', -1, 0, 17);
     w.line(exportFigure(fig, { format, title, terminal, digits: digits >= 0 ? digits : undefined }).replace(/\n$/, ''));
@@ -163,7 +149,9 @@ export function runExport(lattice: Lattice, args: ParsedArgs, countsOf: (lattice
     const method = choice(args, 'method', METHODS, 'fast');
     if (method === 'bernstein') assertBezierLattice(lattice);
     const digits = intFlag(args, 'digits', -1, 0, 17);
-    const files = exportBundle(lattice, countsOf(lattice, args), {
+    const counts = countsOf(lattice, args);
+    assertExportFits(counts, bundleWorkEstimate(lattice.dim, counts), '"ffd export all"');
+    const files = exportBundle(lattice, counts, {
       method,
       digits: digits >= 0 ? digits : undefined,
       decimal: decimalFlag(args, 'latex', TABLES),
@@ -171,7 +159,7 @@ export function runExport(lattice: Lattice, args: ParsedArgs, countsOf: (lattice
       label: flag(args, 'label'),
       terminal: terminalFlag(args),
     });
-    for (const p of writeFiles(dir, files)) w.line(p);
+    for (const p of writeOutputFiles(dir, files, args.flags.has('force'))) w.line(p);
   }
   w.flush();
 }

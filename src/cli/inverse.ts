@@ -9,6 +9,7 @@ import {
   applyDirectManipulation,
   formatSignificant,
   invertPoint,
+  parseDecimal,
   serializeScene,
   type Lattice,
   type ManipConstraint,
@@ -88,9 +89,8 @@ export function runInverse(lattice: Lattice, args: ParsedArgs, name?: string): v
   if (pinText !== undefined) options.pin = parsePin(lattice, pinText);
   const limitText = flag(args, 'limit');
   if (limitText !== undefined) {
-    const L = Number(limitText);
-    if (limitText.trim() === '' || !Number.isFinite(L) || L <= 0)
-      throw new CliError(`--limit must be a positive number of lattice spacings, e.g. 0.48 (got "${limitText}")`);
+    const L = parseDecimal(limitText);
+    if (!(L > 0)) throw new CliError(`--limit must be a positive number of lattice spacings, e.g. 0.48 (got "${limitText}")`);
     options.limit = L;
   }
   const scaleToLimit = args.flags.has('scale-to-limit');

@@ -2,7 +2,6 @@
  * `ffd map`: undeformed points from a CSV file → deformed points, or a whole OBJ/STL mesh through a 3D lattice
  * (points outside the frame stay put).
  */
-import { writeFileSync } from 'node:fs';
 import { extname } from 'node:path';
 import {
   deformMesh,
@@ -13,16 +12,25 @@ import {
   mapPoints,
   meshBounds,
   MESH_FORMATS,
+  decimalProblem,
+  MAX_MAP_POINTS,
+  MAX_MESH_FILE_CHARS,
+  MAX_POINTS_FILE_BYTES,
+  parseDecimal,
   parseObj,
   parseStl,
   sceneFromObject,
   sceneToObject,
+  stripBom,
   type Lattice,
   type Mesh,
 } from '../core';
 import { choice, CliError, flag, type FlagSpec, type ParsedArgs } from './args';
 import { stdoutWriter } from './output';
-import { readBytesFile, readTextFile } from './scene-options';
+import { writeOutputFile } from './files';
+import { readInputBytes, readInputText, type InputLimit } from './input';
+
+const MESH_LIMIT: InputLimit = { bytes: MAX_MESH_FILE_CHARS, name: 'MAX_MESH_FILE_CHARS' };
 
 export const MAP_FLAGS: Record<string, FlagSpec> = {
   points: { value: true },
@@ -30,19 +38,22 @@ export const MAP_FLAGS: Record<string, FlagSpec> = {
   out: { value: true },
   'mesh-format': { value: true },
   fit: { value: true },
+  force: { value: false },
 };
-const MAX_MAP_POINTS = 10_000_000;
 
-/** Parses "x,y[,z]" lines: blank lines and '#' comments are skipped, a first line without numbers is a header. */
-function parsePointsCsv(text: string, dim: number, source: string): Float64Array {
-  const lines = text.split(/\r?\n/);
+/**
+ * Parses "x,y[,z]" lines of decimal numbers (the core's strict reader): blank lines and '#' comments are skipped,
+ * a first line of names (no cell starts like a number) is a header, a byte order mark is skipped.
+ */
+export function parsePointsCsv(text: string, dim: number, source: string): Float64Array {
+  const lines = stripBom(text).split(/\r?\n/);
   const values: number[] = [];
   let seenData = false;
   for (let n = 0; n < lines.length; n++) {
     const line = lines[n].trim();
     if (line === '' || line.startsWith('#')) continue;
     const cells = line.split(',').map((c) => c.trim());
-    if (!seenData && cells.every((c) => c !== '' && !Number.isFinite(Number(c)))) {
+    if (!seenData && cells.every((c) => /^[^\d+\-.]/.test(c))) {
       seenData = true;
       continue;
     }
@@ -50,9 +61,9 @@ function parsePointsCsv(text: string, dim: number, source: string): Float64Array
     if (cells.length !== dim)
       throw new CliError(`${source} line ${n + 1}: expected ${dim} comma-separated coordinates (${dim === 2 ? 'x,y' : 'x,y,z'}), got ${cells.length}: "${line.slice(0, 60)}"`);
     for (const c of cells) {
-      const v = c === '' ? NaN : Number(c);
-      if (!Number.isFinite(v)) throw new CliError(`${source} line ${n + 1}: "${c}" is not a finite number`);
-      values.push(v);
+      const why = decimalProblem(c);
+      if (why !== null) throw new CliError(`${source} line ${n + 1}: "${c}" is not a finite number (it ${why})`);
+      values.push(parseDecimal(c));
     }
     if (values.length / dim > MAX_MAP_POINTS) throw new CliError(`${source}: more than ${MAX_MAP_POINTS} points`);
   }
@@ -65,9 +76,9 @@ export function runMap(lattice: Lattice, args: ParsedArgs): void {
   if ((points === undefined) === (mesh === undefined))
     throw new CliError('ffd map needs either --points FILE.csv (lines "x,y" or "x,y,z"; "-" reads standard input) or --mesh FILE.obj|FILE.stl');
   if (mesh !== undefined) return runMapMesh(lattice, args, mesh);
-  for (const f of ['out', 'mesh-format', 'fit'])
+  for (const f of ['out', 'mesh-format', 'fit', 'force'])
     if (flag(args, f) !== undefined) throw new CliError(`--${f} applies to --mesh only`);
-  const pts = parsePointsCsv(readTextFile(points!, 'points file'), lattice.dim, points === '-' ? 'standard input' : points!);
+  const pts = parsePointsCsv(readInputText(points!, 'points file', { bytes: MAX_POINTS_FILE_BYTES, name: 'MAX_POINTS_FILE_BYTES' }), lattice.dim, points === '-' ? 'standard input' : points!);
   const mapped = mapPoints(lattice, pts).points;
   const dim = lattice.dim;
   const w = stdoutWriter();
@@ -83,8 +94,8 @@ export function runMap(lattice: Lattice, args: ParsedArgs): void {
 
 function readMesh(path: string): Mesh {
   const ext = extname(path).toLowerCase();
-  if (ext === '.obj') return parseObj(readTextFile(path, 'mesh file'), path);
-  if (ext === '.stl') return parseStl(readBytesFile(path, 'mesh file'), path);
+  if (ext === '.obj') return parseObj(readInputText(path, 'mesh file', MESH_LIMIT), path);
+  if (ext === '.stl') return parseStl(readInputBytes(path, 'mesh file', MESH_LIMIT), path);
   throw new CliError(`--mesh must name an .obj or .stl file (got "${path}")`);
 }
 
@@ -93,8 +104,8 @@ function runMapMesh(lattice: Lattice, args: ParsedArgs, path: string): void {
   const mesh = readMesh(path);
   const fitText = flag(args, 'fit');
   if (fitText !== undefined) {
-    const margin = Number(fitText);
-    if (!Number.isFinite(margin) || margin < 0 || margin > 10) throw new CliError(`--fit must be a margin from 0 to 10 (a fraction of the model's size; got "${fitText}")`);
+    const margin = parseDecimal(fitText);
+    if (!(margin >= 0 && margin <= 10)) throw new CliError(`--fit must be a margin from 0 to 10 (a fraction of the model's size; got "${fitText}")`);
     if (lattice.explicitPoints) throw new CliError('--fit cannot move a lattice with explicit "points"; give the scene a frame instead');
     const doc = sceneToObject(lattice);
     doc.frame = frameAroundBounds(meshBounds(mesh.positions), margin);
@@ -102,6 +113,7 @@ function runMapMesh(lattice: Lattice, args: ParsedArgs, path: string): void {
   }
   const { mesh: deformed, outside } = deformMesh(lattice, mesh);
   const out = flag(args, 'out');
+  if (out === undefined && args.flags.has('force')) throw new CliError('--force applies with --out only');
   const byExt = out === undefined ? undefined : MESH_FORMATS.find((f) => exportFormat(f).extension === extname(out).toLowerCase());
   if (out !== undefined && byExt === undefined && flag(args, 'mesh-format') === undefined)
     throw new CliError(`--out must end in .obj or .stl, or give --mesh-format (got "${out}")`);
@@ -109,13 +121,7 @@ function runMapMesh(lattice: Lattice, args: ParsedArgs, path: string): void {
   if (out === undefined && exportFormat(format).binary) throw new CliError('binary STL is not written to standard output: give --out FILE.stl, or --mesh-format stl-ascii');
   const data = exportMesh(deformed, format, `deformed by FFD Lab from ${path}`);
   if (out === undefined) process.stdout.write(data);
-  else {
-    try {
-      writeFileSync(out, data);
-    } catch (e) {
-      throw new CliError(`cannot write "${out}" (${(e as NodeJS.ErrnoException).code ?? 'error'})`);
-    }
-  }
+  else writeOutputFile(out, data, args.flags.has('force'));
   process.stderr.write(
     `ffd map: ${deformed.positions.length / 3} vertices, ${deformed.indices.length / 3} triangles${outside ? `, ${outside} outside the frame (unchanged)` : ''}${out ? ` → ${out}` : ''}\n`,
   );

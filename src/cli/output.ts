@@ -6,14 +6,21 @@ export class LineWriter {
   constructor(private readonly sink: (chunk: string) => void) {}
 
   line(text: string): void {
-    this.parts.push(text);
+    this.parts.push(text, '\n');
     this.size += text.length + 1;
+    if (this.size > 1 << 20) this.flush();
+  }
+
+  /** Text without a line end (a piece of a one-line document). */
+  text(piece: string): void {
+    this.parts.push(piece);
+    this.size += piece.length;
     if (this.size > 1 << 20) this.flush();
   }
 
   flush(): void {
     if (this.parts.length === 0) return;
-    this.sink(this.parts.join('\n') + '\n');
+    this.sink(this.parts.join(''));
     this.parts = [];
     this.size = 0;
   }

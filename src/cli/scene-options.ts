@@ -3,18 +3,20 @@
  * --knots … --placement …`, plus `--move I,J[,K]=DX,DY[,DZ]` and `--weight I,J[,K]=W` (repeatable) on top.
  * Default: the thesis's 4×4 cubic lattice on the integer grid.
  */
-import { readFileSync } from 'node:fs';
 import {
   BASIS_KINDS,
   controlIndex,
   createLattice,
+  MAX_INPUT_BYTES,
   parseScene,
   PLACEMENTS,
   type Lattice,
   type LatticeOptions,
   type Scene,
+  validateWeights,
 } from '../core';
 import { choice, CliError, flag, numberTuple, sizeList, type FlagSpec, type ParsedArgs } from './args';
+import { readInputText } from './input';
 
 export const SCENE_FLAGS: Record<string, FlagSpec> = {
   scene: { value: true },
@@ -27,25 +29,6 @@ export const SCENE_FLAGS: Record<string, FlagSpec> = {
   weight: { value: true, repeat: true },
 };
 
-export function readTextFile(path: string, what: string): string {
-  try {
-    if (path === '-') return readFileSync(0, 'utf8');
-    return readFileSync(path, 'utf8');
-  } catch (e) {
-    const code = (e as NodeJS.ErrnoException).code;
-    throw new CliError(`cannot read ${what} "${path}"${code ? ` (${code === 'ENOENT' ? 'no such file' : code})` : ''}`);
-  }
-}
-
-export function readBytesFile(path: string, what: string): Uint8Array {
-  try {
-    return new Uint8Array(readFileSync(path === '-' ? 0 : path));
-  } catch (e) {
-    const code = (e as NodeJS.ErrnoException).code;
-    throw new CliError(`cannot read ${what} "${path}"${code ? ` (${code === 'ENOENT' ? 'no such file' : code})` : ''}`);
-  }
-}
-
 /**
  * The scene the options describe: the lattice of `--scene FILE` (with the file's name, when it has one) or of the
  * lattice options, with the `--move` and `--weight` edits applied.
@@ -57,7 +40,7 @@ export function sceneFromArgs(args: ParsedArgs): Scene {
     for (const name of ['size', 'degree', 'basis', 'knots', 'placement'])
       if (flag(args, name) !== undefined)
         throw new CliError(`--${name} cannot be combined with --scene (edit the scene file instead)`);
-    scene = parseScene(readTextFile(scenePath, 'scene file'));
+    scene = parseScene(readInputText(scenePath, 'scene file', { bytes: MAX_INPUT_BYTES, name: 'MAX_INPUT_BYTES' }));
   } else {
     const sizeText = flag(args, 'size') ?? '4x4';
     const size = sizeList(sizeText, 'size', 2, 3);
@@ -106,4 +89,5 @@ function applyEdits(lattice: Lattice, args: ParsedArgs): void {
     if (!(value[0] > 0)) throw new CliError(`--weight ${text}: the weight must be greater than 0 (got ${value[0]})`);
     lattice.weights[controlIndex(lattice, index[0], index[1], index[2] ?? 0)] = value[0];
   }
+  if (lattice.weights && args.flags.has('weight')) validateWeights(lattice.weights);
 }
