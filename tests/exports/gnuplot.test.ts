@@ -91,6 +91,25 @@ describeWithTool('gnuplot runs the exported scripts', 'gnuplot', ['--version'], 
     const r = gnuplot([file]);
     expect(r.stdout.length).toBeGreaterThan(1000);
   });
+  it('a title with unmatched braces ("}}{") draws without a warning, with and without a terminal in the script', () => {
+    // gnuplot 5.4 runs its enhanced-text parser over a `noenhanced` title while laying out the plot.
+    const title = '}}{ unmatched } and { braces';
+    const fig = SCENES[0][1]();
+    const { script } = exportGnuplot(fig, { title });
+    expect(script).toMatch(/^set title '\}\}\{ unmatched \} and \{ braces' noenhanced$/m);
+    const file = join(tmp, 'braces.gp');
+    writeFileSync(file, script);
+    gnuplot(['-e', `set terminal svg size 640,480; set output '${file}.svg'`, file]);
+    gnuplot(['-e', `set terminal pngcairo size 640,480; set output '${file}.png'`, file]);
+    expect(isPng(`${file}.png`)).toBe(true);
+    for (const terminal of ['pngcairo', 'svg'] as GnuplotTerminal[]) {
+      const dir = mkdtempSync(join(tmp, 'braces-'));
+      const g = exportGnuplot(fig, { inline: false, terminal, title });
+      writeFileSync(join(dir, 'figure.gp'), g.script);
+      writeFileSync(join(dir, 'figure.dat'), g.data ?? '');
+      gnuplot(['figure.gp'], dir);
+    }
+  });
   it('ffd eval --format gnuplot: stdout piped into gnuplot -e "set terminal pngcairo; set output …" -', () => {
     const r = ffd(['eval', '--move', '1,1=0.3,0.4', '--density', '4', '--format', 'gnuplot', '--title', TITLE]);
     expect(r.err).toBe('');
