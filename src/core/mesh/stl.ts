@@ -96,6 +96,8 @@ function parseAsciiStl(text: string, source: string): Mesh {
     } else if (kw !== '' && kw !== 'solid' && kw !== 'facet' && kw !== 'endfacet' && kw !== 'endsolid')
       throw new FfdError(`${source} line ${n + 1}`, kw, 'is not an ASCII STL keyword');
   }
+  if (pos.length % 9 !== 0)
+    throw new FfdError(`${source} line ${lines.length}`, `${(pos.length / 3) % 3} vertices`, 'ends inside a facet (a facet loop must have exactly 3 vertices)');
   assertTriangles(pos.length / 9, source);
   const indices = Uint32Array.from({ length: pos.length / 3 }, (_, i) => i);
   return weld({ positions: Float64Array.from(pos), indices });
