@@ -4,7 +4,19 @@
  * `fast` evaluator (f64 and f32 output) in one run: warm-up, then the median of several runs. The slow methods
  * run on a smaller grid (printed) so the benchmark stays short; throughput (points/s) makes them comparable.
  */
-import { benchmarkLattice, DEBOOR_GRID_CAP, isBezierLattice, parseDecimalInteger, THESIS_TIMING, thesisTimingComparison, timeEvaluation, type Method, type Timing } from '../core';
+import {
+  benchmarkLattice,
+  DEBOOR_GRID_CAP,
+  isBezierLattice,
+  MAX_BENCH_GRID_COUNT,
+  MAX_BENCH_POINTS,
+  parseDecimalInteger,
+  THESIS_TIMING,
+  thesisTimingComparison,
+  timeEvaluation,
+  type Method,
+  type Timing,
+} from '../core';
 import { CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } from './args';
 
 export const BENCH_FLAGS: Record<string, FlagSpec> = {
@@ -89,9 +101,9 @@ export function runBench(args: ParsedArgs): void {
   const grid = sizeList(flag(args, 'grid') ?? (size.length === 2 ? '2048' : '256'), 'grid', 1, 3);
   if (grid.length !== 1 && grid.length !== size.length)
     throw new CliError(`--grid must give 1 or ${size.length} counts (got ${grid.length})`);
-  if (grid.some((g) => g < 2 || g > 16384)) throw new CliError(`--grid counts must be from 2 to 16384 (got ${grid.join('x')})`);
+  if (grid.some((g) => g < 2 || g > MAX_BENCH_GRID_COUNT)) throw new CliError(`--grid counts must be from 2 to ${MAX_BENCH_GRID_COUNT} (got ${grid.join('x')})`);
   const total = (grid.length === 1 ? grid[0] ** size.length : grid.reduce((a, b) => a * b, 1));
-  if (total > 1 << 26) throw new CliError(`--grid gives ${total} points; the benchmark allows at most ${1 << 26}`);
+  if (total > MAX_BENCH_POINTS) throw new CliError(`--grid gives ${total} points; the benchmark allows at most ${MAX_BENCH_POINTS}`);
   const runs = intFlag(args, 'runs', 7, 1, 1000);
   const degreeText = flag(args, 'degree');
   const degree = degreeText === undefined ? undefined : degreeText.split(',').map(parseDecimalInteger);

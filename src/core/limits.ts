@@ -32,8 +32,11 @@ export const MAX_WEIGHT_RATIO = 1e50;
 /** The thesis's density H per axis ((size − 1)·H + 1 samples), and the samples of any evaluated grid in all. */
 export const MAX_DENSITY = 4096;
 export const MAX_GRID_POINTS = 1 << 28;
-/** Samples per axis `ffd eval --grid` and `ffd bench --grid` accept. */
+/** Samples per axis `ffd eval --grid` and `ffd export --grid` accept. */
 export const MAX_GRID_COUNT = 65536;
+/** `ffd bench`: samples per axis and in all (the timed grids are evaluated several times). */
+export const MAX_BENCH_GRID_COUNT = 16384;
+export const MAX_BENCH_POINTS = 1 << 26;
 /**
  * Working memory an export may need (the evaluated grid's arrays plus the text of formats written in one piece):
  * the CLI refuses a grid, density or format whose estimate (exportWorkEstimate) is larger, before evaluating. 512 MiB.

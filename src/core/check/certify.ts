@@ -30,7 +30,7 @@ import { FfdError } from '../errors';
 import { controlCount, type Lattice } from '../lattice/lattice';
 import { boundaryControlMask } from '../manip/pins';
 import { splitHalf } from './bernstein-patch';
-import { mapOrientation } from './jacobian';
+import { frameOrientation, mapOrientation } from './jacobian';
 import { cellContext, cellDeterminant, determinantAt } from './jacobian-patch';
 
 /** Relative rounding allowance τ: a coefficient counts as positive only above τ·m. */
@@ -197,7 +197,9 @@ export function certifyJacobian(lattice: Lattice, options: CertifyOptions = {}):
           const at = loc.map((x) => +x.toPrecision(6)).join(', ');
           const claim =
             sigma * stackC[i] < -CERTIFY_TOLERANCE * stackM[i]
-              ? `σ·det J < 0 at parameters (${at}) (σ = ${sigma}): the map reverses its orientation there and folds over (not injective)`
+              ? sigma === frameOrientation(lattice)
+                ? `σ·det J < 0 at parameters (${at}): the map reverses the frame's orientation there (folded; where it keeps the orientation elsewhere it is not injective)`
+                : `σ·det J < 0 at parameters (${at}): the map, mirrored against the frame (σ = ${sigma}), reverses its orientation there (folded, not injective)`
               : `det J = 0 (within rounding) at parameters (${at}): the map degenerates there (not a local diffeomorphism)`;
           return report('folded', { location: loc, value: determinantAt(ctx, stackC[i], local[0], local[1], local[2]), box: subBox(top) }, claim);
         }
