@@ -178,7 +178,7 @@ export function* gridJsonChunks(lattice: Lattice, counts: readonly number[], opt
   yield ']}\n';
 }
 
-/** `gridJsonChunks` joined: the whole document. Allocates. */
+/** `gridJsonChunks` joined: the whole JSON text. Allocates. */
 export function exportGridJson(lattice: Lattice, counts: readonly number[], options: { method?: Method; output?: 'positions' | 'displacements' } = {}): string {
   let text = '';
   for (const piece of gridJsonChunks(lattice, counts, options)) text += piece;

@@ -35,6 +35,8 @@ function toBase64Url(bytes: Uint8Array): string {
 
 function fromBase64Url(text: string): Uint8Array {
   if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new FfdError('url.state', text.slice(0, 20), 'must be base64url text');
+  // 4k + 1 characters cannot be base64 (the last one would carry 6 of a byte's 8 bits): atob would throw a DOMException.
+  if (text.length % 4 === 1) throw new FfdError('url.state', text.slice(0, 20), 'must be base64url text (its length cannot be 4k + 1; the link is cut)');
   const b64 = text.replace(/-/g, '+').replace(/_/g, '/') + '='.repeat((4 - (text.length % 4)) % 4);
   const bin = atob(b64);
   const out = new Uint8Array(bin.length);

@@ -40,7 +40,7 @@ export class ModelFileError extends Error {
 
 /**
  * Reads a user's model: `.obj` as text, `.stl` as binary or ASCII (detected by the core). Throws ModelFileError
- * for an unknown extension, an empty or huge file, a parse error, or a mesh with no triangles or too many.
+ * for an unknown extension, an empty or huge file, a parse error (the core refuses a mesh with no triangles), or too many triangles.
  */
 export function readModelFile(name: string, bytes: Uint8Array): Mesh {
   const ext = name.toLowerCase().match(/\.([a-z0-9]+)$/)?.[1] ?? '';
@@ -53,10 +53,11 @@ export function readModelFile(name: string, bytes: Uint8Array): Mesh {
     mesh = ext === 'obj' ? parseObj(new TextDecoder().decode(bytes), name) : parseStl(bytes, name);
     validateMesh(mesh, name);
   } catch (e) {
-    throw new ModelFileError(`${name}: ${(e as Error).message}`);
+    // The core's messages name the file already ("a.obj must contain at least one triangle …").
+    const message = (e as Error).message;
+    throw new ModelFileError(message.startsWith(name) ? message : `${name}: ${message}`);
   }
   const triangles = mesh.indices.length / 3;
-  if (triangles === 0) throw new ModelFileError(`${name}: no triangles in the file`);
   if (triangles > MAX_USER_TRIANGLES)
     throw new ModelFileError(`${name}: ${triangles} triangles is more than the ${MAX_USER_TRIANGLES} this page deforms interactively (use ffd map --mesh)`);
   return mesh;

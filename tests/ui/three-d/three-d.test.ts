@@ -258,8 +258,8 @@ describe('model files', () => {
     expect(() => readModelFile('x.ply', new Uint8Array(10))).toThrow(/x\.ply: not an \.obj or \.stl/);
     expect(() => readModelFile('e.obj', new Uint8Array(0))).toThrow(/empty/);
     expect(() => readModelFile('bad.obj', new TextEncoder().encode('v 1 2\nf 1 2 3\n'))).toThrow(ModelFileError);
-    expect(() => readModelFile('bad.obj', new TextEncoder().encode('v 1 2\nf 1 2 3\n'))).toThrow(/^bad\.obj: /);
-    expect(() => readModelFile('none.obj', new TextEncoder().encode('v 0 0 0\n'))).toThrow(/no triangles/);
+    expect(() => readModelFile('bad.obj', new TextEncoder().encode('v 1 2\nf 1 2 3\n'))).toThrow(/^bad\.obj line 1 must give a vertex/);
+    expect(() => readModelFile('none.obj', new TextEncoder().encode('v 0 0 0\n'))).toThrow(/^none\.obj must contain at least one triangle/);
     expect(() => readModelFile('big.stl', { length: 65 * 2 ** 20 } as Uint8Array)).toThrow(/65\.0 MiB is more than the 64 MiB/);
     expect(parseObj(serializeObj(box)).positions).toEqual(box.positions);
     expect(parseStl(serializeBinaryStl(box)).indices.length).toBe(box.indices.length);
