@@ -171,7 +171,8 @@ function checkLimits(doc: Record<string, unknown>, limits: SceneLimits): void {
       if (typeof n === 'number' && n > maxSize) throw new FfdError(`scene.size[${a}]`, n, `must be at most ${maxSize}${owner}`);
     });
   const maxDegree = limits.maxDegree;
-  if (maxDegree === undefined) return;
+  // A Bernstein lattice's degree is its size − 1, bounded by the size limit: the degree limit is for B-splines.
+  if (maxDegree === undefined || doc.basis === 'bernstein') return;
   const given = doc.degree;
   size.forEach((n, a) => {
     let p: unknown;
@@ -179,8 +180,8 @@ function checkLimits(doc: Record<string, unknown>, limits: SceneLimits): void {
     if (typeof given === 'number') p = given;
     else if (Array.isArray(given)) p = given.length === 1 ? given[0] : given[a];
     else if (typeof n === 'number') {
-      p = doc.basis === 'bernstein' ? n - 1 : Math.min(3, n - 1);
-      field = `scene.degree[${a}] (implied by scene.size[${a}]${doc.basis === 'bernstein' ? ' for the bernstein basis' : ''})`;
+      p = Math.min(3, n - 1);
+      field = `scene.degree[${a}] (implied by scene.size[${a}])`;
     }
     if (typeof p === 'number' && p > maxDegree) throw new FfdError(field, p, `must be at most ${maxDegree}${owner}`);
   });

@@ -3,7 +3,7 @@
  * on the page; a bad file is refused with the field it fails on and the current scene stays), and the picture the
  * deformable-picture layer warps (it stays on this computer).
  */
-import { FfdError, MAX_INPUT_BYTES, parseScene, serializeScene } from '../../core';
+import { EDITOR_SCENE_LIMITS, MAX_INPUT_BYTES, parseScene, serializeScene } from '../../core';
 import { download, errorText, h } from '../dom';
 import { fileStem } from './export/page-exports';
 import { messageLine, showMessage } from '../forms/form';
@@ -50,9 +50,8 @@ export class Files {
 
   /** Replaces the scene from scene JSON (throws FfdError on a bad one, keeping the current scene). */
   setSceneText(text: string): void {
-    const scene = parseScene(text);
-    if (scene.lattice.dim !== 2)
-      throw new FfdError('scene.dim', scene.lattice.dim, 'must be 2 for the page (it draws the plane); 3D scenes work with the ffd command');
+    // dim 2, at most 64 control points per axis and degree 5: checked on the raw fields, before any allocation.
+    const scene = parseScene(text, EDITOR_SCENE_LIMITS);
     this.store.batch(() => {
       this.store.replaceLattice(scene.lattice, scene.name ?? null);
       this.store.setHandles([]);

@@ -7,7 +7,7 @@
  * The scene object is the scene file format (README "Scene format") with numbers in shortest round-trip form, so a
  * shared link reproduces the lattice bit for bit. A fragment is never sent to a server.
  */
-import { FfdError, sceneFromObject, sceneToObject, type Lattice } from '../../core';
+import { EDITOR_SCENE_LIMITS, FfdError, sceneFromObject, sceneToObject, type Lattice } from '../../core';
 import { viewFromObject, viewToObject, type ViewState } from './view';
 
 export const URL_STATE_VERSION = 1;
@@ -124,8 +124,15 @@ export async function decodeState(hash: string): Promise<UrlState | null> {
   const obj = doc as Record<string, unknown>;
   for (const k of Object.keys(obj))
     if (k !== 'scene' && k !== 'view') throw new FfdError(`url.state.${k}`, obj[k], 'is not a state key (allowed: scene, view)');
-  const scene = sceneFromObject(obj.scene);
-  if (scene.lattice.dim !== 2) throw new FfdError('url.state.scene.dim', scene.lattice.dim, 'must be 2 for the page');
+  // The editor's limits (dim 2, 64 per axis, degree 5) on the raw fields, before a lattice is allocated.
+  let scene;
+  try {
+    scene = sceneFromObject(obj.scene, EDITOR_SCENE_LIMITS);
+  } catch (e) {
+    // The field as the link holds it: url.state.scene.size[0], not scene.size[0].
+    if (e instanceof FfdError) throw new FfdError(`url.state.${e.field}`, e.value, e.rule);
+    throw e;
+  }
   const view = viewFromObject(obj.view);
   return scene.name === undefined ? { lattice: scene.lattice, view } : { lattice: scene.lattice, name: scene.name, view };
 }

@@ -2,7 +2,7 @@
  * The view state: everything about the page that is not the lattice (mode, density, evaluator, layers, the
  * direct-manipulation handles). It travels in the URL with the scene, so a shared link reproduces the exact page.
  */
-import { FfdError, METHODS, type Method } from '../../core';
+import { COMPARE_MAX_DENSITY, EDITOR_MAX_DENSITY, EDITOR_MAX_GRID_AXIS, EDITOR_MAX_GRID_POINTS, FfdError, METHODS, type Method } from '../../core';
 import { SCHEME_IDS, type SchemeId } from '../editor/compute/schemes';
 
 export type Mode = 'compare' | 'lattice' | 'direct';
@@ -15,11 +15,11 @@ export type SurfaceStyle = 'lines' | 'points' | 'both';
 export const SURFACE_STYLES: readonly SurfaceStyle[] = ['lines', 'points', 'both'];
 
 /** Density bounds: Compare is the thesis's FFD1 (1..10); Lattice/Direct go to ~2k samples per axis. */
-export const COMPARE_DENSITY_MAX = 10;
-export const DENSITY_MAX = 1024;
-/** Samples per axis the page evaluates and draws at most (and at most MAX_GRID_TOTAL in all). */
-export const MAX_GRID_AXIS = 2049;
-export const MAX_GRID_TOTAL = 2049 * 2049;
+export const COMPARE_DENSITY_MAX = COMPARE_MAX_DENSITY;
+export const DENSITY_MAX = EDITOR_MAX_DENSITY;
+/** Samples per axis the page evaluates and draws at most (and at most MAX_GRID_TOTAL in all): core/limits.ts. */
+export const MAX_GRID_AXIS = EDITOR_MAX_GRID_AXIS;
+export const MAX_GRID_TOTAL = EDITOR_MAX_GRID_POINTS;
 
 /** A point of the deformed surface held by Direct mode, at normalised parameters (u, v). */
 export interface DirectHandle {

@@ -3,7 +3,7 @@
  * the lattice's shape, the tool, the selected point's coordinates and weight, the injectivity warnings, the exports
  * and the status. It shows the view's state (sync*) and sends the user's intents back; it holds no state of its own.
  */
-import { EXPORT_FORMATS, type ExportFormatId } from '../../core';
+import { EXPORT_FORMATS, PAGE_3D_MAX_SIZE_PER_AXIS, type ExportFormatId } from '../../core';
 import { h } from '../dom';
 import { button, checkField, messageLine, numberField, section, selectField, showMessage, showValue, type NumberField } from '../forms/form';
 import type { Scene3D, Warnings } from './scene3d';
@@ -11,7 +11,7 @@ import { BUILTIN_MODELS, type BuiltinModel } from './models';
 import type { LatticeShape } from './scene3d';
 
 /** The 3D lattice's size per axis and degree (checked when applied; the arrow keys step within them). */
-export const SIZE_RULE = { min: 2, max: 12 } as const;
+export const SIZE_RULE = { min: 2, max: PAGE_3D_MAX_SIZE_PER_AXIS } as const;
 export const DEGREE_RULE = { min: 1, max: 5 } as const;
 
 export interface ThreeDIntents {

@@ -3,7 +3,7 @@
  * `wf=1` for the wireframe, `s` the lattice as a scene object (the scene file format without `format`, `version`
  * and `displacements`) and `d` the non-zero displacements, sparse: `index:dx,dy,dz` joined by `;`. DOM-free.
  */
-import { SCENE_FORMAT, SCENE_VERSION, sceneFromObject, sceneToObject, type Lattice } from '../../core';
+import { PAGE_3D_SCENE_LIMITS, SCENE_FORMAT, SCENE_VERSION, sceneFromObject, sceneToObject, type Lattice } from '../../core';
 import { isBuiltinModel, type BuiltinModel } from './models';
 
 export interface ThreeDState {
@@ -43,7 +43,7 @@ export function decodeState(text: string): ThreeDState {
     throw new RangeError('3D state: the lattice (s=) is not valid JSON');
   }
   if (typeof doc !== 'object' || doc === null || Array.isArray(doc)) throw new RangeError('3D state: the lattice (s=) must be an object');
-  const { lattice } = sceneFromObject({ format: SCENE_FORMAT, version: SCENE_VERSION, ...(doc as Record<string, unknown>) });
+  const { lattice } = sceneFromObject({ format: SCENE_FORMAT, version: SCENE_VERSION, ...(doc as Record<string, unknown>) }, PAGE_3D_SCENE_LIMITS);
   if (lattice.dim !== 3) throw new RangeError(`3D state: the lattice must be 3D (dim is ${lattice.dim})`);
   const d = p.get('d');
   if (d) {

@@ -19,10 +19,12 @@ describe('scene limits', () => {
     expect(() => sceneFromObject(doc({ dim: 3, size: [4, 4, 4] }), EDITOR_SCENE_LIMITS)).toThrow(/^scene\.dim must be 2 for the page's 2D editor \(got 3\)$/);
     expect(() => sceneFromObject(doc({ degree: [3, 7], size: [8, 8] }), EDITOR_SCENE_LIMITS)).toThrow(/^scene\.degree\[1\] must be at most 5 for the page's 2D editor \(got 7\)$/);
     expect(() => sceneFromObject(doc({ degree: 6, size: [8, 8] }), { maxDegree: 5 })).toThrow(/^scene\.degree\[0\] must be at most 5 \(got 6\)$/);
-    expect(() => sceneFromObject(doc({ basis: 'bernstein', size: [8, 4] }), EDITOR_SCENE_LIMITS)).toThrow(
-      /^scene\.degree\[0\] \(implied by scene\.size\[0\] for the bernstein basis\) must be at most 5 for the page's 2D editor \(got 7\)$/,
+    expect(() => sceneFromObject(doc({ size: [8, 8] }), { maxDegree: 2 })).toThrow(
+      /^scene\.degree\[0\] \(implied by scene\.size\[0\]\) must be at most 2 \(got 3\)$/,
     );
-    expect(sceneFromObject(doc({ basis: 'bernstein', size: [6, 3] }), EDITOR_SCENE_LIMITS).lattice.degree).toEqual([5, 2]);
+    // The editor builds Bernstein lattices of any size it allows (degree = size − 1): only the size limit applies.
+    expect(sceneFromObject(doc({ basis: 'bernstein', size: [8, 4] }), EDITOR_SCENE_LIMITS).lattice.degree).toEqual([7, 3]);
+    expect(() => sceneFromObject(doc({ basis: 'bernstein', size: [65, 4] }), EDITOR_SCENE_LIMITS)).toThrow(/^scene\.size\[0\] must be at most 64 for the page's 2D editor \(got 65\)$/);
   });
   it("the 3D section's limits", () => {
     const d3 = { format: 'ffd-lab-scene', version: 1, dim: 3, size: [4, 13, 4] };

@@ -3,7 +3,7 @@
  * Bernstein), knots clamped / uniform / custom (an editable knot vector per axis, validated as you type: the
  * message names the field, the value and the rule), placement grid / Greville, evaluator and density.
  */
-import { FfdError, isBezierLattice, METHODS, type Lattice, type Method } from '../../../core';
+import { EDITOR_MAX_DEGREE, EDITOR_MAX_SIZE_PER_AXIS, FfdError, isBezierLattice, METHODS, type Lattice, type Method } from '../../../core';
 import { h } from '../../dom';
 import { rebuildLattice } from '../edit/control-ops';
 import { DENSITY_MAX } from '../../state/view';
@@ -11,8 +11,6 @@ import type { Store } from '../../state/store';
 import { messageLine, numberField, section, selectField, showMessage, showValue } from '../../forms/form';
 import type { Panel, PanelContext } from './panel';
 
-export const EDITOR_MAX_SIZE = 64;
-export const EDITOR_MAX_DEGREE = 5;
 const AXES = ['u', 'v'] as const;
 
 const METHOD_TEXT: Record<Method, string> = {
@@ -55,7 +53,7 @@ export class LatticePanel implements Panel {
       return error;
     };
     const sizeField = (a: 0 | 1) =>
-      numberField(`Size ${AXES[a]}`, { min: 2, max: EDITOR_MAX_SIZE, integer: true, step: 1, testid: `size-${AXES[a]}` }, (v) =>
+      numberField(`Size ${AXES[a]}`, { min: 2, max: EDITOR_MAX_SIZE_PER_AXIS, integer: true, step: 1, testid: `size-${AXES[a]}` }, (v) =>
         apply((l) => {
           const size = [...l.size];
           size[a] = v;
