@@ -7,7 +7,7 @@
  * The scene object is the scene file format (README "Scene format") with numbers in shortest round-trip form, so a
  * shared link reproduces the lattice bit for bit. A fragment is never sent to a server.
  */
-import { FfdError, sceneFromObject, sceneToObject, type Lattice } from '../../core';
+import { EDITOR_SCENE_LIMITS, FfdError, sceneFromObject, sceneToObject, type Lattice } from '../../core';
 import { viewFromObject, viewToObject, type ViewState } from './view';
 
 export const URL_STATE_VERSION = 1;
@@ -35,6 +35,8 @@ function toBase64Url(bytes: Uint8Array): string {
 
 function fromBase64Url(text: string): Uint8Array {
   if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new FfdError('url.state', text.slice(0, 20), 'must be base64url text');
+  // 4k + 1 characters cannot be base64 (the last one would carry 6 of a byte's 8 bits): atob would throw a DOMException.
+  if (text.length % 4 === 1) throw new FfdError('url.state', text.slice(0, 20), 'must be base64url text (its length cannot be 4k + 1; the link is cut)');
   const b64 = text.replace(/-/g, '+').replace(/_/g, '/') + '='.repeat((4 - (text.length % 4)) % 4);
   const bin = atob(b64);
   const out = new Uint8Array(bin.length);
@@ -122,8 +124,15 @@ export async function decodeState(hash: string): Promise<UrlState | null> {
   const obj = doc as Record<string, unknown>;
   for (const k of Object.keys(obj))
     if (k !== 'scene' && k !== 'view') throw new FfdError(`url.state.${k}`, obj[k], 'is not a state key (allowed: scene, view)');
-  const scene = sceneFromObject(obj.scene);
-  if (scene.lattice.dim !== 2) throw new FfdError('url.state.scene.dim', scene.lattice.dim, 'must be 2 for the page');
+  // The editor's limits (dim 2, 64 per axis, degree 5) on the raw fields, before a lattice is allocated.
+  let scene;
+  try {
+    scene = sceneFromObject(obj.scene, EDITOR_SCENE_LIMITS);
+  } catch (e) {
+    // The field as the link holds it: url.state.scene.size[0], not scene.size[0].
+    if (e instanceof FfdError) throw new FfdError(`url.state.${e.field}`, e.value, e.rule);
+    throw e;
+  }
   const view = viewFromObject(obj.view);
   return scene.name === undefined ? { lattice: scene.lattice, view } : { lattice: scene.lattice, name: scene.name, view };
 }
