@@ -6,6 +6,8 @@
 import { EXPORT_FORMATS, type ExportFormatId } from '../../core';
 import { h } from '../dom';
 import { button, checkField, messageLine, numberField, section, selectField, showMessage, showValue, type NumberField } from '../forms/form';
+import { sampleLinks } from '../sample-links';
+import { MODEL_SAMPLES } from '../samples';
 import type { Scene3D, Warnings } from './scene3d';
 import { BUILTIN_MODELS, type BuiltinModel } from './models';
 import type { LatticeShape } from './scene3d';
@@ -105,7 +107,7 @@ export class ThreeDPanel {
     this.root = h(
       'aside',
       { class: 'ffd3d-panel side', 'aria-label': '3D controls' },
-      section('Model', this.modelSelect.row, row(this.fileInput), this.fileError, this.note),
+      section('Model', this.modelSelect.row, row(this.fileInput), sampleLinks('Sample models (OBJ) to download', MODEL_SAMPLES, '3d-samples'), this.fileError, this.note),
       section('Lattice', row(...this.sizes.map((f) => f.row)), this.basis.row, this.knots.row, this.degree.row, this.shapeError),
       section(
         'Tool',

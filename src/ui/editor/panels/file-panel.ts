@@ -1,11 +1,14 @@
 /**
  * Files: save and open the scene (the scene JSON format; open also by dropping a file on the page), the
  * displacement table in every value format and the figure in every figure format of the core's format table
- * (the thesis's two, LaTeX and CSV, one click away), and the decimal separator of the table's files.
+ * (the thesis's two, LaTeX and CSV, one click away), the decimal separator of the table's files, and the thesis
+ * figures as scene files to download (samples.ts).
  */
 import { EXPORT_FORMATS, type FigureFormat, type ValueFormat } from '../../../core';
 import { h } from '../../dom';
 import { button, section, selectField } from '../../forms/form';
+import { sampleLinks } from '../../sample-links';
+import { SCENE_SAMPLES } from '../../samples';
 import type { Store } from '../../state/store';
 import type { Panel, PanelContext } from './panel';
 
@@ -60,6 +63,7 @@ export class FilePanel implements Panel {
       ),
       this.decimal.row,
       message,
+      sampleLinks('Samples: the thesis figures as scene files', SCENE_SAMPLES, 'samples-scenes'),
     );
   }
 
