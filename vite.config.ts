@@ -1,11 +1,13 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vitest/config';
+import { offline } from './build/offline.ts';
 
 /**
- * The Content-Security-Policy of the built page: scripts, styles, fonts and workers from the page's own origin only
- * (no inline script or style, no eval), images also from data: and blob: URLs (the favicon, downloads), no plugins,
- * no <base>, no form posts. `vite preview` sends it as a header too; the dev server (`npm start`) sends the same
- * policy with the two allowances its hot reload needs (injected <style> elements, its WebSocket).
+ * The Content-Security-Policy of the built page: scripts, styles, fonts, workers (the service worker sw.js,
+ * build/offline.ts) and the web app manifest from the page's own origin only (no inline script or style, no eval),
+ * images also from data: and blob: URLs (downloads, pictures), no plugins, no <base>, no form posts. `vite preview`
+ * sends it as a header too; the dev server (`npm start`) sends the same policy with the two allowances its hot
+ * reload needs (injected <style> elements, its WebSocket).
  */
 export const CONTENT_SECURITY_POLICY = [
   "default-src 'none'",
@@ -31,20 +33,20 @@ function contentSecurityPolicy(): Plugin {
   };
 }
 
-// base './' makes the built site work from any sub-path (GitHub Pages, a lecture server, file share).
+const page = (path: string): string => fileURLToPath(new URL(path, import.meta.url));
+
+// base './' makes the built site work from any sub-path (GitHub Pages, a lecture server, file share); the build
+// writes its service worker too (build/offline.ts).
 export default defineConfig({
   base: './',
-  plugins: [contentSecurityPolicy()],
+  plugins: [contentSecurityPolicy(), offline()],
   build: {
     outDir: 'dist',
     target: 'es2022',
     sourcemap: true,
     // Two pages: the lab and the benchmark (bench.html, src/bench).
     rolldownOptions: {
-      input: {
-        main: fileURLToPath(new URL('./index.html', import.meta.url)),
-        bench: fileURLToPath(new URL('./bench.html', import.meta.url)),
-      },
+      input: { main: page('./index.html'), bench: page('./bench.html') },
     },
   },
   server: { host: '127.0.0.1', port: 5173, headers: { 'Content-Security-Policy': DEV_POLICY } },

@@ -6,6 +6,7 @@ import './style.css';
 import { App } from './app';
 import { automation } from './automation';
 import { fontsLoaded } from './fonts';
+import { registerServiceWorker } from './offline';
 import type { Section } from './sections/section';
 import { theorySection } from './sections/theory';
 import { threeDSection } from './sections/three-d';
@@ -32,3 +33,4 @@ async function start(): Promise<void> {
 }
 
 window.ffdLab = automation(() => app, start());
+registerServiceWorker();
