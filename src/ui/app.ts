@@ -50,7 +50,7 @@ export class App {
       say: (text, kind) => this.status.say(text, kind),
       announce,
       opened: (name, lattice) => this.editor.origin.opened(name, lattice),
-    });
+    }, byId<HTMLAnchorElement>('embed-open'));
     this.presentation = new Presentation(store, () => this.editor.foldable(), announce);
     this.toolbar = new Toolbar(store, {
       setMode: (m) => {

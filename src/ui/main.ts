@@ -3,6 +3,7 @@
  * (automation.ts), the automation surface tests and curious lecturers use from the console.
  */
 import './style.css';
+import './chrome/embed.css';
 import { App } from './app';
 import { automation } from './automation';
 import { fontsLoaded } from './fonts';

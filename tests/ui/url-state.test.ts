@@ -3,7 +3,7 @@ import { createDeflateRaw } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 import { createLattice, FfdError, sceneToObject } from '../../src/core';
 import { presetById } from '../../src/ui/state/presets';
-import { decodeState, encodeState, MAX_LINK_CHARS, MAX_STATE_BYTES } from '../../src/ui/state/url';
+import { decodeState, embedRequested, encodeState, MAX_LINK_CHARS, MAX_STATE_BYTES, withoutEmbed } from '../../src/ui/state/url';
 import { defaultView } from '../../src/ui/state/view';
 
 const toB64Url = (text: string): string => Buffer.from(text, 'utf8').toString('base64url');
@@ -106,5 +106,26 @@ describe('limits of a link', () => {
     expect((await refusal(plain({ scene, view: { layers: { sparkle: true } } }))).message).toMatch(/view\.layers\.sparkle.*is not a view key/);
     expect((await refusal(plain({ scene, view: { compare: { middle: 'deboor' } } }))).message).toMatch(/view\.compare\.middle/);
     expect((await refusal(plain({ scene, view: { direct: { handle: [] } } }))).message).toMatch(/view\.direct\.handle\b/);
+  });
+});
+
+describe('embed=1 beside the state', () => {
+  it('asks for the embedded page only as embed=1, with or without the state and a section', () => {
+    expect(embedRequested('#embed=1')).toBe(true);
+    expect(embedRequested('#s=1.abc&view=theory&t=p%3Dbasis&embed=1')).toBe(true);
+    expect(embedRequested('embed=1&s=1.abc')).toBe(true);
+    for (const hash of ['', '#', '#s=1.abc', '#embed=0', '#embed=true', '#embed', '#xembed=1']) expect(embedRequested(hash), hash).toBe(false);
+  });
+
+  it('the full page of an embedded one is the same address without embed=1, every other parameter as it was', async () => {
+    const { lattice, name, view } = presetById('fig-3-4')!.build();
+    const frag = await encodeState(lattice, name, view);
+    const base = 'https://example.org/courses/ffd-lab/index.html';
+    expect(withoutEmbed(`${base}#${frag}&view=theory&t=p%3Dbasis%26k%3D0%252C1&embed=1`)).toBe(`${base}#${frag}&view=theory&t=p%3Dbasis%26k%3D0%252C1`);
+    expect(withoutEmbed(`${base}#embed=1&${frag}`)).toBe(`${base}#${frag}`);
+    expect(withoutEmbed(`${base}#embed=1`)).toBe(base);
+    expect(withoutEmbed(`${base}?x=1#${frag}`)).toBe(`${base}?x=1#${frag}`);
+    // The state survives: the link opens the scene bit for bit.
+    expect(sceneToObject((await decodeState(new URL(withoutEmbed(`${base}#${frag}&embed=1`)).hash))!.lattice)).toEqual(sceneToObject(lattice));
   });
 });

@@ -1,6 +1,6 @@
 /**
  * Writes the store's page and view state onto <body> (and <html>) for CSS and for tests to read: data-theme,
- * data-mode, data-view, data-backend, data-renderer, data-ready and the `presentation` class. Nothing in the page
+ * data-mode, data-view, data-backend, data-renderer, data-ready, data-embed and the `presentation` class. Nothing in the page
  * reads these back; state flows store → DOM only.
  */
 import type { Store } from '../state/store';
@@ -18,6 +18,7 @@ export function mirrorBodyState(store: Store, body: HTMLElement = document.body)
     set('backend', p.backend);
     set('renderer', p.renderer);
     if (p.ready) set('ready', 'true');
+    set('embed', String(p.embed));
     body.classList.toggle('presentation', p.presentation);
     body.ownerDocument.documentElement.classList.toggle('presentation', p.presentation);
   };

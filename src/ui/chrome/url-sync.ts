@@ -2,12 +2,12 @@
  * The page state in the URL fragment (state/url.ts): written debounced after every change (not during a gesture),
  * read when the page opens on a link and when the fragment changes (following a changed link is one undo step),
  * and the link copied by Share. Beside the editor's `s=`, `view=<section>&t=<section state>` say which section
- * is shown.
+ * is shown and `embed=1` that only the figure is (page.embed), with a link to the same address without it.
  */
 import type { Lattice } from '../../core';
 import { errorText } from '../dom';
 import type { SectionSwitcher } from '../sections/section-host';
-import { decodeState, encodeState } from '../state/url';
+import { decodeState, EMBED_PARAM, embedRequested, encodeState, withoutEmbed } from '../state/url';
 import type { Store } from '../state/store';
 
 const URL_DEBOUNCE_MS = 250;
@@ -32,6 +32,8 @@ export class UrlSync {
     private readonly store: Store,
     private readonly sections: SectionSwitcher,
     private readonly host: UrlSyncHost,
+    /** The embedded page's "Open in FFD Lab" link: kept at this address without `embed=1`. */
+    private readonly openLink: HTMLAnchorElement,
   ) {
     window.addEventListener('hashchange', () => void this.load(false));
   }
@@ -56,22 +58,27 @@ export class UrlSync {
     const st = this.store;
     let frag = await encodeState(st.lattice, st.name, st.view);
     const view = this.sections.current;
+    const extra = new URLSearchParams();
     if (view !== null) {
-      const extra = new URLSearchParams({ view });
+      extra.set('view', view);
       const state = this.sections.state(view);
       if (state !== null) extra.set('t', state);
-      frag += `&${extra.toString()}`;
     }
+    if (st.page.embed) extra.set(EMBED_PARAM, '1');
+    if (extra.size > 0) frag += `&${extra.toString()}`;
     if (location.hash.slice(1) !== frag) {
       this.ownHash = '#' + frag;
       history.replaceState(history.state, '', '#' + frag);
     }
+    this.openLink.href = withoutEmbed(location.href);
   }
 
   /** Reads the link: the section it shows and the scene it holds (a bad one is refused, saying why). */
   async load(initial: boolean): Promise<void> {
     if (!initial && location.hash === this.ownHash) return;
     const params = new URLSearchParams(location.hash.replace(/^#/, ''));
+    this.store.setPage({ embed: embedRequested(location.hash) });
+    this.openLink.href = withoutEmbed(location.href);
     const view = params.get('view');
     if (view !== null && !this.sections.ids.includes(view))
       this.host.say(`The link asks for the view "${view}", which this page does not have; showing the editor.`, 'error');

@@ -17,8 +17,10 @@ export interface PageState {
   renderer: 'webgpu' | 'canvas2d';
   /** The page is started: the first frame is drawn and the backend is known. */
   ready: boolean;
+  /** Embedded (`embed=1` in the URL fragment): only the shown figure, with a link to the full page. */
+  embed: boolean;
 }
 
 export function defaultPage(): PageState {
-  return { theme: 'light', presentation: false, section: null, backend: 'cpu', renderer: 'canvas2d', ready: false };
+  return { theme: 'light', presentation: false, section: null, backend: 'cpu', renderer: 'canvas2d', ready: false, embed: false };
 }

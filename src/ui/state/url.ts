@@ -5,7 +5,8 @@
  *   #s=1j.<base64url of the same JSON, uncompressed>   (written where CompressionStream is missing)
  *
  * The scene object is the scene file format (README "Scene format") with numbers in shortest round-trip form, so a
- * shared link reproduces the lattice bit for bit. A fragment is never sent to a server.
+ * shared link reproduces the lattice bit for bit. A fragment is never sent to a server. Beside `s=`, plain parameters
+ * say how the page shows it: `view=<section>&t=<section state>` (chrome/url-sync.ts) and `embed=1` (only the figure).
  */
 import { FfdError, sceneFromObject, sceneToObject, type Lattice } from '../../core';
 import { viewFromObject, viewToObject, type ViewState } from './view';
@@ -20,6 +21,23 @@ const KEY = 's';
 export const MAX_STATE_BYTES = 4 * 1024 * 1024;
 /** And the link's data itself (base64url text) at most this many characters. */
 export const MAX_LINK_CHARS = 4 * 1024 * 1024;
+
+/** The fragment parameter of the embedded page: `embed=1` shows only the figure (README "Embed in slides"). */
+export const EMBED_PARAM = 'embed';
+
+/** Whether a fragment ("#…" or "…") asks for the embedded page: `embed=1` exactly. */
+export function embedRequested(hash: string): boolean {
+  return new URLSearchParams(hash.replace(/^#/, '')).get(EMBED_PARAM) === '1';
+}
+
+/** The same address without `embed=1` (the full page an embedded figure links to); every other parameter is kept. */
+export function withoutEmbed(href: string): string {
+  const url = new URL(href);
+  const params = new URLSearchParams(url.hash.replace(/^#/, ''));
+  params.delete(EMBED_PARAM);
+  url.hash = params.toString();
+  return url.href;
+}
 
 export interface UrlState {
   lattice: Lattice;
