@@ -6,6 +6,7 @@
 import { Announcer } from './a11y/announcer';
 import { mirrorBodyState } from './chrome/body-state';
 import { Presentation } from './chrome/presentation';
+import { drawPanesForPrint } from './chrome/print';
 import { StatusLine } from './chrome/status-line';
 import { installTheme, setTheme } from './chrome/theme';
 import { Toolbar } from './chrome/toolbar';
@@ -41,6 +42,7 @@ export class App {
       this.editor.backendChanged(evaluator?.backend === 'webgpu' ? 'the GPU device is not usable' : `no WebGPU: ${state.reason}`);
     });
     this.editor = new Editor({ store, announcer: this.announcer, status: this.status, backend: this.backend, initialPreset: preset });
+    drawPanesForPrint(this.editor);
     this.sections = new SectionSwitcher(byId('section-host'), store, {
       announce,
       evaluator: () => this.backend.evaluator,

@@ -3,7 +3,7 @@
  * usable GPU device, else the Canvas2D fallback — and Canvas2D for good, with the reason, after a WebGPU renderer
  * failed to build or a frame failed on the GPU. A device rebuilt after a loss gets new renderers. Canvas2D keeps
  * drawing while a WebGPU renderer is being built (its shaders compile asynchronously), so the page never shows an
- * empty canvas.
+ * empty canvas — nor an empty print: browsers print a WebGPU canvas blank, so Canvas2D draws while the page prints.
  */
 import type { GpuDevice, GpuEvaluator } from '../gpu';
 
@@ -41,10 +41,12 @@ export interface RenderState {
 export const STARTING = 'starting the WebGPU renderer…';
 export const DETECTING = 'detecting WebGPU…';
 export const REBUILDING = 'the GPU device was lost; rebuilding it…';
+export const PRINTING = 'printing (a browser prints a WebGPU canvas blank)';
 
 export class RendererChoice<R extends ChosenRenderer, T extends RenderTarget<R> = RenderTarget<R>> {
   /** 'canvas2d' keeps every pane on Canvas2D (automation: ffdLab.setRenderer). */
   private forced: 'auto' | 'canvas2d' = 'auto';
+  private printing = false;
   private failure: string | null = null;
   private readonly pending = new WeakSet<T>();
   private readonly generation = new WeakMap<T, number>();
@@ -64,6 +66,12 @@ export class RendererChoice<R extends ChosenRenderer, T extends RenderTarget<R> 
     this.redraw();
   }
 
+  /** While the page prints, every target draws with Canvas2D (from its next frame: draw one at once to print it). */
+  print(on: boolean): void {
+    this.printing = on;
+    this.redraw();
+  }
+
   /** Why there is no GPU to draw with (the evaluator's reason); shown while Canvas2D draws for that reason. */
   noGpuReason(reason: string): void {
     this.noGpu = reason;
@@ -77,7 +85,7 @@ export class RendererChoice<R extends ChosenRenderer, T extends RenderTarget<R> 
       // A loss, a rebuild or the end of the device: draw again (with Canvas2D until a new renderer is ready).
       this.unwatch = gpu ? gpu.gpu.onChange(() => this.redraw()) : null;
     }
-    const want = gpu !== null && gpu.usable && this.forced === 'auto' && this.failure === null;
+    const want = gpu !== null && gpu.usable && this.forced === 'auto' && this.failure === null && !this.printing;
     const ready = want && gpu.gpu.state === 'ready';
     for (const pane of panes) {
       const current = pane.renderer.kind === 'webgpu' && gpu !== null && this.generation.get(pane) === gpu.generation && ready;
@@ -97,13 +105,15 @@ export class RendererChoice<R extends ChosenRenderer, T extends RenderTarget<R> 
     const reason =
       this.forced === 'canvas2d'
         ? 'Canvas2D chosen (ffdLab.setRenderer)'
-        : this.failure
-          ? this.failure
-          : rebuilding
-            ? REBUILDING
-            : panes.some((p) => this.pending.has(p))
-              ? STARTING
-              : this.noGpu;
+        : this.printing
+          ? PRINTING
+          : this.failure
+            ? this.failure
+            : rebuilding
+              ? REBUILDING
+              : panes.some((p) => this.pending.has(p))
+                ? STARTING
+                : this.noGpu;
     return { active: 'canvas2d', reason };
   }
 
@@ -114,7 +124,7 @@ export class RendererChoice<R extends ChosenRenderer, T extends RenderTarget<R> 
     this.kinds.webgpu(gpu.gpu, canvas).then(
       (r) => {
         this.pending.delete(pane);
-        if (pane.destroyed || this.forced !== 'auto' || this.failure !== null || gpu.gpu.state !== 'ready' || gpu.generation !== generation) {
+        if (pane.destroyed || this.forced !== 'auto' || this.printing || this.failure !== null || gpu.gpu.state !== 'ready' || gpu.generation !== generation) {
           r.destroy();
         } else {
           r.onFailure = (reason) => {
