@@ -76,25 +76,29 @@ async function expectLink(page: Page): Promise<void> {
   expect(href).toBe(`${here.origin}${here.pathname}${params.size ? '#' + params.toString() : ''}`);
 }
 
-for (const [w, h] of SIZES)
-  test(`the editor embedded in a ${w}×${h} frame shows only its plot panes, drawn, with the link`, async ({ page }) => {
-    const errors = collectErrors(page);
+test('the editor embedded shows only its plot panes, drawn, with the link, at 320×240, 800×450 and 1920×1080', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.setViewportSize({ width: SIZES[0][0], height: SIZES[0][1] });
+  await openReady(page, '/#embed=1');
+  await expect(page.locator('body')).toHaveAttribute('data-embed', 'true');
+  // The frame resized, as an iframe's would be: the panes follow.
+  for (const [w, h] of SIZES) {
     await page.setViewportSize({ width: w, height: h });
-    await openReady(page, '/#embed=1');
-    await expect(page.locator('body')).toHaveAttribute('data-embed', 'true');
     await settle(page);
     await expectOnlyFigure(page, '#plots', w, h);
     // Both panes of Compare share the frame and are drawn.
     const panes = await page.locator('#plots .pane').evaluateAll((ps) => ps.map((p) => p.getBoundingClientRect().width * p.getBoundingClientRect().height));
     expect(panes).toHaveLength(2);
-    for (const a of panes) expect(a).toBeGreaterThan((w * h) / 3);
-    expect((await canvasStats(page, 'left')).ink).toBeGreaterThan(0.01);
-    expect((await canvasStats(page, 'right')).ink).toBeGreaterThan(0.01);
+    for (const a of panes) expect(a, `${w}×${h}`).toBeGreaterThan((w * h) / 3);
+    const [left, right] = [await canvasStats(page, 'left'), await canvasStats(page, 'right')];
+    expect(left.ink, `${w}×${h}`).toBeGreaterThan(0.01);
+    expect(right.ink, `${w}×${h}`).toBeGreaterThan(0.01);
     await expectLink(page);
-    expect(errors).toEqual([]);
-  });
+  }
+  expect(errors).toEqual([]);
+});
 
-test('an embedded scene keeps embed=1 in its link as it is edited; the link opens it whole, without embed', async ({ page }) => {
+test('an embedded scene keeps embed=1 as it is edited; its link opens it whole (no embed=1, no link)', async ({ page }) => {
   await page.setViewportSize({ width: 800, height: 450 });
   await openReady(page, '/');
   await page.getByTestId('presets').selectOption('fig-3-4');
@@ -110,18 +114,22 @@ test('an embedded scene keeps embed=1 in its link as it is edited; the link open
   const href = (await page.getByRole('link', { name: /Open in FFD Lab/ }).getAttribute('href'))!;
   const opened = await page.context().newPage();
   await openReady(opened, href);
+  // Without embed=1 the page is whole, and the link is not shown.
   await expect(opened.locator('body')).toHaveAttribute('data-embed', 'false');
   await expect(opened.locator('#toolbar')).toBeVisible();
+  await expect(opened.locator('#side')).toBeVisible();
+  await expect(opened.getByRole('link', { name: /Open in FFD Lab/ })).toBeHidden();
   expect((await opened.evaluate(() => window.ffdLab.lattice())).displacements).toEqual((await page.evaluate(() => window.ffdLab.lattice())).displacements);
 });
 
 test('the 3D section embedded shows only its view in a landscape and a portrait frame', async ({ page }) => {
+  await page.setViewportSize({ width: 800, height: 450 });
+  await openReady(page, '/#view=3d&embed=1');
   for (const [w, h] of [
     [800, 450],
     [360, 640],
   ] as const) {
     await page.setViewportSize({ width: w, height: h });
-    await openReady(page, '/#view=3d&embed=1');
     await page.evaluate(() => (window.ffdLab.section() as { settled: () => Promise<void> }).settled());
     await expectOnlyFigure(page, '.ffd3d-view', w, h);
     await expectLink(page);
@@ -129,12 +137,13 @@ test('the 3D section embedded shows only its view in a landscape and a portrait 
 });
 
 test('a Theory panel embedded shows only its figures, side by side in a landscape frame and stacked in a portrait one', async ({ page }) => {
+  await page.setViewportSize({ width: 800, height: 450 });
+  await openReady(page, '/#view=theory&t=p%3Dcurves&embed=1');
   for (const [w, h] of [
     [800, 450],
     [450, 800],
   ] as const) {
     await page.setViewportSize({ width: w, height: h });
-    await openReady(page, '/#view=theory&t=p%3Dcurves&embed=1');
     const figs = await visible(page, '.tp-figure');
     expect(figs.figures.length).toBe(2);
     const [a, b] = figs.figures;
@@ -143,11 +152,4 @@ test('a Theory panel embedded shows only its figures, side by side in a landscap
     await expectOnlyFigure(page, '.tp-figure', w, h, 0.95);
     await expectLink(page);
   }
-});
-
-test('without embed=1 the page is whole and the link is not shown', async ({ page }) => {
-  await openReady(page, '/');
-  await expect(page.locator('body')).toHaveAttribute('data-embed', 'false');
-  await expect(page.locator('#toolbar')).toBeVisible();
-  await expect(page.getByRole('link', { name: /Open in FFD Lab/ })).toBeHidden();
 });
