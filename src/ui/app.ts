@@ -8,6 +8,7 @@ import { mirrorBodyState } from './chrome/body-state';
 import { firstRunHint } from './chrome/first-run';
 import { Help } from './chrome/help';
 import { Presentation } from './chrome/presentation';
+import { drawPanesForPrint } from './chrome/print';
 import { StatusLine } from './chrome/status-line';
 import { installTheme, setTheme } from './chrome/theme';
 import { Toolbar } from './chrome/toolbar';
@@ -44,6 +45,7 @@ export class App {
       this.editor.backendChanged(evaluator?.backend === 'webgpu' ? 'the GPU device is not usable' : `no WebGPU: ${state.reason}`);
     });
     this.editor = new Editor({ store, announcer: this.announcer, status: this.status, backend: this.backend, initialPreset: preset });
+    drawPanesForPrint(this.editor);
     this.sections = new SectionSwitcher(byId('section-host'), store, {
       announce,
       evaluator: () => this.backend.evaluator,
@@ -53,7 +55,7 @@ export class App {
       say: (text, kind) => this.status.say(text, kind),
       announce,
       opened: (name, lattice) => this.editor.origin.opened(name, lattice),
-    });
+    }, byId<HTMLAnchorElement>('embed-open'));
     this.presentation = new Presentation(store, () => this.editor.foldable(), announce);
     this.toolbar = new Toolbar(store, {
       setMode: (m) => {

@@ -3,9 +3,11 @@
  * (automation.ts), the automation surface tests and curious lecturers use from the console.
  */
 import './style.css';
+import './chrome/embed.css';
 import { App } from './app';
 import { automation } from './automation';
 import { fontsLoaded } from './fonts';
+import { registerServiceWorker } from './offline';
 import type { Section } from './sections/section';
 import { theorySection } from './sections/theory';
 import { threeDSection } from './sections/three-d';
@@ -32,3 +34,4 @@ async function start(): Promise<void> {
 }
 
 window.ffdLab = automation(() => app, start());
+registerServiceWorker();

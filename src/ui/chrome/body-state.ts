@@ -1,7 +1,7 @@
 /**
  * Writes the store's page and view state onto <body> (and <html>) for CSS and for tests to read: data-theme,
- * data-mode, data-view, data-backend, data-renderer, data-controls, data-ready and the `presentation` class. Nothing in the page
- * reads these back; state flows store → DOM only.
+ * data-mode, data-view, data-backend, data-renderer, data-controls, data-ready, data-embed and the `presentation` class.
+ * Nothing in the page reads these back; state flows store → DOM only.
  */
 import type { Store } from '../state/store';
 
@@ -19,6 +19,7 @@ export function mirrorBodyState(store: Store, body: HTMLElement = document.body)
     set('renderer', p.renderer);
     set('controls', p.controls ? 'open' : 'closed');
     if (p.ready) set('ready', 'true');
+    set('embed', String(p.embed));
     body.classList.toggle('presentation', p.presentation);
     body.ownerDocument.documentElement.classList.toggle('presentation', p.presentation);
   };
