@@ -42,8 +42,8 @@ export function setAttr(e: Element, name: string, value: string): void {
   if (e.getAttribute(name) !== value) e.setAttribute(name, value);
 }
 
-/** Offers text or bytes as a file download (the browser's save dialog or download bar). */
-export function download(filename: string, data: string | Uint8Array, type: string): void {
+/** Offers text, bytes or a Blob as a file download (the browser's save dialog or download bar). */
+export function download(filename: string, data: string | Uint8Array | Blob, type: string): void {
   const url = URL.createObjectURL(new Blob([data as BlobPart], { type }));
   const a = h('a', { href: url, download: filename });
   document.body.append(a);

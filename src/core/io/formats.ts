@@ -7,15 +7,16 @@
  * - `figure` (FigureData: lattice and surface): exportFigure(fig, {format: id, …}); `data` is the gnuplot data file
  *   that exportGnuplot writes beside a script that does not inline it;
  * - `scene` (a Lattice): serializeScene(lattice, name);
- * - `mesh` (a Mesh): exportMesh(mesh, id, comment).
+ * - `mesh` (a Mesh): exportMesh(mesh, id, comment);
+ * - `image` (a picture of what the page shows): the page draws it (src/ui/png.ts); the CLI writes none.
  */
 import { FfdError } from '../errors';
 
 export type ValueFormat = 'csv' | 'text' | 'table' | 'latex' | 'latex-tabular' | 'latex-booktabs' | 'pmatrix' | 'bmatrix' | 'matlab';
 export type FigureFormat = 'gnuplot' | 'tikz' | 'svg';
 export type MeshFormat = 'obj' | 'stl' | 'stl-ascii';
-export type ExportFormatId = ValueFormat | FigureFormat | MeshFormat | 'json' | 'gnuplot-data' | 'scene';
-export type ExportKind = 'values' | 'grid' | 'figure' | 'data' | 'scene' | 'mesh';
+export type ExportFormatId = ValueFormat | FigureFormat | MeshFormat | 'json' | 'gnuplot-data' | 'scene' | 'png';
+export type ExportKind = 'values' | 'grid' | 'figure' | 'data' | 'scene' | 'mesh' | 'image';
 
 /**
  * Options that change a format's output: `output` positions or displacements, `digits` decimals, `decimal` a
@@ -34,17 +35,19 @@ export interface ExportFormat {
   /** File name extension with its dot. */
   readonly extension: string;
   readonly mime: string;
-  /** The writer returns bytes (Uint8Array), not text. */
+  /** The file is bytes (a Uint8Array or Blob), not text. */
   readonly binary: boolean;
   readonly options: readonly FormatOption[];
 }
 
 const TEX = 'application/x-tex';
+/** The formats whose files are bytes. */
+const BINARY: readonly ExportFormatId[] = ['stl', 'png'];
 const LATEX: readonly FormatOption[] = ['output', 'digits', 'decimal', 'title', 'label'];
 const MATRIX: readonly FormatOption[] = ['output', 'digits', 'decimal', 'name'];
 
 function format(id: ExportFormatId, kind: ExportKind, label: string, extension: string, mime: string, options: readonly FormatOption[], description: string): ExportFormat {
-  return { id, kind, label, description, extension, mime, binary: id === 'stl', options };
+  return { id, kind, label, description, extension, mime, binary: BINARY.includes(id), options };
 }
 
 /** The formats, in the order the CLI lists them. */
@@ -67,6 +70,7 @@ export const EXPORT_FORMATS: readonly ExportFormat[] = [
   format('obj', 'mesh', 'OBJ', '.obj', 'model/obj', ['comment'], 'Wavefront OBJ: vertices and triangles'),
   format('stl', 'mesh', 'STL (binary)', '.stl', 'model/stl', [], 'binary STL'),
   format('stl-ascii', 'mesh', 'STL (ASCII)', '.stl', 'model/stl', [], 'ASCII STL'),
+  format('png', 'image', 'PNG', '.png', 'image/png', [], 'a picture of a figure as shown, at 1×, 2× or 4× its size on screen'),
 ];
 
 /** The format with this id; throws an FfdError listing the ids otherwise. */

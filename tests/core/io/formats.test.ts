@@ -36,12 +36,15 @@ describe('EXPORT_FORMATS', () => {
     expect(FIGURE_FORMATS).toEqual(['gnuplot', 'tikz', 'svg']);
     expect(MESH_FORMATS).toEqual(['obj', 'stl', 'stl-ascii']);
     expect(formatIds(['values'], 'label')).toEqual(['latex', 'latex-tabular', 'latex-booktabs']);
-    expect(EXPORT_FORMATS.filter((f) => f.binary).map((f) => f.id)).toEqual(['stl']);
+    expect(EXPORT_FORMATS.filter((f) => f.binary).map((f) => f.id)).toEqual(['stl', 'png']);
+    expect(formatIds(['image'])).toEqual(['png']);
   });
   it('the formats the page offers today are all listed: the file panel, the 3D downloads, the scene', () => {
     for (const id of ['latex', 'csv', 'matlab', 'gnuplot', 'tikz', 'svg', 'scene', 'obj', 'stl', 'stl-ascii']) expect(() => exportFormat(id)).not.toThrow();
     expect(exportFormat('scene').mime).toBe('application/json');
     expect(exportFormat('svg').mime).toBe('image/svg+xml');
+    expect(exportFormat('png').mime).toBe('image/png');
+    expect(exportFileName('ffd-basis', 'png')).toBe('ffd-basis.png');
   });
   it('exportFormat refuses an unknown id naming every id', () => {
     expect(() => exportFormat('xml')).toThrow(`format must be one of ${EXPORT_FORMATS.map((f) => f.id).join(', ')} (got "xml")`);
