@@ -67,7 +67,8 @@ test.describe('theory panels', () => {
   });
 
   test('2 basis: tripling a knot of a cubic reads C^0 there; partition of unity domain', async ({ page }) => {
-    await openPanel(page, 'basis');
+    // The knots 0 … 5 of the panel's first default, given in the URL (the panel now opens on a clamped cubic).
+    await openPanel(page, 'basis', 'knots=0,1,2,3,4,5');
     await expect(page.locator('[data-table=continuity] td[data-label]')).toHaveText(Array(6).fill('C^2'));
     await page.locator('.tp-knot').nth(3).focus();
     await page.locator('[data-action=mult-up]').click();
@@ -169,9 +170,12 @@ test.describe('theory panels', () => {
     await expect(page.locator('[data-value=flag]')).toContainText('exceeded');
     await expect(page.locator('[data-value=verdict]')).toContainText('not necessary');
     expect((await urlState(page)).get('d')).toBe('14,0.5,0');
-    // the same with the pointer: P[3;3] dragged 40 px to the right (the figure is 480 px wide for 7 spacings + padding)
+    // the same with the pointer: P[3;3] dragged 40 px to the right, i.e. 40 px / (px per spacing) spacings; the
+    // figure scales with its column, so one spacing in px is measured between two rest positions.
     const g = page.locator('[aria-roledescription="draggable point"][aria-label^="P[3;3]"]');
     const box = (await g.boundingBox())!;
+    const left = (await page.locator('[aria-roledescription="draggable point"][aria-label^="P[2;3]"]').boundingBox())!;
+    const spacingPx = box.x - left.x;
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.down();
     await page.mouse.move(box.x + box.width / 2 + 20, box.y + box.height / 2, { steps: 4 });
@@ -180,7 +184,7 @@ test.describe('theory panels', () => {
     a = await auto(page);
     const moved = a.moved as number[];
     expect(moved.slice(3, 4)).toEqual([21]);
-    expect(moved[4]).toBeCloseTo((40 * 7) / 432, 1);
+    expect(moved[4]).toBeCloseTo(40 / spacingPx, 1);
     expect(Math.abs(moved[5])).toBeLessThan(0.02);
     await page.locator('[data-preset=fold]').click();
     a = await auto(page);

@@ -2,7 +2,7 @@
  * Every figure of every Theory panel, drawn from the panel's state without a page (the panels' own draw
  * functions on a Sketch), exports TikZ that pdflatex compiles and SVG that rsvg-convert renders at its size.
  * States: each panel's defaults, plus the ones whose labels stress the exports (multiple knots: C^0 and C^-1,
- * the Bernstein sub-figure's "t ∈ [0,1]", P_i^r at every level, folds, measured timings).
+ * the Bernstein sub-figure's "t ∈ [0,1]", P_i^r at every level and step, Boehm's steps, folds, measured timings).
  */
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -11,6 +11,7 @@ import { expect, it, vi } from 'vitest';
 import { createLattice, deformedControlPoints } from '../../src/core';
 import { BASIS_FIGURE, BERNSTEIN_FIGURE, basisState, drawBasis, drawBernstein } from '../../src/ui/teaching/basis';
 import { CUBICS_FIGURE, PARADOX_FIGURE, curvesState, drawCubics, drawParadox } from '../../src/ui/teaching/curves';
+import { BOEHM_FIGURE, drawBoehm } from '../../src/ui/teaching/boehm';
 import { CURVE_FIGURE, SURFACE_FIGURE, deboorNet, deboorState, drawDeBoorCurve, drawDeBoorSurface } from '../../src/ui/teaching/deboor';
 import { NURBS_FIGURE, drawNurbs, nurbsState } from '../../src/ui/teaching/nurbs';
 import { drawOneToOne, oneToOneFigure, oneToOneLattice } from '../../src/ui/teaching/onetoone';
@@ -31,6 +32,7 @@ interface NamedSketch {
 function draw(name: string, options: SketchOptions, paint: (s: Sketch) => unknown): NamedSketch {
   const sketch = new Sketch(options);
   paint(sketch);
+  sketch.finish();
   return { name, sketch };
 }
 
@@ -53,9 +55,13 @@ const FIGURES: Record<string, () => NamedSketch[]> = {
       return [draw(`ffd-basis-${s.k}`, BASIS_FIGURE, (f) => drawBasis(f, s.knots, s.k)), draw(`ffd-bernstein-${s.k}`, BERNSTEIN_FIGURE, (f) => drawBernstein(f, s.k))];
     }),
   deboor: () =>
-    ['', 'u=2', 'u=3&su=1&v=0'].flatMap((p) => {
+    ['', 'u=2', 'u=3&su=1&v=0', 'step=1'].flatMap((p) => {
       const s = deboorState(q(p));
-      return [draw('ffd-deboor', CURVE_FIGURE, (f) => drawDeBoorCurve(f, s.pts, s.u)), draw('ffd-deboor-surface', SURFACE_FIGURE, (f) => drawDeBoorSurface(f, deboorNet(), s.su, s.v))];
+      return [
+        draw('ffd-deboor', CURVE_FIGURE, (f) => drawDeBoorCurve(f, s.pts, s.u, s.step)),
+        draw('ffd-deboor-surface', SURFACE_FIGURE, (f) => drawDeBoorSurface(f, deboorNet(), s.su, s.v)),
+        ...[0, 1, 3].map((step) => draw('ffd-boehm', BOEHM_FIGURE, (f) => drawBoehm(f, s.pts, 1.4, step))),
+      ];
     }),
   nurbs: () =>
     ['', 'w=1,1,1&at=0.25'].map((p) => {

@@ -45,10 +45,7 @@ export const theorySection: Section = {
       const mounted = panel.mount(body, {
         host,
         params,
-        presentation: () => {
-          present();
-          return host.presentation();
-        },
+        presentation: () => host.presentation(),
         save: (p) => host.writeState(new URLSearchParams({ p: panel.id, ...p }).toString()),
       });
       current = { id: panel.id, mounted };
@@ -82,8 +79,11 @@ export const theorySection: Section = {
     const start = initial.get('p') ?? theoryPanels[0].id;
     initial.delete('p');
     open(start, initial, false);
-    // Follow presentation mode as it is switched (the figures scale by CSS).
-    const stopFollowing = host.onPresentationChange(present);
+    // Follow presentation mode as it is switched: the CSS scales the lines, the figures redraw their text larger.
+    const stopFollowing = host.onPresentationChange(() => {
+      present();
+      for (const f of current?.mounted.figures() ?? []) f.refresh();
+    });
 
     return {
       unmount() {

@@ -1,20 +1,41 @@
 /** Panel 2: B-spline basis functions N_i^k on an editable knot vector (figs. 2.4–2.8), with the Bernstein basis. */
 import { bernsteinAll, coxDeBoor } from '../../core';
 import { exportButtons, Figure, htmlEl } from './figure';
-import { fmt, knotContinuity, knotPreset, parseKnots, type KnotContinuity, type Pt } from './math';
-import { num, readList, type Panel } from './panel';
-import type { Sketch, SketchOptions } from './sketch';
+import { linkSymbols, prose } from './formula';
+import { exactText, fmt, knotContinuity, knotPreset, parseKnots, type KnotContinuity, type Pt } from './math';
+import { block, type Panel } from './panel';
+import type { LegendEntry, Sketch, SketchOptions } from './sketch';
 
-export const BASIS_FIGURE: SketchOptions = { world: [0, 5, -0.25, 1.15], width: 640, height: 340, label: 'B-spline basis functions' };
-export const BERNSTEIN_FIGURE: SketchOptions = { world: [0, 1, -0.1, 1.1], width: 640, height: 200, label: 'Bernstein basis' };
+const UNIT_TICKS = { ticks: [0, 0.5, 1] };
+export const BASIS_FIGURE: SketchOptions = { world: [0, 5, -0.25, 1.15], width: 640, height: 380, label: 'B-spline basis functions', x: { title: 't' }, y: UNIT_TICKS };
+export const BERNSTEIN_FIGURE: SketchOptions = { world: [0, 1, -0.05, 1.05], width: 640, height: 260, label: 'Bernstein basis', x: { title: 't ∈ [0,1]' }, y: UNIT_TICKS };
+/** The opening state: a clamped cubic with seven functions, its domain [0, 4] and the partition of unity visible. */
+const DEFAULT_KNOTS = [0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4];
+/** Colour classes of the functions (repeating after eight). */
+const COLOURS = 8;
 
 /** The panel's state from its URL parameters: knot vector, degree k, Bernstein figure shown. */
 export function basisState(params: URLSearchParams): { knots: number[]; k: number; bern: boolean } {
+  let knots = DEFAULT_KNOTS;
+  const text = params.get('knots');
+  if (text) {
+    try {
+      knots = parseKnots(text);
+    } catch {
+      knots = DEFAULT_KNOTS;
+    }
+  }
   return {
-    knots: readList(params, 'knots', [0, 1, 2, 3, 4, 5], 2),
+    knots: [...knots],
     k: Math.min(5, Math.max(0, Number(params.get('k') ?? 3) | 0)),
     bern: params.get('bern') === '1',
   };
+}
+
+/** The legend of n functions named `name` (one entry per colour while they fit, else one for all). */
+function functionLegend(name: (i: number) => string, n: number, all: string): LegendEntry[] {
+  if (n > COLOURS) return [{ cls: 'tp-c0', text: `${all} (colours repeat)`, mark: 'line', sym: 'N' }];
+  return Array.from({ length: n }, (_, i) => ({ cls: `tp-c${i % COLOURS} tp-solid`, text: name(i), mark: 'line', sym: 'N' }));
 }
 
 /**
@@ -23,13 +44,19 @@ export function basisState(params: URLSearchParams): { knots: number[]; k: numbe
  */
 export function drawBasis(fig: Sketch, knots: readonly number[], k: number): KnotContinuity[] {
   const lo = knots[0], hi = knots[knots.length - 1];
-  const padW = Math.max(0.5, (hi - lo) * 0.05);
-  fig.world = [lo - padW, hi + padW, -0.25, 1.15];
+  const padW = Math.max(0.25, (hi - lo) * 0.04);
+  fig.world = [lo - padW, hi + padW, -0.3, 1.2];
   const m = knots.length - 1;
   const nFun = m - k;
+  const domain = nFun > 0 && knots[k] < knots[m - k];
+  fig.legend([
+    ...functionLegend((i) => `N_${i}^${k}`, Math.max(0, nFun), `N_i^${k}`),
+    ...(nFun > 0 ? [{ cls: 'tp-sum', text: 'Σ N_i^k', mark: 'line', sym: 'sum' } as const] : []),
+    ...(domain ? [{ cls: 'tp-domain-key', text: 'domain', mark: 'fill', sym: 'domain' } as const] : []),
+  ]);
   fig.path([[lo - padW, 0], [hi + padW, 0]], 'tp-axis');
   fig.path([[lo - padW, 1], [hi + padW, 1]], 'tp-grid');
-  if (nFun > 0 && knots[k] < knots[m - k]) fig.rect(knots[k], -0.02, knots[m - k], 1.05, { class: 'tp-domain' });
+  if (domain) fig.symbol('domain', () => fig.rect(knots[k], -0.02, knots[m - k], 1.05, { class: 'tp-domain' }));
   const S = 240;
   const sum: Pt[] = [];
   const curves: Pt[][] = Array.from({ length: Math.max(0, nFun) }, () => []);
@@ -43,19 +70,20 @@ export function drawBasis(fig: Sketch, knots: readonly number[], k: number): Kno
     }
     sum.push([u, t]);
   }
-  curves.forEach((c, i) => fig.path(c, `tp-c${i % 6} tp-solid`, 'draw,thick'));
-  if (nFun > 0) fig.path(sum, 'tp-sum', 'draw,dashed');
+  fig.symbol('N', () => curves.forEach((c, i) => fig.path(c, `tp-c${i % COLOURS} tp-solid`, 'draw,thick')));
+  if (nFun > 0) fig.symbol('sum', () => fig.path(sum, 'tp-sum', 'draw,dashed'));
   const cont = knotContinuity(knots, k);
   cont.forEach((c) => {
     fig.path([[c.knot, -0.03], [c.knot, 0.03]], 'tp-axis');
-    fig.text(c.knot, 1.05, superscript(c.label), 'tp-label tp-cont', -8, 0);
-    if (c.multiplicity > 1) fig.text(c.knot, -0.2, `×${c.multiplicity}`, 'tp-label tp-small', 6, 4);
+    fig.symbol('cont', () => fig.text(c.knot, 1.08, c.label, 'tp-label tp-cont', -8, 0));
+    if (c.multiplicity > 1) fig.text(c.knot, -0.22, `×${c.multiplicity}`, 'tp-label tp-small', 6, 4);
   });
   return cont;
 }
 
 /** The Bernstein basis B_i^k on [0, 1] (the clamped B-splines of k + 1 points). */
 export function drawBernstein(fig: Sketch, k: number): void {
+  fig.legend(functionLegend((i) => `B_${i}^${k}`, k + 1, `B_i^${k}`));
   fig.path([[0, 0], [1, 0]], 'tp-axis');
   const b = new Float64Array(k + 1);
   const cs: Pt[][] = Array.from({ length: k + 1 }, () => []);
@@ -63,8 +91,7 @@ export function drawBernstein(fig: Sketch, k: number): void {
     bernsteinAll(k, s / 100, b);
     for (let i = 0; i <= k; i++) cs[i].push([s / 100, b[i]]);
   }
-  cs.forEach((c, i) => fig.path(c, `tp-c${i % 6} tp-solid`, 'draw,thick'));
-  fig.text(0, 1, `Bernstein B_i^${k}(t), t ∈ [0,1]: = clamped B-splines with ${k + 1} points`, 'tp-label', 4, 12);
+  cs.forEach((c, i) => fig.path(c, `tp-c${i % COLOURS} tp-solid`, 'draw,thick'));
 }
 
 export const basisPanel: Panel = {
@@ -74,16 +101,20 @@ export const basisPanel: Panel = {
     let { knots, k, bern } = basisState(ctx.params);
     let selected = 0;
 
-    htmlEl('h2', {}, 'B-spline basis functions N_i^k', root);
-    htmlEl('p', { class: 'tp-note' }, 'Cox–de Boor recursion (eq. 2.12) on the knot vector below. Drag a knot (or focus it and use ←/→), change its multiplicity s and watch the continuity at that knot drop to C^(k−s) (fig. 2.8). The dashed line is Σ N_i^k: it is 1 on the domain [t_k, t_(m−k)] (shaded) — the partition of unity.', root);
-    const controls = htmlEl('div', { class: 'tp-controls' }, undefined, root);
+    const main = block(root, 'B-spline basis functions $N_i^k$');
+    const fig = new Figure(main.fig, { ...BASIS_FIGURE, onChange: () => redraw(), presentation: ctx.presentation });
+    exportButtons(main.fig, 'ffd-basis', () => fig);
+    const bwrap = htmlEl('div', {}, undefined, main.fig);
+    prose(main.side, String.raw`Cox–de Boor recursion (eq. 2.12): $N_i^0(t) = 1$ on $[t_i, t_{i+1})$, else 0, and $$\sym{N}{N_i^k(t)} = \frac{t - t_i}{t_{i+k} - t_i}\, N_i^{k-1}(t) + \frac{t_{i+k+1} - t}{t_{i+k+1} - t_{i+1}}\, N_{i+1}^{k-1}(t).$$`);
+    prose(main.side, String.raw`The dashed line is $\sym{sum}{\sum_i N_i^k(t)}$: it is 1 on the $\sym{domain}{\text{domain } [t_k, t_{m-k}]}$ (shaded) — the partition of unity. A knot of multiplicity $s$ lowers the $\sym{cont}{\text{continuity}}$ there to $C^{k-s}$ (fig. 2.8): drag a knot (or focus it and use ←/→) and change its multiplicity.`);
+    const controls = htmlEl('div', { class: 'tp-controls' }, undefined, main.side);
     const degL = htmlEl('label', {}, 'degree k ', controls);
     const deg = htmlEl('select', { 'aria-label': 'degree k' }, undefined, degL);
     for (let d = 0; d <= 5; d++) htmlEl('option', { value: d }, String(d), deg);
     deg.value = String(k);
     deg.addEventListener('change', () => { k = Number(deg.value); redraw(); });
-    const kL = htmlEl('label', {}, ' knots ', controls);
-    const kin = htmlEl('input', { type: 'text', size: 34, 'aria-label': 'knot vector', 'data-role': 'knots' }, undefined, kL);
+    const kL = htmlEl('label', {}, 'knots ', controls);
+    const kin = htmlEl('input', { type: 'text', size: 30, 'aria-label': 'knot vector', 'data-role': 'knots' }, undefined, kL);
     const err = htmlEl('span', { class: 'tp-error', role: 'alert' }, '', controls);
     kin.addEventListener('change', () => {
       try {
@@ -95,7 +126,7 @@ export const basisPanel: Panel = {
         err.textContent = (e as Error).message;
       }
     });
-    const bar = htmlEl('div', { class: 'tp-buttons' }, undefined, root);
+    const bar = htmlEl('div', { class: 'tp-buttons' }, undefined, main.side);
     const btn = (label: string, f: () => void, data: string): void => {
       const b = htmlEl('button', { type: 'button', 'data-action': data }, label, bar);
       b.addEventListener('click', () => { f(); rebuildHandles(); redraw(); });
@@ -115,15 +146,10 @@ export const basisPanel: Panel = {
     bcb.checked = bern;
     bl.append(' Bernstein basis of degree k (on [0,1], for comparison)');
     bcb.addEventListener('change', () => { bern = bcb.checked; redraw(); });
-
-    const row = htmlEl('div', { class: 'tp-row' }, undefined, root);
-    const left = htmlEl('div', {}, undefined, row);
-    const fig = new Figure(left, { ...BASIS_FIGURE, onChange: () => redraw() });
-    exportButtons(left, 'ffd-basis', () => fig);
-    const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, row);
+    const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, main.side);
     let bfig: Figure | null = null;
     let bbox: HTMLElement | null = null;
-    const bwrap = htmlEl('div', {}, undefined, left);
+    linkSymbols(root, () => [fig]);
 
     function rebuildHandles(): void {
       fig.clearHandles();
@@ -132,7 +158,7 @@ export const basisPanel: Panel = {
           label: `knot t${i}`,
           axis: 'x',
           cls: 'tp-knot',
-          get: () => [knots[i], -0.12],
+          get: () => [knots[i], -0.13],
           set: (x) => {
             const lo = i > 0 ? knots[i - 1] : -Infinity, hi = i + 1 < knots.length ? knots[i + 1] : Infinity;
             knots[i] = Math.round(Math.min(hi, Math.max(lo, x)) * 100) / 100;
@@ -144,19 +170,21 @@ export const basisPanel: Panel = {
 
     let auto: Record<string, unknown> = {};
     function redraw(): void {
-      ctx.presentation();
-      kin.value = knots.map(fmt).join(', ');
+      kin.value = knots.map(exactText).join(', ');
       const cont = fig.draw((f) => drawBasis(f, knots, k));
       const m = knots.length - 1;
       const nFun = m - k;
 
       if (bern) {
         if (!bfig) {
-          bbox = htmlEl('div', {}, undefined, bwrap);
-          bfig = new Figure(bbox, BERNSTEIN_FIGURE);
+          bbox = htmlEl('div', { class: 'tp-subfigure' }, undefined, bwrap);
+          htmlEl('p', { class: 'tp-note' }, '', bbox);
+          bfig = new Figure(bbox, { ...BERNSTEIN_FIGURE, presentation: ctx.presentation });
           const shown = bfig;
           exportButtons(bbox, 'ffd-bernstein', () => shown);
         }
+        const caption = bbox?.firstElementChild;
+        if (caption) caption.textContent = `Bernstein basis of degree ${k}: the clamped B-splines of ${k + 1} points on [0, 1].`;
         bfig.draw((f) => drawBernstein(f, k));
       } else if (bfig) {
         bbox?.remove();
@@ -165,29 +193,23 @@ export const basisPanel: Panel = {
       }
 
       readout.replaceChildren();
-      htmlEl('p', {}, nFun > 0 && !(knots[k] < knots[m - k]) ? `${nFun} functions N_0^${k} … N_${nFun - 1}^${k}; the domain [t_${k}, t_${m - k}] is empty, so Σ N = 1 nowhere: add knots` : nFun > 0 ? `${nFun} functions N_0^${k} … N_${nFun - 1}^${k}, ${m + 1} knots, domain [${fmt(knots[k])}, ${fmt(knots[m - k])}]` : `degree ${k} needs at least ${k + 2} knots (has ${m + 1})`, readout);
-      const tbl = htmlEl('table', { class: 'tp-table', 'data-table': 'continuity' }, undefined, readout);
+      const n = String.raw`$N_0^{${k}} … N_{${nFun - 1}}^{${k}}$`;
+      prose(readout, nFun > 0 && !(knots[k] < knots[m - k]) ? `${nFun} functions ${n}; the domain $[t_{${k}}, t_{${m - k}}]$ is empty, so $\\sum N = 1$ nowhere: add knots` : nFun > 0 ? `${nFun} functions ${n}, ${m + 1} knots, domain $[${exactText(knots[k])}, ${exactText(knots[m - k])}]$: $\\sum N = 1$ there` : `degree ${k} needs at least ${k + 2} knots (has ${m + 1})`, 'tp-status').dataset.value = 'functions';
+      const tbl = htmlEl('table', { class: 'tp-table', 'data-table': 'continuity' }, undefined, htmlEl('div', { class: 'tp-scroll' }, undefined, readout));
       const hr = htmlEl('tr', {}, undefined, htmlEl('thead', {}, undefined, tbl));
       ['knot', 's', 'continuity'].forEach((h) => htmlEl('th', {}, h, hr));
       const tb = htmlEl('tbody', {}, undefined, tbl);
       for (const c of cont) {
         const r = htmlEl('tr', {}, undefined, tb);
-        htmlEl('td', {}, fmt(c.knot), r);
+        htmlEl('td', {}, exactText(c.knot), r);
         htmlEl('td', {}, String(c.multiplicity), r);
         htmlEl('td', { 'data-label': c.label }, c.label, r);
       }
-      auto = { degree: k, knots: [...knots], functions: Math.max(0, nFun), continuity: cont.map((c) => ({ knot: c.knot, multiplicity: c.multiplicity, label: c.label })), selectedKnot: selected, bernstein: bern };
-      ctx.save({ k: String(k), knots: knots.map(num).join(','), ...(bern ? { bern: '1' } : {}) });
+      auto = { degree: k, knots: [...knots], functions: Math.max(0, nFun), domain: nFun > 0 ? [knots[k], knots[m - k]] : null, continuity: cont.map((c) => ({ knot: c.knot, multiplicity: c.multiplicity, label: c.label })), selectedKnot: selected, bernstein: bern };
+      ctx.save({ k: String(k), knots: knots.map(exactText).join(','), ...(bern ? { bern: '1' } : {}) });
     }
     rebuildHandles();
     redraw();
-    return { unmount() {}, automation: () => auto };
+    return { unmount() {}, figures: () => (bfig ? [fig, bfig] : [fig]), automation: () => auto };
   },
 };
-
-const SUP: Record<string, string> = { '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '-': '⁻' };
-/** 'C^-1' → 'C⁻¹' for the figure's labels. */
-function superscript(label: string): string {
-  const [base, exp] = label.split('^');
-  return base + [...(exp ?? '')].map((ch) => SUP[ch] ?? ch).join('');
-}

@@ -1,9 +1,10 @@
 /** Panel 1: one 4-point polygon read as Ferguson, Bézier, Coons and uniform B-spline (figs. 2.1–2.3), and the
  * straight-segment paradox of figs. 2.12/2.13. */
 import { exportButtons, Figure, htmlEl } from './figure';
+import { linkSymbols, prose } from './formula';
 import { antiCentroid, collinearTriples, fmt, sampleCubic, straightSpans, type CubicKind, type Pt } from './math';
-import { num, readList, type Panel } from './panel';
-import type { Sketch, SketchOptions } from './sketch';
+import { block, num, readList, type Panel } from './panel';
+import type { LegendEntry, Sketch, SketchOptions } from './sketch';
 
 const KINDS: { kind: CubicKind; name: string; cls: string; tikz: string }[] = [
   { kind: 'ferguson', name: 'Ferguson', cls: 'tp-c0', tikz: 'draw,thick,blue' },
@@ -20,8 +21,9 @@ const PARADOX_13 = [0, 0, 1, 2, 2, 2.2, 3, 1, 4, 1, 5, 1, 6, 1];
 
 const toPts = (v: number[]): Pt[] => Array.from({ length: v.length / 2 }, (_, i) => [v[2 * i], v[2 * i + 1]] as Pt);
 
-export const CUBICS_FIGURE: SketchOptions = { world: [-0.6, 4.6, -0.9, 3.3], width: 560, height: 420, label: 'Four cubics of one control polygon' };
-export const PARADOX_FIGURE: SketchOptions = { world: [-0.5, 6.5, -0.6, 3], width: 560, height: 300, label: 'Straight-segment paradox' };
+export const CUBICS_FIGURE: SketchOptions = { world: [-0.6, 4.6, -0.9, 3.3], width: 600, height: 470, label: 'Four cubics of one control polygon', equal: true };
+export const PARADOX_FIGURE: SketchOptions = { world: [-0.5, 6.5, -0.6, 3], width: 640, height: 360, label: 'Straight-segment paradox', equal: true };
+const POLYGON: LegendEntry = { cls: 'tp-poly', text: 'control polygon', mark: 'line', sym: 'polygon' };
 
 /** The panel's state from its URL parameters (defaults where absent or malformed). */
 export function curvesState(params: URLSearchParams): { pts: Pt[]; pp: Pt[]; on: Set<CubicKind> } {
@@ -34,44 +36,60 @@ export function curvesState(params: URLSearchParams): { pts: Pt[]; pp: Pt[]; on:
 
 /** The four cubics of the polygon pts (those in `on`), their construction, labels; returns each curve's start. */
 export function drawCubics(fig: Sketch, pts: readonly Pt[], on: ReadonlySet<CubicKind>): Record<string, Pt> {
-  fig.path(pts, 'tp-poly', 'draw,dashed');
+  const aux = on.has('coons') || on.has('bspline');
+  fig.legend([
+    ...KINDS.filter((k) => on.has(k.kind)).map((k): LegendEntry => ({ cls: k.cls, text: k.name, mark: 'line', sym: k.kind })),
+    ...(on.has('ferguson') ? [{ cls: 'tp-c7', text: 'Ferguson tangents', mark: 'arrow', sym: 'tangent' } as const] : []),
+    ...(aux ? [{ cls: 'tp-c4', text: 'anti-centroids', mark: 'dot', sym: 'anti' } as const] : []),
+    POLYGON,
+  ]);
+  fig.symbol('polygon', () => fig.path(pts, 'tp-poly', 'draw,dashed'));
   const starts: Record<string, Pt> = {};
   for (const k of KINDS) {
     if (!on.has(k.kind)) continue;
     const s = sampleCubic(k.kind, pts);
     starts[k.kind] = s[0];
-    fig.path(s, k.cls, k.tikz);
+    fig.symbol(k.kind, () => fig.path(s, k.cls, k.tikz));
   }
-  if (on.has('ferguson')) {
-    fig.arrow(pts[0], pts[1], 'tp-c0 tp-vec');
-    fig.arrow(pts[2], pts[3], 'tp-c0 tp-vec');
-  }
-  if (on.has('coons') || on.has('bspline')) {
+  if (on.has('ferguson'))
+    fig.symbol('tangent', () => {
+      fig.arrow(pts[0], pts[1], 'tp-c7 tp-vec');
+      fig.arrow(pts[2], pts[3], 'tp-c7 tp-vec');
+    });
+  if (aux) {
     const a = antiCentroid(pts[0], pts[1], pts[2]);
     const e = antiCentroid(pts[1], pts[2], pts[3]);
     fig.path([pts[0], pts[2]], 'tp-aux', 'draw,dotted');
     fig.path([pts[1], pts[3]], 'tp-aux', 'draw,dotted');
-    fig.dot(a[0], a[1], 5, 'tp-dot tp-c2-fill');
-    fig.dot(e[0], e[1], 5, 'tp-dot tp-c2-fill');
-    fig.text(a[0], a[1], '(P0+4P1+P2)/6', 'tp-label tp-small', 8, 16);
-    fig.text(e[0], e[1], '(P1+4P2+P3)/6', 'tp-label tp-small', 8, 16);
+    fig.symbol('anti', () => {
+      fig.dot(a[0], a[1], 5, 'tp-dot tp-c4-fill');
+      fig.dot(e[0], e[1], 5, 'tp-dot tp-c4-fill');
+      fig.text(a[0], a[1], '(P_0+4P_1+P_2)/6', 'tp-label tp-small', 8, 16);
+      fig.text(e[0], e[1], '(P_1+4P_2+P_3)/6', 'tp-label tp-small', 8, 16);
+    });
   }
-  pts.forEach((p, i) => fig.text(p[0], p[1], `P${i}`));
+  pts.forEach((p, i) => fig.symbol(`P${i}`, () => fig.text(p[0], p[1], `P_${i}`)));
   return starts;
 }
 
 /** The uniform cubic B-spline over pp span by span, straight spans and collinear triples marked. */
 export function drawParadox(fig: Sketch, pp: readonly Pt[]): { spans: number[]; triples: number[] } {
-  fig.path(pp, 'tp-poly', 'draw,dashed');
+  fig.legend([
+    { cls: 'tp-c3', text: 'uniform cubic B-spline', mark: 'line', sym: 'spline' },
+    { cls: 'tp-hl', text: 'straight span', mark: 'line', sym: 'straight' },
+    { cls: 'tp-c4', text: 'collinear triple', mark: 'line', sym: 'triple' },
+    POLYGON,
+  ]);
+  fig.symbol('polygon', () => fig.path(pp, 'tp-poly', 'draw,dashed'));
   const spans = straightSpans(pp, 1e-3);
   const triples = collinearTriples(pp, 1e-3);
   for (let j = 0; j + 3 < pp.length; j++) {
     const seg = sampleCubic('coons', pp.slice(j, j + 4), 32);
-    if (spans.includes(j)) fig.path(seg, 'tp-hl', 'draw,line width=3pt,orange');
-    fig.path(seg, 'tp-c3', 'draw,thick');
+    if (spans.includes(j)) fig.symbol('straight', () => fig.path(seg, 'tp-hl', 'draw,line width=3pt,orange'));
+    fig.symbol('spline', () => fig.path(seg, 'tp-c3', 'draw,thick'));
   }
-  for (const j of triples) fig.path([pp[j], pp[j + 2]], 'tp-c4', 'draw,orange');
-  pp.forEach((p, i) => fig.text(p[0], p[1], `P${i}`));
+  fig.symbol('triple', () => { for (const j of triples) fig.path([pp[j], pp[j + 2]], 'tp-c4', 'draw,orange'); });
+  pp.forEach((p, i) => fig.text(p[0], p[1], `P_${i}`));
   return { spans, triples };
 }
 
@@ -83,12 +101,15 @@ export const curvesPanel: Panel = {
     const { pts, on } = state;
     let pp = state.pp;
 
-    htmlEl('h2', {}, 'One polygon, four curves', root);
-    htmlEl('p', { class: 'tp-note' }, 'The same four points P0…P3 read as a Ferguson cubic (P0, P2 end points; P0→P1, P2→P3 tangent vectors), a Bézier cubic (control polygon, the curve interpolates P0 and P3), a Coons cubic and a uniform cubic B-spline (the curve starts at the anti-centroid (P0+4P1+P2)/6 and ends at (P1+4P2+P3)/6). With four points and uniform knots the B-spline has a single span and is the Coons cubic (dashed over it).', root);
-    const toggles = htmlEl('fieldset', { class: 'tp-toggles' }, undefined, root);
+    const one = block(root, 'One polygon, four curves');
+    const fig = new Figure(one.fig, { ...CUBICS_FIGURE, step: 0.05, onChange: () => redraw(), presentation: ctx.presentation });
+    exportButtons(one.fig, 'ffd-curves', () => fig);
+    prose(one.side, String.raw`The same four points $P_0 … P_3$ read four ways. Ferguson: $\sym{ferguson}{F(t)} = F_0(t)\,\sym{P0}{P_0} + F_1(t)\,\sym{P2}{P_2} + F_2(t)\,\sym{tangent}{(P_1 - P_0)} + F_3(t)\,\sym{tangent}{(P_3 - P_2)}$: end points $P_0$, $P_2$ and the tangent vectors. Bézier: $\sym{bezier}{B(t)} = \sum_{i=0}^{3} \binom{3}{i} t^i (1-t)^{3-i} P_i$ interpolates $\sym{P0}{P_0}$ and $\sym{P3}{P_3}$.`);
+    prose(one.side, String.raw`Coons and the uniform cubic B-spline start at the anti-centroid $\sym{anti}{\tfrac{1}{6}(P_0 + 4P_1 + P_2)}$ and end at $\sym{anti}{\tfrac{1}{6}(P_1 + 4P_2 + P_3)}$. With four points and uniform knots the B-spline has a single span and is the $\sym{coons}{\text{Coons cubic}}$ ($\sym{bspline}{\text{dashed}}$ over it).`);
+    const toggles = htmlEl('fieldset', { class: 'tp-toggles' }, undefined, one.side);
     htmlEl('legend', {}, 'Show', toggles);
     for (const k of KINDS) {
-      const lab = htmlEl('label', { class: k.cls + '-key' }, undefined, toggles);
+      const lab = htmlEl('label', {}, undefined, toggles);
       const cb = htmlEl('input', { type: 'checkbox', 'data-kind': k.kind }, undefined, lab);
       cb.checked = on.has(k.kind);
       cb.addEventListener('change', () => {
@@ -98,31 +119,25 @@ export const curvesPanel: Panel = {
       });
       lab.append(' ' + k.name);
     }
-    const row = htmlEl('div', { class: 'tp-row' }, undefined, root);
-    const left = htmlEl('div', {}, undefined, row);
-    const fig = new Figure(left, { ...CUBICS_FIGURE, step: 0.05, onChange: () => redraw() });
-    exportButtons(left, 'ffd-curves', () => fig);
-    const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, row);
+    const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, one.side);
 
-    htmlEl('h2', {}, 'The straight-segment paradox (figs. 2.12, 2.13)', root);
-    htmlEl('p', { class: 'tp-note' }, 'A uniform cubic B-spline on seven points. Span j is the image of P_j…P_(j+3): it is straight exactly when those FOUR points are collinear. Three collinear points (fig. 2.12) give no straight piece; in fig. 2.13 P2, P3, P4 are not on a line, yet the curve is straight between the anti-centroids of P3…P6.', root);
-    const presets = htmlEl('div', { class: 'tp-buttons' }, undefined, root);
+    const two = block(root, 'The straight-segment paradox (figs. 2.12, 2.13)');
+    const fig2 = new Figure(two.fig, { ...PARADOX_FIGURE, step: 0.05, onChange: () => redraw(), presentation: ctx.presentation });
+    exportButtons(two.fig, 'ffd-paradox', () => fig2);
+    prose(two.side, String.raw`A uniform cubic B-spline on seven points. Span $j$ is the image of $P_j … P_{j+3}$: it is $\sym{straight}{\text{straight}}$ exactly when those FOUR points are collinear. Three $\sym{triple}{\text{collinear points}}$ (fig. 2.12) give no straight piece; in fig. 2.13 $P_2, P_3, P_4$ are not on a line, yet the curve is straight between the anti-centroids of $P_3 … P_6$.`);
+    const presets = htmlEl('div', { class: 'tp-buttons' }, undefined, two.side);
     const b12 = htmlEl('button', { type: 'button', 'data-preset': '2.12' }, 'Fig. 2.12: P2, P3, P4 collinear', presets);
     const b13 = htmlEl('button', { type: 'button', 'data-preset': '2.13' }, 'Fig. 2.13: straight span, P2 P3 P4 not collinear', presets);
-    const row2 = htmlEl('div', { class: 'tp-row' }, undefined, root);
-    const left2 = htmlEl('div', {}, undefined, row2);
-    const fig2 = new Figure(left2, { ...PARADOX_FIGURE, step: 0.05, onChange: () => redraw() });
-    exportButtons(left2, 'ffd-paradox', () => fig2);
-    const readout2 = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, row2);
+    const readout2 = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, two.side);
     b12.addEventListener('click', () => { pp = toPts(PARADOX_12); redraw(); });
     b13.addEventListener('click', () => { pp = toPts(PARADOX_13); redraw(); });
+    linkSymbols(root, () => [fig, fig2]);
 
     pts.forEach((_, i) => fig.addHandle({ label: `P${i}`, get: () => pts[i], set: (x, y) => (pts[i] = [x, y]) }));
     for (let i = 0; i < 7; i++) fig2.addHandle({ label: `P${i}`, get: () => pp[i], set: (x, y) => (pp[i] = [x, y]) });
 
     let auto: Record<string, unknown> = {};
     function redraw(): void {
-      ctx.presentation();
       const starts = fig.draw((f) => drawCubics(f, pts, on));
       const { spans, triples } = fig2.draw((f) => drawParadox(f, pp));
 
@@ -146,6 +161,6 @@ export const curvesPanel: Panel = {
       ctx.save({ pts: pts.flat().map(num).join(','), pp: pp.flat().map(num).join(','), show: [...on].join(',') });
     }
     redraw();
-    return { unmount() {}, automation: () => auto };
+    return { unmount() {}, figures: () => [fig, fig2], automation: () => auto };
   },
 };

@@ -114,15 +114,36 @@ export function knotPreset(kind: 'uniform' | 'clamped' | 'nonuniform', count: nu
   return base.slice(0, count);
 }
 
-/** Parses a knot list "0, 1, 2" (non-decreasing finite numbers) or throws RangeError naming the rule. */
+/** A number as typed in a knot list: a decimal, or a fraction p/q of decimals ("-2/3", "1/3"); NaN otherwise. */
+function readNumber(text: string): number {
+  const t = text.replace(/−/g, '-');
+  const m = /^([+-]?\d+(?:\.\d*)?)\/(\d+(?:\.\d*)?)$/.exec(t);
+  if (m) return Number(m[2]) === 0 ? NaN : Number(m[1]) / Number(m[2]);
+  return t.trim() === '' ? NaN : Number(t);
+}
+
+/** Parses a knot list "0, 1/3, 2" (non-decreasing finite numbers, fractions allowed) or throws RangeError naming the rule. */
 export function parseKnots(text: string): number[] {
-  const parts = text.split(/[\s,;]+/).filter(Boolean).map(Number);
+  const words = text.split(/[\s,;]+/).filter(Boolean);
+  const parts = words.map(readNumber);
   if (parts.length < 2) throw new RangeError(`knots must have at least 2 entries, got ${parts.length}`);
   parts.forEach((x, i) => {
-    if (!Number.isFinite(x)) throw new RangeError(`knots[${i}] must be a finite number, got ${text.split(/[\s,;]+/).filter(Boolean)[i]}`);
+    if (!Number.isFinite(x)) throw new RangeError(`knots[${i}] must be a finite number or a fraction p/q, got ${words[i]}`);
     if (i && x < parts[i - 1]) throw new RangeError(`knots must be non-decreasing: ${parts[i - 1]} > ${x} at index ${i}`);
   });
   return parts;
+}
+
+/**
+ * A knot in short exact form: the shortest decimal that reads back as the same double when it has at most 6
+ * characters ("0.25", "-1.5"), else the fraction p/q (q ≤ 1000) whose quotient is exactly that double ("-2/3"),
+ * else the shortest round-trip decimal. parseKnots reads every form back to the same number.
+ */
+export function exactText(x: number): string {
+  const s = Object.is(x, -0) ? '0' : String(x);
+  if (s.length <= 6) return s;
+  const f = toFraction(x, 1000, 0);
+  return f && f[0] / f[1] === x ? `${f[0]}/${f[1]}` : s;
 }
 
 /**

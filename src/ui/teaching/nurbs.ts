@@ -1,14 +1,15 @@
 /** Panel 4: NURBS weights (thesis Def. 7) and the exact quarter circle. */
 import { createBSplineCurve, curvePoint } from '../../core';
 import { exportButtons, Figure, htmlEl } from './figure';
+import { linkSymbols, prose } from './formula';
 import { fmt, nurbsQuadratic, radiusError, type Pt } from './math';
-import { num, readList, type Panel } from './panel';
+import { block, num, readList, type Panel } from './panel';
 import type { Sketch, SketchOptions } from './sketch';
 
 const QUARTER: Pt[] = [[1, 0], [1, 1], [0, 1]];
 const QW = [1, Math.SQRT1_2, 1];
 
-export const NURBS_FIGURE: SketchOptions = { world: [-0.3, 1.5, -0.3, 1.4], width: 440, height: 420, label: 'Quadratic NURBS curve' };
+export const NURBS_FIGURE: SketchOptions = { world: [-0.3, 1.5, -0.3, 1.4], width: 560, height: 520, label: 'Quadratic NURBS curve', equal: true };
 
 /** The panel's state from its URL parameters: three control points, their weights, the marked parameter t. */
 export function nurbsState(params: URLSearchParams): { pts: Pt[]; w: number[]; t: number } {
@@ -28,15 +29,20 @@ export function drawNurbs(fig: Sketch, pts: readonly Pt[], w: readonly number[],
   for (let s = 0; s <= 100; s++) { curvePoint(curve, s / 100, q); samp.push([q[0], q[1]]); }
   curvePoint(curve, t, q);
   const at: Pt = [q[0], q[1]];
+  fig.legend([
+    { cls: 'tp-c0', text: 'C(t)', mark: 'line', sym: 'curve' },
+    { cls: 'tp-grid2', text: 'unit circle', mark: 'line', sym: 'circle' },
+    { cls: 'tp-poly', text: 'control polygon P_i', mark: 'line', sym: 'P' },
+    { cls: 'tp-c1', text: `C(${fmt(t, 2)})`, mark: 'dot', sym: 'at' },
+  ]);
   fig.path([[-0.3, 0], [1.5, 0]], 'tp-axis');
   fig.path([[0, -0.3], [0, 1.4]], 'tp-axis');
   const circle: Pt[] = Array.from({ length: 91 }, (_, i) => [Math.cos((i * Math.PI) / 180), Math.sin((i * Math.PI) / 180)]);
-  fig.path(circle, 'tp-grid2', 'draw,gray');
-  fig.path(pts, 'tp-poly', 'draw,dashed');
-  fig.path(samp, 'tp-c0', 'draw,thick');
-  fig.dot(at[0], at[1], 6, 'tp-dot tp-c1-fill');
-  fig.text(at[0], at[1], `C(${fmt(t, 2)})`, 'tp-label', 8, 14);
-  pts.forEach((p, i) => fig.text(p[0], p[1], `P${i} w=${fmt(w[i], 3)}`));
+  fig.symbol('circle', () => fig.path(circle, 'tp-grid2', 'draw,gray'));
+  fig.symbol('P', () => fig.path(pts, 'tp-poly', 'draw,dashed'));
+  fig.symbol('curve', () => fig.path(samp, 'tp-c0', 'draw,thick'));
+  fig.symbol('at', () => { fig.dot(at[0], at[1], 6, 'tp-dot tp-c1-fill'); fig.text(at[0], at[1], `C(${fmt(t, 2)})`, 'tp-label', 8, 14); });
+  pts.forEach((p, i) => fig.symbol('w P', () => fig.text(p[0], p[1], `P_${i}, w_${i} = ${fmt(w[i], 3)}`)));
   return at;
 }
 
@@ -48,12 +54,14 @@ export const nurbsPanel: Panel = {
     const { pts, w } = state;
     let t = state.t;
 
-    htmlEl('h2', {}, 'NURBS: weights pull the curve', root);
-    htmlEl('p', { class: 'tp-note' }, 'C(t) = Σ N_i(t) w_i P_i / Σ N_i(t) w_i, quadratic, clamped knots 0,0,0,1,1,1. With P = (1,0), (1,1), (0,1) and w = 1, √2/2, 1 the curve is exactly a quarter of the unit circle (drawn thin): C(0.5) = (√2/2, √2/2) ≈ (0.707107, 0.707107).', root);
-    const bar = htmlEl('div', { class: 'tp-buttons' }, undefined, root);
+    const main = block(root, 'NURBS: weights pull the curve');
+    const fig = new Figure(main.fig, { ...NURBS_FIGURE, step: 0.01, onChange: () => redraw(), presentation: ctx.presentation });
+    exportButtons(main.fig, 'ffd-nurbs', () => fig);
+    prose(main.side, String.raw`Quadratic, clamped knots $0,0,0,1,1,1$: $$\sym{curve}{C(t)} = \frac{\sum_i N_i(t)\, \sym{w}{w_i}\, \sym{P}{P_i}}{\sum_i N_i(t)\, \sym{w}{w_i}}.$$ With $P = (1,0), (1,1), (0,1)$ and $w = 1, \tfrac{\sqrt 2}{2}, 1$ the curve is exactly a quarter of the $\sym{circle}{\text{unit circle}}$: $C(0.5) = (\tfrac{\sqrt 2}{2}, \tfrac{\sqrt 2}{2}) \approx (0.707107, 0.707107)$.`);
+    const bar = htmlEl('div', { class: 'tp-buttons' }, undefined, main.side);
     const qb = htmlEl('button', { type: 'button', 'data-preset': 'quarter' }, 'Quarter circle', bar);
     const ub = htmlEl('button', { type: 'button', 'data-preset': 'unit' }, 'All weights 1 (a parabola)', bar);
-    const controls = htmlEl('div', { class: 'tp-controls' }, undefined, root);
+    const controls = htmlEl('div', { class: 'tp-controls' }, undefined, main.side);
     const sliders = w.map((_, i) => {
       const l = htmlEl('label', {}, `w${i} `, controls);
       const s = htmlEl('input', { type: 'range', min: 0.05, max: 4, step: 0.001, 'aria-label': `weight w${i}`, 'data-role': `w${i}` }, undefined, l);
@@ -68,16 +76,12 @@ export const nurbsPanel: Panel = {
     qb.addEventListener('click', () => { QUARTER.forEach((p, i) => (pts[i] = [...p] as Pt)); QW.forEach((x, i) => (w[i] = x)); t = 0.5; ts.value = '0.5'; redraw(); });
     ub.addEventListener('click', () => { w.fill(1); redraw(); });
 
-    const row = htmlEl('div', { class: 'tp-row' }, undefined, root);
-    const left = htmlEl('div', {}, undefined, row);
-    const fig = new Figure(left, { ...NURBS_FIGURE, step: 0.01, onChange: () => redraw() });
-    exportButtons(left, 'ffd-nurbs', () => fig);
-    const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, row);
+    const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, main.side);
+    linkSymbols(root, () => [fig]);
     pts.forEach((_, i) => fig.addHandle({ label: `P${i}`, get: () => pts[i], set: (x, y) => (pts[i] = [x, y]) }));
 
     let auto: Record<string, unknown> = {};
     function redraw(): void {
-      ctx.presentation();
       sliders.forEach(({ s, o }, i) => { s.value = String(w[i]); o.textContent = fmt(w[i], 4); });
       const at = fig.draw((f) => drawNurbs(f, pts, w, t));
       const half = nurbsQuadratic(pts, w, 0.5);
@@ -87,13 +91,14 @@ export const nurbsPanel: Panel = {
       const item = (k: string, v: string, key: string): void => { htmlEl('dt', {}, k, dl); htmlEl('dd', { 'data-value': key }, v, dl); };
       item('C(0.5)', `(${half[0].toFixed(6)}, ${half[1].toFixed(6)})`, 'half');
       item('√2/2', Math.SQRT1_2.toFixed(6), 'sqrt');
-      item(`C(${fmt(t, 2)})`, `(${at[0].toFixed(6)}, ${at[1].toFixed(6)})`, 'at');
+      // C(t) at the marker, unless it is C(0.5) of the row above.
+      if (t !== 0.5) item(`C(${fmt(t, 2)})`, `(${at[0].toFixed(6)}, ${at[1].toFixed(6)})`, 'at');
       item('|C(t)| − 1, max over t', err.toExponential(2), 'radius-error');
       item('circle?', err < 1e-12 ? 'yes: exactly the unit circle (to rounding)' : 'no', 'circle');
       auto = { points: pts.map((p) => [...p]), weights: [...w], quarterCircleAtHalf: half, at: t, pointAt: at, radiusError: err };
       ctx.save({ pts: pts.flat().map(num).join(','), w: w.map((x) => String(+x.toFixed(6))).join(','), at: num(t) });
     }
     redraw();
-    return { unmount() {}, automation: () => auto };
+    return { unmount() {}, figures: () => [fig], automation: () => auto };
   },
 };

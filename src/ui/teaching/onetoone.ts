@@ -2,8 +2,9 @@
  * really appears). */
 import { controlIndex, createLattice, deformedControlPoints, displacementBound, evaluateGrid, jacobianAt, LEE_2D_BOUND, sampleJacobian, type Lattice } from '../../core';
 import { exportButtons, Figure, htmlEl } from './figure';
+import { linkSymbols, prose } from './formula';
 import { fmt, type Pt } from './math';
-import { readList, type Panel } from './panel';
+import { block, readList, type Panel } from './panel';
 import type { Sketch, SketchOptions } from './sketch';
 
 const SIZE = 6;
@@ -25,11 +26,17 @@ export function oneToOneLattice(params: URLSearchParams): { lat: Lattice; H: num
 /** The figure's world: the undeformed lattice with one spacing H around. */
 export function oneToOneFigure(lat: Lattice, H: number): SketchOptions {
   const xs = lat.base.filter((_, k) => k % 2 === 0), ys = lat.base.filter((_, k) => k % 2 === 1);
-  return { world: [Math.min(...xs) - H, Math.max(...xs) + H, Math.min(...ys) - H, Math.max(...ys) + H], width: 480, height: 480, label: 'Deformed lattice with det J map' };
+  return { world: [Math.min(...xs) - H, Math.max(...xs) + H, Math.min(...ys) - H, Math.max(...ys) + H], width: 560, height: 540, label: 'Deformed lattice with det J map', equal: true };
 }
 
 /** The deformed surface's cells coloured by det J (folds red, on top), its grid, the control net, the 0.48 h boxes. */
 export function drawOneToOne(fig: Sketch, lat: Lattice, H: number): void {
+  fig.legend([
+    { cls: 'tp-jac', text: 'det J > 0 (darker: smaller)', mark: 'fill', sym: 'jac' },
+    { cls: 'tp-fold', text: 'fold: det J ≤ 0', mark: 'fill', sym: 'fold' },
+    { cls: 'tp-boundbox', text: '0.48 h box', mark: 'line', sym: 'bound' },
+    { cls: 'tp-poly', text: 'control net', mark: 'line', sym: 'P' },
+  ]);
   const pos = evaluateGrid(lat, [SAMPLES, SAMPLES]);
   const P = (i: number, j: number): Pt => [pos[2 * (i * SAMPLES + j)], pos[2 * (i * SAMPLES + j) + 1]];
   const dets: number[] = [];
@@ -47,22 +54,22 @@ export function drawOneToOne(fig: Sketch, lat: Lattice, H: number): void {
         if ((d <= 0) !== (pass === 1)) continue; // folded cells last, on top
         const quad = [P(i, j), P(i + 1, j), P(i + 1, j + 1), P(i, j + 1)];
         const opacity = d > 0 ? 0.1 + 0.5 * (1 - Math.min(1, d / scale)) : undefined;
-        fig.path(quad, d <= 0 ? 'tp-fold' : 'tp-jac', 'fill', true, opacity);
+        fig.symbol(d <= 0 ? 'fold' : 'jac', () => fig.path(quad, d <= 0 ? 'tp-fold' : 'tp-jac', 'fill', true, opacity));
       }
   for (let g = 0; g < SAMPLES; g += 5) {
     fig.path(Array.from({ length: SAMPLES }, (_, j) => P(g, j)), 'tp-grid2', 'draw,gray');
     fig.path(Array.from({ length: SAMPLES }, (_, i) => P(i, g)), 'tp-grid2', 'draw,gray');
   }
   const dp = deformedControlPoints(lat);
-  for (let i = 0; i < SIZE; i++) {
+  for (let i = 0; i < SIZE; i++) fig.symbol('P', () => {
     fig.path(Array.from({ length: SIZE }, (_, j) => [dp[2 * (i * SIZE + j)], dp[2 * (i * SIZE + j) + 1]] as Pt), 'tp-poly', 'draw,dashed');
     fig.path(Array.from({ length: SIZE }, (_, j) => [dp[2 * (j * SIZE + i)], dp[2 * (j * SIZE + i) + 1]] as Pt), 'tp-poly', 'draw,dashed');
-  }
+  });
   // The 0.48 h box around each moved point's rest position.
   for (let k = 0; k < SIZE * SIZE; k++)
     if (lat.displacements[2 * k] || lat.displacements[2 * k + 1]) {
       const x = lat.base[2 * k], y = lat.base[2 * k + 1], b = LEE_2D_BOUND * H;
-      fig.path([[x - b, y - b], [x + b, y - b], [x + b, y + b], [x - b, y + b]], 'tp-boundbox', 'draw,dotted', true);
+      fig.symbol('bound', () => fig.path([[x - b, y - b], [x + b, y - b], [x + b, y + b], [x - b, y + b]], 'tp-boundbox', 'draw,dotted', true));
     }
 }
 
@@ -72,9 +79,11 @@ export const oneToOnePanel: Panel = {
   mount(root, ctx) {
     const { lat, H } = oneToOneLattice(ctx.params);
 
-    htmlEl('h2', {}, 'When is FFD one-to-one?', root);
-    htmlEl('p', { class: 'tp-note' }, `Uniform cubic B-spline lattice ${SIZE}×${SIZE}, spacing h = ${fmt(H, 3)}. Theorem 17: if every control point moves by at most ${LEE_2D_BOUND}·h in each coordinate, the map is one-to-one. Dragging further is allowed and flagged — the bound is sufficient, not necessary: the colour map of det J shows whether a fold (det J ≤ 0, red) really appears.`, root);
-    const bar = htmlEl('div', { class: 'tp-buttons' }, undefined, root);
+    const main = block(root, 'When is FFD one-to-one?');
+    const fig = new Figure(main.fig, { ...oneToOneFigure(lat, H), step: H / 20, onChange: () => redraw(), presentation: ctx.presentation });
+    exportButtons(main.fig, 'ffd-onetoone', () => fig);
+    prose(main.side, String.raw`Uniform cubic B-spline lattice ${SIZE}×${SIZE}, spacing $h = ${fmt(H, 3)}$. Theorem 17: if every control point moves by $\sym{bound}{|\Delta P_{ij}|_\infty \le ${LEE_2D_BOUND}\,h}$, the map is one-to-one. Dragging further is allowed and flagged — the bound is sufficient, not necessary: the colour map of $\sym{jac}{\det J}$ shows whether a $\sym{fold}{\text{fold}}$ ($\det J \le 0$, red) really appears.`);
+    const bar = htmlEl('div', { class: 'tp-buttons' }, undefined, main.side);
     const mk = (label: string, data: string, f: () => void): void => { const b = htmlEl('button', { type: 'button', 'data-preset': data }, label, bar); b.addEventListener('click', () => { f(); redraw(); }); };
     const set = (i: number, j: number, dx: number, dy: number): void => { const o = controlIndex(lat, i, j) * 2; lat.displacements[o] = dx * H; lat.displacements[o + 1] = dy * H; };
     mk('Reset', 'reset', () => lat.displacements.fill(0));
@@ -82,11 +91,8 @@ export const oneToOnePanel: Panel = {
     mk('1.0 h: flagged, still one-to-one', 'flagged', () => { lat.displacements.fill(0); set(2, 2, 1.0, 0); });
     mk('Fold: neighbours crossed', 'fold', () => { lat.displacements.fill(0); set(2, 2, 2.2, 0); set(3, 2, -1.2, 0); });
 
-    const row = htmlEl('div', { class: 'tp-row' }, undefined, root);
-    const left = htmlEl('div', {}, undefined, row);
-    const fig = new Figure(left, { ...oneToOneFigure(lat, H), step: H / 20, onChange: () => redraw() });
-    exportButtons(left, 'ffd-onetoone', () => fig);
-    const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, row);
+    const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, main.side);
+    linkSymbols(root, () => [fig]);
     for (let i = 0; i < SIZE; i++)
       for (let j = 0; j < SIZE; j++) {
         const o = controlIndex(lat, i, j) * 2;
@@ -99,7 +105,6 @@ export const oneToOnePanel: Panel = {
 
     let auto: Record<string, unknown> = {};
     function redraw(): void {
-      ctx.presentation();
       const bound = displacementBound(lat);
       const sj = sampleJacobian(lat, { density: 8 });
       fig.draw((f) => drawOneToOne(f, lat, H));
@@ -119,6 +124,6 @@ export const oneToOnePanel: Panel = {
       ctx.save(moved.length ? { d: moved.join(',') } : {});
     }
     redraw();
-    return { unmount() {}, automation: () => auto };
+    return { unmount() {}, figures: () => [fig], automation: () => auto };
   },
 };

@@ -1,5 +1,7 @@
-/** The contract between the theory section and its panels. */
+/** The contract between the theory section and its panels, and the layout of a panel's blocks. */
 import type { SectionHost } from '../sections/section';
+import { htmlEl, type Figure } from './figure';
+import { richText } from './formula';
 
 export interface PanelContext {
   host: SectionHost;
@@ -12,7 +14,10 @@ export interface PanelContext {
 }
 
 export interface MountedPanel {
+  /** Stops timers (a playing step-through). */
   unmount(): void;
+  /** The panel's figures (the section redraws them when presentation mode changes their text size). */
+  figures(): readonly Figure[];
   /** The numbers the panel shows, for tests and scripts. */
   automation(): Record<string, unknown>;
 }
@@ -21,6 +26,17 @@ export interface Panel {
   id: string;
   title: string;
   mount(root: HTMLElement, ctx: PanelContext): MountedPanel;
+}
+
+/**
+ * A block of a panel: its heading (`$…$` typeset), the figure column and the side column (prose, controls, readout); side by side
+ * on a wide screen, the figure first in one column on a narrow one (teaching.css).
+ */
+export function block(root: HTMLElement, title: string): { fig: HTMLElement; side: HTMLElement } {
+  const section = htmlEl('section', { class: 'tp-block' }, undefined, root);
+  richText(htmlEl('h2', {}, undefined, section), title);
+  const row = htmlEl('div', { class: 'tp-row' }, undefined, section);
+  return { fig: htmlEl('div', { class: 'tp-fig' }, undefined, row), side: htmlEl('div', { class: 'tp-side' }, undefined, row) };
 }
 
 /** Reads a list of numbers "1,2;3,4" from a parameter, or the fallback when absent or malformed. */

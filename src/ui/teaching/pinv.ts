@@ -2,8 +2,9 @@
  * min-norm direct-manipulation solution on the editor's lattice. */
 import { basisRow, deformedControlPoints, linalg, penroseResiduals, pinv, skeleton, THESIS_SKELETON_EXAMPLE, type Lattice, type Matrix } from '../../core';
 import { exportButtons, Figure, htmlEl } from './figure';
+import { linkSymbols, prose } from './formula';
 import { commonDenominator, fmt, fractionText, minNormSingle, type Pt } from './math';
-import { num, readNumbers, type Panel } from './panel';
+import { block, num, readNumbers, type Panel } from './panel';
 import type { Sketch, SketchOptions } from './sketch';
 
 /** A matrix as an HTML table of fractions, optionally with a common factor 1/d in front. */
@@ -39,7 +40,7 @@ export function minNormFigure(base: Float64Array): SketchOptions & { step: numbe
   let xs = [Infinity, -Infinity], ys = [Infinity, -Infinity];
   for (let i = 0; i < base.length; i += 2) { xs = [Math.min(xs[0], base[i]), Math.max(xs[1], base[i])]; ys = [Math.min(ys[0], base[i + 1]), Math.max(ys[1], base[i + 1])]; }
   const pad = Math.max(xs[1] - xs[0], ys[1] - ys[0]) * 0.25 || 1;
-  return { world: [xs[0] - pad, xs[1] + pad, ys[0] - pad, ys[1] + pad], width: 480, height: 420, label: 'Min-norm direct manipulation', step: 0.01 * pad * 4 };
+  return { world: [xs[0] - pad, xs[1] + pad, ys[0] - pad, ys[1] + pad], width: 580, height: 520, label: 'Min-norm direct manipulation', equal: true, step: 0.01 * pad * 4 };
 }
 
 /** F(u, v) = Σ b_i P_i over the control points base (x y pairs). */
@@ -68,19 +69,25 @@ export function drawMinNorm(fig: Sketch, lattice: Lattice, base: Float64Array, p
   const { b, mn, F } = problem;
   const n = b.length;
   const [nu, nv] = lattice.size;
+  fig.legend([
+    { cls: 'tp-c2', text: 'min-norm ΔP = B⁺ΔQ', mark: 'arrow', sym: 'dP' },
+    { cls: 'tp-c4', text: 'ΔP + z', mark: 'arrow', sym: 'z' },
+    { cls: 'tp-c1', text: 'ΔQ', mark: 'arrow', sym: 'dQ' },
+    { cls: 'tp-dot', text: 'F(u,v)', mark: 'dot', sym: 'F' },
+    { cls: 'tp-poly', text: 'lattice', mark: 'line' },
+  ]);
   for (let i = 0; i < nu; i++) fig.path(Array.from({ length: nv }, (_, j) => [base[2 * (i * nv + j)], base[2 * (i * nv + j) + 1]] as Pt), 'tp-poly', 'draw,dashed');
   for (let j = 0; j < nv; j++) fig.path(Array.from({ length: nu }, (_, i) => [base[2 * (i * nv + j)], base[2 * (i * nv + j) + 1]] as Pt), 'tp-poly', 'draw,dashed');
   for (let i = 0; i < n; i++) {
     const P: Pt = [base[2 * i], base[2 * i + 1]];
-    if (Math.abs(b[i]) > 1e-12) fig.arrow(P, [P[0] + mn.dP[i][0], P[1] + mn.dP[i][1]], 'tp-c2');
+    if (Math.abs(b[i]) > 1e-12) fig.symbol('dP', () => fig.arrow(P, [P[0] + mn.dP[i][0], P[1] + mn.dP[i][1]], 'tp-c2'));
   }
   for (let i = 0; i < n; i++) {
     const P: Pt = [base[2 * i], base[2 * i + 1]];
-    if (Math.abs(mn.z[i]) > 1e-12) fig.arrow(P, [P[0] + mn.other[i][0], P[1] + mn.other[i][1]], 'tp-c4 tp-dashed');
+    if (Math.abs(mn.z[i]) > 1e-12) fig.symbol('z', () => fig.arrow(P, [P[0] + mn.other[i][0], P[1] + mn.other[i][1]], 'tp-c4 tp-dashed'));
   }
-  fig.dot(F[0], F[1], 5, 'tp-dot');
-  fig.arrow(F, [F[0] + dQ[0], F[1] + dQ[1]], 'tp-c1');
-  fig.text(F[0], F[1], 'F(u,v)');
+  fig.symbol('F', () => { fig.dot(F[0], F[1], 5, 'tp-dot'); fig.text(F[0], F[1], 'F(u,v)'); });
+  fig.symbol('dQ', () => fig.arrow(F, [F[0] + dQ[0], F[1] + dQ[1]], 'tp-c1'));
 }
 
 export const pinvPanel: Panel = {
@@ -95,7 +102,7 @@ export const pinvPanel: Panel = {
     let zj = state.zj;
 
     htmlEl('h2', {}, 'A⁺ by skeleton decomposition (§2.2.4, Examples 1–2)', root);
-    htmlEl('p', { class: 'tp-note' }, 'A = B·C with B the independent columns s₁, s₃ of A and C the non-zero rows of its reduced row form; then C⁺ = Cᵀ(CCᵀ)⁻¹, B⁺ = (BᵀB)⁻¹Bᵀ and A⁺ = C⁺B⁺ (Theorem 16). Edit A: the steps and the four Penrose conditions update (residuals against the SVD pseudoinverse too).', root);
+    prose(root, String.raw`$A = BC$ with $B$ the independent columns $s_1, s_3$ of $A$ and $C$ the non-zero rows of its reduced row form; then $C^+ = C^T (C C^T)^{-1}$, $B^+ = (B^T B)^{-1} B^T$ and $A^+ = C^+ B^+$ (Theorem 16). Edit $A$: the steps and the four Penrose conditions update (residuals against the SVD pseudoinverse too).`);
     const inputs = htmlEl('div', { class: 'tp-ainput' }, undefined, root);
     htmlEl('span', {}, 'A = ', inputs);
     const grid = htmlEl('div', { class: 'tp-agrid', role: 'group', 'aria-label': 'matrix A' }, undefined, inputs);
@@ -107,21 +114,20 @@ export const pinvPanel: Panel = {
     const reset = htmlEl('button', { type: 'button', 'data-action': 'thesis' }, 'Thesis example', inputs);
     reset.addEventListener('click', () => { A0.forEach((x, k) => { a[k] = x; cells[k].value = String(x); }); redraw(); });
     const steps = htmlEl('div', { class: 'tp-steps' }, undefined, root);
-    const pen = htmlEl('div', { class: 'tp-readout' }, undefined, root);
+    const pen = htmlEl('div', { class: 'tp-readout tp-scroll' }, undefined, root);
 
-    htmlEl('h2', {}, 'Direct manipulation: the min-norm ΔP (eq. 2.67)', root);
-    htmlEl('p', { class: 'tp-note' }, "On the editor's lattice: the point F(u, v) should move by ΔQ. B is the row of basis products b_i(u, v); every ΔP with B·ΔP = ΔQ moves it there. B⁺ΔQ is the one of least norm: it is orthogonal to the null space of B, so adding any z with Bz = 0 (orange) keeps the target and only adds |z|² to |ΔP|². Drag the target (green) or the point's (u, v).", root);
-    const dmc = htmlEl('div', { class: 'tp-controls' }, undefined, root);
+    const dm = block(root, 'Direct manipulation: the min-norm ΔP (eq. 2.67)');
+    const lattice: Lattice = ctx.host.editorLattice();
+    const base = deformedControlPoints(lattice);
+    const fig = new Figure(dm.fig, { ...minNormFigure(base), onChange: () => redraw(), presentation: ctx.presentation });
+    exportButtons(dm.fig, 'ffd-minnorm', () => fig);
+    prose(dm.side, String.raw`On the editor's lattice: the point $\sym{F}{F(u, v)}$ should move by $\sym{dQ}{\Delta Q}$. $B$ is the row of basis products $b_i(u, v)$; every $\Delta P$ with $B\,\Delta P = \Delta Q$ moves it there. $\sym{dP}{\Delta P = B^+ \Delta Q}$ is the one of least norm: it is orthogonal to the null space of $B$, so adding any $\sym{z}{z}$ with $Bz = 0$ keeps the target and only adds: $|\Delta P + z|^2 = |\Delta P|^2 + |z|^2$. Drag the target (green) or the point's $(u, v)$.`);
+    const dmc = htmlEl('div', { class: 'tp-controls' }, undefined, dm.side);
     const zl = htmlEl('label', {}, 'null-space direction z from control point ', dmc);
     const zs = htmlEl('input', { type: 'number', min: 0, step: 1, value: Math.max(0, zj), class: 'tp-index', 'aria-label': 'null space direction index', 'data-role': 'z' }, undefined, zl);
     zs.addEventListener('change', () => { zj = Math.max(0, Number(zs.value) | 0); redraw(); });
-    const row = htmlEl('div', { class: 'tp-row' }, undefined, root);
-    const left = htmlEl('div', {}, undefined, row);
-    const lattice: Lattice = ctx.host.editorLattice();
-    const base = deformedControlPoints(lattice);
-    const fig = new Figure(left, { ...minNormFigure(base), onChange: () => redraw() });
-    exportButtons(left, 'ffd-minnorm', () => fig);
-    const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, row);
+    const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, dm.side);
+    linkSymbols(root, () => [fig]);
     const pointAt = (): Pt => pointOf(basisRow(lattice, uv), base);
     fig.addHandle({ label: 'target F(u,v) + ΔQ', cls: 'tp-target', get: () => { const p = pointAt(); return [p[0] + dQ[0], p[1] + dQ[1]]; }, set: (x, y) => { const p = pointAt(); dQ = [x - p[0], y - p[1]]; } });
     const ul = htmlEl('label', {}, ' u ', dmc);
@@ -133,7 +139,6 @@ export const pinvPanel: Panel = {
 
     let auto: Record<string, unknown> = {};
     function redraw(): void {
-      ctx.presentation();
       steps.replaceChildren();
       pen.replaceChildren();
       const A = linalg.matrix(3, 3, a);
@@ -206,7 +211,7 @@ export const pinvPanel: Panel = {
       ctx.save({ A: a.map(num).join(','), uv: uv.map(num).join(','), dq: dQ.map(num).join(','), z: String(zj) });
     }
     redraw();
-    return { unmount() {}, automation: () => auto };
+    return { unmount() {}, figures: () => [fig], automation: () => auto };
   },
 };
 

@@ -9,7 +9,7 @@ export interface TikzItem {
   style: string;
   closed?: boolean;
   r?: number;
-  /** A label in the figures' notation (`P_i^r`: scripts typeset as math, see the core's latexLabel). */
+  /** A label in the figures' notation (`P_i^r`: scripts typeset as math, see the core's latexLabel), above right of pts[0]: the lower left corner of the place the figure gave it. */
   text?: string;
 }
 

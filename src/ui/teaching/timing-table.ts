@@ -20,6 +20,11 @@ export interface TimingRow {
   ours: Record<string, TimingSpread | null>;
 }
 
+/** Milliseconds as the page's table and the LaTeX export print them: 3 significant digits (one format for every cell). */
+export function msText(x: number): string {
+  return formatSignificant(x, 3);
+}
+
 /** Median, min and max of a list of times (at least one). */
 export function timingSpread(xs: readonly number[]): TimingSpread {
   return { median: median(xs), min: Math.min(...xs), max: Math.max(...xs) };
@@ -37,7 +42,7 @@ export function timingCsv(rows: readonly TimingRow[], methods: readonly string[]
 
 /** The timing table as a LaTeX booktabs tabular (medians in ms, 3 significant digits; thesis columns beside ours). */
 export function timingLatex(rows: readonly TimingRow[], methods: readonly string[]): string {
-  const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '--' : formatSignificant(x, 3));
+  const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '--' : msText(x));
   const lines = latexTabularLines({
     columns: `rr${'r'.repeat(2 + methods.length)}`,
     rules: 'booktabs',

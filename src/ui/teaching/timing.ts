@@ -1,16 +1,18 @@
 /** Panel 7: tables 3.3–3.5 re-run live with performance.now(): de Boor vs Bernstein vs fast vs GPU. */
 import { gridCounts, THESIS_TIMING, thesisTimingLattice, timeEvaluation, type Method } from '../../core';
 import { downloadAs, exportButtons, Figure, htmlEl } from './figure';
-import { fmt } from './math';
+import { prose } from './formula';
 import type { Panel } from './panel';
 import type { Sketch, SketchOptions } from './sketch';
-import { timingCsv, timingLatex, timingSpread, type TimingRow } from './timing-table';
+import { msText, timingCsv, timingLatex, timingSpread, type TimingRow } from './timing-table';
 
 const CPU_METHODS: Method[] = ['deboor', 'bernstein', 'fast'];
 const LARGE_DENSITY = 64;
 const COLORS: Record<string, string> = { thesis_deboor: 'tp-bar-t0', thesis_bernstein: 'tp-bar-t1', deboor: 'tp-bar0', bernstein: 'tp-bar1', fast: 'tp-bar2', gpu: 'tp-bar3' };
 
-export const TIMING_FIGURE: SketchOptions = { world: [0, 5, -3, 3], width: 760, height: 300, label: 'Timing bar chart, log scale' };
+export const TIMING_FIGURE: SketchOptions = { world: [0, 5, -3, 3], width: 760, height: 380, label: 'Timing bar chart, log scale' };
+const SERIES_NAME: Record<string, string> = { thesis_deboor: '2017 de Boor', thesis_bernstein: '2017 Bernstein' };
+
 
 /** The rows before any run: the thesis's densities with its 2017 numbers, and the large grid. */
 export function timingRows(): TimingRow[] {
@@ -26,11 +28,12 @@ export function drawTiming(fig: Sketch, rows: readonly TimingRow[], methods: rea
   const series = ['thesis_deboor', 'thesis_bernstein', ...methods];
   const vals = rows.flatMap((r) => [r.thesisDeboorMs, r.thesisBernsteinMs, ...methods.map((m) => r.ours[m]?.median ?? null)]).filter((x): x is number => x !== null && x > 0);
   const lo = Math.floor(Math.log10(Math.min(...vals, 1))), hi = Math.ceil(Math.log10(Math.max(...vals, 1)));
-  fig.world = [-0.45, rows.length, lo - 0.3, hi + 0.6];
-  for (let e = lo; e <= hi; e++) { fig.path([[0, e], [rows.length, e]], 'tp-grid'); fig.text(-0.45, e, `10^${e} ms`, 'tp-label tp-small', 0, 4); }
+  fig.world = [0, rows.length, lo - 0.1, hi + 0.2];
+  fig.yAxis = { title: 'ms (log scale)', ticks: Array.from({ length: hi - lo + 1 }, (_, i) => lo + i), format: (e) => `10^${e}` };
+  fig.xAxis = { title: 'density H', ticks: rows.map((_, i) => i + 0.5), format: (v) => `H = ${rows[Math.floor(v)].density}` };
+  fig.legend(series.map((s) => ({ cls: COLORS[s], text: SERIES_NAME[s] ?? s, mark: 'fill' })));
   const w = 0.8 / series.length;
   rows.forEach((r, gi) => {
-    fig.text(gi + 0.1, lo - 0.3, `H=${r.density}`, 'tp-label tp-small', 0, -4);
     series.forEach((s, si) => {
       const v = s === 'thesis_deboor' ? r.thesisDeboorMs : s === 'thesis_bernstein' ? r.thesisBernsteinMs : r.ours[s]?.median ?? null;
       if (v === null || !(v > 0)) return;
@@ -40,7 +43,6 @@ export function drawTiming(fig: Sketch, rows: readonly TimingRow[], methods: rea
       if (o && o.min > 0) fig.path([[x0 + w * 0.45, Math.log10(o.min)], [x0 + w * 0.45, Math.log10(o.max)]], 'tp-whisker');
     });
   });
-  series.forEach((s, si) => { fig.path([[0.1 + si * 0.8, hi + 0.4], [0.25 + si * 0.8, hi + 0.4]], COLORS[s] + ' tp-key', 'draw'); fig.text(0.25 + si * 0.8, hi + 0.4, s === 'thesis_deboor' ? '2017 de Boor' : s === 'thesis_bernstein' ? '2017 Bernstein' : s, 'tp-label tp-small', 4, 4); });
 }
 
 export const timingPanel: Panel = {
@@ -57,7 +59,7 @@ export const timingPanel: Panel = {
     let methods: string[] = [...CPU_METHODS];
 
     htmlEl('h2', {}, 'Evaluation time: the thesis (2017) and this browser', root);
-    htmlEl('p', { class: 'tp-note' }, `The thesis's 4×4 cubic lattice ([1;1] moved by (0.9, 0.6)), one surface at density H (points (3H+1)²), and a large grid (H = ${LARGE_DENSITY}). Each cell: the median of the timed runs after one warm-up (small grids are repeated inside a run and divided), with min–max spread. 2017: Athlon II P360, Delphi 7, GetTickCount. Ours: performance.now() in this tab (the browser coarsens it to ~0.1 ms or more, hence the repetitions).`, root);
+    prose(root, String.raw`The thesis's $4 \times 4$ cubic lattice ($[1;1]$ moved by $(0.9, 0.6)$), one surface at density $H$ (points $(3H+1)^2$), and a large grid ($H = ${LARGE_DENSITY}$). Each cell: the median of the timed runs after one warm-up (small grids are repeated inside a run and divided), with min–max spread, in ms to 3 significant digits. 2017: Athlon II P360, Delphi 7, GetTickCount. Ours: performance.now() in this tab (the browser coarsens it to ~0.1 ms or more, hence the repetitions).`);
     const gpuNote = htmlEl('p', { class: 'tp-note tp-warn', 'data-role': 'gpu-note' }, '', root);
     function noteBackend(): void {
     ev = ctx.host.evaluator();
@@ -81,14 +83,13 @@ export const timingPanel: Panel = {
     const texB = htmlEl('button', { type: 'button', 'data-action': 'latex' }, 'Export LaTeX', ex);
     csvB.addEventListener('click', () => downloadAs('ffd-timing', 'csv', timingCsv(rows, methods)));
     texB.addEventListener('click', () => downloadAs('ffd-timing', 'latex-booktabs', timingLatex(rows, methods)));
-    const tableBox = htmlEl('div', {}, undefined, root);
-    const figBox = htmlEl('div', {}, undefined, root);
-    const fig = new Figure(figBox, TIMING_FIGURE);
+    const tableBox = htmlEl('div', { class: 'tp-scroll' }, undefined, root);
+    const figBox = htmlEl('div', { class: 'tp-fig tp-wide' }, undefined, root);
+    const fig = new Figure(figBox, { ...TIMING_FIGURE, presentation: ctx.presentation });
     exportButtons(figBox, 'ffd-timing-chart', () => fig);
 
-    const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '—' : x < 0.01 ? x.toExponential(2) : fmt(x, x < 1 ? 4 : 2));
+    const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '—' : msText(x));
     function render(): void {
-      ctx.presentation();
       st.textContent = status;
       tableBox.replaceChildren();
       const t = htmlEl('table', { class: 'tp-table', 'data-table': 'timing' }, undefined, tableBox);
@@ -97,13 +98,13 @@ export const timingPanel: Panel = {
       const tb = htmlEl('tbody', {}, undefined, t);
       for (const r of rows) {
         const tr = htmlEl('tr', { 'data-density': r.density }, undefined, tb);
-        htmlEl('td', {}, String(r.density), tr);
-        htmlEl('td', {}, String(r.points), tr);
-        htmlEl('td', { 'data-col': 'thesis-deboor' }, r.thesisDeboorMs === null ? '—' : String(r.thesisDeboorMs), tr);
-        htmlEl('td', { 'data-col': 'thesis-bernstein' }, r.thesisBernsteinMs === null ? '—' : String(r.thesisBernsteinMs), tr);
+        htmlEl('td', { class: 'tp-num' }, String(r.density), tr);
+        htmlEl('td', { class: 'tp-num' }, String(r.points), tr);
+        htmlEl('td', { 'data-col': 'thesis-deboor', class: 'tp-num' }, cell(r.thesisDeboorMs), tr);
+        htmlEl('td', { 'data-col': 'thesis-bernstein', class: 'tp-num' }, cell(r.thesisBernsteinMs), tr);
         for (const m of methods) {
           const o = r.ours[m];
-          htmlEl('td', { 'data-col': m }, o ? `${cell(o.median)} (${cell(o.min)}–${cell(o.max)})` : '—', tr);
+          htmlEl('td', { 'data-col': m, class: 'tp-num' }, o ? `${cell(o.median)} (${cell(o.min)}–${cell(o.max)})` : '—', tr);
         }
       }
       fig.draw((f) => drawTiming(f, rows, methods));
@@ -151,6 +152,7 @@ export const timingPanel: Panel = {
     }, 300);
     return {
       unmount() { cancelled = true; window.clearInterval(poll); },
+      figures: () => [fig],
       automation: () => ({ status, runs, methods, backend: ev?.backend ?? null, timing: rows.map((r) => ({ density: r.density, points: r.points, thesisDeboorMs: r.thesisDeboorMs, thesisBernsteinMs: r.thesisBernsteinMs, ours: { ...r.ours } })) }),
     };
   },
