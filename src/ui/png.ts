@@ -152,9 +152,9 @@ export async function layersToPng(layers: readonly PngLayer[], widthCss: number,
   return new Promise((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the canvas gave no PNG'))), 'image/png'));
 }
 
-/** One SVG document as a PNG of round(widthCss · scale) × round(heightCss · scale) pixels. */
-export function svgToPng(svg: string, widthCss: number, heightCss: number, scale: number): Promise<Blob> {
-  return layersToPng([svg], widthCss, heightCss, scale);
+/** One SVG document as a PNG of round(widthCss · scale) × round(heightCss · scale) pixels, on `background` when given. */
+export function svgToPng(svg: string, widthCss: number, heightCss: number, scale: number, background?: string): Promise<Blob> {
+  return layersToPng([svg], widthCss, heightCss, scale, background);
 }
 
 /** Offers a PNG as a download named stem.png (the core's format table gives the extension and MIME type). */

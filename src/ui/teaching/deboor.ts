@@ -219,7 +219,6 @@ export const deboorPanel: Panel = {
         point: L[L.length - 1][0],
         step,
         insertionGap: insertGap,
-        boehm: boehm.automation(),
         surface: { u: su, v, rows: Q.map((p) => [...p]), point: [...S] },
       };
       ctx.save({ u: num(u), su: num(su), v: num(v), pts: pts.flat().map(num).join(','), ...(step < h ? { step: String(step) } : {}), ...boehm.params() });
@@ -228,7 +227,7 @@ export const deboorPanel: Panel = {
     return {
       unmount() { stepper.pause(); boehm.stop(); },
       figures: () => [fig, boehm.figure, fig2],
-      automation: () => ({ ...auto, playing: stepper.playing }),
+      automation: () => ({ ...auto, playing: stepper.playing, boehm: boehm.automation() }),
     };
   },
 };

@@ -223,13 +223,17 @@ export class Figure {
       const r = e instanceof SVGCircleElement ? cs.getPropertyValue('r').replace('px', '') || undefined : undefined;
       return { style: EXPORTED_STYLE.map((p) => `${p}:${cs.getPropertyValue(p)}`).join(';'), r };
     };
-    return sketchSvg(this.sketch, handles, style, getComputedStyle(this.svg).backgroundColor || '#fff', width && height ? { width, height } : undefined);
+    return sketchSvg(this.sketch, handles, style, this.paper(), width && height ? { width, height } : undefined);
   }
 
-  /** The figure as a PNG of its size on screen times `scale`. */
+  /** The figure as a PNG of its size on screen times `scale`, on the figure's paper (opaque to the edges). */
   toPng(scale: number): Promise<Blob> {
     const r = this.svg.getBoundingClientRect();
-    return svgToPng(this.toSvg(Math.round(r.width * scale), Math.round(r.height * scale)), r.width, r.height, scale);
+    return svgToPng(this.toSvg(Math.round(r.width * scale), Math.round(r.height * scale)), r.width, r.height, scale, this.paper());
+  }
+
+  private paper(): string {
+    return getComputedStyle(this.svg).backgroundColor || '#fff';
   }
 
   /** The figure as a TikZ picture in world coordinates. */

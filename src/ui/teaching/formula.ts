@@ -10,7 +10,7 @@ import { htmlEl, type Figure } from './figure';
 import './formula.css';
 
 /** Temml's options for every formula: `\sym{key}{…}` is `\class{tp-sym-key}{…}` (\class needs trust). */
-export const TEMML_OPTIONS = { trust: true, throwOnError: true, macros: { '\\sym': '\\class{tp-sym-#1}{#2}' } } as const;
+export const TEMML_OPTIONS = { trust: true, throwOnError: true, wrap: 'tex', macros: { '\\sym': '\\class{tp-sym-#1}{#2}' } } as const;
 const SYM_CLASS = /(?:^|\s)tp-sym-(\S+)/;
 
 /**
@@ -36,7 +36,7 @@ export function mathElement(tex: string, display = false): Element {
 /** Appends text to an element with its `$…$` parts typeset (`$$…$$`: a display formula). */
 export function richText(e: HTMLElement, text: string): void {
   text.split(/(\$\$[^$]+\$\$|\$[^$]+\$)/).forEach((part) => {
-    if (part.startsWith('$$')) e.append(mathElement(part.slice(2, -2), true));
+    if (part.startsWith('$$')) htmlEl('span', { class: 'tp-mathblock tp-scroll' }, undefined, e).append(mathElement(part.slice(2, -2), true));
     else if (part.startsWith('$')) e.append(mathElement(part.slice(1, -1)));
     else if (part) e.append(part);
   });

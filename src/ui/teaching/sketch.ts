@@ -54,6 +54,8 @@ export interface SketchOptions {
 
 /** Text size of a figure as a fraction of its width (figure units), before the page's legibility floor. */
 export const FONT_PER_WIDTH = 1 / 46;
+/** Height of a legend row in text sizes (room for sub- and superscripts). */
+const LEGEND_ROW = 1.85;
 
 interface View {
   x0: number; x1: number; y0: number; y1: number;
@@ -128,7 +130,7 @@ export class Sketch {
     const F = this.fontSize;
     let [x0, x1, y0, y1] = this.requested;
     const rows = this.legendRows.length ? this.legendRows[this.legendRows.length - 1].row + 1 : 0;
-    const t = F * 0.9 + rows * F * 1.55 + (this.yAxis && this.yAxis.title ? F * 1.3 : 0);
+    const t = F * 0.9 + rows * F * LEGEND_ROW + (this.yAxis && this.yAxis.title ? F * 1.3 : 0);
     const yTicks = this.yAxis ? tickTexts(axisTicks(this.yAxis, y0, y1, 6), this.yAxis) : [];
     const l = this.yAxis ? Math.max(2.6 * F, ...yTicks.map((s) => labelWidth(textRuns(s), F * 0.85))) + F * 0.9 : F;
     const b = this.xAxis ? F * 2 + (this.xAxis.title ? F * 1.3 : 0) : F;
@@ -294,12 +296,13 @@ export class Sketch {
       if (this.yAxis.title) this.over.push(this.textNode(F * 0.4, v.t - F * 0.45, this.yAxis.title, 'tp-axis-title', tick));
     }
     for (const { e, x, row } of this.legendRows) {
-      const y = F * 1.45 + row * F * 1.55, my = y - F * 0.33;
+      const y = F * 1.45 + row * F * LEGEND_ROW, my = y - F * 0.33;
       const sym = e.sym;
       const mark = (n: SketchNode): void => { this.over.push(sym ? { ...n, attrs: { ...n.attrs, 'data-sym': sym } } : n); };
-      if (e.mark === 'dot') mark({ tag: 'circle', attrs: { cx: (x + F * 0.8).toFixed(2), cy: my.toFixed(2), r: (F * 0.3).toFixed(2), class: e.cls } });
-      else if (e.mark === 'fill') mark({ tag: 'rect', attrs: { x: x.toFixed(2), y: (my - F * 0.4).toFixed(2), width: (F * 1.6).toFixed(2), height: (F * 0.8).toFixed(2), class: e.cls } });
-      else mark({ tag: 'path', attrs: { d: `M${x.toFixed(2)},${my.toFixed(2)}L${(x + F * 1.6).toFixed(2)},${my.toFixed(2)}`, class: e.cls } });
+      const cls = `${e.cls} tp-key`;
+      if (e.mark === 'dot') mark({ tag: 'circle', attrs: { cx: (x + F * 0.8).toFixed(2), cy: my.toFixed(2), r: (F * 0.3).toFixed(2), class: cls } });
+      else if (e.mark === 'fill') mark({ tag: 'rect', attrs: { x: x.toFixed(2), y: (my - F * 0.4).toFixed(2), width: (F * 1.6).toFixed(2), height: (F * 0.8).toFixed(2), class: cls } });
+      else mark({ tag: 'path', attrs: { d: `M${x.toFixed(2)},${my.toFixed(2)}L${(x + F * 1.6).toFixed(2)},${my.toFixed(2)}`, class: cls } });
       this.over.push(this.textNode(x + F * 2.1, y, e.text, 'tp-legend', F, sym));
       fixed.push({ x0: x, x1: x + F * 2.1 + labelWidth(textRuns(e.text), F), y0: y - F, y1: y + F * 0.4 });
       worldItem(x + F * 2.1, y + F * 0.3, e.text);
