@@ -10,8 +10,8 @@ import { FfdError } from '../errors';
 import { MAX_DOCUMENT_CHARS, MAX_WORK_BYTES } from '../limits';
 import type { ExportFormatId, MeshFormat } from './formats';
 
-/** The formats written from a dense grid. */
-export type GridExportFormat = Exclude<ExportFormatId, MeshFormat | 'scene'>;
+/** The formats written from a dense grid (png is drawn by the page from what it shows, never from a grid). */
+export type GridExportFormat = Exclude<ExportFormatId, MeshFormat | 'scene' | 'png'>;
 
 interface FormatCost {
   /** Numbers written per sample, per coordinate. */
