@@ -153,3 +153,14 @@ test('a Theory panel embedded shows only its figures, side by side in a landscap
     await expectLink(page);
   }
 });
+
+test.describe('first visit', () => {
+  test.use({ firstRun: true });
+  test('an embedded figure shows no first-run hint (a slide is not a first visit to the page)', async ({ page }) => {
+    await page.setViewportSize({ width: 800, height: 450 });
+    await openReady(page, '/#embed=1');
+    await settle(page);
+    await expect(page.getByTestId('first-run-hint')).toBeHidden();
+    await expectOnlyFigure(page, '#plots', 800, 450);
+  });
+});

@@ -330,7 +330,7 @@ test('3D mode: the user\'s OBJ and STL files, clear errors, and OBJ/STL/scene ex
   await expectCoreParity(page, parseStl(stl.bytes));
 
   await page.getByTestId('3d-file').setInputFiles({ name: 'broken.obj', mimeType: 'text/plain', buffer: Buffer.from('v 1 2\nf 1 2 3\n') });
-  await expect(page.getByTestId('3d-file-error')).toContainText('broken.obj:');
+  await expect(page.getByTestId('3d-file-error')).toContainText('broken.obj line 1 must give a vertex');
   await page.getByTestId('3d-file').setInputFiles({ name: 'cube.ply', mimeType: 'text/plain', buffer: Buffer.from(serializeObj(builtinMesh('box'))) });
   await expect(page.getByTestId('3d-file-error')).toContainText('cube.ply: not an .obj or .stl file');
   expect((await settled(page)).model).toBe('file:bent.stl');

@@ -256,7 +256,7 @@ export function exportButtons(parent: HTMLElement, name: string, fig: () => Figu
   tB.addEventListener('click', () => downloadAs(name, 'tikz', fig().toTikz()));
   const problem = htmlEl('span', { class: 'tp-error', role: 'status' }, '');
   for (const scale of PNG_SCALES) {
-    const b = htmlEl('button', { type: 'button', 'data-action': `png-${scale}`, 'aria-label': `Export ${exportFormat('png').label} at ${scale} times the size on screen` }, `${exportFormat('png').label} ${scale}×`, bar);
+    const b = htmlEl('button', { type: 'button', 'data-action': `png-${scale}`, title: `Export ${exportFormat('png').label} at ${scale} times the size on screen` }, `${exportFormat('png').label} ${scale}×`, bar);
     b.addEventListener('click', () => {
       problem.textContent = '';
       fig().toPng(scale).then((png) => downloadPng(name, png), (e: unknown) => { problem.textContent = `PNG failed: ${e instanceof Error ? e.message : String(e)}`; });
