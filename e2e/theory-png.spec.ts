@@ -16,7 +16,12 @@ async function bytes(d: Download): Promise<Uint8Array> {
 
 /** Clicks a figure's PNG button of this scale; the download, decoded, and the figure's CSS size. */
 async function png(page: Page, exports: Locator, figure: Locator, scale: number): Promise<{ name: string; png: ReturnType<typeof decodePng>; css: { width: number; height: number } }> {
-  const css = (await figure.boundingBox())!;
+  // The drawing's size on screen: the figure's box less its border.
+  const css = await figure.evaluate((e) => {
+    const r = e.getBoundingClientRect(), cs = getComputedStyle(e);
+    const px = (v: string) => parseFloat(v);
+    return { width: r.width - px(cs.borderLeftWidth) - px(cs.borderRightWidth), height: r.height - px(cs.borderTopWidth) - px(cs.borderBottomWidth) };
+  });
   const dl = page.waitForEvent('download');
   await exports.locator(`[data-action=png-${scale}]`).click();
   const d = await dl;
@@ -59,18 +64,28 @@ test.describe('Theory PNG export', () => {
     const r = await png(page, page.locator('.tp-exports').first(), figure, 1);
     // The same picture drawn by the page itself (a screenshot of the element) differs in few pixels: text in a
     // fallback font would move every glyph.
+    // (The screenshot holds the figure's 1 px border around the drawing.)
     const shot = decodePng(new Uint8Array(await figure.screenshot()));
-    expect(Math.abs(shot.width - r.png.width)).toBeLessThanOrEqual(1);
-    expect(Math.abs(shot.height - r.png.height)).toBeLessThanOrEqual(1);
-    const w = Math.min(shot.width, r.png.width), h = Math.min(shot.height, r.png.height);
+    expect(Math.abs(shot.width - 2 - r.png.width)).toBeLessThanOrEqual(1);
+    expect(Math.abs(shot.height - 2 - r.png.height)).toBeLessThanOrEqual(1);
+    const w = Math.min(shot.width - 2, r.png.width), h = Math.min(shot.height - 2, r.png.height);
+    // A pixel of the PNG differs when no pixel of the screenshot within 1 px matches it: the figure sits at a
+    // fractional position on screen, so a line may fall one pixel over; a glyph of another font moves further.
+    const near = (x: number, y: number): boolean => {
+      const b = (y * r.png.width + x) * 4;
+      for (let dy = 0; dy <= 2; dy++)
+        for (let dx = 0; dx <= 2; dx++) {
+          const a = ((y + dy) * shot.width + x + dx) * 4;
+          const d = Math.abs(shot.rgba[a] - r.png.rgba[b]) + Math.abs(shot.rgba[a + 1] - r.png.rgba[b + 1]) + Math.abs(shot.rgba[a + 2] - r.png.rgba[b + 2]);
+          if (d <= 96) return true;
+        }
+      return false;
+    };
     let differing = 0;
-    for (let y = 0; y < h; y++)
-      for (let x = 0; x < w; x++) {
-        const a = (y * shot.width + x) * 4, b = (y * r.png.width + x) * 4;
-        const d = Math.abs(shot.rgba[a] - r.png.rgba[b]) + Math.abs(shot.rgba[a + 1] - r.png.rgba[b + 1]) + Math.abs(shot.rgba[a + 2] - r.png.rgba[b + 2]);
-        if (d > 96) differing++;
-      }
-    expect(differing / (w * h)).toBeLessThan(0.03);
+    for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) if (!near(x, y)) differing++;
+    // Measured on the NURBS figure: 0.35 % with the embedded fonts, 0.64 % when the PNG's @font-face names no
+    // face the SVG uses (the system's fallback font draws the labels).
+    expect(differing / (w * h)).toBeLessThan(0.005);
   });
 
   test('every figure of every panel exports a PNG of its size', async ({ page }) => {

@@ -226,10 +226,13 @@ export class Figure {
     return sketchSvg(this.sketch, handles, style, this.paper(), width && height ? { width, height } : undefined);
   }
 
-  /** The figure as a PNG of its size on screen times `scale`, on the figure's paper (opaque to the edges). */
+  /** The figure's drawing as a PNG of its size on screen (inside the border) times `scale`, on the figure's paper. */
   toPng(scale: number): Promise<Blob> {
-    const r = this.svg.getBoundingClientRect();
-    return svgToPng(this.toSvg(Math.round(r.width * scale), Math.round(r.height * scale)), r.width, r.height, scale, this.paper());
+    // The drawing's box on screen: the figure's size less its border (the viewBox fills the content box).
+    const r = this.svg.getBoundingClientRect(), cs = getComputedStyle(this.svg);
+    const w = r.width - parseFloat(cs.borderLeftWidth) - parseFloat(cs.borderRightWidth);
+    const h = r.height - parseFloat(cs.borderTopWidth) - parseFloat(cs.borderBottomWidth);
+    return svgToPng(this.toSvg(Math.round(w * scale), Math.round(h * scale)), w, h, scale, this.paper());
   }
 
   private paper(): string {
