@@ -30,8 +30,14 @@ export default defineConfig<FfdLabTestOptions>({
     { name: 'webgpu', use: { webgpu: true } },
     // WebGPU hidden by an init script (see e2e/fixtures.ts): the page must take its no-WebGPU path.
     // *.webgpu.spec.ts compare WebGPU with Canvas2D and lose the device: nothing to do without WebGPU. The layout
-    // and accessibility scans check the page's HTML and CSS, which do not depend on the backend: once is enough.
-    { name: 'cpu', use: { webgpu: false }, testIgnore: ['**/*.webgpu.spec.ts', '**/layout.spec.ts', '**/a11y.spec.ts'] },
+    // and accessibility scans and the Theory section's layout, teaching and PNG checks look at the page's HTML, CSS
+    // and SVG figures, which do not depend on the backend: once is enough (theory.spec, whose
+    // Timing panel runs on the backend, stays in both).
+    {
+      name: 'cpu',
+      use: { webgpu: false },
+      testIgnore: ['**/*.webgpu.spec.ts', '**/layout.spec.ts', '**/a11y.spec.ts', '**/theory-layout.spec.ts', '**/theory-teaching.spec.ts', '**/theory-png.spec.ts'],
+    },
   ],
   webServer: {
     // `npm run test:e2e` builds dist/ first; this serves it from the secure 127.0.0.1 origin WebGPU needs.
