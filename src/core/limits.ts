@@ -61,6 +61,13 @@ export const EDITOR_MAX_DENSITY = 1024;
 /** Samples per axis the editor evaluates and draws at most, and in all. */
 export const EDITOR_MAX_GRID_AXIS = 2049;
 export const EDITOR_MAX_GRID_POINTS = 2049 * 2049;
+/**
+ * A share link (the page's URL state): its JSON at most LINK_MAX_STATE_BYTES — decompression stops as soon as it
+ * would pass it, so a small link that inflates to gigabytes is refused after reading this much (a 64×64 lattice
+ * with every point moved is about 0.4 MB) — and its base64url data at most LINK_MAX_CHARS characters.
+ */
+export const LINK_MAX_STATE_BYTES = 4 * 1024 * 1024;
+export const LINK_MAX_CHARS = 4 * 1024 * 1024;
 /** The page's 3D section: control points per axis (2..12), degree per axis, triangles of a user's model. */
 export const PAGE_3D_MAX_SIZE_PER_AXIS = 12;
 export const PAGE_3D_MAX_DEGREE = 5;

@@ -3,7 +3,8 @@ import { createDeflateRaw } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 import { createLattice, FfdError, sceneToObject } from '../../src/core';
 import { presetById } from '../../src/ui/state/presets';
-import { decodeState, embedRequested, encodeState, MAX_LINK_CHARS, MAX_STATE_BYTES, withoutEmbed } from '../../src/ui/state/url';
+import { LINK_MAX_CHARS, LINK_MAX_STATE_BYTES } from '../../src/core';
+import { decodeState, embedRequested, encodeState, withoutEmbed } from '../../src/ui/state/url';
 import { defaultView } from '../../src/ui/state/view';
 
 const toB64Url = (text: string): string => Buffer.from(text, 'utf8').toString('base64url');
@@ -85,19 +86,19 @@ async function bomb(mib: number): Promise<Buffer> {
 }
 
 describe('limits of a link', () => {
-  it('a zip bomb (1 GiB inflated from about 1 MB) is refused once MAX_STATE_BYTES are inflated', async () => {
+  it('a zip bomb (1 GiB inflated from about 1 MB) is refused once LINK_MAX_STATE_BYTES are inflated', async () => {
     const data = await bomb(1024);
     expect(data.length).toBeLessThan(1.1e6);
     const before = process.memoryUsage().rss;
     const e = await refusal(`#s=1.${data.toString('base64url')}`);
-    expect(e.message).toBe(`url.state must be at most ${MAX_STATE_BYTES} bytes of JSON (got "more than ${MAX_STATE_BYTES} bytes once inflated")`);
-    // Only the first MAX_STATE_BYTES (4 MiB) were ever inflated: nothing near the gigabyte the link holds.
+    expect(e.message).toBe(`url.state must be at most ${LINK_MAX_STATE_BYTES} bytes of JSON (got "more than ${LINK_MAX_STATE_BYTES} bytes once inflated")`);
+    // Only the first LINK_MAX_STATE_BYTES (4 MiB) were ever inflated: nothing near the gigabyte the link holds.
     expect(process.memoryUsage().rss - before).toBeLessThan(256 * 2 ** 20);
   });
 
-  it('link data longer than MAX_LINK_CHARS is refused before it is decoded', async () => {
-    const e = await refusal(`#s=1.${'A'.repeat(MAX_LINK_CHARS + 1)}`);
-    expect(e.message).toMatch(new RegExp(`must be at most ${MAX_LINK_CHARS} characters of link data`));
+  it('link data longer than LINK_MAX_CHARS is refused before it is decoded', async () => {
+    const e = await refusal(`#s=1.${'A'.repeat(LINK_MAX_CHARS + 1)}`);
+    expect(e.message).toMatch(new RegExp(`must be at most ${LINK_MAX_CHARS} characters of link data`));
   });
 
   it('unknown view keys are refused like unknown scene keys, at every level', async () => {

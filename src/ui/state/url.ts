@@ -8,19 +8,11 @@
  * shared link reproduces the lattice bit for bit. A fragment is never sent to a server. Beside `s=`, plain parameters
  * say how the page shows it: `view=<section>&t=<section state>` (chrome/url-sync.ts) and `embed=1` (only the figure).
  */
-import { EDITOR_SCENE_LIMITS, FfdError, sceneFromObject, sceneToObject, type Lattice } from '../../core';
+import { EDITOR_SCENE_LIMITS, FfdError, LINK_MAX_CHARS, LINK_MAX_STATE_BYTES, sceneFromObject, sceneToObject, type Lattice } from '../../core';
 import { viewFromObject, viewToObject, type ViewState } from './view';
 
 export const URL_STATE_VERSION = 1;
 const KEY = 's';
-/**
- * The state's JSON is at most this many bytes: decompression stops as soon as it would pass it (a small link that
- * inflates to gigabytes is refused after reading this much, not after inflating it all). A 64×64 lattice with every
- * point moved is about 0.4 MB.
- */
-export const MAX_STATE_BYTES = 4 * 1024 * 1024;
-/** And the link's data itself (base64url text) at most this many characters. */
-export const MAX_LINK_CHARS = 4 * 1024 * 1024;
 
 /** The fragment parameter of the embedded page: `embed=1` shows only the figure (README "Embed in slides"). */
 export const EMBED_PARAM = 'embed';
@@ -116,8 +108,8 @@ export async function decodeState(hash: string): Promise<UrlState | null> {
   const dot = raw.indexOf('.');
   if (dot < 0) throw new FfdError('url.state', raw.slice(0, 20), 'must look like "1.<data>"');
   const tag = raw.slice(0, dot);
-  if (raw.length - dot - 1 > MAX_LINK_CHARS)
-    throw new FfdError('url.state', `${raw.length - dot - 1} characters`, `must be at most ${MAX_LINK_CHARS} characters of link data`);
+  if (raw.length - dot - 1 > LINK_MAX_CHARS)
+    throw new FfdError('url.state', `${raw.length - dot - 1} characters`, `must be at most ${LINK_MAX_CHARS} characters of link data`);
   const data = fromBase64Url(raw.slice(dot + 1));
   const version = Number.parseInt(tag, 10);
   if (!Number.isFinite(version)) throw new FfdError('url.state', tag, 'must start with a version number');
@@ -129,9 +121,9 @@ export async function decodeState(hash: string): Promise<UrlState | null> {
   if (tag === '1') {
     if (typeof DecompressionStream !== 'function')
       throw new FfdError('url.state', 'compressed', 'needs DecompressionStream, which this browser lacks');
-    bytes = await inflateLimited(data, MAX_STATE_BYTES);
+    bytes = await inflateLimited(data, LINK_MAX_STATE_BYTES);
   } else bytes = data;
-  if (bytes.length > MAX_STATE_BYTES) throw new FfdError('url.state', `${bytes.length} bytes`, `must be at most ${MAX_STATE_BYTES} bytes of JSON`);
+  if (bytes.length > LINK_MAX_STATE_BYTES) throw new FfdError('url.state', `${bytes.length} bytes`, `must be at most ${LINK_MAX_STATE_BYTES} bytes of JSON`);
   let doc: unknown;
   try {
     doc = JSON.parse(new TextDecoder().decode(bytes));
