@@ -1,6 +1,7 @@
 /** Edits of control points, shared by the pointer, the keyboard and the numeric entry (each call site decides the undo step). */
 import { controlCount, createLattice, type Lattice } from '../../../core';
 import type { Store } from '../../state/store';
+import { carryDisplacements } from './resize';
 
 /** The thesis's displacement step (FFD1 sets displacements in hundredths) and the Shift step. */
 export const NUDGE_STEP = 0.01;
@@ -56,7 +57,8 @@ export function resetPoint(store: Store, k: number): void {
 
 /**
  * A new lattice with other options but the same frame, keeping the displacements (and weights) when the control
- * point count is unchanged. Throws FfdError from createLattice on invalid options.
+ * point count is unchanged; a resize keeps those of the points [i;j] that still exist (carryDisplacements, in the
+ * thesis's frame of the new size). Throws FfdError from createLattice on invalid options.
  */
 export function rebuildLattice(
   l: Lattice,
@@ -76,7 +78,7 @@ export function rebuildLattice(
   const frame = resized
     ? undefined
     : { origin: l.frame.origin, axes: [l.frame.axes.subarray(0, 2), l.frame.axes.subarray(2, 4)] };
-  return createLattice({
+  const next = createLattice({
     size,
     degree: options.degree ?? (basis === 'bernstein' ? undefined : [...l.degree]),
     basis,
@@ -86,4 +88,6 @@ export function rebuildLattice(
     displacements: sameCount ? l.displacements : undefined,
     weights: basis === 'nurbs' && l.weights && sameCount ? l.weights : undefined,
   });
+  if (resized) carryDisplacements(l, next);
+  return next;
 }

@@ -6,6 +6,7 @@
 import { EDITOR_MAX_DEGREE, EDITOR_MAX_SIZE_PER_AXIS, FfdError, isBezierLattice, METHODS, type Lattice, type Method } from '../../../core';
 import { h } from '../../dom';
 import { rebuildLattice } from '../edit/control-ops';
+import { resizeNote } from '../edit/resize';
 import { DENSITY_MAX } from '../../state/view';
 import type { Store } from '../../state/store';
 import { messageLine, numberField, section, selectField, showMessage, showValue } from '../../forms/form';
@@ -34,6 +35,9 @@ export class LatticePanel implements Panel {
   private readonly counts = h('span', { class: 'readout' });
   private readonly message = messageLine('lattice-message');
   private readonly knotMessage = messageLine('knot-message');
+  /** What the last resize kept and dropped; shown while its lattice is the scene's (gone after Undo or an edit). */
+  private readonly resizeText = h('p', { class: 'hint', role: 'status', 'data-testid': 'resize-note', hidden: true });
+  private resized: Lattice | null = null;
   private knotDraft = false;
   private shown: Lattice | null = null;
 
@@ -54,13 +58,22 @@ export class LatticePanel implements Panel {
     };
     const sizeField = (a: 0 | 1) =>
       numberField(`Size ${AXES[a]}`, { min: 2, max: EDITOR_MAX_SIZE_PER_AXIS, integer: true, step: 1, testid: `size-${AXES[a]}` }, (v) =>
-        apply((l) => {
+      {
+        const before = store.lattice;
+        let note: string | null = null;
+        const error = apply((l) => {
           const size = [...l.size];
           size[a] = v;
           const degree = l.basis === 'bernstein' ? undefined : l.degree.map((p, b) => Math.min(p, size[b] - 1));
+          note = resizeNote(l, size);
           return rebuildLattice(l, { size, degree, knots: l.knotKind === 'explicit' ? 'clamped' : undefined });
-        }, true),
-      );
+        }, true);
+        if (!error && store.lattice !== before) {
+          this.resized = store.lattice;
+          showMessage(this.resizeText, note);
+        }
+        return error;
+      });
     const degreeField = (a: 0 | 1) =>
       numberField(`Degree ${AXES[a]}`, { min: 1, max: EDITOR_MAX_DEGREE, integer: true, step: 1, testid: `degree-${AXES[a]}` }, (v) =>
         apply((l) => {
@@ -129,6 +142,7 @@ export class LatticePanel implements Panel {
       h('div', { class: 'row2' }, this.placement.row, this.method.row),
       h('div', { class: 'row2' }, this.density.row, h('p', { class: 'hint' }, this.counts)),
       this.message,
+      this.resizeText,
     );
   }
 
@@ -188,6 +202,7 @@ export class LatticePanel implements Panel {
     showValue(this.density.input, String(v.density));
     if (l !== this.shown) {
       this.shown = l;
+      if (l !== this.resized && !this.resizeText.hidden) showMessage(this.resizeText, null);
       if (l.knotKind === 'explicit') this.fillKnotText(l);
       else if (!this.knotDraft) showMessage(this.knotMessage, null);
     }

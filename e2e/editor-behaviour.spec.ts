@@ -1,0 +1,44 @@
+/**
+ * Editor behaviour the page owes a lecturer: a resize keeps what still exists and says what it dropped, Compare
+ * never dead-ends, a guarded Direct drag keeps the cursor's direction, indicators follow the scene, refusals go
+ * with the value they refused, messages fit their field.
+ */
+import { expect, test } from './fixtures';
+import { collectErrors, openReady, settle } from './helpers';
+
+test.beforeEach(async ({ page }) => {
+  test.slow(); // the machine has 2 shared cores
+  await openReady(page);
+});
+
+test('a lattice resize keeps the displacements of the points that still exist and names the dropped ones', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.evaluate(() => {
+    window.ffdLab.preset('fig-3-4'); // [1;1] moved by (0.3, 0.4), [2;2] by (0.1, -0.2)
+    window.ffdLab.setMode('lattice');
+  });
+  await settle(page);
+  const sizeU = page.getByTestId('size-u');
+  await sizeU.fill('6');
+  await sizeU.press('Enter');
+  await expect(page.getByTestId('resize-note')).toHaveText('Size 6×4: kept 2 displacements, dropped none');
+  let l = await page.evaluate(() => window.ffdLab.lattice());
+  expect(l.size).toEqual([6, 4]);
+  const k = (i: number, j: number) => 2 * (i * l.size[1] + j);
+  expect([l.displacements[k(1, 1)], l.displacements[k(1, 1) + 1]]).toEqual([0.3, 0.4]);
+  await sizeU.fill('2');
+  await sizeU.press('Enter');
+  await expect(page.getByTestId('resize-note')).toHaveText('Size 2×4: kept 1 displacement, dropped 1 (point [2;2]); Undo brings them back');
+  const sizeV = page.getByTestId('size-v');
+  await sizeV.fill('2');
+  await sizeV.press('Enter');
+  await expect(page.getByTestId('resize-note')).toHaveText('Size 2×2: kept 1 displacement, dropped none');
+  l = await page.evaluate(() => window.ffdLab.lattice());
+  expect(l.displacements).toEqual([0, 0, 0, 0, 0, 0, 0.3, 0.4]);
+  // Undo brings the old size back; the note about a resize that is no longer the scene goes.
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  expect((await page.evaluate(() => window.ffdLab.lattice())).size).toEqual([2, 4]);
+  await expect(page.getByTestId('resize-note')).toBeHidden();
+  expect(errors).toEqual([]);
+});
