@@ -42,3 +42,23 @@ test('a lattice resize keeps the displacements of the points that still exist an
   await expect(page.getByTestId('resize-note')).toBeHidden();
   expect(errors).toEqual([]);
 });
+
+test('Compare after a resize: the Bernstein side reads the lattice as one Bézier patch and says so', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.evaluate(() => {
+    window.ffdLab.preset('fig-3-4');
+    window.ffdLab.setMode('lattice');
+  });
+  await settle(page);
+  await page.getByTestId('size-u').fill('6');
+  await page.getByTestId('size-u').press('Enter');
+  await page.getByTestId('mode-compare').click();
+  await settle(page);
+  await expect(page.getByTestId('scheme-right')).toHaveValue('bernstein');
+  await expect(page.locator('.pane-message:visible')).toHaveCount(0);
+  await expect(page.locator('.pane').nth(1)).toContainText('Bernstein as a Bézier lattice of degree 5×3');
+  const surfaces = await page.evaluate(() => window.ffdLab.surfaces());
+  expect(surfaces[1]).not.toBeNull();
+  expect(surfaces[1]!.every(Number.isFinite)).toBe(true);
+  expect(errors).toEqual([]);
+});

@@ -1,6 +1,6 @@
 /** The frame model (src/ui/editor/compute/frame-model.ts): what each pane shows, against the core evaluators directly. */
 import { describe, expect, it } from 'vitest';
-import { controlIndex, evaluateGrid, gridCounts } from '../../src/core';
+import { controlIndex, createLattice, evaluateGrid, gridCounts } from '../../src/core';
 import { computeFrame, EXACT_DISPLACEMENT_POINTS, MAX_REFERENCE_POINTS, viewCounts, type GridOverride } from '../../src/ui/editor/compute/frame-model';
 import { presetById } from '../../src/ui/state/presets';
 import { Store } from '../../src/ui/state/store';
@@ -52,16 +52,52 @@ describe('computeFrame', () => {
     expect([a.displacement![o], a.displacement![o + 1]].map((x) => Math.round(x * 100) / 100)).toEqual([0.11, 0.07]);
   });
 
-  it('a Bernstein side on a lattice that is not Bézier says why instead of a surface', () => {
-    const s = store('fig-3-8');
+  it('a Bernstein side on a lattice that is not Bézier reads the same control points as a Bézier lattice of degree size − 1', () => {
+    const s = store('fig-3-3');
+    const moved = createLattice({ size: [6, 8] });
+    moved.displacements[2 * controlIndex(moved, 2, 3)] = 0.5;
+    moved.displacements[2 * controlIndex(moved, 4, 6) + 1] = -0.4;
+    s.replaceLattice(moved);
+    s.setView((v) => {
+      v.mode = 'compare';
+      v.compare.left = 'bernstein';
+      v.compare.right = 'deboor';
+    });
+    const counts = viewCounts(s.lattice, 2);
+    const f = computeFrame(s, counts, false);
+    const [b, d] = f.sides;
+    expect(b.error).toBeNull();
+    expect(b.label).toBe('Bernstein as a Bézier lattice of degree 5×7');
+    expect(d.label).toBe('de Boor');
+    const bezier = createLattice({ size: [6, 8], basis: 'bernstein', points: moved.base, displacements: moved.displacements });
+    expect(Array.from(b.surface!)).toEqual(Array.from(evaluateGrid(bezier, counts, { method: 'bernstein' })));
+    // The Bézier patch of the same control points is another surface: the difference says how far apart.
+    expect(f.difference!.max).toBeGreaterThan(1e-3);
+    // A NURBS scene keeps its weights: a rational Bézier patch, equal to de Boor on that rational Bézier lattice.
+    const w = Array.from({ length: 48 }, (_, k) => 1 + (k % 3) / 2);
+    s.replaceLattice(createLattice({ size: [6, 8], basis: 'nurbs', points: moved.base, displacements: moved.displacements, weights: w }));
+    const g = computeFrame(s, counts, false);
+    const rational = createLattice({ size: [6, 8], basis: 'nurbs', degree: [5, 7], points: moved.base, displacements: moved.displacements, weights: w });
+    expect(g.sides[0].label).toBe('Bernstein as a Bézier lattice of degree 5×7');
+    expect(maxAbsDiff(g.sides[0].surface!, evaluateGrid(rational, counts, { method: 'deboor' }))).toBeLessThan(1e-12);
+    // On a Bézier lattice it is the scene itself, and says nothing more.
+    const t = store('table-3-1');
+    t.setView((v) => (v.compare.left = 'bernstein'));
+    expect(computeFrame(t, viewCounts(t.lattice, 2), false).sides[0].label).toBe('Bernstein');
+  });
+
+  it('a Bernstein side beyond the largest Bézier degree says so and names the ways forward', () => {
+    const s = store('fig-3-8'); // 10×12: degree 11 along v
     s.setView((v) => {
       v.mode = 'compare';
       v.compare.left = 'bernstein';
     });
     const f = computeFrame(s, viewCounts(s.lattice, 2), false);
     expect(f.sides[0].surface).toBeNull();
-    expect(f.sides[0].error).toMatch(/needs a Bézier lattice .* this one is 10×12 of degree 3,3/);
-    expect(f.difference).toBeNull();
+    expect(f.sides[0].label).toBe('Bernstein');
+    expect(f.sides[0].error).toBe(
+      'Bernstein side reads the control points as one Bézier patch of degree size − 1, at most 10 per axis (size 12 along v); pick de Boor or separable for this side, or a size of at most 11 per axis (got "10×12")',
+    );
     expect(f.differenceNote).toBe('one side has no surface');
   });
 

@@ -126,7 +126,8 @@ export function computeFrame(store: Store, counts: number[], wantFolds: boolean,
   if (v.mode === 'compare') {
     for (const id of [v.compare.left, v.compare.right]) {
       const sc: Scheme = schemeById(id);
-      sides.push(evaluateSide(id, sc.label, sc.detail, sc.method, () => sc.lattice(scene), counts));
+      const reading = sc.reading?.(scene);
+      sides.push(evaluateSide(id, reading ? `${sc.label} ${reading}` : sc.label, sc.detail, sc.method, () => sc.lattice(scene), counts));
     }
     const [a, b] = sides;
     if (a.surface && b.surface) difference = differenceStats(a.surface, b.surface);

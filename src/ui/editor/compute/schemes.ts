@@ -4,7 +4,7 @@
  * (Bézier of degree size − 1, or the uniform cubic B-spline of Lee et al.), so both sides always show the same
  * control lattice.
  */
-import { createLattice, FfdError, type Lattice, type Method } from '../../../core';
+import { createLattice, FfdError, isBezierLattice, MAX_DEGREE, type Lattice, type Method } from '../../../core';
 
 export type SchemeId = 'deboor' | 'bernstein' | 'fast' | 'pointwise' | 'bezier' | 'uniform-cubic';
 
@@ -17,6 +17,8 @@ export interface Scheme {
   readonly method: Method;
   /** The lattice this scheme evaluates (the scene's own, or the same control points with another basis). */
   lattice(scene: Lattice): Lattice;
+  /** How the scheme reads this scene when not as it is ("as a Bézier lattice of degree 9×11"), for the pane title. */
+  reading?(scene: Lattice): string | null;
 }
 
 function sameLattice(scene: Lattice): Lattice {
@@ -38,6 +40,38 @@ function reread(scene: Lattice, options: { basis: 'bernstein' | 'bspline'; degre
   });
 }
 
+/**
+ * The control points of `scene` as one Bézier patch of degree size − 1 per axis (a NURBS scene keeps its weights:
+ * a rational Bézier patch). Allocates, unless the scene is a Bézier lattice already (then it is returned). A
+ * degree above the core's MAX_DEGREE is refused with the ways forward.
+ */
+function asBezier(scene: Lattice): Lattice {
+  if (isBezierLattice(scene)) return scene;
+  const over = scene.size.findIndex((n) => n - 1 > MAX_DEGREE);
+  if (over >= 0)
+    throw new FfdError(
+      'Bernstein side',
+      scene.size.join('×'),
+      `reads the control points as one Bézier patch of degree size − 1, at most ${MAX_DEGREE} per axis (size ${scene.size[over]} along ${'uv'[over]}); pick de Boor or separable for this side, or a size of at most ${MAX_DEGREE + 1} per axis`,
+    );
+  if (!scene.weights) return reread(scene, { basis: 'bernstein', knots: 'clamped' });
+  return createLattice({
+    size: scene.size,
+    basis: 'nurbs',
+    degree: scene.size.map((n) => n - 1),
+    knots: 'clamped',
+    frame: { origin: scene.frame.origin, axes: [scene.frame.axes.subarray(0, 2), scene.frame.axes.subarray(2, 4)] },
+    points: scene.base,
+    displacements: scene.displacements,
+    weights: scene.weights,
+  });
+}
+
+/** "as a Bézier lattice of degree 9×11" when asBezier rereads the scene; null when it is a Bézier lattice. */
+function bezierReading(scene: Lattice): string | null {
+  return isBezierLattice(scene) || scene.size.some((n) => n - 1 > MAX_DEGREE) ? null : `as a Bézier lattice of degree ${scene.size.map((n) => n - 1).join('×')}`;
+}
+
 export const SCHEMES: readonly Scheme[] = [
   {
     id: 'deboor',
@@ -49,9 +83,11 @@ export const SCHEMES: readonly Scheme[] = [
   {
     id: 'bernstein',
     label: 'Bernstein',
-    detail: 'precomputed Bernstein polynomials, every control point summed (thesis FFD1)',
+    detail:
+      'precomputed Bernstein polynomials, every control point summed (thesis FFD1); a lattice that is not one Bézier patch is read as one, of degree size − 1 per axis',
     method: 'bernstein',
-    lattice: sameLattice,
+    lattice: asBezier,
+    reading: bezierReading,
   },
   {
     id: 'fast',
@@ -72,7 +108,7 @@ export const SCHEMES: readonly Scheme[] = [
     label: 'Bézier basis',
     detail: 'the same control points as one Bézier patch of degree size − 1',
     method: 'bernstein',
-    lattice: (l) => reread(l, { basis: 'bernstein', knots: 'clamped' }),
+    lattice: asBezier,
   },
   {
     id: 'uniform-cubic',
