@@ -4,7 +4,7 @@
  * with the value they refused, messages fit their field.
  */
 import { expect, test } from './fixtures';
-import { collectErrors, openReady, settle } from './helpers';
+import { bezier44, collectErrors, openReady, settle } from './helpers';
 
 test.beforeEach(async ({ page }) => {
   test.slow(); // the machine has 2 shared cores
@@ -60,5 +60,28 @@ test('Compare after a resize: the Bernstein side reads the lattice as one Bézie
   const surfaces = await page.evaluate(() => window.ffdLab.surfaces());
   expect(surfaces[1]).not.toBeNull();
   expect(surfaces[1]!.every(Number.isFinite)).toBe(true);
+  expect(errors).toEqual([]);
+});
+
+test("a guarded Direct move keeps the cursor's direction: (0.75, 0.56) moves the point by (0.48, 0.3584)", async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.getByTestId('mode-direct').click();
+  await settle(page);
+  await expect(page.getByTestId('guard')).toBeChecked();
+  await expect(page.getByTestId('guard-state')).toContainText("shortened as a whole so it keeps the cursor's direction");
+  const before = await page.evaluate(() => window.ffdLab.lattice());
+  const q = bezier44(before.base, before.displacements, 0.5, 0.5);
+  for (const [id, v] of [['direct-x', q[0]], ['direct-y', q[1]], ['direct-dx', 0.75], ['direct-dy', 0.56]] as const) {
+    await page.getByTestId(id).fill(String(v));
+    await page.getByTestId(id).press('Tab');
+  }
+  await page.getByTestId('direct-apply').click();
+  await settle(page);
+  const hd = ((await page.evaluate(() => window.ffdLab.state())).handles as { u: number; v: number }[])[0];
+  const after = await page.evaluate(() => window.ffdLab.lattice());
+  const q0 = bezier44(before.base, before.displacements, hd.u, hd.v);
+  const q1 = bezier44(after.base, after.displacements, hd.u, hd.v);
+  expect(Math.abs(q1[0] - q0[0] - 0.48)).toBeLessThan(1e-9);
+  expect(Math.abs(q1[1] - q0[1] - 0.3584)).toBeLessThan(1e-9);
   expect(errors).toEqual([]);
 });

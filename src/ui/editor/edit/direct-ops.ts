@@ -22,9 +22,10 @@ export interface DirectDrag {
   /** Indices of the moving handles. */
   readonly moving: number[];
   readonly constraints: { at: [number, number]; moving: boolean }[];
-  /** Last applied ΔQ (after the guard) and whether the guard clipped it. */
+  /** Last applied ΔQ (after the guard), whether the guard shortened it, and by which factor (1: not). */
   delta: [number, number];
   clipped: boolean;
+  scale: number;
   /** The last solve (rank, residual, the 0.48 report on the control displacements). */
   result: ManipResult | null;
 }
@@ -41,21 +42,28 @@ export function beginDirectDrag(store: Store, moving: number[]): DirectDrag {
     if (moveSet.has(k)) constraints.push({ at: [hd.u, hd.v], moving: true });
     else if (hd.pinned) constraints.push({ at: [hd.u, hd.v], moving: false });
   });
-  return { start: Float64Array.from(store.lattice.displacements), moving, constraints, delta: [0, 0], clipped: false, result: null };
+  return { start: Float64Array.from(store.lattice.displacements), moving, constraints, delta: [0, 0], clipped: false, scale: 1, result: null };
 }
 
-/** Applies the drag vector (world units), limited to ±0.48 lattice steps per axis when the guard is on. */
+/**
+ * The factor in (0, 1] that brings the drag vector (dx, dy) within the guard box ±gx × ±gy: the whole vector is
+ * shortened, so ΔQ keeps the cursor's direction and ends on the box's edge.
+ */
+export function guardScale(dx: number, dy: number, gx: number, gy: number): number {
+  return Math.min(1, Math.abs(dx) > gx ? gx / Math.abs(dx) : 1, Math.abs(dy) > gy ? gy / Math.abs(dy) : 1);
+}
+
+/**
+ * Applies the drag vector (world units). With the guard on, a vector beyond ±0.48 lattice steps on an axis is
+ * scaled as a whole (guardScale) to the box's edge: the point stays on the line towards the cursor.
+ */
 export function applyDirectDrag(store: Store, drag: DirectDrag, dx: number, dy: number): void {
   const l = store.lattice;
-  let cx = dx;
-  let cy = dy;
-  if (store.view.direct.guard) {
-    const gx = GUARD * spacing(l, 0);
-    const gy = GUARD * spacing(l, 1);
-    cx = Math.max(-gx, Math.min(gx, dx));
-    cy = Math.max(-gy, Math.min(gy, dy));
-  }
-  drag.clipped = cx !== dx || cy !== dy;
+  const scale = store.view.direct.guard ? guardScale(dx, dy, GUARD * spacing(l, 0), GUARD * spacing(l, 1)) : 1;
+  const cx = dx * scale;
+  const cy = dy * scale;
+  drag.clipped = scale < 1;
+  drag.scale = scale;
   drag.delta = [cx, cy];
   const from: Lattice = { ...l, displacements: drag.start };
   const result = solveDirectManipulation(

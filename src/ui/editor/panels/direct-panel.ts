@@ -3,6 +3,7 @@
  * displacement ΔQ (§3.3.3), the one-to-one bound on the control displacements (Theorem 17, where it applies) and
  * fold warnings from det J on the drawn grid.
  */
+import { displacementBound } from '../../../core';
 import { h } from '../../dom';
 import { coord } from '../../a11y/labels';
 import { formatSmall } from '../compute/stats';
@@ -120,13 +121,12 @@ export class DirectPanel implements Panel {
       const solve = r
         ? ` · B is ${r.constraints}×${r.unknowns}, rank ${r.rank}; ${r.exact ? `targets met (residual ${formatSmall(r.residual)})` : `least squares only (residual ${formatSmall(r.residual)})`}`
         : '';
-      this.guardState.textContent = `ΔQ = (${coord(dx)}, ${coord(dy)}) — ${d.clipped ? `held at ±${GUARD}` : inside ? `within ±${GUARD}` : `beyond ±${GUARD}`}${solve}`;
+      const held = `held at ±${GUARD}: the drag scaled by ${coord(d.scale)}, its direction kept`;
+      this.guardState.textContent = `ΔQ = (${coord(dx)}, ${coord(dy)}) — ${d.clipped ? held : inside ? `within ±${GUARD}` : `beyond ±${GUARD}`}${solve}`;
       this.guardState.dataset.state = d.clipped ? 'clipped' : inside ? 'ok' : 'beyond';
       if (r?.limit) this.lastLimit = `Control displacements after this drag: max |ΔP|∞ = ${coord(r.limit.max)} lattice steps (${r.limit.status === 'within' ? `within ${GUARD}` : `${r.limit.violatingCount} point${r.limit.violatingCount === 1 ? '' : 's'} beyond ${GUARD}`}).`;
     } else {
-      this.guardState.textContent = st.view.direct.guard
-        ? `Each drag moves the surface by at most ±${GUARD} lattice steps per axis (ΔQ).`
-        : `Guard off: a drag may move the surface by more than ±${GUARD} (ΔQ).`;
+      this.guardState.textContent = guardText(st.view.direct.guard, displacementBound(l).applicable);
       this.guardState.dataset.state = 'idle';
     }
     this.boundState.textContent = `${this.lastLimit ? this.lastLimit + ' ' : ''}${controlBoundText(l)}`;
@@ -163,4 +163,18 @@ export class DirectPanel implements Panel {
     this.pinBtn.disabled = st.selectedHandles.length === 0;
     this.removeBtn.disabled = st.selectedHandles.length === 0;
   }
+}
+
+/**
+ * What the guard does on this lattice: it always limits the surface displacement ΔQ (the thesis's FFD3 step); where
+ * the one-to-one bound applies (uniform cubic B-spline lattices) that bound speaks for the control displacements,
+ * elsewhere det J on the drawn grid does.
+ */
+export function guardText(on: boolean, boundApplies: boolean): string {
+  const where = boundApplies
+    ? 'On this lattice the one-to-one bound below also applies, to the control displacements ΔP.'
+    : 'The one-to-one bound on ΔP applies to uniform cubic B-spline lattices only; on this one the guard is the thesis\'s step limit, and det J (the fold check below) says whether the map stays one-to-one.';
+  return on
+    ? `Each drag moves the surface by at most ±${GUARD} lattice steps per axis (ΔQ), shortened as a whole so it keeps the cursor's direction. ${where}`
+    : `Guard off: a drag may move the surface by more than ±${GUARD} (ΔQ). ${where}`;
 }
