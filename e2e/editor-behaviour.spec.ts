@@ -85,3 +85,23 @@ test("a guarded Direct move keeps the cursor's direction: (0.75, 0.56) moves the
   expect(Math.abs(q1[1] - q0[1] - 0.3584)).toBeLessThan(1e-9);
   expect(errors).toEqual([]);
 });
+
+test('a loaded figure reads "(edited)" in the status line, the figure list and the caption after an edit; Undo drops it', async ({ page }) => {
+  const errors = collectErrors(page);
+  const presets = page.getByTestId('presets');
+  await presets.selectOption('fig-3-4');
+  await settle(page);
+  const status = page.locator('.status-message');
+  const option = presets.locator('option[value="fig-3-4"]');
+  await expect(status).toHaveText('Loaded Fig. 3.4 — plus [2;2] by (0.1, −0.2).');
+  await page.evaluate(() => window.ffdLab.setMode('lattice'));
+  await page.getByTestId('size-u').fill('5');
+  await page.getByTestId('size-u').press('Enter');
+  await expect(status).toHaveText('Fig. 3.4 — plus [2;2] by (0.1, −0.2) (edited).');
+  await expect(option).toHaveText('Fig. 3.4 — plus [2;2] by (0.1, −0.2) (edited)');
+  await expect(page.locator('#caption')).toContainText('Fig. 3.4 — plus [2;2] by (0.1, −0.2) (edited).');
+  await page.getByTestId('undo').click();
+  await expect(status).toHaveText('Loaded Fig. 3.4 — plus [2;2] by (0.1, −0.2).');
+  await expect(option).toHaveText('Fig. 3.4 — plus [2;2] by (0.1, −0.2)');
+  expect(errors).toEqual([]);
+});

@@ -63,6 +63,7 @@ export class App {
         this.editor.setMode(m);
       },
       preset: (id) => this.editor.loadPreset(id),
+      presetState: () => this.editor.origin.state,
       toggleTheme: () => {
         const next = store.page.theme === 'dark' ? 'light' : 'dark';
         setTheme(store, next);

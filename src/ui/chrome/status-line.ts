@@ -81,6 +81,11 @@ export class StatusLine {
     this.grid.parentElement!.hidden = on;
   }
 
+  /** The transient message shown now ('' when none). */
+  get said(): string {
+    return this.message.textContent ?? '';
+  }
+
   /** A transient message (errors of a file, the URL, copying the link). */
   say(text: string, kind: 'info' | 'error' = 'info'): void {
     this.message.textContent = text;

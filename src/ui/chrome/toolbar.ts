@@ -12,6 +12,8 @@ import { button } from '../forms/form';
 export interface ToolbarActions {
   setMode(m: Mode): void;
   preset(id: string): void;
+  /** The preset the scene came from and whether it is edited since (null: another scene). */
+  presetState(): { preset: { id: string }; edited: boolean } | null;
   toggleTheme(): void;
   togglePresentation(): void;
   share(): void;
@@ -38,7 +40,10 @@ export class Toolbar {
   /** The tab list (sections append their tabs after the modes). */
   readonly tablist: HTMLElement;
 
-  constructor(private readonly store: Store, actions: ToolbarActions) {
+  constructor(
+    private readonly store: Store,
+    private readonly actions: ToolbarActions,
+  ) {
     this.tabs = MODES.map((m) => {
       const b = h('button', { type: 'button', role: 'tab', title: MODE_TEXT[m][1], 'aria-selected': 'false' });
       b.dataset.testid = `mode-${m}`;
@@ -109,6 +114,13 @@ export class Toolbar {
     this.controlsBtn.setAttribute('aria-expanded', String(this.store.page.controls));
     this.undoBtn.disabled = !this.store.canUndo;
     this.redoBtn.disabled = !this.store.canRedo;
+    // The figure the scene came from reads "… (edited)" in the list once it is edited (and not after an Undo back).
+    const origin = this.actions.presetState();
+    PRESETS.forEach((p, i) => {
+      const text = `${p.label}${origin?.edited && origin.preset.id === p.id ? ' (edited)' : ''}`;
+      const option = this.presets.options[i + 1];
+      if (option.text !== text) option.text = text;
+    });
     // The presets and the editor's history belong to the editor; a section has its own.
     for (const el of [this.presets, this.undoBtn, this.redoBtn]) el.hidden = sectionShown;
   }

@@ -56,6 +56,8 @@ export class Editor {
   private palette: Palette | null = null;
   /** The page state the editor last followed (theme and presentation change colours and the fit). */
   private seen = { theme: '', presentation: false, section: null as string | null };
+  /** What the editor last said in the status line about the loaded preset (null: nothing). */
+  private originSaid: string | null = null;
 
   constructor(private readonly ctx: EditorContext) {
     const store = (this.store = ctx.store);
@@ -152,7 +154,8 @@ export class Editor {
   loadPreset(id: string): void {
     const p = this.origin.load(id);
     if (!p) return;
-    this.ctx.status.say(`Loaded ${p.label}.`);
+    this.originSaid = `Loaded ${p.label}.`;
+    this.ctx.status.say(this.originSaid);
     this.ctx.announcer.say(`loaded ${p.label}`);
   }
 
@@ -205,6 +208,14 @@ export class Editor {
     return px;
   }
 
+  /** "Fig. 3.4 … (edited)." replaces "Loaded Fig. 3.4 …" (and back after Undo) while the status line says it. */
+  private sayOrigin(): void {
+    const label = this.origin.label();
+    if (label === null || this.originSaid === null || this.ctx.status.said !== this.originSaid) return;
+    this.originSaid = this.origin.state?.edited ? `${label}.` : `Loaded ${label}.`;
+    this.ctx.status.say(this.originSaid);
+  }
+
   private usePicture(p: SceneBuilder['picture']): void {
     this.layout.scenes.picture = p;
     this.store.setView((v) => (v.layers.picture = true));
@@ -212,7 +223,7 @@ export class Editor {
 
   private changed(c: ReadonlySet<Change>): void {
     if (c.has('structure') || c.has('values')) this.grid.valuesChanged();
-    this.origin.changed(c);
+    if (this.origin.changed(c)) this.sayOrigin();
     if (c.has('view')) this.arrange();
     const restyled = c.has('page') && this.pageChanged();
     if (restyled || c.has('structure') || c.has('values') || c.has('view')) this.loop.invalidate();

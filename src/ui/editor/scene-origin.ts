@@ -1,15 +1,24 @@
 /**
- * Where the scene came from: a thesis preset, unchanged since it was loaded, or a named scene edited since (a
- * file, a link). Loading a preset, and the caption under the plot that says what the scene is.
+ * Where the scene came from: a thesis preset (unchanged since it was loaded, or edited since), or a named scene
+ * edited since (a file, a link). Loading a preset, and the caption under the plot that says what the scene is.
  */
 import { sceneToObject, type Lattice } from '../../core';
 import type { FrameModel } from './compute/frame-model';
 import { presetById, PRESETS, type Preset } from '../state/presets';
 import type { Change, Store } from '../state/store';
 
+/** The preset the scene came from and whether it differs from it now. */
+export interface PresetState {
+  readonly preset: Preset;
+  readonly edited: boolean;
+}
+
 export class SceneOrigin {
-  /** The thesis preset the scene is, unchanged since it was loaded (null once edited, or for any other scene). */
+  /** The thesis preset the scene was loaded or opened as (null for any other scene). */
   private preset: Preset | null;
+  /** The preset's scene as loaded (scene JSON), to tell an edit from an Undo back to it. */
+  private loadedKey = '';
+  private edited = false;
   private loading = false;
 
   constructor(
@@ -17,6 +26,17 @@ export class SceneOrigin {
     initial: Preset | null,
   ) {
     this.preset = initial;
+    this.loadedKey = sceneKey(store.lattice, store.name);
+  }
+
+  /** The preset the scene came from and whether it is edited; null for any other scene. */
+  get state(): PresetState | null {
+    return this.preset ? { preset: this.preset, edited: this.edited } : null;
+  }
+
+  /** "Fig. 3.4 — … (edited)" once the loaded preset was edited, its label while it is as loaded; null: no preset. */
+  label(): string | null {
+    return this.preset ? `${this.preset.label}${this.edited ? ' (edited)' : ''}` : null;
   }
 
   /** Loads preset `id` as one undo step (the picture layer and the decimal separator stay as they are). */
@@ -38,17 +58,30 @@ export class SceneOrigin {
       this.loading = false;
     }
     this.preset = p;
+    this.loadedKey = sceneKey(this.store.lattice, this.store.name);
+    this.edited = false;
     return p;
   }
 
   /** A scene opened from a link: it is a preset when it equals one exactly. */
   opened(name: string | undefined, lattice: Lattice): void {
     this.preset = presetFor(name, lattice);
+    this.loadedKey = sceneKey(lattice, name);
+    this.edited = false;
   }
 
-  /** Follows the store: an edit of the lattice makes the scene no longer the preset. */
-  changed(c: ReadonlySet<Change>): void {
-    if ((c.has('structure') || c.has('values')) && !this.loading) this.preset = null;
+  /**
+   * Follows the store: an edit of the lattice makes the scene an edited preset, an Undo back to the scene as loaded
+   * makes it the preset again. Returns whether `edited` flipped.
+   */
+  changed(c: ReadonlySet<Change>): boolean {
+    if (!this.preset || this.loading || !(c.has('structure') || c.has('values'))) return false;
+    // Within a drag an edited scene stays edited (Escape and Undo end the gesture and are checked).
+    if (this.edited && this.store.inGesture) return false;
+    const edited = sceneKey(this.store.lattice, this.store.name) !== this.loadedKey;
+    if (edited === this.edited) return false;
+    this.edited = edited;
+    return true;
   }
 
   /** The caption under the plot: the preset or the scene's name, the grid, and the lattice in words. */
@@ -58,9 +91,20 @@ export class SceneOrigin {
     const knots = l.knotKind === 'explicit' ? 'custom' : l.knotKind;
     const what = `${l.size.join('×')} ${basis} lattice, degree ${l.degree.join(',')}, ${knots} knots, ${l.placement} placement`;
     const grid = model ? `Density ${density} gives ${model.counts.join('×')} surface points; ` : '';
-    const name = this.preset ? `${this.preset.caption} ` : this.store.name ? `Edited from “${this.store.name}”. ` : '';
+    const name = this.preset
+      ? this.edited
+        ? `${this.preset.label} (edited). `
+        : `${this.preset.caption} `
+      : this.store.name
+        ? `Edited from “${this.store.name}”. `
+        : '';
     return `${name}${grid}${what}.`;
   }
+}
+
+/** The scene as text, to compare two scenes (allocates; once per edit, not per frame). */
+function sceneKey(lattice: Lattice, name: string | undefined): string {
+  return JSON.stringify(sceneToObject(lattice, name));
 }
 
 /** The preset this scene is, unchanged (null for any other scene). */
@@ -68,5 +112,5 @@ function presetFor(name: string | undefined, lattice: Lattice): Preset | null {
   const p = PRESETS.find((x) => x.label === name);
   if (!p) return null;
   const built = p.build();
-  return JSON.stringify(sceneToObject(built.lattice, built.name)) === JSON.stringify(sceneToObject(lattice, name)) ? p : null;
+  return sceneKey(built.lattice, built.name) === sceneKey(lattice, name) ? p : null;
 }
