@@ -150,7 +150,7 @@ test('Lattice mode: size, degree, knots with validation naming field, value and 
 
   await page.getByTestId('knots').selectOption('explicit');
   const ku = page.getByTestId('knots-u');
-  await expect(ku).toHaveValue('0, 0, 0, 0, 0.333333333333, 0.666666666667, 1, 1, 1, 1');
+  await expect(ku).toHaveValue('0, 0, 0, 0, 1/3, 2/3, 1, 1, 1, 1');
   await ku.fill('0, 0, 0, 0, 0.5, 0.3, 1, 1, 1, 1');
   await expect(page.getByTestId('knot-message')).toContainText('knots[u] must be non-decreasing: 0.5 > 0.3 at index 5');
   await expect(ku).toHaveAttribute('aria-invalid', 'true');
@@ -163,6 +163,8 @@ test('Lattice mode: size, degree, knots with validation naming field, value and 
   await page.getByTestId('placement').selectOption('greville');
   await page.getByTestId('degree-v').fill('3');
   await page.getByTestId('degree-v').press('Enter');
+  // A resize keeps the displacement of [1;1]: the identity below is the undeformed map's.
+  await page.getByTestId('reset-lattice').click();
   await settle(page);
   // Greville placement: the undeformed map is the identity, so every surface sample sits at its parameter point.
   const s = await page.evaluate(() => window.ffdLab.surface());

@@ -10,6 +10,7 @@ import { resizeNote } from '../edit/resize';
 import { DENSITY_MAX } from '../../state/view';
 import type { Store } from '../../state/store';
 import { messageLine, numberField, section, selectField, showMessage, showValue } from '../../forms/form';
+import { formatKnot, readKnot } from '../../forms/knot-text';
 import type { Panel, PanelContext } from './panel';
 
 const AXES = ['u', 'v'] as const;
@@ -147,7 +148,7 @@ export class LatticePanel implements Panel {
   }
 
   private fillKnotText(l: Lattice): void {
-    this.knotText.forEach((input, a) => (input.value = Array.from(l.knots[a], (k) => String(+k.toPrecision(12))).join(', ')));
+    this.knotText.forEach((input, a) => (input.value = Array.from(l.knots[a], formatKnot).join(', ')));
     showMessage(this.knotMessage, null);
   }
 
@@ -157,11 +158,7 @@ export class LatticePanel implements Panel {
     try {
       const vectors = this.knotText.map((input, a) => {
         const parts = input.value.split(/[\s,;]+/).filter((x) => x !== '');
-        return parts.map((p, i) => {
-          const x = Number(p);
-          if (!Number.isFinite(x)) throw new FfdError(`knots[${AXES[a]}][${i}]`, p, 'must be a finite number');
-          return x;
-        });
+        return parts.map((p, i) => readKnot(`knots[${AXES[a]}][${i}]`, p));
       });
       const next = rebuildLattice(l, { knots: vectors, basis: l.basis === 'bernstein' ? 'bspline' : l.basis });
       showMessage(this.knotMessage, null);
