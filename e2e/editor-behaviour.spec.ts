@@ -105,3 +105,67 @@ test('a loaded figure reads "(edited)" in the status line, the figure list and t
   await expect(option).toHaveText('Fig. 3.4 — plus [2;2] by (0.1, −0.2)');
   expect(errors).toEqual([]);
 });
+
+test('a refusal goes with the value it refused: after Undo, and the density field never disagrees with its slider', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.evaluate(() => window.ffdLab.setMode('lattice'));
+  const sizeV = page.getByTestId('size-v');
+  await sizeV.fill('5');
+  await sizeV.press('Enter');
+  await sizeV.fill('65');
+  await sizeV.press('Enter');
+  const refusal = page.getByRole('alert').filter({ hasText: 'Size v must be a whole number from 2 to 64 (got 65)' });
+  await expect(refusal).toBeVisible();
+  await expect(sizeV).toHaveValue('65');
+  // Undo restores size v = 4: the refusal of 65 (made against 5) is gone with it.
+  await page.getByTestId('undo').click();
+  await settle(page);
+  await expect(sizeV).toHaveValue('4');
+  await expect(sizeV).not.toHaveAttribute('aria-invalid', 'true');
+  await expect(refusal).toBeHidden();
+
+  await page.getByTestId('mode-compare').click();
+  const density = page.getByTestId('density');
+  const slider = page.getByRole('slider', { name: 'density h' });
+  await density.fill('10');
+  await density.press('Enter');
+  await density.fill('11');
+  await density.press('Enter');
+  await expect(page.getByRole('alert').filter({ hasText: 'Density h must be a whole number from 1 to 10 (got 11); it stays 10' })).toBeVisible();
+  await expect(density).toHaveValue('10');
+  await expect(slider).toHaveValue('10');
+  // Another value (from the slider) makes the refusal of 11 moot.
+  await slider.fill('7');
+  await settle(page);
+  await expect(density).toHaveValue('7');
+  await expect(page.getByRole('alert').filter({ hasText: 'got 11' })).toBeHidden();
+  expect(errors).toEqual([]);
+});
+
+test('messages give examples that fit the field; custom knots are prefilled short and exact', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.evaluate(() => window.ffdLab.setMode('lattice'));
+  const sizeU = page.getByTestId('size-u');
+  await sizeU.fill('abc');
+  await sizeU.press('Enter');
+  await expect(page.getByRole('alert').filter({ hasText: 'Size u must be' })).toHaveText('Size u must be a whole number such as 4 (got "abc")');
+  await sizeU.press('Escape');
+  await sizeU.fill('7');
+  await sizeU.press('Enter');
+  await page.getByTestId('degree-u').fill('2');
+  await page.getByTestId('degree-u').press('Enter');
+  await settle(page);
+  await page.getByTestId('knots').selectOption('explicit');
+  const text = await page.getByTestId('knots-u').inputValue();
+  expect(text).toBe('0, 0, 0, 0.2, 0.4, 0.6, 0.8, 1, 1, 1');
+  await page.getByTestId('knots').selectOption('clamped');
+  await sizeU.fill('8');
+  await sizeU.press('Enter');
+  await settle(page);
+  await page.getByTestId('knots').selectOption('explicit');
+  expect(await page.getByTestId('knots-u').inputValue()).toBe('0, 0, 0, 1/6, 1/3, 0.5, 2/3, 5/6, 1, 1, 1');
+  // Read as fractions, the text is the lattice's knot vector exactly.
+  const read = (await page.getByTestId('knots-u').inputValue()).split(', ').map((t) => (t.includes('/') ? Number(t.split('/')[0]) / Number(t.split('/')[1]) : Number(t)));
+  expect(read).toEqual((await page.evaluate(() => window.ffdLab.lattice())).knots[0]);
+  expect(errors).toEqual([]);
+});

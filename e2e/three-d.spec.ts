@@ -243,7 +243,7 @@ test('3D mode: lattice shape, the 3D bound and det J warnings, other models', as
   // Refused text is named with its rule and the lattice is kept; ArrowUp steps the size like a spinner.
   await page.getByTestId('3d-size-u').fill('abc');
   await page.getByTestId('3d-size-u').press('Enter');
-  await expect(page.getByTestId('3d-shape-error')).toHaveText('size along u must be a number such as 0.25, -1.5 or 2e-3 (got "abc")');
+  await expect(page.getByTestId('3d-shape-error')).toHaveText('size along u must be a whole number such as 4 (got "abc")');
   expect((await settled(page)).size).toEqual([4, 4, 4]);
   await page.getByTestId('3d-size-u').fill('4');
   await page.getByTestId('3d-size-u').press('ArrowUp');

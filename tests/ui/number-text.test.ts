@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { checkRange, readNumberText, steppedValue } from '../../src/ui/forms/number-text';
+import { checkRange, readNumberText, stayingMessage, steppedValue } from '../../src/ui/forms/number-text';
 
 describe('readNumberText', () => {
   it.each([
@@ -63,5 +63,30 @@ describe('steppedValue', () => {
     expect(steppedValue('2', 1, -1, true, { min: 2, max: 12 })).toBe(2);
     expect(steppedValue('abc', 1, 1, false)).toBeNull();
     expect(steppedValue('', 1, 1, false)).toBeNull();
+  });
+});
+
+describe('readNumberText: examples that fit the field', () => {
+  it.each([
+    [{ integer: true, min: 2, max: 64 }, 'Size u must be a whole number such as 4 (got "abc")'],
+    [{ integer: true, min: 1, max: 3 }, 'Size u must be a whole number such as 3 (got "abc")'],
+    [{ integer: true, min: 5, max: 9 }, 'Size u must be a whole number such as 5 (got "abc")'],
+    [{ min: 0.01, max: 100 }, 'Size u must be a number such as 0.25 or 1.5 (got "abc")'],
+    [{ min: 0 }, 'Size u must be a number such as 0.25, 1.5 or 2e-3 (got "abc")'],
+    [{ min: -5, max: 5 }, 'Size u must be a number such as 0.25, -1.5 or 2e-3 (got "abc")'],
+    [{ min: 10, max: 20 }, 'Size u must be a number such as 10 (got "abc")'],
+    [{}, 'Size u must be a number such as 0.25, -1.5 or 2e-3 (got "abc")'],
+  ])('rule %j', (rule, message) => {
+    expect(readNumberText('Size u', 'abc', rule)).toEqual({ ok: false, message });
+  });
+
+  it('an empty integer field asks for a whole number', () => {
+    expect(readNumberText('Density h', '', { integer: true, min: 1, max: 10 })).toEqual({ ok: false, message: 'Density h must be a whole number (got an empty field)' });
+  });
+});
+
+describe('stayingMessage', () => {
+  it('says what was refused and what stays', () => {
+    expect(stayingMessage('Density h must be a whole number from 1 to 10 (got 11)', '10')).toBe('Density h must be a whole number from 1 to 10 (got 11); it stays 10');
   });
 });

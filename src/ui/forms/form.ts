@@ -1,6 +1,6 @@
 /** Form controls of the side panel: labelled fields that keep their value while the user types. */
 import { h } from '../dom';
-import { checkRange, readNumberText, steppedValue } from './number-text';
+import { checkRange, readNumberText, stayingMessage, steppedValue } from './number-text';
 
 let uid = 0;
 /** Each numeric field's way to drop refused or typed text (showValue, when the field's owner changes). */
@@ -42,6 +42,11 @@ export function numberField(
     title?: string;
     /** A message line shared with other fields (it needs an id); the field's own one by default. */
     message?: HTMLElement;
+    /**
+     * A field paired with a slider: refused text is not left in the field (it would disagree with the slider); the
+     * field shows the value in effect again and the message says what was refused and what stays.
+     */
+    keepsShown?: boolean;
   },
   onCommit: (value: number, input: HTMLInputElement) => string | null | void,
 ): NumberField {
@@ -61,16 +66,24 @@ export function numberField(
   input.dataset.number = attrs.integer ? 'integer' : 'real';
   if (attrs.testid) input.dataset.testid = attrs.testid;
   const refuse = (text: string | null) => {
+    const revert = text !== null && attrs.keepsShown === true && input.dataset.shown !== undefined;
+    const shown = revert ? stayingMessage(text, input.dataset.shown!) : text;
     // A shared line is cleared only by the field that wrote it.
     if (own || text !== null || message.dataset.owner === id) {
-      showMessage(message, text);
+      showMessage(message, shown);
       message.dataset.owner = text === null ? '' : id;
     }
-    if (text) input.setAttribute('aria-invalid', 'true');
+    if (text) input.dataset.refused = '1';
+    else delete input.dataset.refused;
+    if (revert) {
+      input.value = input.dataset.shown!;
+      delete input.dataset.editing;
+    }
+    if (text && !revert) input.setAttribute('aria-invalid', 'true');
     else input.removeAttribute('aria-invalid');
   };
   const read = (): number | null => {
-    const r = readNumberText(label, input.value);
+    const r = readNumberText(label, input.value, attrs);
     const msg = r.ok ? checkRange(label, r.value, attrs) : r.message;
     if (msg || !r.ok) {
       refuse(msg);
@@ -83,11 +96,15 @@ export function numberField(
     if (v === null) return;
     const msg = onCommit(v, input);
     refuse(msg || null);
-    if (!msg) delete input.dataset.editing;
+    if (msg) return;
+    delete input.dataset.editing;
+    // The value in effect until the model's next frame shows it: a refusal typed before that frame is made
+    // against this value (and says so), not the one before it.
+    input.dataset.shown = String(v);
   };
   resets.set(input, () => {
     delete input.dataset.editing;
-    if (input.hasAttribute('aria-invalid')) refuse(null); // (no DOM writes on the frames with nothing to drop)
+    if (input.dataset.refused) refuse(null); // (no DOM writes on the frames with nothing to drop)
   });
   input.addEventListener('input', () => (input.dataset.editing = '1'));
   input.addEventListener('change', commit);
@@ -98,7 +115,7 @@ export function numberField(
       e.preventDefault();
       input.value = String(v);
       commit();
-    } else if (e.key === 'Escape' && (input.dataset.editing || input.getAttribute('aria-invalid'))) {
+    } else if (e.key === 'Escape' && (input.dataset.editing || input.dataset.refused)) {
       // Escape gives the typed text up: the field shows the model's value again.
       input.value = input.dataset.shown ?? '';
       delete input.dataset.editing;
@@ -114,11 +131,13 @@ export function numberField(
  * Writes the model's value into a numeric field, unless the user is typing in it or it holds refused text (that
  * text is the user's until they fix it or press Escape). A committed field follows the model, e.g. on undo.
  * `owner` names what the value belongs to (the selected point): when it changes, or the field is disabled, typed
- * and refused text is dropped, so it can never be applied to another point.
+ * and refused text is dropped, so it can never be applied to another point. A refusal also goes when the model's
+ * value changes (Undo, a slider, another panel): the value it was refused against is gone.
  */
 export function showValue(input: HTMLInputElement, value: string, owner = ''): void {
+  const moved = input.dataset.refused !== undefined && input.dataset.shown !== undefined && input.dataset.shown !== value;
   input.dataset.shown = value;
-  if (input.disabled || (input.dataset.owner ?? '') !== owner) {
+  if (input.disabled || (input.dataset.owner ?? '') !== owner || moved) {
     // Another point (or none, or a field that no longer applies): what was typed for the last one is dropped.
     resets.get(input)?.();
     input.dataset.owner = owner;

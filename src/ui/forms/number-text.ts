@@ -11,14 +11,35 @@ const NUMBER = /^[+-]?(\d+([.,]\d*)?|[.,]\d+)([eE][+-]?\d+)?$/;
 
 export type NumberRead = { ok: true; value: number } | { ok: false; message: string };
 
-export function readNumberText(field: string, text: string): NumberRead {
+/** The field's rule, as far as reading it needs: the examples in the message fit it. */
+export interface NumberRule {
+  min?: number;
+  max?: number;
+  integer?: boolean;
+}
+
+/**
+ * Reads the typed text; refuses text that is not a number with a message whose examples fit the field: "a whole
+ * number such as 4" for an integer field (4 kept within its range), no negative example where negatives are out.
+ */
+export function readNumberText(field: string, text: string, rule: NumberRule = {}): NumberRead {
   const t = text.trim().replace(/\u2212/g, '-');
-  if (t === '') return { ok: false, message: `${field} must be a number (got an empty field)` };
-  if (!NUMBER.test(t))
-    return { ok: false, message: `${field} must be a number such as 0.25, -1.5 or 2e-3 (got "${text.trim()}")` };
+  const what = rule.integer ? 'a whole number' : 'a number';
+  if (t === '') return { ok: false, message: `${field} must be ${what} (got an empty field)` };
+  if (!NUMBER.test(t)) return { ok: false, message: `${field} must be ${what} such as ${examples(rule)} (got "${text.trim()}")` };
   const value = Number(t.replace(',', '.'));
   if (!Number.isFinite(value)) return { ok: false, message: `${field} must be a finite number, within ±1.8e308 (got "${text.trim()}")` };
   return { ok: true, value: Object.is(value, -0) ? 0 : value };
+}
+
+/** Example values that the rule accepts, in words. */
+function examples(rule: NumberRule): string {
+  const within = (x: number) => Math.min(rule.max ?? x, Math.max(rule.min ?? x, x));
+  if (rule.integer) return String(within(4));
+  const list = (rule.min !== undefined && rule.min >= 0 ? [0.25, 1.5, 2e-3] : [0.25, -1.5, 2e-3]).filter((x) => within(x) === x);
+  if (list.length === 0) return String(within(0.25));
+  const text = list.map((x) => (x === 2e-3 ? '2e-3' : String(x)));
+  return text.length === 1 ? text[0] : `${text.slice(0, -1).join(', ')} or ${text[text.length - 1]}`;
 }
 
 /** The range rule of a field: a message naming the field, the value and the rule, or null when it holds. */
@@ -44,4 +65,9 @@ export function steppedValue(text: string, step: number, dir: 1 | -1, shift: boo
   if (rule.min !== undefined) v = Math.max(rule.min, v);
   if (rule.max !== undefined) v = Math.min(rule.max, v);
   return Object.is(v, -0) ? 0 : v;
+}
+
+/** The message of a refusal whose field shows the value in effect again (a field paired with a slider). */
+export function stayingMessage(message: string, shown: string): string {
+  return `${message}; it stays ${shown}`;
 }

@@ -23,7 +23,7 @@ export class ComparePanel implements Panel {
     const options = SCHEMES.map((sc) => [sc.id, sc.label] as const);
     this.left = selectField('Left', options, (v) => store.setView((s) => (s.compare.left = v as SchemeId)), 'scheme-left');
     this.right = selectField('Right', options, (v) => store.setView((s) => (s.compare.right = v as SchemeId)), 'scheme-right');
-    this.density = numberField('Density h', { min: 1, max: COMPARE_DENSITY_MAX, integer: true, step: 1, testid: 'density' }, (v) =>
+    this.density = numberField('Density h', { min: 1, max: COMPARE_DENSITY_MAX, integer: true, step: 1, testid: 'density', keepsShown: true }, (v) =>
       store.setView((s) => (s.density = v)),
     );
     this.densityRange = h('input', { type: 'range', min: 1, max: COMPARE_DENSITY_MAX, step: 1, 'aria-label': 'density h' });
