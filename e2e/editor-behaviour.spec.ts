@@ -1,0 +1,171 @@
+/**
+ * Editor behaviour the page owes a lecturer: a resize keeps what still exists and says what it dropped, Compare
+ * never dead-ends, a guarded Direct drag keeps the cursor's direction, indicators follow the scene, refusals go
+ * with the value they refused, messages fit their field.
+ */
+import { expect, test } from './fixtures';
+import { bezier44, collectErrors, openReady, settle } from './helpers';
+
+test.beforeEach(async ({ page }) => {
+  test.slow(); // the machine has 2 shared cores
+  await openReady(page);
+});
+
+test('a lattice resize keeps the displacements of the points that still exist and names the dropped ones', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.evaluate(() => {
+    window.ffdLab.preset('fig-3-4'); // [1;1] moved by (0.3, 0.4), [2;2] by (0.1, -0.2)
+    window.ffdLab.setMode('lattice');
+  });
+  await settle(page);
+  const sizeU = page.getByTestId('size-u');
+  await sizeU.fill('6');
+  await sizeU.press('Enter');
+  await expect(page.getByTestId('resize-note')).toHaveText('Size 6×4: kept 2 displacements, dropped none');
+  let l = await page.evaluate(() => window.ffdLab.lattice());
+  expect(l.size).toEqual([6, 4]);
+  const k = (i: number, j: number) => 2 * (i * l.size[1] + j);
+  expect([l.displacements[k(1, 1)], l.displacements[k(1, 1) + 1]]).toEqual([0.3, 0.4]);
+  await sizeU.fill('2');
+  await sizeU.press('Enter');
+  await expect(page.getByTestId('resize-note')).toHaveText('Size 2×4: kept 1 displacement, dropped 1 (point [2;2]); Undo brings them back');
+  const sizeV = page.getByTestId('size-v');
+  await sizeV.fill('2');
+  await sizeV.press('Enter');
+  await expect(page.getByTestId('resize-note')).toHaveText('Size 2×2: kept 1 displacement, dropped none');
+  l = await page.evaluate(() => window.ffdLab.lattice());
+  expect(l.displacements).toEqual([0, 0, 0, 0, 0, 0, 0.3, 0.4]);
+  // Undo brings the old size back; the note about a resize that is no longer the scene goes.
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  expect((await page.evaluate(() => window.ffdLab.lattice())).size).toEqual([2, 4]);
+  await expect(page.getByTestId('resize-note')).toBeHidden();
+  expect(errors).toEqual([]);
+});
+
+test('Compare after a resize: the Bernstein side reads the lattice as one Bézier patch and says so', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.evaluate(() => {
+    window.ffdLab.preset('fig-3-4');
+    window.ffdLab.setMode('lattice');
+  });
+  await settle(page);
+  await page.getByTestId('size-u').fill('6');
+  await page.getByTestId('size-u').press('Enter');
+  await page.getByTestId('mode-compare').click();
+  await settle(page);
+  await expect(page.getByTestId('scheme-right')).toHaveValue('bernstein');
+  await expect(page.locator('.pane-message:visible')).toHaveCount(0);
+  await expect(page.locator('.pane').nth(1)).toContainText('Bernstein as a Bézier lattice of degree 5×3');
+  const surfaces = await page.evaluate(() => window.ffdLab.surfaces());
+  expect(surfaces[1]).not.toBeNull();
+  expect(surfaces[1]!.every(Number.isFinite)).toBe(true);
+  expect(errors).toEqual([]);
+});
+
+test("a guarded Direct move keeps the cursor's direction: (0.75, 0.56) moves the point by (0.48, 0.3584)", async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.getByTestId('mode-direct').click();
+  await settle(page);
+  await expect(page.getByTestId('guard')).toBeChecked();
+  await expect(page.getByTestId('guard-state')).toContainText("shortened as a whole so it keeps the cursor's direction");
+  const before = await page.evaluate(() => window.ffdLab.lattice());
+  const q = bezier44(before.base, before.displacements, 0.5, 0.5);
+  for (const [id, v] of [['direct-x', q[0]], ['direct-y', q[1]], ['direct-dx', 0.75], ['direct-dy', 0.56]] as const) {
+    await page.getByTestId(id).fill(String(v));
+    await page.getByTestId(id).press('Tab');
+  }
+  await page.getByTestId('direct-apply').click();
+  await settle(page);
+  const hd = ((await page.evaluate(() => window.ffdLab.state())).handles as { u: number; v: number }[])[0];
+  const after = await page.evaluate(() => window.ffdLab.lattice());
+  const q0 = bezier44(before.base, before.displacements, hd.u, hd.v);
+  const q1 = bezier44(after.base, after.displacements, hd.u, hd.v);
+  expect(Math.abs(q1[0] - q0[0] - 0.48)).toBeLessThan(1e-9);
+  expect(Math.abs(q1[1] - q0[1] - 0.3584)).toBeLessThan(1e-9);
+  expect(errors).toEqual([]);
+});
+
+test('a loaded figure reads "(edited)" in the status line, the figure list and the caption after an edit; Undo drops it', async ({ page }) => {
+  const errors = collectErrors(page);
+  const presets = page.getByTestId('presets');
+  await presets.selectOption('fig-3-4');
+  await settle(page);
+  const status = page.locator('.status-message');
+  const option = presets.locator('option[value="fig-3-4"]');
+  await expect(status).toHaveText('Loaded Fig. 3.4 — plus [2;2] by (0.1, −0.2).');
+  await page.evaluate(() => window.ffdLab.setMode('lattice'));
+  await page.getByTestId('size-u').fill('5');
+  await page.getByTestId('size-u').press('Enter');
+  await expect(status).toHaveText('Fig. 3.4 — plus [2;2] by (0.1, −0.2) (edited).');
+  await expect(option).toHaveText('Fig. 3.4 — plus [2;2] by (0.1, −0.2) (edited)');
+  await expect(page.locator('#caption')).toContainText('Fig. 3.4 — plus [2;2] by (0.1, −0.2) (edited).');
+  await page.getByTestId('undo').click();
+  await expect(status).toHaveText('Loaded Fig. 3.4 — plus [2;2] by (0.1, −0.2).');
+  await expect(option).toHaveText('Fig. 3.4 — plus [2;2] by (0.1, −0.2)');
+  expect(errors).toEqual([]);
+});
+
+test('a refusal goes with the value it refused: after Undo, and the density field never disagrees with its slider', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.evaluate(() => window.ffdLab.setMode('lattice'));
+  const sizeV = page.getByTestId('size-v');
+  await sizeV.fill('5');
+  await sizeV.press('Enter');
+  await sizeV.fill('65');
+  await sizeV.press('Enter');
+  const refusal = page.getByRole('alert').filter({ hasText: 'Size v must be a whole number from 2 to 64 (got 65)' });
+  await expect(refusal).toBeVisible();
+  await expect(sizeV).toHaveValue('65');
+  // Undo restores size v = 4: the refusal of 65 (made against 5) is gone with it.
+  await page.getByTestId('undo').click();
+  await settle(page);
+  await expect(sizeV).toHaveValue('4');
+  await expect(sizeV).not.toHaveAttribute('aria-invalid', 'true');
+  await expect(refusal).toBeHidden();
+
+  await page.getByTestId('mode-compare').click();
+  const density = page.getByTestId('density');
+  const slider = page.getByRole('slider', { name: 'density h' });
+  await density.fill('10');
+  await density.press('Enter');
+  await density.fill('11');
+  await density.press('Enter');
+  await expect(page.getByRole('alert').filter({ hasText: 'Density h must be a whole number from 1 to 10 (got 11); it stays 10' })).toBeVisible();
+  await expect(density).toHaveValue('10');
+  await expect(slider).toHaveValue('10');
+  // Another value (from the slider) makes the refusal of 11 moot.
+  await slider.fill('7');
+  await settle(page);
+  await expect(density).toHaveValue('7');
+  await expect(page.getByRole('alert').filter({ hasText: 'got 11' })).toBeHidden();
+  expect(errors).toEqual([]);
+});
+
+test('messages give examples that fit the field; custom knots are prefilled short and exact', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.evaluate(() => window.ffdLab.setMode('lattice'));
+  const sizeU = page.getByTestId('size-u');
+  await sizeU.fill('abc');
+  await sizeU.press('Enter');
+  await expect(page.getByRole('alert').filter({ hasText: 'Size u must be' })).toHaveText('Size u must be a whole number such as 4 (got "abc")');
+  await sizeU.press('Escape');
+  await sizeU.fill('7');
+  await sizeU.press('Enter');
+  await page.getByTestId('degree-u').fill('2');
+  await page.getByTestId('degree-u').press('Enter');
+  await settle(page);
+  await page.getByTestId('knots').selectOption('explicit');
+  const text = await page.getByTestId('knots-u').inputValue();
+  expect(text).toBe('0, 0, 0, 0.2, 0.4, 0.6, 0.8, 1, 1, 1');
+  await page.getByTestId('knots').selectOption('clamped');
+  await sizeU.fill('8');
+  await sizeU.press('Enter');
+  await settle(page);
+  await page.getByTestId('knots').selectOption('explicit');
+  expect(await page.getByTestId('knots-u').inputValue()).toBe('0, 0, 0, 1/6, 1/3, 0.5, 2/3, 5/6, 1, 1, 1');
+  // Read as fractions, the text is the lattice's knot vector exactly.
+  const read = (await page.getByTestId('knots-u').inputValue()).split(', ').map((t) => (t.includes('/') ? Number(t.split('/')[0]) / Number(t.split('/')[1]) : Number(t)));
+  expect(read).toEqual((await page.evaluate(() => window.ffdLab.lattice())).knots[0]);
+  expect(errors).toEqual([]);
+});
