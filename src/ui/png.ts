@@ -13,8 +13,19 @@ import { download } from './dom';
 /** The scales the page offers (device pixels per CSS pixel of the picture). */
 export const PNG_SCALES = [1, 2, 4] as const;
 
-/** A layer of a picture: SVG document text, or a canvas (drawn stretched to the picture's size). */
-export type PngLayer = string | HTMLCanvasElement;
+/** A picture's content: SVG document text, or a canvas. */
+export type PngContent = string | HTMLCanvasElement;
+
+/** Where a layer lies in the picture, CSS px from its top left. */
+export interface PngPlace {
+  readonly x: number;
+  readonly y: number;
+  readonly width: number;
+  readonly height: number;
+}
+
+/** A layer of a picture: content stretched to the whole picture, or placed in a rectangle of it (a pane of several). */
+export type PngLayer = PngContent | { readonly content: PngContent; readonly at: PngPlace };
 
 /** Data URLs of the font files fetched so far (a font file is fetched once per page). */
 const fontData = new Map<string, Promise<string>>();
@@ -133,7 +144,7 @@ async function svgImage(svg: string): Promise<HTMLImageElement> {
 
 /**
  * The layers drawn in order onto a canvas of round(widthCss · scale) × round(heightCss · scale) pixels (a canvas
- * layer is stretched to it, an SVG layer drawn at that size), on `background` when given, as a PNG Blob.
+ * layer is stretched to it or to its place, an SVG layer drawn at that size), on `background` when given, as a PNG Blob.
  */
 export async function layersToPng(layers: readonly PngLayer[], widthCss: number, heightCss: number, scale: number, background?: string): Promise<Blob> {
   if (!(widthCss > 0 && heightCss > 0)) throw new RangeError(`picture size must be positive, got ${widthCss}×${heightCss} CSS px`);
@@ -147,8 +158,13 @@ export async function layersToPng(layers: readonly PngLayer[], widthCss: number,
     g.fillStyle = background;
     g.fillRect(0, 0, canvas.width, canvas.height);
   }
-  const images = await Promise.all(layers.map((l) => (typeof l === 'string' ? svgImage(l) : l)));
-  for (const img of images) g.drawImage(img, 0, 0, canvas.width, canvas.height);
+  const whole: PngPlace = { x: 0, y: 0, width: widthCss, height: heightCss };
+  const placed = layers.map((l) => (typeof l === 'string' || l instanceof HTMLCanvasElement ? { content: l, at: whole } : l));
+  const images = await Promise.all(placed.map((l) => (typeof l.content === 'string' ? svgImage(l.content) : l.content)));
+  images.forEach((img, i) => {
+    const at = placed[i].at;
+    g.drawImage(img, at.x * scale, at.y * scale, at.width * scale, at.height * scale);
+  });
   return new Promise((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the canvas gave no PNG'))), 'image/png'));
 }
 

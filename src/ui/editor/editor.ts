@@ -7,6 +7,7 @@ import type { Announcer } from '../a11y/announcer';
 import type { StatusLine } from '../chrome/status-line';
 import type { FrameModel } from './compute/frame-model';
 import { byId } from '../dom';
+import { picturePng } from '../picture';
 import { addHandle, nudgeHandles } from './edit/direct-ops';
 import { Legend } from './panels/legend';
 import type { Panel, PanelContext } from './panels/panel';
@@ -94,6 +95,7 @@ export class Editor {
       model: () => this.grid.model,
       gridError: () => this.grid.gridError,
       say,
+      picture: (scale) => this.picturePng(scale),
     });
     const deps = {
       store,
@@ -203,6 +205,12 @@ export class Editor {
     const px = this.layout.pixels(pane);
     if (!px) throw new Error(`there is no ${pane} pane in ${this.store.view.mode} mode`);
     return px;
+  }
+
+  /** The plot panes (canvas and overlays) as drawn now, as one PNG at `scale`: draws a frame and copies it at once. */
+  picturePng(scale: number): Promise<Blob> {
+    this.loop.drawNow();
+    return picturePng(byId('plots'), this.layout.panes().flatMap((p) => [p.canvas, p.lines, p.svg]), scale);
   }
 
   private usePicture(p: SceneBuilder['picture']): void {

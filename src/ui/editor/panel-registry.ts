@@ -88,6 +88,7 @@ export const PANELS: readonly PanelEntry[] = [
           open: () => d.files.chooseScene(),
           table: (id) => d.exports.table(id),
           figure: (id) => d.exports.figure(id),
+          png: d.exports.png,
         },
         d.files.message,
       ),

@@ -6,6 +6,7 @@
 import { meshBounds } from '../../core';
 import type { AutoEvaluator } from '../../gpu';
 import { h } from '../dom';
+import { picturePng } from '../picture';
 import { DETECTING, REBUILDING, RendererChoice, STARTING, type RenderState, type RenderTarget } from '../renderer-choice';
 import { eye, fitCamera, projectPoints, viewProjection, type OrbitCamera, type Viewport } from './camera';
 import type { Deformation } from './deformation';
@@ -112,6 +113,18 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
       this.settledWaiters.push(res);
       this.request();
     });
+  }
+
+  /** Draws a frame now (a picture of the view must copy the canvas in the task that drew it). */
+  drawNow(): void {
+    if (this.frameId) cancelAnimationFrame(this.frameId);
+    this.draw();
+  }
+
+  /** The view (mesh canvas and lattice overlay) as drawn now, as a PNG at `scale` (see picture.ts). */
+  picturePng(scale: number): Promise<Blob> {
+    this.drawNow();
+    return picturePng(this.view, [this.canvas, this.overlay.svg], scale);
   }
 
   destroy(): void {

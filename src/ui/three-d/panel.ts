@@ -6,6 +6,7 @@
 import { EXPORT_FORMATS, PAGE_3D_MAX_SIZE_PER_AXIS, type ExportFormatId } from '../../core';
 import { h } from '../dom';
 import { button, checkField, messageLine, numberField, section, selectField, showMessage, showValue, type NumberField } from '../forms/form';
+import { pngExportControl, type PngExportSource } from '../png-export-control';
 import { sampleLinks } from '../sample-links';
 import { MODEL_SAMPLES } from '../samples';
 import type { Scene3D, Warnings } from './scene3d';
@@ -34,6 +35,8 @@ export interface ThreeDIntents {
   reset(): void;
   /** An export of THREE_D_EXPORTS (its format id). */
   download(id: ExportFormatId): void;
+  /** The view as a PNG (the control's source). */
+  readonly png: PngExportSource;
 }
 
 /** The 3D exports: the deformed mesh in every mesh format of the core's table, and the lattice as a scene. */
@@ -126,6 +129,7 @@ export class ThreeDPanel {
       section(
         'Export',
         row(...THREE_D_EXPORTS.map((f) => button(f.kind === 'scene' ? 'Lattice (scene JSON)' : f.label, () => intents.download(f.id), { testid: `3d-export-${f.id}`, title: f.description }))),
+        pngExportControl('3d-export-png', 'the 3D view', intents.png),
       ),
       this.status,
     );

@@ -149,6 +149,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
       changed(true);
     },
     download: (id) => download(...exportFile(id)),
+    png: { picture: (scale) => frame.picturePng(scale), stem: () => `${base()}-view` },
   });
   const deformation = new Deformation(scene, {
     evaluator: () => host.evaluator(),

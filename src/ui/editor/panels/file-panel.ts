@@ -2,10 +2,11 @@
  * Files: save and open the scene (the scene JSON format; open also by dropping a file on the page), the
  * displacement table in every value format and the figure in every figure format of the core's format table
  * (the thesis's two, LaTeX and CSV, one click away), the decimal separator of the table's files, and the thesis
- * figures as scene files to download (samples.ts).
+ * figures as scene files to download (samples.ts), and the plot panes as a PNG picture at 1×, 2× or 4×.
  */
 import { EXPORT_FORMATS, type FigureFormat, type ValueFormat } from '../../../core';
 import { h } from '../../dom';
+import { pngExportControl, type PngExportSource } from '../../png-export-control';
 import { button, section, selectField } from '../../forms/form';
 import { sampleLinks } from '../../sample-links';
 import { SCENE_SAMPLES } from '../../samples';
@@ -17,6 +18,8 @@ export interface FileActions {
   open(): void;
   table(id: ValueFormat): void;
   figure(id: FigureFormat): void;
+  /** The plot panes as a PNG (the control's source). */
+  readonly png: PngExportSource;
 }
 
 /** The table exports with a button of their own (the thesis's FFD1 offers these two). */
@@ -61,6 +64,7 @@ export class FilePanel implements Panel {
         figureFormat.row,
         button('Export figure', () => actions.figure(figureFormat.input.value as FigureFormat), { testid: 'export-figure' }),
       ),
+      pngExportControl('export-png', 'the plot panes', actions.png),
       this.decimal.row,
       message,
       sampleLinks('Samples: the thesis figures as scene files', SCENE_SAMPLES, 'samples-scenes'),
