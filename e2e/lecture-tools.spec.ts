@@ -4,6 +4,7 @@
  * control-point labels [i;j], and the 3D view's reset and axis indicator.
  */
 import type { Download, Page } from '@playwright/test';
+import { evaluateGrid, parseScene } from '../src/core';
 import { expect, test } from './fixtures';
 import { openReady, settle } from './helpers';
 import { decodePng, pixelsOffBackground, type DecodedPng } from './png';
@@ -85,5 +86,97 @@ test.describe('PNG export', () => {
       expect(off, `${scale}×`).toBeLessThan(0.9);
     }
     expect(await page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations)).toEqual([]);
+  });
+});
+
+type Lab = { shownSurfaces(): (number[] | null)[]; morph(): number; setMorph(t: number): void };
+
+/** The undeformed grid of the page's scene at its counts, from the core in Node. */
+async function undeformed(page: Page): Promise<Float64Array> {
+  const [scene, counts] = await page.evaluate(() => [window.ffdLab.scene(), window.ffdLab.counts()] as const);
+  return evaluateGrid(parseScene(JSON.stringify(scene)).lattice, counts, { method: 'fast', output: 'undeformed' }) as Float64Array;
+}
+
+function maxDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  expect(a.length).toBe(b.length);
+  let m = 0;
+  for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i] - b[i]));
+  return m;
+}
+
+test.describe('morph', () => {
+  test('editor: t = 0 draws the undeformed grid, t = 0.5 the midpoint (linear in ΔP), play runs to 1; the lattice never changes', async ({ page }) => {
+    await openReady(page);
+    await page.evaluate(() => {
+      window.ffdLab.preset('fig-3-4');
+      window.ffdLab.setMode('lattice');
+    });
+    const lattice = await page.evaluate(() => window.ffdLab.lattice().displacements);
+    const deformed = await page.evaluate(() => window.ffdLab.surface());
+    const flat = await undeformed(page);
+    expect(maxDiff(deformed, flat)).toBeGreaterThan(0.05);
+    const slider = page.getByTestId('morph');
+    await slider.fill('0');
+    expect(await page.evaluate(() => (window.ffdLab as unknown as Lab).morph())).toBe(0);
+    const at0 = (await page.evaluate(() => (window.ffdLab as unknown as Lab).shownSurfaces()))[0]!;
+    expect(maxDiff(at0, flat)).toBeLessThan(1e-12);
+    await slider.fill('0.5');
+    const at5 = (await page.evaluate(() => (window.ffdLab as unknown as Lab).shownSurfaces()))[0]!;
+    expect(maxDiff(at5, Array.from(flat, (g, k) => 0.5 * (g + deformed[k])))).toBeLessThan(1e-12);
+    // A sample value: the middle sample's x is halfway between its undeformed and deformed x.
+    const mid = 2 * Math.floor(at5.length / 4);
+    expect(at5[mid]).toBeCloseTo(0.5 * (flat[mid] + deformed[mid]), 12);
+    // The canvas follows: the drawing at t = 0.5 differs from the one at t = 1.
+    const px5 = await page.evaluate(() => Array.from(window.ffdLab.canvasPixels().data.filter((_, i) => i % 97 === 0)));
+    await slider.fill('0');
+    const play = page.getByTestId('play');
+    await expect(play).toHaveAttribute('aria-pressed', 'false');
+    await play.click();
+    await expect(play).toHaveAttribute('aria-pressed', 'true');
+    await expect.poll(() => page.evaluate(() => (window.ffdLab as unknown as Lab).morph())).toBeGreaterThan(0);
+    await expect.poll(() => page.evaluate(() => (window.ffdLab as unknown as Lab).morph()), { timeout: 10_000 }).toBe(1);
+    await expect(play).toHaveAttribute('aria-pressed', 'false');
+    const px1 = await page.evaluate(() => Array.from(window.ffdLab.canvasPixels().data.filter((_, i) => i % 97 === 0)));
+    expect(px1).not.toEqual(px5);
+    expect(await page.evaluate(() => window.ffdLab.lattice().displacements)).toEqual(lattice);
+    expect(maxDiff((await page.evaluate(() => (window.ffdLab as unknown as Lab).shownSurfaces()))[0]!, deformed)).toBe(0);
+  });
+
+  test('editor, prefers-reduced-motion: play does not animate, each press steps t by 0.25', async ({ page }) => {
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    await openReady(page);
+    const play = page.getByTestId('play');
+    const t = () => page.evaluate(() => (window.ffdLab as unknown as Lab).morph());
+    await play.click();
+    expect(await t()).toBe(0);
+    await expect(play).toHaveAttribute('aria-pressed', 'false');
+    await play.click();
+    expect(await t()).toBe(0.25);
+    await page.getByTestId('morph').fill('0.6');
+    await play.click();
+    expect(await t()).toBe(0.75);
+  });
+
+  test('3D: t = 0 draws the undeformed model, t = 0.5 the midpoint, play advances t', async ({ page }) => {
+    await open3d(page);
+    type S = { positions(): number[]; undeformed(): number[]; shownPositions(): number[]; morph(): number; setMorph(t: number): void };
+    // Deform: move a control point by typed coordinates (an edit: the morph is at t = 1).
+    await page.getByTestId('control-point-3d').first().focus();
+    await page.keyboard.press('Shift+ArrowRight');
+    await page.evaluate(() => (window.ffdLab as unknown as { section(): { settled(): Promise<void> } }).section().settled());
+    const full = await page.evaluate(() => (window.ffdLab.section() as unknown as S).positions());
+    const flat = await page.evaluate(() => (window.ffdLab.section() as unknown as S).undeformed());
+    expect(maxDiff(full, flat)).toBeGreaterThan(1e-3);
+    await page.getByTestId('3d-morph').fill('0');
+    expect(maxDiff(await page.evaluate(() => (window.ffdLab.section() as unknown as S).shownPositions()), flat)).toBeLessThan(1e-12);
+    await page.getByTestId('3d-morph').fill('0.5');
+    const mid = await page.evaluate(() => (window.ffdLab.section() as unknown as S).shownPositions());
+    expect(maxDiff(mid, flat.map((g, k) => 0.5 * (g + full[k])))).toBeLessThan(1e-12);
+    await page.getByTestId('3d-morph').fill('0');
+    await page.getByTestId('3d-play').click();
+    await expect(page.getByTestId('3d-play')).toHaveAttribute('aria-pressed', 'true');
+    await expect.poll(() => page.evaluate(() => (window.ffdLab.section() as unknown as S).morph())).toBeGreaterThan(0);
+    await expect.poll(() => page.evaluate(() => (window.ffdLab.section() as unknown as S).morph()), { timeout: 10_000 }).toBe(1);
+    expect(maxDiff(await page.evaluate(() => (window.ffdLab.section() as unknown as S).shownPositions()), full)).toBe(0);
   });
 });

@@ -24,6 +24,12 @@ export interface FfdLabAutomation {
   surface(): number[];
   /** Every pane's surface (Compare mode: left, right); null for a side that cannot evaluate. */
   surfaces(): (number[] | null)[];
+  /** Every pane's surface as drawn (the morph applied: ghost + t·displacement); null for a side that cannot evaluate. */
+  shownSurfaces(): (number[] | null)[];
+  /** The morph's t (1: deformed, 0: undeformed). */
+  morph(): number;
+  /** Sets the morph's t (a view value; the lattice does not change). */
+  setMorph(t: number): void;
   /** Grid counts of the surfaces. */
   counts(): number[];
   backend(): { webgpu: boolean; adapter: string | null; active: 'webgpu' | 'cpu'; reason: string | null };
@@ -94,6 +100,12 @@ export function automation(app: () => App | null, ready: Promise<void>): FfdLabA
     },
     surface: () => Array.from(drawn().editor.model?.sides[0]?.surface ?? []),
     surfaces: () => (drawn().editor.model?.sides ?? []).map((s) => (s.surface ? Array.from(s.surface) : null)),
+    shownSurfaces: () => {
+      const e = drawn().editor;
+      return (e.layout.shown?.sides ?? []).map((s) => (s.surface ? Array.from(s.surface) : null));
+    },
+    morph: () => need().store.morph,
+    setMorph: (t) => need().store.setMorph(t),
     counts: () => [...(drawn().editor.model?.counts ?? [])],
     backend: () => {
       const b = app()?.backend.state;

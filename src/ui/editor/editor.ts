@@ -220,6 +220,8 @@ export class Editor {
 
   private changed(c: ReadonlySet<Change>): void {
     if (c.has('structure') || c.has('values')) this.grid.valuesChanged();
+    // An edit shows the lattice as it is: the morph ends at the deformed surface (drags and keys act on t = 1).
+    if ((c.has('structure') || c.has('values')) && this.store.morph !== 1) this.store.setMorph(1);
     this.origin.changed(c);
     if (c.has('view')) this.arrange();
     const restyled = c.has('page') && this.pageChanged();
@@ -258,7 +260,7 @@ export class Editor {
     const st = this.store;
     const positions = this.interaction.updatePositions();
     this.palette ??= readPalette();
-    const render = this.layout.draw({ model: this.grid.model, gridError: this.grid.gridError, palette: this.palette, positions, gpu: this.gpuEvaluator() });
+    const render = this.layout.draw({ model: this.grid.model, gridError: this.grid.gridError, palette: this.palette, positions, gpu: this.gpuEvaluator(), morph: st.morph });
     this.ctx.status.setRenderer(render);
     st.setPage({ renderer: render.active });
     const model = this.grid.model;

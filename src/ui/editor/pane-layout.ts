@@ -6,6 +6,7 @@
 import { deformedControlPoints } from '../../core';
 import type { GpuEvaluator } from '../../gpu';
 import type { FrameModel } from './compute/frame-model';
+import { Morph } from './compute/morph';
 import type { PointerInput } from './input/pointer';
 import type { Palette } from './render/palette';
 import { Canvas2DRenderer } from './render/canvas2d';
@@ -50,6 +51,8 @@ export interface PaneFrame {
   /** World positions of Direct mode's surface handles, 2 per handle. */
   readonly positions: Float64Array;
   readonly gpu: GpuEvaluator | null;
+  /** The morph's t (1: the deformed surface; Direct mode draws t = 1). */
+  readonly morph: number;
 }
 
 export class PaneLayout {
@@ -60,6 +63,9 @@ export class PaneLayout {
   /** Which renderer draws the panes (WebGPU when the device allows, else Canvas2D). */
   readonly renderers: RendererChoice<Renderer, Pane>;
   renderState: RenderState = { active: 'canvas2d', reason: DETECTING };
+  private readonly morph = new Morph();
+  /** The frame model as last drawn (the morph applied). */
+  shown: FrameModel | null = null;
 
   constructor(
     private readonly plots: HTMLElement,
@@ -109,6 +115,9 @@ export class PaneLayout {
     const l = st.lattice;
     const v = st.view;
     const control = deformedControlPoints(l);
+    const t = v.mode === 'direct' ? 1 : f.morph;
+    const shownControl = t === 1 ? control : this.morph.controlPoints(l.base, l.displacements, t);
+    const model = (this.shown = this.morph.frame(f.model, t));
     const panes = this.panes();
     for (const p of panes) p.measure();
     // One text size for every pane of the frame (the smallest pane's), so that both sides of Compare read alike.
@@ -117,8 +126,9 @@ export class PaneLayout {
     this.renderers.ensure(panes, f.gpu);
     this.renderState = this.renderers.state(panes);
     const dragging = st.inGesture || this.pointer.dragging;
+    // The fit is the deformed content's (t = 1), so the view stands still while the morph plays.
     if (!this.fitBox || !dragging) this.fitBox = this.contentBox(control, f.model, f.positions);
-    const sides = f.model?.sides ?? [];
+    const sides = model?.sides ?? [];
     // During a gesture the mapping stays fixed, even if the pane's size changes: the point under the pointer
     // must stay under the pointer.
     const frozen = dragging && this.fitted;
@@ -134,13 +144,13 @@ export class PaneLayout {
       pane.setMessage(side?.error ?? (idx === 0 ? f.gridError : null));
       pane.title.textContent = side ? (v.mode === 'compare' ? `${side.label}${side.error ? '' : ` · ${side.evalMs.toFixed(2)} ms`}` : `${side.label} evaluator`) : '';
       pane.title.title = side?.detail ?? '';
-      pane.renderer.draw(this.scenes.paneScene(pane.viewport, idx, f.model, v, f.palette));
+      pane.renderer.draw(this.scenes.paneScene(pane.viewport, idx, model, v, f.palette));
       pane.overlay.update({
         viewport: pane.viewport,
         margins,
         size: l.size,
         base: l.base,
-        control,
+        control: shownControl,
         weights: l.weights,
         selected: st.selected,
         hover: st.hover,

@@ -9,6 +9,7 @@ import { LatticePanel } from './panels/lattice-panel';
 import { LayersPanel } from './panels/layers-panel';
 import type { Panel } from './panels/panel';
 import { PointPanel } from './panels/point-panel';
+import { ShowPanel } from './panels/show-panel';
 import { TablePanel } from './panels/table-panel';
 import type { Mode } from '../state/view';
 import type { Store } from '../state/store';
@@ -64,6 +65,7 @@ export const PANELS: readonly PanelEntry[] = [
         () => d.interaction.refocusSelection(),
       ),
   },
+  { id: 'show', slot: 'side', create: (d) => new ShowPanel(d.store) },
   {
     id: 'layers',
     slot: 'side',

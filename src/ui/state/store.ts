@@ -9,9 +9,10 @@ import { cloneView, type DirectHandle, type ViewState } from './view';
 
 /**
  * What changed: `structure` = a new lattice object (size, basis, knots …), `values` = displacements or weights,
- * `view` = the view state (URL-borne), `page` = the page state (theme, presentation, shown section, backend).
+ * `view` = the view state (URL-borne), `page` = the page state (theme, presentation, shown section, backend),
+ * `morph` = the morph's t (a view value that only redraws).
  */
-export type Change = 'structure' | 'values' | 'view' | 'selection' | 'history' | 'page';
+export type Change = 'structure' | 'values' | 'view' | 'selection' | 'history' | 'page' | 'morph';
 
 interface Snapshot {
   lattice: Lattice;
@@ -42,6 +43,7 @@ export class Store {
   /** Selected direct-manipulation handles (indices into view.direct.handles). */
   selectedHandles: number[] = [];
   hoverHandle: number | null = null;
+  private morphT = 1;
 
   constructor(lattice: Lattice, name: string | undefined, view: ViewState) {
     this.lat = lattice;
@@ -180,6 +182,19 @@ export class Store {
     this.viewState.direct.handles = handles;
     this.selectedHandles = this.selectedHandles.filter((i) => i < handles.length);
     this.notify('view');
+  }
+
+  /** The morph's t: the surface is drawn with the displacements scaled by t (1: deformed, 0: undeformed). */
+  get morph(): number {
+    return this.morphT;
+  }
+
+  /** Sets the morph's t (a view value: the lattice does not change, no undo step). */
+  setMorph(t: number): void {
+    if (!(t >= 0 && t <= 1)) throw new RangeError(`morph t must be a number from 0 to 1, got ${t}`);
+    if (t === this.morphT) return;
+    this.morphT = t;
+    this.notify('morph');
   }
 
   /** Changes view settings (not an undo step). */

@@ -3,7 +3,8 @@
  * depth and lighting, else Canvas2D), the orbit camera, the lattice overlay, and at most one frame per animation
  * frame. It keeps the control points' screen positions of the last frame (for picking and the handles).
  */
-import { meshBounds } from '../../core';
+import { meshBounds, vertexNormals } from '../../core';
+import { morphInto } from '../editor/compute/morph';
 import type { AutoEvaluator } from '../../gpu';
 import { h } from '../dom';
 import { picturePng } from '../picture';
@@ -21,6 +22,8 @@ export interface FrameHost {
   evaluator(): AutoEvaluator | null;
   presentation(): boolean;
   wireframe(): boolean;
+  /** The morph's t: the mesh and the lattice are drawn with the displacements scaled by t (1: deformed). */
+  morph(): number;
   /** The evaluator changed since the last frame (map the mesh again with the new one). */
   evaluatorChanged(): void;
   /** After each frame (the status line). */
@@ -47,6 +50,8 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
   private fittedTo = '';
   /** The user moved the camera (orbit, pan, zoom): a resize keeps their view. */
   moved = false;
+  /** The mesh and the control points as drawn at a morph's t < 1 (kept between frames). */
+  private morphed = { positions: new Float64Array(0), normals: new Float32Array(0), control: new Float64Array(0) };
 
   constructor(
     private readonly scene: Scene3D,
@@ -96,11 +101,33 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
     this.upload(true);
   }
 
-  /** Uploads the deformed mesh to the renderer (`newMesh`: the triangles changed too). */
+  /**
+   * Uploads the deformed mesh to the renderer (`newMesh`: the triangles changed too); at a morph's t < 1 the mesh
+   * undeformed + t·(deformed − undeformed), which is the FFD with displacements t·ΔP (FFD is linear in ΔP).
+   */
   upload(newMesh: boolean): void {
     const d = this.deformation;
+    const t = this.host.morph();
+    const indices = this.scene.mesh.indices;
     if (newMesh) this.renderer.resetTopology();
-    this.renderer.setMesh(d.positions, d.normals, this.scene.mesh.indices);
+    const undeformed = this.scene.mesh.positions;
+    if (t === 1 || undeformed.length !== d.positions.length) {
+      this.renderer.setMesh(d.positions, d.normals, indices);
+      return;
+    }
+    const m = this.morphed;
+    if (m.positions.length !== undeformed.length) {
+      m.positions = new Float64Array(undeformed.length);
+      m.normals = new Float32Array(undeformed.length);
+    }
+    for (let i = 0; i < undeformed.length; i++) m.positions[i] = undeformed[i] + t * (d.positions[i] - undeformed[i]);
+    vertexNormals({ positions: m.positions, indices }, m.normals);
+    this.renderer.setMesh(m.positions, m.normals, indices);
+  }
+
+  /** The mesh's vertices as drawn now (flat xyz; the morph applied). */
+  shownPositions(): Float64Array {
+    return this.host.morph() === 1 || this.morphed.positions.length !== this.deformation.positions.length ? this.deformation.positions : this.morphed.positions;
   }
 
   request(): void {
@@ -135,6 +162,15 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
     this.overlay.destroy();
   }
 
+  /** The control points as drawn: deformed, or base + t·ΔP at a morph's t < 1. */
+  private controlPoints(): Float64Array {
+    const t = this.host.morph();
+    if (t === 1) return this.scene.controlPoints();
+    const l = this.scene.lattice;
+    if (this.morphed.control.length !== l.base.length) this.morphed.control = new Float64Array(l.base.length);
+    return morphInto(this.morphed.control, l.base, l.displacements, t);
+  }
+
   private draw(): void {
     this.frameId = 0;
     const ev = this.host.evaluator();
@@ -150,7 +186,7 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
     const dpr = window.devicePixelRatio || 1;
     const vpm = viewProjection(this.camera, vp);
     this.renderer.draw(vpm as Float32Array, eye(this.camera), this.host.wireframe(), vp.width * dpr, vp.height * dpr, dpr);
-    const cps = this.scene.controlPoints();
+    const cps = this.controlPoints();
     const n = cps.length / 3;
     if (this.screen.length !== 2 * n) {
       this.screen = new Float64Array(2 * n);

@@ -1,12 +1,13 @@
 /**
  * The 3D mode's side panel, built with the page's form helpers (forms/form.ts): the model (built-in or a file),
- * the lattice's shape, the tool, the selected point's coordinates and weight, the injectivity warnings, the exports
- * and the status. It shows the view's state (sync*) and sends the user's intents back; it holds no state of its own.
+ * the lattice's shape, the tool, the selected point's coordinates and weight, the view (the morph), the injectivity
+ * warnings, the exports and the status. It shows the view's state (sync*) and sends the user's intents back; it holds no state of its own.
  */
 import { EXPORT_FORMATS, PAGE_3D_MAX_SIZE_PER_AXIS, type ExportFormatId } from '../../core';
 import { h } from '../dom';
 import { button, checkField, messageLine, numberField, section, selectField, showMessage, showValue, type NumberField } from '../forms/form';
 import { pngExportControl, type PngExportSource } from '../png-export-control';
+import { MorphControl, type MorphTarget } from '../morph-control';
 import { sampleLinks } from '../sample-links';
 import { MODEL_SAMPLES } from '../samples';
 import type { Scene3D, Warnings } from './scene3d';
@@ -37,6 +38,8 @@ export interface ThreeDIntents {
   download(id: ExportFormatId): void;
   /** The view as a PNG (the control's source). */
   readonly png: PngExportSource;
+  /** The morph's t (the control's target). */
+  readonly morph: MorphTarget;
 }
 
 /** The 3D exports: the deformed mesh in every mesh format of the core's table, and the lattice as a scene. */
@@ -66,6 +69,7 @@ export class ThreeDPanel {
   private readonly warnBound = h('p', { class: 'ffd3d-warn' });
   private readonly warnDet = h('p', { class: 'ffd3d-warn' });
   private readonly status = h('p', { class: 'ffd3d-status' });
+  private readonly morph: MorphControl;
 
   constructor(intents: ThreeDIntents) {
     this.note.dataset.testid = '3d-note';
@@ -107,6 +111,7 @@ export class ThreeDPanel {
     this.undoBtn = button('Undo', () => intents.undo(), { testid: '3d-undo' });
     this.redoBtn = button('Redo', () => intents.redo(), { testid: '3d-redo' });
     const row = (...c: (Node | string)[]) => h('div', { class: 'ffd3d-row' }, ...c);
+    this.morph = new MorphControl(intents.morph, '3d-', 'the model');
     this.root = h(
       'aside',
       { class: 'ffd3d-panel side', 'aria-label': '3D controls' },
@@ -125,6 +130,7 @@ export class ThreeDPanel {
         this.coordError,
         row(this.undoBtn, this.redoBtn, button('Reset lattice', () => intents.reset(), { testid: '3d-reset' })),
       ),
+      section('View', this.morph.root),
       section('Injectivity', this.warnBound, this.warnDet),
       section(
         'Export',
@@ -220,6 +226,14 @@ export class ThreeDPanel {
         ? `Warning: det J ≤ 0 at ${d.folded} of ${d.samples} samples of the lattice volume (min ${fmt(d.min)}): the model folds.`
         : `det J on the lattice volume: min ${fmt(d.min)}, max ${fmt(d.max)} (${d.samples} samples), no fold.`;
     this.warnDet.className = `ffd3d-warn ${d.folded > 0 ? 'bad' : 'ok'}`;
+  }
+
+  syncMorph(): void {
+    this.morph.sync();
+  }
+
+  destroy(): void {
+    this.morph.destroy();
   }
 
   setStatus(text: string): void {

@@ -28,11 +28,13 @@ interface ThreeDState {
   shape: LatticeShape;
   /** Why the scene is not what the link asked for (shown in the panel), or ''. */
   note: string;
+  /** The morph's t: the view draws the displacements scaled by t (1: deformed; the lattice does not change). */
+  morph: number;
 }
 
 /** The scene of the link's state, or the default one (with a note saying why). */
 function restore(saved: string | null): { scene: Scene3D; state: ThreeDState } {
-  const state: ThreeDState = { model: 'sphere', fileName: '', wireframe: false, shape: { ...DEFAULT_SHAPE, size: [...DEFAULT_SHAPE.size] }, note: '' };
+  const state: ThreeDState = { model: 'sphere', fileName: '', wireframe: false, shape: { ...DEFAULT_SHAPE, size: [...DEFAULT_SHAPE.size] }, note: '', morph: 1 };
   if (saved) {
     try {
       const st = decodeState(saved);
@@ -64,6 +66,8 @@ export function mountThreeD(host: SectionHost): MountedSection {
   const writeState = () => host.writeState(encodeState({ model: state.model, wireframe: state.wireframe, lattice: scene.lattice }));
   /** The lattice changed (a move in progress: `final` false; a finished edit: true). */
   const changed = (final: boolean) => {
+    // An edit shows the lattice as it is: the morph ends at the deformed mesh (drags act on t = 1).
+    if (state.morph !== 1) setMorph(1);
     deformation.request();
     panel.syncSelection(scene, indexText);
     if (final) {
@@ -72,6 +76,13 @@ export function mountThreeD(host: SectionHost): MountedSection {
       writeState();
     }
     frame.request();
+  };
+  const setMorph = (t: number) => {
+    if (!(t >= 0 && t <= 1)) throw new RangeError(`morph t must be a number from 0 to 1, got ${t}`);
+    state.morph = t;
+    frame.upload(false);
+    frame.request();
+    panel.syncMorph();
   };
   const setMesh = (mesh: Mesh, id: BuiltinModel | 'file') => {
     scene.mesh = mesh;
@@ -150,6 +161,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
     },
     download: (id) => download(...exportFile(id)),
     png: { picture: (scale) => frame.picturePng(scale), stem: () => `${base()}-view` },
+    morph: { get: () => state.morph, set: setMorph },
   });
   const deformation = new Deformation(scene, {
     evaluator: () => host.evaluator(),
@@ -165,6 +177,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
     evaluator: () => host.evaluator(),
     presentation: () => host.presentation(),
     wireframe: () => state.wireframe,
+    morph: () => state.morph,
     evaluatorChanged: () => deformation.request(),
     drawn: (render) => {
       const m = deformation.backend === 'pending' ? 'deforming…' : `mesh deformed on ${deformation.backend === 'webgpu' ? 'the GPU (WebGPU point mapping)' : 'the CPU'}`;
@@ -215,6 +228,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
   return {
     unmount() {
       stopFollowing();
+      panel.destroy();
       deformation.stop();
       input.destroy();
       frame.destroy();
@@ -235,8 +249,12 @@ export function mountThreeD(host: SectionHost): MountedSection {
         renderer: frame.renderer.kind,
         bound: { applicable: b.applicable, bound: b.bound, max: b.max, holds: b.holds },
         detJ: { ...warnings.detJ },
-        /** The deformed vertices as drawn (flat xyz). */
+        /** The deformed vertices (flat xyz). */
         positions: () => Array.from(deformation.positions),
+        /** The vertices as drawn now (the morph applied). */
+        shownPositions: () => Array.from(frame.shownPositions()),
+        morph: () => state.morph,
+        setMorph,
         undeformed: () => Array.from(scene.mesh.positions),
         scene: () => serializeScene(scene.lattice),
         /** Page (client) coordinates of control point i's handle. */
