@@ -180,3 +180,53 @@ test.describe('morph', () => {
     expect(maxDiff(await page.evaluate(() => (window.ffdLab.section() as unknown as S).shownPositions()), full)).toBe(0);
   });
 });
+
+test.describe('control-point labels', () => {
+  test('on by default in Compare (both panes, figure text size, never over a point), off in Lattice; the toggle wins', async ({ page }) => {
+    await openReady(page);
+    await settle(page);
+    const toggle = page.getByTestId('labels');
+    await expect(toggle).toBeChecked();
+    const left = page.locator('[data-pane=left] .point-label');
+    await expect(left).toHaveCount(16);
+    await expect(left.first()).toBeVisible();
+    await expect(page.locator('[data-pane=right] .point-label')).toHaveCount(16);
+    const texts = await left.allTextContents();
+    expect(texts.slice(0, 5)).toEqual(['[0;0]', '[0;1]', '[0;2]', '[0;3]', '[1;0]']);
+    // The labels' size is the figure text's (the tick labels').
+    const sizes = await page.evaluate(() => {
+      const pane = document.querySelector('[data-pane=left]')!;
+      const label = pane.querySelector('.point-label')!;
+      const tick = pane.querySelector('.axes text')!;
+      return [getComputedStyle(label).fontSize, getComputedStyle(tick).fontSize];
+    });
+    expect(sizes[0]).toBe(sizes[1]);
+    // No label covers its point.
+    const overlaps = await page.evaluate(() => {
+      const pane = document.querySelector('[data-pane=left]')!;
+      const labels = Array.from(pane.querySelectorAll('.point-label'));
+      const points = Array.from(pane.querySelectorAll('[data-testid=control-point]'));
+      let n = 0;
+      labels.forEach((l, k) => {
+        const a = l.getBoundingClientRect(), b = points[k].getBoundingClientRect();
+        if (a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom) n++;
+      });
+      return n;
+    });
+    expect(overlaps).toBe(0);
+    await toggle.uncheck();
+    await expect(left.first()).toBeHidden();
+    await toggle.check();
+    await expect(left.first()).toBeVisible();
+    await page.evaluate(() => window.ffdLab.setMode('lattice'));
+    await settle(page);
+    // The user's choice (on) holds in Lattice mode too; a fresh page starts Lattice without labels.
+    await expect(left.first()).toBeVisible();
+    await page.goto('about:blank');
+    await openReady(page);
+    await page.evaluate(() => window.ffdLab.setMode('lattice'));
+    await settle(page);
+    await expect(page.getByTestId('labels')).not.toBeChecked();
+    await expect(page.locator('[data-pane=left] .point-label').first()).toBeHidden();
+  });
+});

@@ -15,6 +15,7 @@ import { DETECTING, RendererChoice, type RenderState } from '../renderer-choice'
 import { WebGpu2DRenderer } from './render/webgpu2d';
 import { SceneBuilder } from './render/scene-builder';
 import type { Store } from '../state/store';
+import { pointLabelsShown } from '../state/view';
 import { Pane } from './view/pane';
 import { boundsOf, padBox, unionBox, type Box, type Margins } from './view/viewport';
 
@@ -164,6 +165,7 @@ export class PaneLayout {
         hoverHandle: st.hoverHandle,
         radius: this.radius(),
         textPx,
+        pointLabels: pointLabelsShown(v),
       });
     });
     return this.renderState;

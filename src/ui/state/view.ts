@@ -40,6 +40,13 @@ export interface Layers {
   heat: HeatKind;
   /** The deformable picture (image registration use of FFD). */
   picture: boolean;
+  /** The control points' labels [i;j]; absent: the mode's default (pointLabelsShown). */
+  labels?: boolean;
+}
+
+/** Whether the control points' labels are drawn: the user's choice, else on in Compare (as the thesis's figures). */
+export function pointLabelsShown(v: Readonly<ViewState>): boolean {
+  return v.layers.labels ?? v.mode === 'compare';
 }
 
 export interface ViewState {
@@ -125,10 +132,10 @@ export function viewFromObject(doc: unknown): ViewState {
   if (doc.layers !== undefined) {
     const l = doc.layers;
     if (!isObject(l)) throw new FfdError('view.layers', l, 'must be an object');
-    onlyKeys('view.layers', l, ['surface', 'heat', 'ghost', 'vectors', 'arrows', 'picture']);
+    onlyKeys('view.layers', l, ['surface', 'heat', 'ghost', 'vectors', 'arrows', 'picture', 'labels']);
     if (l.surface !== undefined) v.layers.surface = pick('view.layers.surface', l.surface, SURFACE_STYLES);
     if (l.heat !== undefined) v.layers.heat = pick('view.layers.heat', l.heat, HEAT_KINDS);
-    for (const key of ['ghost', 'vectors', 'arrows', 'picture'] as const)
+    for (const key of ['ghost', 'vectors', 'arrows', 'picture', 'labels'] as const)
       if (l[key] !== undefined) v.layers[key] = bool(`view.layers.${key}`, l[key]);
   }
   if (doc.decimal !== undefined) v.decimal = pick('view.decimal', doc.decimal, ['.', ','] as const);

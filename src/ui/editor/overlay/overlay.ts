@@ -1,10 +1,11 @@
 /**
  * The SVG overlay of one pane: axis ticks in lattice units, the control polygon, control displacement arrows, the
- * control points (selected and hover states), and Direct mode's surface handles. The primary pane's control points
+ * control points' labels [i;j] (point-labels.ts), the control points (selected and hover states), and Direct mode's surface handles. The primary pane's control points
  * are the page's focusable handles (data-testid "control-point", data-index "i,j"); a secondary pane draws the same
  * lattice without focus targets (pointer input there is hit-tested by geometry, see interaction/pointer.ts).
  */
 import { controlPointLabel, surfaceHandleLabel } from '../../a11y/labels';
+import { PointLabels } from './point-labels';
 import { niceTicks, type Margins, type Viewport } from '../view/viewport';
 import { s, setAttr } from '../../dom';
 
@@ -39,6 +40,8 @@ export interface OverlayState {
   radius: number;
   /** Size of the text inside the figure (tick labels), CSS px. */
   textPx: number;
+  /** Draw the control points' labels [i;j]. */
+  pointLabels: boolean;
 }
 
 export class Overlay {
@@ -47,6 +50,7 @@ export class Overlay {
   private readonly arrows = s('path', { class: 'control-displacement', 'aria-hidden': 'true' });
   private readonly points = s('g', { class: 'control-points' });
   private readonly surfaceHandles = s('g', { class: 'surface-handles' });
+  private readonly pointLabels = new PointLabels();
   private readonly ring = s('circle', { class: 'selection-ring', r: '10', 'aria-hidden': 'true' });
   private circles: SVGCircleElement[] = [];
   private sx: string[] = [];
@@ -63,7 +67,7 @@ export class Overlay {
     readonly svg: SVGSVGElement,
     private readonly primary: boolean,
   ) {
-    lines.append(this.axes, this.polygon, this.arrows);
+    lines.append(this.axes, this.polygon, this.arrows, this.pointLabels.group);
     svg.append(this.points, this.ring, this.surfaceHandles);
     if (primary) this.points.setAttribute('aria-label', 'control lattice');
   }
@@ -119,6 +123,7 @@ export class Overlay {
         d += `${i === 0 ? 'M' : 'L'}${sxs[k]} ${sys[k]}`;
       }
     setAttr(this.polygon, 'd', d);
+    this.pointLabels.update(st.pointLabels, ni, nj, sxs, sys, st.radius, st.textPx);
 
     let a = '';
     if (st.arrows)
