@@ -230,3 +230,72 @@ test.describe('control-point labels', () => {
     await expect(page.locator('[data-pane=left] .point-label').first()).toBeHidden();
   });
 });
+
+test.describe('3D view: reset and axis indicator', () => {
+  type Cam = { target: number[]; distance: number; yaw: number; pitch: number };
+  type S = { camera(): Cam; triad(): { axis: string; dx: number; dy: number }[] };
+  const camera = (page: Page) => page.evaluate(() => (window.ffdLab.section() as unknown as S).camera());
+
+  /** Orbits by a mouse drag from a corner of the view (away from the model and its lattice). */
+  async function orbit(page: Page): Promise<void> {
+    const box = (await page.getByTestId('3d-view').boundingBox())!;
+    await page.mouse.move(box.x + 12, box.y + box.height - 40);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 90, box.y + box.height - 70, { steps: 5 });
+    await page.mouse.up();
+  }
+
+  function expectSameCamera(a: Cam, b: Cam): void {
+    expect(a.yaw).toBeCloseTo(b.yaw, 12);
+    expect(a.pitch).toBeCloseTo(b.pitch, 12);
+    expect(a.distance).toBeCloseTo(b.distance, 9);
+    a.target.forEach((x, i) => expect(x).toBeCloseTo(b.target[i], 9));
+  }
+
+  test('the Reset view button and the keys 0 and Home restore the initial camera', async ({ page }) => {
+    await open3d(page);
+    const initial = await camera(page);
+    await orbit(page);
+    const moved = await camera(page);
+    expect(Math.abs(moved.yaw - initial.yaw)).toBeGreaterThan(0.3);
+    await page.getByTestId('3d-reset-view').click();
+    expectSameCamera(await camera(page), initial);
+    for (const key of ['0', 'Home']) {
+      await orbit(page);
+      expect(Math.abs((await camera(page)).yaw - initial.yaw)).toBeGreaterThan(0.3);
+      await page.getByTestId('3d-view').focus();
+      await page.keyboard.press(key);
+      expectSameCamera(await camera(page), initial);
+    }
+    // The Help dialog lists the key.
+    await page.getByTestId('help').click();
+    await expect(page.getByTestId('help-dialog')).toContainText('0 or Home');
+  });
+
+  test('the axis indicator: x, y, z labelled, coloured apart, turned with the camera', async ({ page }) => {
+    await open3d(page);
+    const triad = page.getByTestId('3d-axes');
+    await expect(triad).toBeVisible();
+    // Drawn far to near: the order follows the camera; the set is what matters.
+    expect((await triad.locator('text').allTextContents()).sort()).toEqual(['x', 'y', 'z']);
+    const drawn = () =>
+      page.evaluate(() =>
+        Array.from(document.querySelectorAll('[data-testid="3d-axes"] g')).map((g) => {
+          const l = g.querySelector('line')!;
+          const n = (k: string) => Number(l.getAttribute(k));
+          return { axis: g.getAttribute('data-axis')!, dx: n('x2') - n('x1'), dy: n('y2') - n('y1'), colour: getComputedStyle(l).stroke };
+        }),
+      );
+    const before = await drawn();
+    expect(new Set(before.map((d) => d.colour)).size).toBe(3);
+    // The lines point where the camera sees the world axes.
+    const want = await page.evaluate(() => (window.ffdLab.section() as unknown as S).triad());
+    for (const w of want) {
+      const d = before.find((b) => b.axis === w.axis)!;
+      const len = Math.hypot(d.dx, d.dy);
+      if (Math.hypot(w.dx, w.dy) > 0.2) expect((d.dx * w.dx + d.dy * w.dy) / (len * Math.hypot(w.dx, w.dy))).toBeGreaterThan(0.99);
+    }
+    await orbit(page);
+    await expect.poll(async () => JSON.stringify((await drawn()).map((d) => [d.dx, d.dy]))).not.toBe(JSON.stringify(before.map((d) => [d.dx, d.dy])));
+  });
+});

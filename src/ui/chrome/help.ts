@@ -22,6 +22,7 @@ const KEYS: readonly (readonly [string, string])[] = [
   ['Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y', 'undo / redo (one drag, nudge or typed value is one step)'],
   ['Alt while dragging', 'free positions (without it drags snap to 0.01)'],
   ['3D: drag, right-drag, wheel', 'orbit, pan, zoom; X, Y or Z held: drag along that axis; Page Up/Down: nudge along z'],
+  ['3D: 0 or Home', 'reset the view to the initial camera (also the Reset view button)'],
   ['?', 'this help'],
 ];
 

@@ -1,7 +1,7 @@
 /**
  * The 3D mode's drawing: the canvas in the view (its renderer picked by the page's renderer choice: WebGPU with
- * depth and lighting, else Canvas2D), the orbit camera, the lattice overlay, and at most one frame per animation
- * frame. It keeps the control points' screen positions of the last frame (for picking and the handles).
+ * depth and lighting, else Canvas2D), the orbit camera (and its reset), the lattice overlay, the axis indicator, and
+ * at most one frame per animation frame. It keeps the control points' screen positions of the last frame (for picking and the handles).
  */
 import { meshBounds, vertexNormals } from '../../core';
 import { morphInto } from '../editor/compute/morph';
@@ -9,12 +9,16 @@ import type { AutoEvaluator } from '../../gpu';
 import { h } from '../dom';
 import { picturePng } from '../picture';
 import { DETECTING, REBUILDING, RendererChoice, STARTING, type RenderState, type RenderTarget } from '../renderer-choice';
-import { eye, fitCamera, projectPoints, viewProjection, type OrbitCamera, type Viewport } from './camera';
+import { AxisTriad } from './axis-triad';
+import { eye, fitCamera, projectPoints, viewMatrix, viewProjection, type OrbitCamera, type Viewport } from './camera';
 import type { Deformation } from './deformation';
 import { LatticeOverlay } from './overlay';
 import { CanvasMeshRenderer } from './render-canvas';
 import { GpuMeshRenderer } from './render-gpu';
 import type { Scene3D } from './scene3d';
+
+/** The axis indicator's box, CSS px. */
+const TRIAD_PX = { normal: 76, presentation: 110 } as const;
 
 export type MeshRenderer = GpuMeshRenderer | CanvasMeshRenderer;
 
@@ -33,6 +37,7 @@ export interface FrameHost {
 export class ThreeDFrame implements RenderTarget<MeshRenderer> {
   readonly view: HTMLElement;
   readonly overlay: LatticeOverlay;
+  readonly triad: AxisTriad;
   camera: OrbitCamera;
   renderer: MeshRenderer;
   destroyed = false;
@@ -64,6 +69,7 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
     this.canvas = meshCanvas();
     this.view.append(this.canvas);
     this.overlay = new LatticeOverlay(this.view);
+    this.triad = new AxisTriad(this.view);
     this.renderer = new CanvasMeshRenderer(this.canvas);
     this.choice = new RendererChoice<MeshRenderer, ThreeDFrame>(
       { canvas2d: (c) => new CanvasMeshRenderer(c), webgpu: (gpu, c) => GpuMeshRenderer.create(gpu, c) },
@@ -78,6 +84,15 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
   /** The lattice's control points' bounds (what the camera fits). */
   frameBounds(): Float64Array {
     return meshBounds(this.scene.controlPoints());
+  }
+
+  /** Back to the initial camera: fitted to the lattice from the default direction (and resizes refit again). */
+  resetView(): void {
+    const vp = this.viewport();
+    this.camera = fitCamera(this.frameBounds(), undefined, undefined, undefined, vp.width / vp.height);
+    this.fittedTo = `${vp.width}x${vp.height}`;
+    this.moved = false;
+    this.request();
   }
 
   /** Fits the camera to the lattice again (to the view's shape), keeping its direction. */
@@ -151,7 +166,7 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
   /** The view (mesh canvas and lattice overlay) as drawn now, as a PNG at `scale` (see picture.ts). */
   picturePng(scale: number): Promise<Blob> {
     this.drawNow();
-    return picturePng(this.view, [this.canvas, this.overlay.svg], scale);
+    return picturePng(this.view, [this.canvas, this.overlay.svg, this.triad.svg], scale);
   }
 
   destroy(): void {
@@ -194,6 +209,7 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
     }
     projectPoints(vpm, vp, cps, this.screen, this.depth);
     this.overlay.draw(this.scene.lattice, cps, this.screen, this.depth, this.scene.selected, this.host.presentation(), vp.width, vp.height);
+    this.triad.draw(viewMatrix(this.camera), this.host.presentation() ? TRIAD_PX.presentation : TRIAD_PX.normal);
     this.host.drawn(this.renderState);
     this.deformation.settle();
     const r = this.renderState;

@@ -2,7 +2,7 @@
  * Pointer, wheel and keyboard input of the 3D mode: drag to orbit, right/shift-drag to pan, wheel to zoom; drag a
  * control point in the view plane (hold X, Y or Z for an axis), shift-click to select several; the Direct tool grabs
  * the surface; without a mouse, Tab walks the handles, arrows and Page Up/Down nudge, Enter opens the coordinates,
- * Escape leaves the point; Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo. One drag is one undo step.
+ * Escape leaves the point; 0 or Home resets the view; Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo. One drag is one undo step.
  */
 import { controlMultiIndex } from '../../core';
 import { controlPointLabel3d } from '../a11y/labels';
@@ -200,6 +200,12 @@ export class ThreeDInput {
     }
     const onHandle = frame.overlay.handleIndexOf(t);
     if (t !== frame.view && onHandle < 0) return;
+    if ((e.key === '0' || e.key === 'Home') && !mod && !e.altKey) {
+      e.preventDefault();
+      frame.resetView();
+      host.announce('view reset');
+      return;
+    }
     if (onHandle >= 0 && e.key === 'Enter') {
       // Enter on a point opens its numeric entry (as in the 2D editor).
       e.preventDefault();

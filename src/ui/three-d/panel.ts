@@ -40,6 +40,8 @@ export interface ThreeDIntents {
   readonly png: PngExportSource;
   /** The morph's t (the control's target). */
   readonly morph: MorphTarget;
+  /** Back to the initial camera. */
+  resetView(): void;
 }
 
 /** The 3D exports: the deformed mesh in every mesh format of the core's table, and the lattice as a scene. */
@@ -130,7 +132,7 @@ export class ThreeDPanel {
         this.coordError,
         row(this.undoBtn, this.redoBtn, button('Reset lattice', () => intents.reset(), { testid: '3d-reset' })),
       ),
-      section('View', this.morph.root),
+      section('View', row(button('Reset view', () => intents.resetView(), { testid: '3d-reset-view', title: 'Back to the initial camera (key 0 or Home on the view)' })), this.morph.root),
       section('Injectivity', this.warnBound, this.warnDet),
       section(
         'Export',

@@ -7,6 +7,8 @@
 import { exportFileName, exportFormat, exportMesh, MAX_INPUT_BYTES, serializeScene, type ExportFormatId, type Mesh, type MeshFormat } from '../../core';
 import { download, errorText, h } from '../dom';
 import type { MountedSection, SectionHost } from '../sections/section';
+import { triadAxes } from './axis-triad';
+import { viewMatrix } from './camera';
 import { Deformation } from './deformation';
 import { ThreeDFrame } from './frame';
 import { ThreeDInput } from './input';
@@ -17,8 +19,8 @@ import { decodeState, encodeState } from './state';
 import './three-d.css';
 
 const VIEW_LABEL =
-  '3D view: drag to orbit, right-drag to pan, wheel to zoom; drag a control point to move it (hold X, Y or Z for an axis); arrow keys nudge the selection, Page Up/Down along z; Tab reaches each control point';
-const HINT = 'drag: orbit · right/shift-drag: pan · wheel: zoom · X/Y/Z held: axis drag · Tab: points · arrows, PgUp/PgDn: nudge';
+  '3D view: drag to orbit, right-drag to pan, wheel to zoom; drag a control point to move it (hold X, Y or Z for an axis); arrow keys nudge the selection, Page Up/Down along z; 0 or Home resets the view; Tab reaches each control point';
+const HINT = 'drag: orbit · right/shift-drag: pan · wheel: zoom · 0/Home: reset view · X/Y/Z held: axis drag · Tab: points · arrows, PgUp/PgDn: nudge';
 
 /** The section's state: what the URL carries, and what it cannot (a file's name). */
 interface ThreeDState {
@@ -162,6 +164,10 @@ export function mountThreeD(host: SectionHost): MountedSection {
     download: (id) => download(...exportFile(id)),
     png: { picture: (scale) => frame.picturePng(scale), stem: () => `${base()}-view` },
     morph: { get: () => state.morph, set: setMorph },
+    resetView: () => {
+      frame.resetView();
+      host.announce('view reset');
+    },
   });
   const deformation = new Deformation(scene, {
     evaluator: () => host.evaluator(),
@@ -257,6 +263,10 @@ export function mountThreeD(host: SectionHost): MountedSection {
         setMorph,
         undeformed: () => Array.from(scene.mesh.positions),
         scene: () => serializeScene(scene.lattice),
+        /** The orbit camera now (target, distance, yaw, pitch, fovY). */
+        camera: () => ({ ...frame.camera, target: [...frame.camera.target] }),
+        /** Screen directions (dx, dy, y down) of the axis indicator's x, y and z, as drawn. */
+        triad: () => triadAxes(viewMatrix(frame.camera)),
         /** Page (client) coordinates of control point i's handle. */
         handle: (i: number) => {
           const r = frame.view.getBoundingClientRect();
