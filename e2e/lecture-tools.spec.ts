@@ -89,8 +89,6 @@ test.describe('PNG export', () => {
   });
 });
 
-type Lab = { shownSurfaces(): (number[] | null)[]; morph(): number; setMorph(t: number): void };
-
 /** The undeformed grid of the page's scene at its counts, from the core in Node. */
 async function undeformed(page: Page): Promise<Float64Array> {
   const [scene, counts] = await page.evaluate(() => [window.ffdLab.scene(), window.ffdLab.counts()] as const);
@@ -117,11 +115,11 @@ test.describe('morph', () => {
     expect(maxDiff(deformed, flat)).toBeGreaterThan(0.05);
     const slider = page.getByTestId('morph');
     await slider.fill('0');
-    expect(await page.evaluate(() => (window.ffdLab as unknown as Lab).morph())).toBe(0);
-    const at0 = (await page.evaluate(() => (window.ffdLab as unknown as Lab).shownSurfaces()))[0]!;
+    expect(await page.evaluate(() => window.ffdLab.morph())).toBe(0);
+    const at0 = (await page.evaluate(() => window.ffdLab.shownSurfaces()))[0]!;
     expect(maxDiff(at0, flat)).toBeLessThan(1e-12);
     await slider.fill('0.5');
-    const at5 = (await page.evaluate(() => (window.ffdLab as unknown as Lab).shownSurfaces()))[0]!;
+    const at5 = (await page.evaluate(() => window.ffdLab.shownSurfaces()))[0]!;
     expect(maxDiff(at5, Array.from(flat, (g, k) => 0.5 * (g + deformed[k])))).toBeLessThan(1e-12);
     // A sample value: the middle sample's x is halfway between its undeformed and deformed x.
     const mid = 2 * Math.floor(at5.length / 4);
@@ -133,20 +131,20 @@ test.describe('morph', () => {
     await expect(play).toHaveAttribute('aria-pressed', 'false');
     await play.click();
     await expect(play).toHaveAttribute('aria-pressed', 'true');
-    await expect.poll(() => page.evaluate(() => (window.ffdLab as unknown as Lab).morph())).toBeGreaterThan(0);
-    await expect.poll(() => page.evaluate(() => (window.ffdLab as unknown as Lab).morph()), { timeout: 10_000 }).toBe(1);
+    await expect.poll(() => page.evaluate(() => window.ffdLab.morph())).toBeGreaterThan(0);
+    await expect.poll(() => page.evaluate(() => window.ffdLab.morph()), { timeout: 10_000 }).toBe(1);
     await expect(play).toHaveAttribute('aria-pressed', 'false');
     const px1 = await page.evaluate(() => Array.from(window.ffdLab.canvasPixels().data.filter((_, i) => i % 97 === 0)));
     expect(px1).not.toEqual(px5);
     expect(await page.evaluate(() => window.ffdLab.lattice().displacements)).toEqual(lattice);
-    expect(maxDiff((await page.evaluate(() => (window.ffdLab as unknown as Lab).shownSurfaces()))[0]!, deformed)).toBe(0);
+    expect(maxDiff((await page.evaluate(() => window.ffdLab.shownSurfaces()))[0]!, deformed)).toBe(0);
   });
 
   test('editor, prefers-reduced-motion: play does not animate, each press steps t by 0.25', async ({ page }) => {
     await page.emulateMedia({ reducedMotion: 'reduce' });
     await openReady(page);
     const play = page.getByTestId('play');
-    const t = () => page.evaluate(() => (window.ffdLab as unknown as Lab).morph());
+    const t = () => page.evaluate(() => window.ffdLab.morph());
     await play.click();
     expect(await t()).toBe(0);
     await expect(play).toHaveAttribute('aria-pressed', 'false');
