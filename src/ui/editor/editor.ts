@@ -7,6 +7,7 @@ import type { Announcer } from '../a11y/announcer';
 import type { StatusLine } from '../chrome/status-line';
 import type { FrameModel } from './compute/frame-model';
 import { byId } from '../dom';
+import { picturePng } from '../picture';
 import { addHandle, nudgeHandles } from './edit/direct-ops';
 import { Legend } from './panels/legend';
 import type { Panel, PanelContext } from './panels/panel';
@@ -96,6 +97,7 @@ export class Editor {
       model: () => this.grid.model,
       gridError: () => this.grid.gridError,
       say,
+      picture: (scale) => this.picturePng(scale),
     });
     const deps = {
       store,
@@ -216,6 +218,12 @@ export class Editor {
     this.ctx.status.say(this.originSaid);
   }
 
+  /** The plot panes (canvas and overlays) as drawn now, as one PNG at `scale`: draws a frame and copies it at once. */
+  picturePng(scale: number): Promise<Blob> {
+    this.loop.drawNow();
+    return picturePng(byId('plots'), this.layout.panes().flatMap((p) => [p.canvas, p.lines, p.svg]), scale);
+  }
+
   private usePicture(p: SceneBuilder['picture']): void {
     this.layout.scenes.picture = p;
     this.store.setView((v) => (v.layers.picture = true));
@@ -223,6 +231,8 @@ export class Editor {
 
   private changed(c: ReadonlySet<Change>): void {
     if (c.has('structure') || c.has('values')) this.grid.valuesChanged();
+    // An edit shows the lattice as it is: the morph ends at the deformed surface (drags and keys act on t = 1).
+    if ((c.has('structure') || c.has('values')) && this.store.morph !== 1) this.store.setMorph(1);
     if (this.origin.changed(c)) this.sayOrigin();
     if (c.has('view')) this.arrange();
     const restyled = c.has('page') && this.pageChanged();
@@ -261,7 +271,7 @@ export class Editor {
     const st = this.store;
     const positions = this.interaction.updatePositions();
     this.palette ??= readPalette();
-    const render = this.layout.draw({ model: this.grid.model, gridError: this.grid.gridError, palette: this.palette, positions, gpu: this.gpuEvaluator() });
+    const render = this.layout.draw({ model: this.grid.model, gridError: this.grid.gridError, palette: this.palette, positions, gpu: this.gpuEvaluator(), morph: st.morph });
     this.ctx.status.setRenderer(render);
     st.setPage({ renderer: render.active });
     const model = this.grid.model;

@@ -1,18 +1,24 @@
 /**
  * The 3D mode's drawing: the canvas in the view (its renderer picked by the page's renderer choice: WebGPU with
- * depth and lighting, else Canvas2D), the orbit camera, the lattice overlay, and at most one frame per animation
- * frame. It keeps the control points' screen positions of the last frame (for picking and the handles).
+ * depth and lighting, else Canvas2D), the orbit camera (and its reset), the lattice overlay, the axis indicator, and
+ * at most one frame per animation frame. It keeps the control points' screen positions of the last frame (for picking and the handles).
  */
-import { meshBounds } from '../../core';
+import { meshBounds, vertexNormals } from '../../core';
+import { morphInto } from '../editor/compute/morph';
 import type { AutoEvaluator } from '../../gpu';
 import { h } from '../dom';
+import { picturePng } from '../picture';
 import { DETECTING, REBUILDING, RendererChoice, STARTING, type RenderState, type RenderTarget } from '../renderer-choice';
-import { eye, fitCamera, projectPoints, viewProjection, type OrbitCamera, type Viewport } from './camera';
+import { AxisTriad } from './axis-triad';
+import { eye, fitCamera, projectPoints, viewMatrix, viewProjection, type OrbitCamera, type Viewport } from './camera';
 import type { Deformation } from './deformation';
 import { LatticeOverlay } from './overlay';
 import { CanvasMeshRenderer } from './render-canvas';
 import { GpuMeshRenderer } from './render-gpu';
 import type { Scene3D } from './scene3d';
+
+/** The axis indicator's box, CSS px. */
+const TRIAD_PX = { normal: 76, presentation: 110 } as const;
 
 export type MeshRenderer = GpuMeshRenderer | CanvasMeshRenderer;
 
@@ -20,6 +26,8 @@ export interface FrameHost {
   evaluator(): AutoEvaluator | null;
   presentation(): boolean;
   wireframe(): boolean;
+  /** The morph's t: the mesh and the lattice are drawn with the displacements scaled by t (1: deformed). */
+  morph(): number;
   /** The evaluator changed since the last frame (map the mesh again with the new one). */
   evaluatorChanged(): void;
   /** After each frame (the status line). */
@@ -29,6 +37,7 @@ export interface FrameHost {
 export class ThreeDFrame implements RenderTarget<MeshRenderer> {
   readonly view: HTMLElement;
   readonly overlay: LatticeOverlay;
+  readonly triad: AxisTriad;
   camera: OrbitCamera;
   renderer: MeshRenderer;
   destroyed = false;
@@ -46,6 +55,8 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
   private fittedTo = '';
   /** The user moved the camera (orbit, pan, zoom): a resize keeps their view. */
   moved = false;
+  /** The mesh and the control points as drawn at a morph's t < 1 (kept between frames). */
+  private morphed = { positions: new Float64Array(0), normals: new Float32Array(0), control: new Float64Array(0) };
 
   constructor(
     private readonly scene: Scene3D,
@@ -58,6 +69,7 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
     this.canvas = meshCanvas();
     this.view.append(this.canvas);
     this.overlay = new LatticeOverlay(this.view);
+    this.triad = new AxisTriad(this.view);
     this.renderer = new CanvasMeshRenderer(this.canvas);
     this.choice = new RendererChoice<MeshRenderer, ThreeDFrame>(
       { canvas2d: (c) => new CanvasMeshRenderer(c), webgpu: (gpu, c) => GpuMeshRenderer.create(gpu, c) },
@@ -72,6 +84,15 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
   /** The lattice's control points' bounds (what the camera fits). */
   frameBounds(): Float64Array {
     return meshBounds(this.scene.controlPoints());
+  }
+
+  /** Back to the initial camera: fitted to the lattice from the default direction (and resizes refit again). */
+  resetView(): void {
+    const vp = this.viewport();
+    this.camera = fitCamera(this.frameBounds(), undefined, undefined, undefined, vp.width / vp.height);
+    this.fittedTo = `${vp.width}x${vp.height}`;
+    this.moved = false;
+    this.request();
   }
 
   /** Fits the camera to the lattice again (to the view's shape), keeping its direction. */
@@ -95,11 +116,33 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
     this.upload(true);
   }
 
-  /** Uploads the deformed mesh to the renderer (`newMesh`: the triangles changed too). */
+  /**
+   * Uploads the deformed mesh to the renderer (`newMesh`: the triangles changed too); at a morph's t < 1 the mesh
+   * undeformed + t·(deformed − undeformed), which is the FFD with displacements t·ΔP (FFD is linear in ΔP).
+   */
   upload(newMesh: boolean): void {
     const d = this.deformation;
+    const t = this.host.morph();
+    const indices = this.scene.mesh.indices;
     if (newMesh) this.renderer.resetTopology();
-    this.renderer.setMesh(d.positions, d.normals, this.scene.mesh.indices);
+    const undeformed = this.scene.mesh.positions;
+    if (t === 1 || undeformed.length !== d.positions.length) {
+      this.renderer.setMesh(d.positions, d.normals, indices);
+      return;
+    }
+    const m = this.morphed;
+    if (m.positions.length !== undeformed.length) {
+      m.positions = new Float64Array(undeformed.length);
+      m.normals = new Float32Array(undeformed.length);
+    }
+    for (let i = 0; i < undeformed.length; i++) m.positions[i] = undeformed[i] + t * (d.positions[i] - undeformed[i]);
+    vertexNormals({ positions: m.positions, indices }, m.normals);
+    this.renderer.setMesh(m.positions, m.normals, indices);
+  }
+
+  /** The mesh's vertices as drawn now (flat xyz; the morph applied). */
+  shownPositions(): Float64Array {
+    return this.host.morph() === 1 || this.morphed.positions.length !== this.deformation.positions.length ? this.deformation.positions : this.morphed.positions;
   }
 
   request(): void {
@@ -114,12 +157,33 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
     });
   }
 
+  /** Draws a frame now (a picture of the view must copy the canvas in the task that drew it). */
+  drawNow(): void {
+    if (this.frameId) cancelAnimationFrame(this.frameId);
+    this.draw();
+  }
+
+  /** The view (mesh canvas and lattice overlay) as drawn now, as a PNG at `scale` (see picture.ts). */
+  picturePng(scale: number): Promise<Blob> {
+    this.drawNow();
+    return picturePng(this.view, [this.canvas, this.overlay.svg, this.triad.svg], scale);
+  }
+
   destroy(): void {
     this.destroyed = true;
     if (this.frameId) cancelAnimationFrame(this.frameId);
     this.resize.disconnect();
     this.renderer.destroy();
     this.overlay.destroy();
+  }
+
+  /** The control points as drawn: deformed, or base + t·ΔP at a morph's t < 1. */
+  private controlPoints(): Float64Array {
+    const t = this.host.morph();
+    if (t === 1) return this.scene.controlPoints();
+    const l = this.scene.lattice;
+    if (this.morphed.control.length !== l.base.length) this.morphed.control = new Float64Array(l.base.length);
+    return morphInto(this.morphed.control, l.base, l.displacements, t);
   }
 
   private draw(): void {
@@ -137,7 +201,7 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
     const dpr = window.devicePixelRatio || 1;
     const vpm = viewProjection(this.camera, vp);
     this.renderer.draw(vpm as Float32Array, eye(this.camera), this.host.wireframe(), vp.width * dpr, vp.height * dpr, dpr);
-    const cps = this.scene.controlPoints();
+    const cps = this.controlPoints();
     const n = cps.length / 3;
     if (this.screen.length !== 2 * n) {
       this.screen = new Float64Array(2 * n);
@@ -145,6 +209,7 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
     }
     projectPoints(vpm, vp, cps, this.screen, this.depth);
     this.overlay.draw(this.scene.lattice, cps, this.screen, this.depth, this.scene.selected, this.host.presentation(), vp.width, vp.height);
+    this.triad.draw(viewMatrix(this.camera), this.host.presentation() ? TRIAD_PX.presentation : TRIAD_PX.normal);
     this.host.drawn(this.renderState);
     this.deformation.settle();
     const r = this.renderState;

@@ -7,6 +7,8 @@
 import { exportFileName, exportFormat, exportMesh, MAX_INPUT_BYTES, serializeScene, type ExportFormatId, type Mesh, type MeshFormat } from '../../core';
 import { download, errorText, h } from '../dom';
 import type { MountedSection, SectionHost } from '../sections/section';
+import { triadAxes } from './axis-triad';
+import { viewMatrix } from './camera';
 import { Deformation } from './deformation';
 import { ThreeDFrame } from './frame';
 import { ThreeDInput } from './input';
@@ -17,8 +19,8 @@ import { decodeState, encodeState } from './state';
 import './three-d.css';
 
 const VIEW_LABEL =
-  '3D view: drag to orbit, right-drag to pan, wheel to zoom; drag a control point to move it (hold X, Y or Z for an axis); arrow keys nudge the selection, Page Up/Down along z; Tab reaches each control point';
-const HINT = 'drag: orbit · right/shift-drag: pan · wheel: zoom · X/Y/Z held: axis drag · Tab: points · arrows, PgUp/PgDn: nudge';
+  '3D view: drag to orbit, right-drag to pan, wheel to zoom; drag a control point to move it (hold X, Y or Z for an axis); arrow keys nudge the selection, Page Up/Down along z; 0 or Home resets the view; Tab reaches each control point';
+const HINT = 'drag: orbit · right/shift-drag: pan · wheel: zoom · 0/Home: reset view · X/Y/Z held: axis drag · Tab: points · arrows, PgUp/PgDn: nudge';
 
 /** The section's state: what the URL carries, and what it cannot (a file's name). */
 interface ThreeDState {
@@ -28,11 +30,13 @@ interface ThreeDState {
   shape: LatticeShape;
   /** Why the scene is not what the link asked for (shown in the panel), or ''. */
   note: string;
+  /** The morph's t: the view draws the displacements scaled by t (1: deformed; the lattice does not change). */
+  morph: number;
 }
 
 /** The scene of the link's state, or the default one (with a note saying why). */
 function restore(saved: string | null): { scene: Scene3D; state: ThreeDState } {
-  const state: ThreeDState = { model: 'sphere', fileName: '', wireframe: false, shape: { ...DEFAULT_SHAPE, size: [...DEFAULT_SHAPE.size] }, note: '' };
+  const state: ThreeDState = { model: 'sphere', fileName: '', wireframe: false, shape: { ...DEFAULT_SHAPE, size: [...DEFAULT_SHAPE.size] }, note: '', morph: 1 };
   if (saved) {
     try {
       const st = decodeState(saved);
@@ -64,6 +68,8 @@ export function mountThreeD(host: SectionHost): MountedSection {
   const writeState = () => host.writeState(encodeState({ model: state.model, wireframe: state.wireframe, lattice: scene.lattice }));
   /** The lattice changed (a move in progress: `final` false; a finished edit: true). */
   const changed = (final: boolean) => {
+    // An edit shows the lattice as it is: the morph ends at the deformed mesh (drags act on t = 1).
+    if (state.morph !== 1) setMorph(1);
     deformation.request();
     panel.syncSelection(scene, indexText);
     if (final) {
@@ -72,6 +78,13 @@ export function mountThreeD(host: SectionHost): MountedSection {
       writeState();
     }
     frame.request();
+  };
+  const setMorph = (t: number) => {
+    if (!(t >= 0 && t <= 1)) throw new RangeError(`morph t must be a number from 0 to 1, got ${t}`);
+    state.morph = t;
+    frame.upload(false);
+    frame.request();
+    panel.syncMorph();
   };
   const setMesh = (mesh: Mesh, id: BuiltinModel | 'file') => {
     scene.mesh = mesh;
@@ -149,6 +162,12 @@ export function mountThreeD(host: SectionHost): MountedSection {
       changed(true);
     },
     download: (id) => download(...exportFile(id)),
+    png: { picture: (scale) => frame.picturePng(scale), stem: () => `${base()}-view` },
+    morph: { get: () => state.morph, set: setMorph },
+    resetView: () => {
+      frame.resetView();
+      host.announce('view reset');
+    },
   });
   const deformation = new Deformation(scene, {
     evaluator: () => host.evaluator(),
@@ -164,6 +183,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
     evaluator: () => host.evaluator(),
     presentation: () => host.presentation(),
     wireframe: () => state.wireframe,
+    morph: () => state.morph,
     evaluatorChanged: () => deformation.request(),
     drawn: (render) => {
       const m = deformation.backend === 'pending' ? 'deforming…' : `mesh deformed on ${deformation.backend === 'webgpu' ? 'the GPU (WebGPU point mapping)' : 'the CPU'}`;
@@ -214,6 +234,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
   return {
     unmount() {
       stopFollowing();
+      panel.destroy();
       deformation.stop();
       input.destroy();
       frame.destroy();
@@ -234,10 +255,18 @@ export function mountThreeD(host: SectionHost): MountedSection {
         renderer: frame.renderer.kind,
         bound: { applicable: b.applicable, bound: b.bound, max: b.max, holds: b.holds },
         detJ: { ...warnings.detJ },
-        /** The deformed vertices as drawn (flat xyz). */
+        /** The deformed vertices (flat xyz). */
         positions: () => Array.from(deformation.positions),
+        /** The vertices as drawn now (the morph applied). */
+        shownPositions: () => Array.from(frame.shownPositions()),
+        morph: () => state.morph,
+        setMorph,
         undeformed: () => Array.from(scene.mesh.positions),
         scene: () => serializeScene(scene.lattice),
+        /** The orbit camera now (target, distance, yaw, pitch, fovY). */
+        camera: () => ({ ...frame.camera, target: [...frame.camera.target] }),
+        /** Screen directions (dx, dy, y down) of the axis indicator's x, y and z, as drawn. */
+        triad: () => triadAxes(viewMatrix(frame.camera)),
         /** Page (client) coordinates of control point i's handle. */
         handle: (i: number) => {
           const r = frame.view.getBoundingClientRect();
