@@ -29,14 +29,20 @@ export default defineConfig<FfdLabTestOptions>({
   projects: [
     { name: 'webgpu', use: { webgpu: true } },
     // WebGPU hidden by an init script (see e2e/fixtures.ts): the page must take its no-WebGPU path.
-    // *.webgpu.spec.ts compare WebGPU with Canvas2D and lose the device: nothing to do without WebGPU. The layout
-    // and accessibility scans and the Theory section's layout, teaching and PNG checks look at the page's HTML, CSS
-    // and SVG figures, which do not depend on the backend: once is enough (theory.spec, whose
-    // Timing panel runs on the backend, stays in both).
+    // *.webgpu.spec.ts compare WebGPU with Canvas2D and lose the device: nothing to do without WebGPU. What does not
+    // depend on the backend runs once, in the webgpu project: the layout and accessibility scans, the Theory
+    // section's SVG figures (theory.spec, whose Timing panel runs on the backend, stays in both), the CSP visit,
+    // hostile links and files, embed, print (whose Canvas2D switch only exists with WebGPU), offline, the editor's
+    // model-level behaviour and the lecture tools (their PNG capture of a WebGPU canvas is the hard case; a Canvas2D
+    // canvas copies the same way). The cpu project keeps what draws or evaluates: modes, render, editor, direct, 3D,
+    // export parity, GPU parity, smoke, screens, base path and the single file.
     {
       name: 'cpu',
       use: { webgpu: false },
-      testIgnore: ['**/*.webgpu.spec.ts', '**/layout.spec.ts', '**/a11y.spec.ts', '**/theory-layout.spec.ts', '**/theory-teaching.spec.ts', '**/theory-png.spec.ts'],
+      testIgnore: [
+        '**/*.webgpu.spec.ts',
+        ...['layout', 'a11y', 'theory-layout', 'theory-teaching', 'theory-png', 'csp', 'hostile', 'embed', 'print', 'offline', 'editor-behaviour', 'lecture-tools'].map((n) => `**/${n}.spec.ts`),
+      ],
     },
   ],
   webServer: {

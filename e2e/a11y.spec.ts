@@ -1,6 +1,6 @@
 /**
  * Accessible in every state: an axe-core scan (WCAG 2.x A and AA rules) of every tab and mode, in the light and
- * dark themes and in Presentation, at laptop, phone and projector sizes, with the help dialog and the first-run
+ * dark themes and in Presentation, at phone and projector sizes, with the help dialog and the first-run
  * hint — zero violations.
  */
 import AxeBuilder from '@axe-core/playwright';
@@ -30,11 +30,12 @@ async function theme(page: Page, want: 'light' | 'dark'): Promise<void> {
 
 test.describe.configure({ timeout: 180_000 });
 
+// A phone and a projector (the sizes the page is taught on), both themes on the projector: contrast depends on the
+// theme, not on the size, and a laptop's layout lies between the two.
 for (const [w, h, t] of [
-  [1280, 800, 'light'],
-  [1280, 800, 'dark'],
   [390, 844, 'light'],
   [1920, 1080, 'light'],
+  [1920, 1080, 'dark'],
 ] as const)
   test(`axe: every tab, ${t} theme, with and without Presentation, at ${w}×${h}`, async ({ page }) => {
     await page.setViewportSize({ width: w, height: h });
