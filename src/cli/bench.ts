@@ -18,6 +18,7 @@ import {
   type Timing,
 } from '../core';
 import { CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } from './args';
+import { formatCsvBench, runCsvBench } from './bench-csv';
 
 export const BENCH_FLAGS: Record<string, FlagSpec> = {
   lattice: { value: true },
@@ -26,6 +27,7 @@ export const BENCH_FLAGS: Record<string, FlagSpec> = {
   runs: { value: true },
   json: { value: false },
   thesis: { value: false },
+  csv: { value: false },
 };
 
 export interface BenchRow {
@@ -95,8 +97,19 @@ function runThesisBench(args: ParsedArgs): void {
   process.stdout.write(lines.join('\n') + '\n');
 }
 
+/** `--csv`: the CSV writer against a plain loop (bench-csv.ts), on a 2D grid (default 1024²). */
+function runCsvBenchCommand(args: ParsedArgs): void {
+  for (const f of ['lattice', 'degree', 'thesis'])
+    if (args.flags.has(f)) throw new CliError(`--${f} cannot be combined with --csv (a 25×25 cubic lattice's surface)`);
+  const grid = sizeList(flag(args, 'grid') ?? '1024', 'grid', 1, 1);
+  if (grid[0] < 2 || grid[0] > MAX_BENCH_GRID_COUNT) throw new CliError(`--grid must be from 2 to ${MAX_BENCH_GRID_COUNT} with --csv (got ${grid[0]})`);
+  const bench = runCsvBench(grid[0], intFlag(args, 'runs', 5, 1, 1000));
+  process.stdout.write(args.flags.has('json') ? JSON.stringify(bench, null, 2) + '\n' : formatCsvBench(bench));
+}
+
 export function runBench(args: ParsedArgs): void {
   if (args.flags.has('thesis')) return runThesisBench(args);
+  if (args.flags.has('csv')) return runCsvBenchCommand(args);
   const size = sizeList(flag(args, 'lattice') ?? '25x25', 'lattice', 2, 3);
   const grid = sizeList(flag(args, 'grid') ?? (size.length === 2 ? '2048' : '256'), 'grid', 1, 3);
   if (grid.length !== 1 && grid.length !== size.length)

@@ -10,14 +10,14 @@ import {
   MAX_DENSITY,
   MAX_GRID_COUNT,
   METHODS,
-  surfaceValues,
+  surfaceExportLines,
   type FigureFormat,
   type GridExportFormat,
   type Lattice,
   type ValueFormat,
 } from '../core';
 import { choice, CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } from './args';
-import { EXPORT_FORMAT_FLAGS, runFigure, valueOptions, writeValues } from './export';
+import { EXPORT_FORMAT_FLAGS, runFigure, valueOptions } from './export';
 import { stdoutWriter } from './output';
 
 export const EVAL_FLAGS: Record<string, FlagSpec> = {
@@ -66,7 +66,7 @@ export function runEval(lattice: Lattice, args: ParsedArgs): void {
       if (flag(args, name) !== undefined) throw new CliError(`--${name} does not apply to --format json`);
     for (const piece of gridJsonChunks(lattice, counts, { method, output: choice(args, 'output', OUTPUTS, 'positions') })) w.text(piece);
   } else {
-    writeValues(w, surfaceValues(lattice, counts, method), valueOptions(args, format as ValueFormat));
+    for (const line of surfaceExportLines(lattice, counts, { ...valueOptions(args, format as ValueFormat), method })) w.line(line);
   }
   w.flush();
 }

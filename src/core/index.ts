@@ -30,6 +30,7 @@ export {
   MAX_CHECK_DENSITY,
   MAX_CHECK_SUBDIVISIONS,
   MAX_NAME_CHARS,
+  STREAM_SLAB_POINTS,
   EDITOR_MAX_SIZE_PER_AXIS,
   EDITOR_MAX_DEGREE,
   COMPARE_MAX_DENSITY,
@@ -98,7 +99,8 @@ export { createFrame, defaultFrame, frameDeterminant, worldToLocal, localToWorld
 
 // Evaluation: dense grids of normalised parameters, one point, the per-axis basis tables.
 export { gridCounts, validateCounts, sampleAt, OUTPUT_KINDS, type OutputKind } from './lattice/grid';
-export { evaluateGrid, METHODS, type Method, type EvaluateOptions } from './lattice/evaluate';
+export { evaluateGrid, validateRows, METHODS, type Method, type EvaluateOptions, type RowRange } from './lattice/evaluate';
+export { gridSlabs, slabRowCount, type GridSlab, type GridSlabOptions } from './lattice/grid-slabs';
 export { assertBezierLattice } from './lattice/eval-bernstein';
 export { axisBasisTable, type AxisBasisTable } from './lattice/basis-table';
 
@@ -178,6 +180,9 @@ export {
 } from './io/formats';
 export {
   surfaceValues,
+  surfaceSlabs,
+  surfaceExportLines,
+  STREAMED_FORMATS,
   controlValues,
   exportValues,
   valueExportLines,

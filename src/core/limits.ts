@@ -42,6 +42,11 @@ export const MAX_BENCH_POINTS = 1 << 26;
  * the CLI refuses a grid, density or format whose estimate (exportWorkEstimate) is larger, before evaluating. 512 MiB.
  */
 export const MAX_WORK_BYTES = 512 * 1024 * 1024;
+/**
+ * Points per slab when a grid is evaluated and written slab by slab (lattice/grid-slabs.ts: `ffd eval` streams
+ * csv, text, table, matlab and json this way): 2¹⁶ points, 2 MiB of positions and displacements in 2D.
+ */
+export const STREAM_SLAB_POINTS = 1 << 16;
 /** Characters of one exported document built in memory (V8 strings hold at most about 2²⁹). */
 export const MAX_DOCUMENT_CHARS = 1 << 28;
 /** det J samples of the sampled injectivity test (`ffd check --density`): about 10–20 s on one core. */

@@ -2,11 +2,12 @@
  * What exporting a dense grid costs in memory, estimated before anything is evaluated, so that a grid, a density
  * or a format that cannot fit is refused with one line naming the limit (MAX_WORK_BYTES, MAX_DOCUMENT_CHARS)
  * instead of ending in an out-of-memory crash: the evaluated arrays (dim doubles per sample; the value formats
- * evaluate positions and displacements, the figures and JSON one grid) plus, for the formats whose text is built
- * in one piece, that text (at most 25 characters per full-precision number, counted twice: the lines and the
+ * evaluate positions and displacements, the figures and JSON one grid; the streamed formats one slab of it at a
+ * time) plus, for the formats whose text is built in one piece, that text (at most 25 characters per full-precision number, counted twice: the lines and the
  * joined document).
  */
 import { FfdError } from '../errors';
+import { slabRowCount } from '../lattice/grid-slabs';
 import { MAX_DOCUMENT_CHARS, MAX_WORK_BYTES } from '../limits';
 import type { ExportFormatId, MeshFormat } from './formats';
 
@@ -16,7 +17,7 @@ export type GridExportFormat = Exclude<ExportFormatId, MeshFormat | 'scene' | 'p
 interface FormatCost {
   /** Numbers written per sample, per coordinate. */
   readonly numbers: number;
-  /** The writer yields lines (nothing built whole when streamed). */
+  /** The writer evaluates and yields the grid slab by slab (nothing built whole). */
   readonly streamed: boolean;
   /** Evaluated grids the writer reads: 2 (positions and displacements) or 1. */
   readonly grids: 1 | 2;
@@ -57,16 +58,22 @@ export interface ExportWorkEstimate {
 export function exportWorkEstimate(dim: number, counts: readonly number[], formats: readonly GridExportFormat[], together = false): ExportWorkEstimate {
   let points = 1;
   for (const c of counts) points *= c;
-  let grids = 0, documents = 0, largest = 0;
+  // A streamed format holds one slab of whole first-axis samples at a time (lattice/grid-slabs.ts).
+  const slab = Math.min(points, slabRowCount(counts) * (points / counts[0]));
+  let grids = 0, documents = 0, largest = 0, streamedGrids = 0;
   for (const f of formats) {
     const cost = COSTS[f];
+    if (cost.streamed && !together) {
+      streamedGrids = Math.max(streamedGrids, cost.grids);
+      continue;
+    }
     grids = together ? Math.min(3, grids + cost.grids) : Math.max(grids, cost.grids);
-    if (cost.streamed && !together) continue;
     const chars = points * dim * cost.numbers * CHARS_PER_NUMBER;
     documents = together ? documents + chars : Math.max(documents, chars);
     largest = Math.max(largest, chars);
   }
-  return { points, bytes: grids * points * dim * 8 + 2 * documents, largestDocument: largest };
+  const arrays = Math.max(grids * points, streamedGrids * slab) * dim * 8;
+  return { points, bytes: arrays + 2 * documents, largestDocument: largest };
 }
 
 function size(bytes: number): string {

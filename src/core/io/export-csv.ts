@@ -8,6 +8,7 @@
  * quoted. Numeric cells are numbers, never text, so a negative number stays "-0.5".
  */
 import { FfdError } from '../errors';
+import { validateRows, type RowRange } from '../lattice/evaluate';
 import { sampleAt } from '../lattice/grid';
 import { parseDecimal } from './decimal';
 import { formatExact } from './number-format';
@@ -125,39 +126,50 @@ function gridCsvHeader(dim: 2 | 3, options: GridCsvOptions = {}): string[] {
 /**
  * The grid CSV of `ffd eval` (the surface) or of the control points: the header line, then one record per grid
  * point in the library's order (first axis slowest): indices, parameters, position, displacement.
- * `positions` and `displacements` are counts-product · dim numbers each.
+ * `positions` and `displacements` are counts-product · dim numbers each — or, with `rows`, the points of those
+ * first-axis samples only (a slab of a streamed export: the header comes with the slab that starts at 0).
+ * The index and parameter cells of the second and third axes are formatted once per call, not once per line.
  */
 export function* gridCsvLines(
   positions: ArrayLike<number>,
   displacements: ArrayLike<number>,
   counts: readonly number[],
   options: GridCsvOptions = {},
+  rows: RowRange = { start: 0, end: counts[0] },
 ): Generator<string> {
   const dim = counts.length as 2 | 3;
-  const total = countsTotal(counts);
+  countsTotal(counts);
+  if (rows.start !== 0 || rows.end !== counts[0]) validateRows(rows, counts);
+  const nw = dim === 3 ? counts[2] : 1;
+  const total = (rows.end - rows.start) * counts[1] * nw;
   if (positions.length !== total * dim) throw new FfdError('positions', positions.length, `must have ${total * dim} numbers`);
   if (displacements.length !== total * dim)
     throw new FfdError('displacements', displacements.length, `must have ${total * dim} numbers`);
   const withParameters = options.parameters ?? true;
   validateDigits(options.digits);
-  yield csvRow(gridCsvHeader(dim, options));
-  const nw = dim === 3 ? counts[2] : 1;
+  if (rows.start === 0) yield csvRow(gridCsvHeader(dim, options));
   const digits = options.digits;
-  const value = digits === undefined || digits === null ? csvCell : (x: number) => formatNumber(x, { digits });
-  const cell = (x: number) => csvCell(x);
+  // Full precision: String(x) is the shortest round-trip text (and prints −0 as "0"); csvCell only to refuse a non-finite number.
+  const exact = (x: number) => (Number.isFinite(x) ? String(x) : csvCell(x));
+  const value = digits === undefined || digits === null ? exact : (x: number) => formatNumber(x, { digits });
+  // Cells of the inner axes: ",b" then (with parameters) the parameter cell, formatted once.
+  const inner = (n: number, at: (i: number) => string) => Array.from({ length: n }, (_, i) => at(i));
+  const bIndex = inner(counts[1], (b) => `,${b}`);
+  const cIndex = inner(nw, (c) => (dim === 3 ? `,${c}` : ''));
+  const vCell = inner(counts[1], (b) => (withParameters ? ',' + csvCell(sampleAt(b, counts[1])) : ''));
+  const wCell = inner(nw, (c) => (withParameters && dim === 3 ? ',' + csvCell(sampleAt(c, counts[2])) : ''));
   let i = 0;
-  for (let a = 0; a < counts[0]; a++)
+  for (let a = rows.start; a < rows.end; a++) {
+    const aIndex = String(a);
+    const uCell = withParameters ? ',' + csvCell(sampleAt(a, counts[0])) : '';
     for (let b = 0; b < counts[1]; b++)
       for (let c = 0; c < nw; c++, i++) {
-        let line = dim === 2 ? `${a},${b}` : `${a},${b},${c}`;
-        if (withParameters) {
-          line += `,${cell(sampleAt(a, counts[0]))},${cell(sampleAt(b, counts[1]))}`;
-          if (dim === 3) line += `,${cell(sampleAt(c, counts[2]))}`;
-        }
+        let line = aIndex + bIndex[b] + cIndex[c] + uCell + vCell[b] + wCell[c];
         for (let k = 0; k < dim; k++) line += ',' + value(positions[i * dim + k]);
         for (let k = 0; k < dim; k++) line += ',' + value(displacements[i * dim + k]);
         yield line;
       }
+  }
 }
 
 /** `gridCsvLines` joined. Allocates the string. */

@@ -28,6 +28,11 @@ export interface MatlabOptions {
   readonly digits?: number | null;
   /** Comment lines written above the matrix as "% …" (line breaks start new comment lines). */
   readonly comment?: string;
+  /**
+   * `values` is one part of a longer matrix (a slab of a streamed export): `first` writes the comment and
+   * `name = [` before its rows, `last` the closing `];` after them. Default: the whole matrix.
+   */
+  readonly part?: { readonly first: boolean; readonly last: boolean };
 }
 
 /**
@@ -39,18 +44,20 @@ export function* matlabLines(name: string, values: ArrayLike<number>, cols: numb
   validateDigits(options.digits);
   if (!Number.isInteger(cols) || cols < 1) throw new FfdError('cols', cols, 'must be an integer of at least 1');
   if (values.length % cols !== 0) throw new FfdError('values', values.length, `must be a multiple of cols (${cols})`);
-  if (options.comment !== undefined)
+  const first = options.part?.first ?? true;
+  const last = options.part?.last ?? true;
+  if (options.comment !== undefined && first)
     for (const text of options.comment.split(/\r\n|\r|\n/)) yield `% ${singleLine(text)}`.trimEnd();
   const rows = values.length / cols;
-  if (rows === 0) {
+  if (rows === 0 && first && last) {
     yield `${name} = zeros(0, ${cols});`;
     return;
   }
   const num = { digits: options.digits };
   for (let r = 0; r < rows; r++) {
-    let line = r === 0 ? `${name} = [` : '';
+    let line = r === 0 && first ? `${name} = [` : '';
     for (let c = 0; c < cols; c++) line += (c > 0 ? ' ' : '') + formatNumber(values[r * cols + c], num);
-    yield r === rows - 1 ? line + '];' : line;
+    yield r === rows - 1 && last ? line + '];' : line;
   }
 }
 

@@ -8,6 +8,7 @@
  * the `export…` functions join them into one string ending in a newline.
  */
 import { FfdError } from '../errors';
+import { validateRows, type RowRange } from '../lattice/evaluate';
 import { formatExact, formatFixed } from './number-format';
 
 export type DecimalSeparator = '.' | ',';
@@ -80,19 +81,22 @@ export function exportText(values: ArrayLike<number>, dim: number, options: Numb
 /**
  * The thesis's table (3.1/3.2) as plain text: one line per first-axis sample, cells "dx;dy" (3D "dx;dy;dz")
  * separated by a tab; 3D: one block of counts[1] lines per first-axis sample, blocks separated by a blank line.
- * Defaults: 2 decimals, trailing zeros dropped, '.'.
+ * Defaults: 2 decimals, trailing zeros dropped, '.'. With `rows`, `values` holds those first-axis samples only
+ * (a slab of a streamed export) and the lines are theirs.
  */
 export function* gridTableLines(
   values: ArrayLike<number>,
   counts: readonly number[],
   dim: number,
   options: NumberOptions = {},
+  rows: RowRange = { start: 0, end: counts[0] },
 ): Generator<string> {
   const opts: NumberOptions = { digits: options.digits === undefined ? 2 : options.digits, decimal: options.decimal, trim: options.trim ?? true };
   validateDigits(opts.digits);
   validateDecimal(opts.decimal);
-  const total = countsTotal(counts);
-  checkValues(values, total, dim, 'values');
+  countsTotal(counts);
+  if (rows.start !== 0 || rows.end !== counts[0]) validateRows(rows, counts);
+  checkValues(values, (rows.end - rows.start) * (counts.length === 3 ? counts[1] * counts[2] : counts[1]), dim, 'values');
   const cell = (i: number) => {
     let s = formatNumber(values[i * dim], opts);
     for (let c = 1; c < dim; c++) s += ';' + formatNumber(values[i * dim + c], opts);
@@ -101,7 +105,7 @@ export function* gridTableLines(
   const rowLength = counts[counts.length - 1];
   const rowsPerBlock = counts.length === 3 ? counts[1] : 1;
   let i = 0;
-  for (let a = 0; a < counts[0]; a++) {
+  for (let a = rows.start; a < rows.end; a++) {
     if (counts.length === 3 && a > 0) yield '';
     for (let r = 0; r < rowsPerBlock; r++) {
       const cells: string[] = [];

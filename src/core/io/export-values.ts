@@ -7,7 +7,8 @@
  * - `exportFigure`: the lattice figure as gnuplot (self-contained), tikz or svg.
  */
 import { FfdError } from '../errors';
-import { evaluateGrid, type Method } from '../lattice/evaluate';
+import { evaluateGrid, type Method, type RowRange } from '../lattice/evaluate';
+import { gridSlabs } from '../lattice/grid-slabs';
 import { deformedControlPoints, type Lattice } from '../lattice/lattice';
 import { gridCsvLines } from './export-csv';
 import type { FigureData } from './export-figure';
@@ -27,6 +28,11 @@ export interface ValueGrid {
   readonly counts: readonly number[];
   readonly positions: ArrayLike<number>;
   readonly displacements: ArrayLike<number>;
+  /**
+   * A slab of a streamed export (export-stream.ts): positions and displacements hold only the first-axis samples
+   * [start, end), and valueExportLines yields the lines of that part of the whole document. Default: every sample.
+   */
+  readonly rows?: RowRange;
 }
 
 export interface ValueExportOptions {
@@ -45,6 +51,9 @@ export interface ValueExportOptions {
   readonly name?: string;
 }
 
+/** The value formats written slab by slab (one line per point, or per first-axis row): export-stream.ts. */
+export const STREAMED_FORMATS: readonly ValueFormat[] = ['csv', 'text', 'table', 'matlab'];
+
 /** The surface of a lattice sampled on `counts` with `method`, positions and displacements. Allocates. */
 export function surfaceValues(lattice: Lattice, counts: readonly number[], method: Method = 'fast'): ValueGrid {
   return {
@@ -53,6 +62,37 @@ export function surfaceValues(lattice: Lattice, counts: readonly number[], metho
     positions: evaluateGrid(lattice, counts, { method, output: 'deformed' }),
     displacements: evaluateGrid(lattice, counts, { method, output: 'displacement' }),
   };
+}
+
+/**
+ * The surface of a lattice sampled on `counts` in slabs of whole first-axis samples (lattice/grid-slabs.ts): each
+ * a ValueGrid with `rows`, whose arrays the next slab overwrites. Allocates two slab buffers.
+ */
+export function* surfaceSlabs(lattice: Lattice, counts: readonly number[], method: Method = 'fast', slabPoints?: number): Generator<ValueGrid> {
+  const displacements = gridSlabs(lattice, counts, { method, output: 'displacement', slabPoints });
+  for (const p of gridSlabs(lattice, counts, { method, output: 'deformed', slabPoints })) {
+    const d = displacements.next();
+    if (d.done) return;
+    yield { what: 'surface', counts: Array.from(counts), rows: p.rows, positions: p.values, displacements: d.value.values };
+  }
+}
+
+/**
+ * The lines of the surface's export in a value format, exactly those of exportValues(surfaceValues(…)): the
+ * STREAMED_FORMATS are evaluated and written slab by slab in bounded memory (`ffd eval` writes millions of points
+ * this way), the others from the whole grid.
+ */
+export function* surfaceExportLines(
+  lattice: Lattice,
+  counts: readonly number[],
+  options: ValueExportOptions & { readonly method?: Method; readonly slabPoints?: number },
+): Generator<string> {
+  const method = options.method ?? 'fast';
+  if (!STREAMED_FORMATS.includes(options.format)) {
+    yield* valueExportLines(surfaceValues(lattice, counts, method), options);
+    return;
+  }
+  for (const slab of surfaceSlabs(lattice, counts, method, options.slabPoints)) yield* valueExportLines(slab, options);
 }
 
 /** The control points of a lattice: deformed positions and ΔP. Allocates. */
@@ -93,15 +133,19 @@ export function* valueExportLines(grid: ValueGrid, options: ValueExportOptions):
   const name = options.name ?? (grid.what === 'surface' ? 'S' : 'P');
   const varName = options.name ?? (output === 'positions' ? name : `d${name}`);
   const split = (s: string) => s.replace(/\n$/, '').split('\n');
+  const rows = grid.rows ?? { start: 0, end: grid.counts[0] };
+  const whole = rows.start === 0 && rows.end === grid.counts[0];
+  if (!whole && !STREAMED_FORMATS.includes(format))
+    throw new FfdError('format', format, `is written whole, not in slabs (the streamed formats: ${STREAMED_FORMATS.join(', ')})`);
   switch (format) {
     case 'csv':
-      yield* gridCsvLines(grid.positions, grid.displacements, grid.counts, { indexNames, parameters: grid.what === 'surface', digits });
+      yield* gridCsvLines(grid.positions, grid.displacements, grid.counts, { indexNames, parameters: grid.what === 'surface', digits }, rows);
       return;
     case 'text':
       yield* textLines(chosen, dim, { digits, decimal });
       return;
     case 'table':
-      yield* gridTableLines(chosen, grid.counts, dim, { digits: digits ?? 2, decimal });
+      yield* gridTableLines(chosen, grid.counts, dim, { digits: digits ?? 2, decimal }, rows);
       return;
     case 'latex':
     case 'latex-tabular':
@@ -137,7 +181,7 @@ export function* valueExportLines(grid: ValueGrid, options: ValueExportOptions):
     case 'matlab': {
       const rounding = digits === undefined ? 'full precision' : `${digits} decimals, exact ties rounded half away from zero`;
       const comment = `${describeGrid(grid, output)}, one point per row, ${rounding}${options.title !== undefined ? `\n${options.title}` : ''}`;
-      yield* matlabLines(varName, chosen, dim, { digits, comment });
+      yield* matlabLines(varName, chosen, dim, { digits, comment, part: { first: rows.start === 0, last: rows.end === grid.counts[0] } });
       return;
     }
   }
@@ -154,26 +198,34 @@ const JSON_CHUNK = 4096;
 /**
  * The lattice sampled on `counts` as the JSON document of `ffd eval --format json`: {"format": "ffd-lab-grid",
  * "version": 1, method, output, counts, "values": one [x, y(, z)] per sample in the grid's order}, on one line,
- * in pieces of a few thousand samples (JSON.stringify's text, so that any number of samples can be streamed).
- * Allocates the evaluated grid and the pieces.
+ * in pieces of a few thousand samples (JSON.stringify's text), evaluated slab by slab (lattice/grid-slabs.ts), so
+ * that any number of samples is streamed in bounded memory. Allocates one slab buffer and the pieces.
  */
-export function* gridJsonChunks(lattice: Lattice, counts: readonly number[], options: { method?: Method; output?: 'positions' | 'displacements' } = {}): Generator<string> {
+export function* gridJsonChunks(
+  lattice: Lattice,
+  counts: readonly number[],
+  options: { method?: Method; output?: 'positions' | 'displacements'; slabPoints?: number } = {},
+): Generator<string> {
   const method = options.method ?? 'fast';
   const output = options.output ?? 'positions';
   const dim = lattice.dim;
-  const chosen = evaluateGrid(lattice, counts, { method, output: output === 'positions' ? 'deformed' : 'displacement' });
-  const total = counts.reduce((a, b) => a * b, 1);
   const head = JSON.stringify({ format: 'ffd-lab-grid', version: 1, method, output, counts, values: [] });
   yield head.slice(0, -2);
   const json = (x: number) => (Number.isFinite(x) ? String(x) : 'null');
-  for (let start = 0; start < total; start += JSON_CHUNK) {
-    let piece = '';
-    for (let i = start; i < Math.min(total, start + JSON_CHUNK); i++) {
-      piece += i === 0 ? '[' : ',[';
-      for (let c = 0; c < dim; c++) piece += (c ? ',' : '') + json(chosen[i * dim + c]);
-      piece += ']';
+  let first = true;
+  for (const slab of gridSlabs(lattice, counts, { method, output: output === 'positions' ? 'deformed' : 'displacement', slabPoints: options.slabPoints })) {
+    const values = slab.values;
+    const n = values.length / dim;
+    for (let start = 0; start < n; start += JSON_CHUNK) {
+      let piece = '';
+      for (let i = start; i < Math.min(n, start + JSON_CHUNK); i++) {
+        piece += first ? '[' : ',[';
+        first = false;
+        for (let c = 0; c < dim; c++) piece += (c ? ',' : '') + json(values[i * dim + c]);
+        piece += ']';
+      }
+      yield piece;
     }
-    yield piece;
   }
   yield ']}\n';
 }

@@ -36,6 +36,8 @@ export function evaluateGridBernstein(
   comps: number,
   counts: readonly number[],
   out: Float64Array | Float32Array,
+  a0: number,
+  a1: number,
 ): void {
   assertBezierLattice(lattice);
   const dim = lattice.dim;
@@ -48,7 +50,7 @@ export function evaluateGridBernstein(
   const cw = dim === 3 ? counts[2] : 1;
   const acc = new Float64Array(comps);
   let o = 0;
-  for (let a = 0; a < counts[0]; a++)
+  for (let a = a0; a < a1; a++)
     for (let b = 0; b < counts[1]; b++)
       for (let c = 0; c < cw; c++) {
         for (let k = 0; k < comps; k++) acc[k] = 0;

@@ -15,6 +15,8 @@ export function evaluateGridDeBoor(
   comps: number,
   counts: readonly number[],
   out: Float64Array | Float32Array,
+  a0: number,
+  a1: number,
 ): void {
   const dim = lattice.dim;
   const [nu, nv] = lattice.size;
@@ -26,7 +28,7 @@ export function evaluateGridDeBoor(
   const pt = new Float64Array(comps);
   if (dim === 2) {
     let o = 0;
-    for (let a = 0; a < counts[0]; a++) {
+    for (let a = a0; a < a1; a++) {
       const u = pu[a];
       for (let b = 0; b < counts[1]; b++) {
         const v = pv[b];
@@ -44,7 +46,7 @@ export function evaluateGridDeBoor(
   const pw = axisParameters(lattice, 2, counts[2]);
   const plane = new Float64Array(nu * nv * comps);
   let o = 0;
-  for (let a = 0; a < counts[0]; a++) {
+  for (let a = a0; a < a1; a++) {
     const u = pu[a];
     for (let b = 0; b < counts[1]; b++) {
       const v = pv[b];

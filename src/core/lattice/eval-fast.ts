@@ -14,17 +14,19 @@ export function evaluateGridFast(
   comps: number,
   counts: readonly number[],
   out: Float64Array | Float32Array,
+  a0: number,
+  a1: number,
 ): void {
   const dim = lattice.dim;
   const tu = axisBasisTable(lattice, 0, counts[0]);
   const tv = axisBasisTable(lattice, 1, counts[1]);
   if (dim === 2) {
-    if (comps === 2) fast2(lattice, ctrl, counts, tu.spans, tu.values, tv.spans, tv.values, out);
-    else fast2h(lattice, ctrl, comps, counts, tu.spans, tu.values, tv.spans, tv.values, out);
+    if (comps === 2) fast2(lattice, ctrl, counts, tu.spans, tu.values, tv.spans, tv.values, out, a0, a1);
+    else fast2h(lattice, ctrl, comps, counts, tu.spans, tu.values, tv.spans, tv.values, out, a0, a1);
     return;
   }
   const tw = axisBasisTable(lattice, 2, counts[2]);
-  fast3(lattice, ctrl, comps, counts, tu.spans, tu.values, tv.spans, tv.values, tw.spans, tw.values, out);
+  fast3(lattice, ctrl, comps, counts, tu.spans, tu.values, tv.spans, tv.values, tw.spans, tw.values, out, a0, a1);
 }
 
 /** Collapses the p+1 control slabs of `ctrl` (each `len` numbers, slab i at i·len) into `dst`. */
@@ -56,6 +58,8 @@ function fast2(
   sv: Int32Array,
   nv: Float64Array,
   out: Float64Array | Float32Array,
+  a0: number,
+  a1: number,
 ): void {
   const [p, q] = lattice.degree;
   const len = lattice.size[1] * 2;
@@ -64,7 +68,7 @@ function fast2(
   const cv = counts[1];
   const q1 = q + 1;
   let o = 0;
-  for (let a = 0; a < cu; a++) {
+  for (let a = a0; a < a1; a++) {
     collapse(ctrl, su[a] - p, len, nu, a * (p + 1), p, row);
     if (q === 3) {
       // The cubic case unrolled: the common lattice, and the benchmark's.
@@ -113,6 +117,8 @@ function fast2h(
   sv: Int32Array,
   nv: Float64Array,
   out: Float64Array | Float32Array,
+  a0: number,
+  a1: number,
 ): void {
   const [p, q] = lattice.degree;
   const dim = lattice.dim;
@@ -120,7 +126,7 @@ function fast2h(
   const row = new Float64Array(len);
   const acc = new Float64Array(comps);
   let o = 0;
-  for (let a = 0; a < counts[0]; a++) {
+  for (let a = a0; a < a1; a++) {
     collapse(ctrl, su[a] - p, len, nu, a * (p + 1), p, row);
     for (let b = 0; b < counts[1]; b++) {
       sumSpan(row, (sv[b] - q) * comps, comps, nv, b * (q + 1), q, acc);
@@ -161,6 +167,8 @@ function fast3(
   sw: Int32Array,
   nw: Float64Array,
   out: Float64Array | Float32Array,
+  a0: number,
+  a1: number,
 ): void {
   const [p, q, r] = lattice.degree;
   const dim = lattice.dim;
@@ -171,7 +179,7 @@ function fast3(
   const line = new Float64Array(lineLen);
   const acc = new Float64Array(comps);
   let o = 0;
-  for (let a = 0; a < counts[0]; a++) {
+  for (let a = a0; a < a1; a++) {
     collapse(ctrl, su[a] - p, sizeV * lineLen, nu, a * (p + 1), p, plane);
     for (let b = 0; b < counts[1]; b++) {
       collapse(plane, sv[b] - q, lineLen, nv, b * (q + 1), q, line);

@@ -70,6 +70,8 @@ export function evaluateGridPointwise(
   comps: number,
   counts: readonly number[],
   out: Float64Array | Float32Array,
+  a0: number,
+  a1: number,
 ): void {
   const dim = lattice.dim;
   const pu = axisParameters(lattice, 0, counts[0]);
@@ -78,7 +80,7 @@ export function evaluateGridPointwise(
   const nw = dim === 3 ? counts[2] : 1;
   const params = new Float64Array(3);
   let o = 0;
-  for (let a = 0; a < counts[0]; a++)
+  for (let a = a0; a < a1; a++)
     for (let b = 0; b < counts[1]; b++)
       for (let c = 0; c < nw; c++) {
         params[0] = pu[a];

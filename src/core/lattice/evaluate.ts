@@ -16,13 +16,34 @@ export const METHODS: readonly Method[] = ['deboor', 'bernstein', 'fast', 'point
 export interface EvaluateOptions {
   method?: Method;
   output?: OutputKind;
-  /** Caller's buffer of counts-product · dim entries; allocated (Float64Array) when omitted. */
+  /** Caller's buffer of counts-product · dim entries (with `rows`: the range's points); allocated when omitted. */
   out?: Float64Array | Float32Array;
+  /**
+   * Only the first-axis samples a ∈ [start, end) of the grid (a slab of whole rows; 3D: whole planes), written
+   * from out[0] in the grid's layout. Streaming writers evaluate a large grid slab by slab in bounded memory, and
+   * workers split a grid by rows (docs/architecture.md#evaluating-a-grid-in-slabs). Default: every sample.
+   */
+  rows?: RowRange;
+}
+
+/** First-axis sample range [start, end) of a grid. */
+export interface RowRange {
+  readonly start: number;
+  readonly end: number;
+}
+
+/** Throws FfdError unless rows is a non-empty range of whole first-axis samples within counts[0]. */
+export function validateRows(rows: RowRange, counts: readonly number[]): void {
+  const { start, end } = rows;
+  if (!Number.isInteger(start) || start < 0 || start >= counts[0])
+    throw new FfdError('rows.start', start, `must be an integer from 0 to ${counts[0] - 1} (the grid has ${counts[0]} first-axis samples)`);
+  if (!Number.isInteger(end) || end <= start || end > counts[0])
+    throw new FfdError('rows.end', end, `must be an integer from ${start + 1} to ${counts[0]}`);
 }
 
 /**
  * Evaluates the lattice on a counts[0] × counts[1] (× counts[2]) grid of normalised parameters (see grid.ts for
- * the layout). Default method `fast`, output `deformed`. Returns `out`.
+ * the layout). Default method `fast`, output `deformed`, every row. Returns `out`.
  */
 export function evaluateGrid(
   lattice: Lattice,
@@ -34,22 +55,24 @@ export function evaluateGrid(
   if (!METHODS.includes(method)) throw new FfdError('method', method, `must be one of ${METHODS.join(', ')}`);
   if (!OUTPUT_KINDS.includes(output)) throw new FfdError('output', output, `must be one of ${OUTPUT_KINDS.join(', ')}`);
   validateCounts(lattice, counts);
-  const total = counts.reduce((x, y) => x * y, 1) * lattice.dim;
+  const rows = options.rows ?? { start: 0, end: counts[0] };
+  if (options.rows) validateRows(rows, counts);
+  const total = (rows.end - rows.start) * counts.slice(1).reduce((x, y) => x * y, 1) * lattice.dim;
   const out = options.out ?? new Float64Array(total);
   if (out.length < total) throw new FfdError('out', out.length, `must have room for ${total} numbers`);
   const { ctrl, comps } = evaluationControl(lattice, output);
   switch (method) {
     case 'deboor':
-      evaluateGridDeBoor(lattice, ctrl, comps, counts, out);
+      evaluateGridDeBoor(lattice, ctrl, comps, counts, out, rows.start, rows.end);
       break;
     case 'bernstein':
-      evaluateGridBernstein(lattice, ctrl, comps, counts, out);
+      evaluateGridBernstein(lattice, ctrl, comps, counts, out, rows.start, rows.end);
       break;
     case 'pointwise':
-      evaluateGridPointwise(lattice, ctrl, comps, counts, out);
+      evaluateGridPointwise(lattice, ctrl, comps, counts, out, rows.start, rows.end);
       break;
     default:
-      evaluateGridFast(lattice, ctrl, comps, counts, out);
+      evaluateGridFast(lattice, ctrl, comps, counts, out, rows.start, rows.end);
   }
   return out;
 }

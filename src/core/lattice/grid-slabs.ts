@@ -1,0 +1,49 @@
+/**
+ * A dense grid evaluated slab by slab: whole first-axis samples (2D: rows of the grid, 3D: planes) at a time into
+ * one reused buffer, so that a writer streams a grid of any size in bounded memory and workers can split a grid
+ * by rows (docs/architecture.md#evaluating-a-grid-in-slabs). The slabs together hold exactly the numbers of one
+ * evaluateGrid call over the whole grid, in its layout.
+ */
+import { FfdError } from '../errors';
+import { STREAM_SLAB_POINTS } from '../limits';
+import { evaluateGrid, type Method, type RowRange } from './evaluate';
+import type { OutputKind } from './grid';
+import type { Lattice } from './lattice';
+
+export interface GridSlab {
+  readonly rows: RowRange;
+  /** The slab's points, (rows.end − rows.start) · (points per first-axis sample) · dim numbers. */
+  readonly values: Float64Array;
+}
+
+export interface GridSlabOptions {
+  readonly method?: Method;
+  readonly output?: OutputKind;
+  /** Points per slab, rounded down to whole first-axis samples (at least one). Default STREAM_SLAB_POINTS. */
+  readonly slabPoints?: number;
+}
+
+/** First-axis samples per slab: as many whole ones as fit in slabPoints, at least one. */
+export function slabRowCount(counts: readonly number[], slabPoints: number = STREAM_SLAB_POINTS): number {
+  if (!Number.isInteger(slabPoints) || slabPoints < 1) throw new FfdError('slabPoints', slabPoints, 'must be an integer of at least 1');
+  let perRow = 1;
+  for (let a = 1; a < counts.length; a++) perRow *= counts[a];
+  return Math.max(1, Math.min(counts[0], Math.floor(slabPoints / perRow)));
+}
+
+/**
+ * The grid's slabs in order. Each slab's `values` is a view of one buffer that the next slab overwrites: use (or
+ * copy) it before asking for the next. Allocates that buffer once.
+ */
+export function* gridSlabs(lattice: Lattice, counts: readonly number[], options: GridSlabOptions = {}): Generator<GridSlab> {
+  const rowsPerSlab = slabRowCount(counts, options.slabPoints);
+  let perRow = lattice.dim;
+  for (let a = 1; a < counts.length; a++) perRow *= counts[a];
+  const buffer = new Float64Array(rowsPerSlab * perRow);
+  for (let start = 0; start < counts[0]; start += rowsPerSlab) {
+    const rows = { start, end: Math.min(counts[0], start + rowsPerSlab) };
+    const values = buffer.subarray(0, (rows.end - rows.start) * perRow);
+    evaluateGrid(lattice, counts, { method: options.method, output: options.output, rows, out: values });
+    yield { rows, values };
+  }
+}
