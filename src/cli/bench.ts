@@ -19,6 +19,7 @@ import {
 } from '../core';
 import { CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } from './args';
 import { formatCsvBench, runCsvBench } from './bench-csv';
+import { formatDegreeBench, runDegreeBench } from './bench-degrees';
 
 export const BENCH_FLAGS: Record<string, FlagSpec> = {
   lattice: { value: true },
@@ -28,6 +29,7 @@ export const BENCH_FLAGS: Record<string, FlagSpec> = {
   json: { value: false },
   thesis: { value: false },
   csv: { value: false },
+  degrees: { value: false },
 };
 
 export interface BenchRow {
@@ -110,6 +112,14 @@ function runCsvBenchCommand(args: ParsedArgs): void {
 export function runBench(args: ParsedArgs): void {
   if (args.flags.has('thesis')) return runThesisBench(args);
   if (args.flags.has('csv')) return runCsvBenchCommand(args);
+  if (args.flags.has('degrees')) {
+    for (const f of ['lattice', 'degree', 'grid', 'thesis'])
+      if (args.flags.has(f)) throw new CliError(`--${f} cannot be combined with --degrees (its lattices and grids are fixed: 25×25 at 1024², 12×12×12 at 128³)`);
+    const runs = intFlag(args, 'runs', 15, 1, 1000);
+    const rows = runDegreeBench(runs);
+    process.stdout.write(args.flags.has('json') ? JSON.stringify({ runs, rows }, null, 2) + '\n' : formatDegreeBench(rows, runs));
+    return;
+  }
   const size = sizeList(flag(args, 'lattice') ?? '25x25', 'lattice', 2, 3);
   const grid = sizeList(flag(args, 'grid') ?? (size.length === 2 ? '2048' : '256'), 'grid', 1, 3);
   if (grid.length !== 1 && grid.length !== size.length)

@@ -61,6 +61,7 @@ ${wrap(bundleFileNames(2).join(', ') + `; 3D lattices: all but ${bundleFileNames
   bench   time the evaluators: --lattice 25x25 --grid 2048 --runs 7 --degree 3 --json
           --thesis: tables 3.3–3.5 re-run (4×4 lattice, densities 1, 2, 4, 8) beside the thesis's 2017 numbers
           --csv [--grid N]: the CSV writer of "ffd eval" against a plain loop writing the same bytes (default 1024²)
+          --degrees: the fast evaluator at degrees 1–5, 2D and 3D, against cubic
   inverse direct manipulation (min-norm ΔP = B⁺ΔQ, thesis eq. 3.14 on any lattice); prints the new scene,
           a report (rank, residual, max |ΔP|, limit) on stderr
           --at U,V[,W] --by DX,DY[,DZ]   a point at normalised parameters moves by a vector (repeatable, in pairs)

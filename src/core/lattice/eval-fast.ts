@@ -1,10 +1,12 @@
 /**
  * The `fast` evaluator: separable tensor-product evaluation for any basis and degree. Spans and basis values are
  * computed once per grid row and column (once per plane in 3D); for each u-sample the p+1 relevant control rows
- * are collapsed into one row of size[1] points, so each output point costs (q+1)·comps multiply-adds.
+ * are collapsed into one row of size[1] points, so each output point costs (q+1)·comps multiply-adds — written out
+ * per degree 1–5 for the polynomial bases (eval-fast-kernels.ts), a generic loop otherwise.
  * No allocation inside the loops; writes into the caller's Float64Array or Float32Array.
  */
 import { axisBasisTable } from './basis-table';
+import { SPAN_SUM_2D, SPAN_SUM_3D } from './eval-fast-kernels';
 import { storePoint } from './grid';
 import type { Lattice } from './lattice';
 
@@ -64,29 +66,14 @@ function fast2(
   const [p, q] = lattice.degree;
   const len = lattice.size[1] * 2;
   const row = new Float64Array(len);
-  const cu = counts[0];
   const cv = counts[1];
   const q1 = q + 1;
+  const sum = SPAN_SUM_2D[q];
   let o = 0;
   for (let a = a0; a < a1; a++) {
     collapse(ctrl, su[a] - p, len, nu, a * (p + 1), p, row);
-    if (q === 3) {
-      // The cubic case unrolled: the common lattice, and the benchmark's.
-      // Samples are sorted, so consecutive b share a span: its 4 row points stay in registers.
-      let b = 0;
-      while (b < cv) {
-        const span = sv[b];
-        const k = (span - 3) * 2;
-        const x0 = row[k], y0 = row[k + 1], x1 = row[k + 2], y1 = row[k + 3];
-        const x2 = row[k + 4], y2 = row[k + 5], x3 = row[k + 6], y3 = row[k + 7];
-        for (; b < cv && sv[b] === span; b++) {
-          const wo = b * 4;
-          const w0 = nv[wo], w1 = nv[wo + 1], w2 = nv[wo + 2], w3 = nv[wo + 3];
-          out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3;
-          out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3;
-          o += 2;
-        }
-      }
+    if (sum) {
+      o = sum(row, sv, nv, cv, out, o);
       continue;
     }
     for (let b = 0; b < cv; b++) {
@@ -178,32 +165,14 @@ function fast3(
   const plane = new Float64Array(sizeV * lineLen);
   const line = new Float64Array(lineLen);
   const acc = new Float64Array(comps);
+  const sum = comps === 3 ? SPAN_SUM_3D[r] : undefined;
   let o = 0;
   for (let a = a0; a < a1; a++) {
     collapse(ctrl, su[a] - p, sizeV * lineLen, nu, a * (p + 1), p, plane);
     for (let b = 0; b < counts[1]; b++) {
       collapse(plane, sv[b] - q, lineLen, nv, b * (q + 1), q, line);
-      if (comps === 3) {
-        // Polynomial 3D: the innermost sum written out for three coordinates.
-        const r1 = r + 1;
-        for (let c = 0; c < counts[2]; c++) {
-          let k = (sw[c] - r) * 3;
-          const wo = c * r1;
-          let x = 0;
-          let y = 0;
-          let z = 0;
-          for (let t = 0; t < r1; t++) {
-            const w = nw[wo + t];
-            x += w * line[k];
-            y += w * line[k + 1];
-            z += w * line[k + 2];
-            k += 3;
-          }
-          out[o] = x;
-          out[o + 1] = y;
-          out[o + 2] = z;
-          o += 3;
-        }
+      if (sum) {
+        o = sum(line, sw, nw, counts[2], out, o);
         continue;
       }
       for (let c = 0; c < counts[2]; c++) {

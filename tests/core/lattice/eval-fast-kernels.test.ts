@@ -1,0 +1,55 @@
+// The fast evaluator's written-out sums (eval-fast-kernels.ts, degrees 1–5; degree 6 takes the generic loop):
+// every degree, 2D and 3D, clamped and uniform knots, against the tensor-product sum written here from the
+// Cox–de Boor recursion (an independent evaluation of the same map), on grids whose samples share spans.
+import { describe, expect, it } from 'vitest';
+import { coxDeBoor, createLattice, deformedControlPoints, evaluateGrid, sampleAt, type Lattice } from '../../../src/core';
+
+function lattice(dim: 2 | 3, degree: number, knots: 'clamped' | 'uniform'): Lattice {
+  const size = new Array<number>(dim).fill(degree + 3);
+  const n = size.reduce((a, b) => a * b, 1);
+  return createLattice({ dim, size, degree, knots, displacements: Array.from({ length: n * dim }, (_, i) => 0.4 * Math.sin(2.3 * i + 1)) });
+}
+
+/** Σ N_i(u) N_j(v) [N_k(w)] P_ijk at normalised parameters, from coxDeBoor. */
+function reference(l: Lattice, s: number[]): number[] {
+  const dim = l.dim;
+  const params = s.map((x, a) => {
+    const k = l.knots[a];
+    return k[l.degree[a]] + x * (k[l.size[a]] - k[l.degree[a]]);
+  });
+  const basis = (a: number, i: number) => coxDeBoor(l.knots[a], i, l.degree[a], params[a], l.size[a]);
+  const ctrl = deformedControlPoints(l);
+  const out = new Array<number>(dim).fill(0);
+  const [nu, nv] = l.size;
+  const nw = dim === 3 ? l.size[2] : 1;
+  for (let i = 0; i < nu; i++)
+    for (let j = 0; j < nv; j++)
+      for (let k = 0; k < nw; k++) {
+        const w = basis(0, i) * basis(1, j) * (dim === 3 ? basis(2, k) : 1);
+        const idx = ((i * nv + j) * nw + k) * dim;
+        for (let c = 0; c < dim; c++) out[c] += w * ctrl[idx + c];
+      }
+  return out;
+}
+
+describe('fast evaluator, every degree', () => {
+  for (const dim of [2, 3] as const)
+    for (const knots of ['clamped', 'uniform'] as const)
+      for (let degree = 1; degree <= 6; degree++)
+        it(`${dim}D, degree ${degree}, ${knots} knots: equals the Cox–de Boor tensor sum to 1e-13`, () => {
+          const l = lattice(dim, degree, knots);
+          const counts = dim === 2 ? [23, 31] : [7, 6, 19];
+          const got = evaluateGrid(l, counts, { method: 'fast' });
+          const nw = dim === 3 ? counts[2] : 1;
+          let o = 0, worst = 0;
+          for (let a = 0; a < counts[0]; a++)
+            for (let b = 0; b < counts[1]; b++)
+              for (let c = 0; c < nw; c++, o += dim) {
+                const s = [sampleAt(a, counts[0]), sampleAt(b, counts[1]), sampleAt(c, nw)].slice(0, dim);
+                const want = reference(l, s);
+                for (let k = 0; k < dim; k++) worst = Math.max(worst, Math.abs(got[o + k] - want[k]));
+              }
+          expect(o).toBe(got.length);
+          expect(worst).toBeLessThan(1e-13 * (degree + 3));
+        });
+});
