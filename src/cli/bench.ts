@@ -20,6 +20,7 @@ import {
 import { CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } from './args';
 import { formatCsvBench, runCsvBench } from './bench-csv';
 import { formatDegreeBench, runDegreeBench } from './bench-degrees';
+import { formatMapBench, runMapBench } from './bench-map';
 
 export const BENCH_FLAGS: Record<string, FlagSpec> = {
   lattice: { value: true },
@@ -30,6 +31,7 @@ export const BENCH_FLAGS: Record<string, FlagSpec> = {
   thesis: { value: false },
   csv: { value: false },
   degrees: { value: false },
+  map: { value: false },
 };
 
 export interface BenchRow {
@@ -112,6 +114,14 @@ function runCsvBenchCommand(args: ParsedArgs): void {
 export function runBench(args: ParsedArgs): void {
   if (args.flags.has('thesis')) return runThesisBench(args);
   if (args.flags.has('csv')) return runCsvBenchCommand(args);
+  if (args.flags.has('map')) {
+    for (const f of ['lattice', 'degree', 'grid', 'thesis'])
+      if (args.flags.has(f)) throw new CliError(`--${f} cannot be combined with --map (its lattices are fixed: 6×6×6 cubic, 4×4×4 Bernstein, 5×5×5 NURBS; 1 M points)`);
+    const runs = intFlag(args, 'runs', 7, 1, 1000);
+    const rows = runMapBench(1_000_000, runs);
+    process.stdout.write(args.flags.has('json') ? JSON.stringify({ runs, rows }, null, 2) + '\n' : formatMapBench(rows, runs));
+    return;
+  }
   if (args.flags.has('degrees')) {
     for (const f of ['lattice', 'degree', 'grid', 'thesis'])
       if (args.flags.has(f)) throw new CliError(`--${f} cannot be combined with --degrees (its lattices and grids are fixed: 25×25 at 1024², 12×12×12 at 128³)`);

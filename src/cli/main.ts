@@ -62,6 +62,7 @@ ${wrap(bundleFileNames(2).join(', ') + `; 3D lattices: all but ${bundleFileNames
           --thesis: tables 3.3–3.5 re-run (4×4 lattice, densities 1, 2, 4, 8) beside the thesis's 2017 numbers
           --csv [--grid N]: the CSV writer of "ffd eval" against a plain loop writing the same bytes (default 1024²)
           --degrees: the fast evaluator at degrees 1–5, 2D and 3D, against cubic
+          --map: point mapping (1 M points; 6×6×6 cubic, 4×4×4 Bernstein, 5×5×5 NURBS) against a plain per-vertex loop
   inverse direct manipulation (min-norm ΔP = B⁺ΔQ, thesis eq. 3.14 on any lattice); prints the new scene,
           a report (rank, residual, max |ΔP|, limit) on stderr
           --at U,V[,W] --by DX,DY[,DZ]   a point at normalised parameters moves by a vector (repeatable, in pairs)

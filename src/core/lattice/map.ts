@@ -8,6 +8,7 @@ import { worldToLocal } from './frame';
 import { evaluateAtKnotParameters } from './eval-pointwise';
 import { evaluationControl, knotParameter, type OutputKind } from './grid';
 import type { Lattice } from './lattice';
+import { mapPointsByCells } from './map-cells';
 
 /** How far (in local units) outside [0, 1] a point may lie and still count as inside (rounding at the border). */
 const INSIDE_TOLERANCE = 1e-12;
@@ -18,7 +19,10 @@ export interface MapResult {
   inside: Uint8Array;
 }
 
-/** Maps M points given as a flat M·dim array. Allocates the result arrays (or writes `out` when given). */
+/**
+ * Maps M points given as a flat M·dim array: grouped by lattice cell when there are enough of them (map-cells.ts),
+ * else point by point. Allocates the result arrays (or writes `out` when given).
+ */
 export function mapPoints(lattice: Lattice, points: ArrayLike<number>, out?: Float64Array): MapResult {
   const dim = lattice.dim;
   if (points.length % dim !== 0)
@@ -27,6 +31,10 @@ export function mapPoints(lattice: Lattice, points: ArrayLike<number>, out?: Flo
   const result = out ?? new Float64Array(points.length);
   const inside = new Uint8Array(m);
   const { ctrl, comps } = evaluationControl(lattice, 'deformed');
+  if (mapPointsByCells(lattice, ctrl, comps, points, result, inside, INSIDE_TOLERANCE) >= 0) {
+    for (let i = 0; i < m; i++) if (!inside[i]) for (let c = 0; c < dim; c++) result[i * dim + c] = points[i * dim + c];
+    return { points: result, inside };
+  }
   const local = new Float64Array(3);
   const params = new Float64Array(3);
   for (let i = 0; i < m; i++) {
