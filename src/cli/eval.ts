@@ -3,6 +3,7 @@ import {
   assertBezierLattice,
   assertExportFits,
   exportFormat,
+  exportVtkSurface,
   exportWorkEstimate,
   formatIds,
   gridCounts,
@@ -31,7 +32,7 @@ export const EVAL_FLAGS: Record<string, FlagSpec> = {
   ...EXPORT_FORMAT_FLAGS,
 };
 
-/** What `ffd eval --format` writes: the value formats, the JSON grid and the figure formats, in table order. */
+/** What `ffd eval --format` writes: the value formats, the grids written whole (JSON, VTK) and the figure formats, in table order. */
 export const EVAL_FORMATS = formatIds(['values', 'grid', 'figure']) as GridExportFormat[];
 const OUTPUTS = ['positions', 'displacements'] as const;
 
@@ -61,10 +62,11 @@ export function runEval(lattice: Lattice, args: ParsedArgs): void {
   if (kind === 'figure') return runFigure(lattice, counts, method, format as FigureFormat, args);
   const w = stdoutWriter();
   if (kind === 'grid') {
-    if (flag(args, 'decimal') === 'comma') throw new CliError(`--decimal comma applies to the text and LaTeX formats only (json always uses '.')`);
-    for (const name of ['title', 'label', 'name', 'terminal', 'out', 'force', 'digits'])
-      if (flag(args, name) !== undefined) throw new CliError(`--${name} does not apply to --format json`);
-    for (const piece of gridJsonChunks(lattice, counts, { method, output: choice(args, 'output', OUTPUTS, 'positions') })) w.text(piece);
+    if (flag(args, 'decimal') === 'comma') throw new CliError(`--decimal comma applies to the text and LaTeX formats only (${format} always uses '.')`);
+    for (const name of ['title', 'label', 'name', 'terminal', 'out', 'force', 'digits', ...(format === 'json' ? [] : ['output'])])
+      if (flag(args, name) !== undefined) throw new CliError(`--${name} does not apply to --format ${format}`);
+    if (format === 'vts' || format === 'vtk') w.text(exportVtkSurface(lattice, counts, format, method));
+    else for (const piece of gridJsonChunks(lattice, counts, { method, output: choice(args, 'output', OUTPUTS, 'positions') })) w.text(piece);
   } else {
     writeValues(w, surfaceValues(lattice, counts, method), valueOptions(args, format as ValueFormat));
   }

@@ -1,10 +1,12 @@
 /**
  * `ffd map`: undeformed points from a CSV file → deformed points, or a whole OBJ/STL mesh through a 3D lattice
- * (points outside the frame stay put).
+ * (points outside the frame stay put), written as OBJ/STL, or with `--out FILE.vtu|.vtp|.vtk` as VTK with the
+ * displacement, its length and det J per vertex.
  */
 import { extname } from 'node:path';
 import {
   deformMesh,
+  exportDeformedMeshVtk,
   exportFormat,
   exportMesh,
   formatExact,
@@ -12,6 +14,7 @@ import {
   mapPoints,
   meshBounds,
   MESH_FORMATS,
+  VTK_MESH_FORMATS,
   decimalProblem,
   MAX_MAP_POINTS,
   MAX_MESH_FILE_CHARS,
@@ -24,6 +27,7 @@ import {
   stripBom,
   type Lattice,
   type Mesh,
+  type MeshFormat,
 } from '../core';
 import { choice, CliError, flag, type FlagSpec, type ParsedArgs } from './args';
 import { stdoutWriter } from './output';
@@ -111,15 +115,21 @@ function runMapMesh(lattice: Lattice, args: ParsedArgs, path: string): void {
     doc.frame = frameAroundBounds(meshBounds(mesh.positions), margin);
     lattice = sceneFromObject(doc).lattice;
   }
-  const { mesh: deformed, outside } = deformMesh(lattice, mesh);
+  const result = deformMesh(lattice, mesh);
+  const { mesh: deformed, outside } = result;
   const out = flag(args, 'out');
   if (out === undefined && args.flags.has('force')) throw new CliError('--force applies with --out only');
-  const byExt = out === undefined ? undefined : MESH_FORMATS.find((f) => exportFormat(f).extension === extname(out).toLowerCase());
-  if (out !== undefined && byExt === undefined && flag(args, 'mesh-format') === undefined)
-    throw new CliError(`--out must end in .obj or .stl, or give --mesh-format (got "${out}")`);
-  const format = choice(args, 'mesh-format', MESH_FORMATS, byExt ?? 'obj');
+  const ext = out === undefined ? '' : extname(out).toLowerCase();
+  const vtk = VTK_MESH_FORMATS.find((f) => exportFormat(f).extension === ext);
+  const byExt = MESH_FORMATS.find((f) => exportFormat(f).extension === ext);
+  if (vtk !== undefined && flag(args, 'mesh-format') !== undefined)
+    throw new CliError(`--mesh-format applies to OBJ and STL files; --out ${out} writes VTK (${vtk}) by its extension`);
+  if (out !== undefined && byExt === undefined && vtk === undefined && flag(args, 'mesh-format') === undefined)
+    throw new CliError(`--out must end in .obj, .stl, .vtu, .vtp or .vtk, or give --mesh-format (got "${out}")`);
+  const format = vtk ?? choice(args, 'mesh-format', MESH_FORMATS, byExt ?? 'obj');
   if (out === undefined && exportFormat(format).binary) throw new CliError('binary STL is not written to standard output: give --out FILE.stl, or --mesh-format stl-ascii');
-  const data = exportMesh(deformed, format, `deformed by FFD Lab from ${path}`);
+  const comment = `deformed by FFD Lab from ${path}`;
+  const data = vtk !== undefined ? exportDeformedMeshVtk(lattice, mesh, result, vtk, comment) : exportMesh(deformed, format as MeshFormat, comment);
   if (out === undefined) process.stdout.write(data);
   else writeOutputFile(out, data, args.flags.has('force'));
   process.stderr.write(

@@ -130,6 +130,7 @@ export { pinMask, borderControlMask, boundaryControlMask, type PinSpec } from '.
 export { displacementBound, LEE_2D_BOUND, CHOI_LEE_K3, CHOI_LEE_3D_BOUND, type DisplacementBoundReport } from './check/bound';
 export { latticeSpacing, maxDisplacement, type LatticeSpacing, type MaxDisplacement } from './check/spacing';
 export { jacobianAt, frameOrientation, mapOrientation, type JacobianAt } from './check/jacobian';
+export { jacobianAtPoints } from './check/jacobian-points';
 export {
   jacobianGrid,
   sampleJacobian,
@@ -165,6 +166,7 @@ export {
   DECIMAL_COMMA_FORMATS,
   FIGURE_FORMATS,
   MESH_FORMATS,
+  VTK_MESH_FORMATS,
   exportFormat,
   exportFileName,
   formatIds,
@@ -175,6 +177,7 @@ export {
   type ValueFormat,
   type FigureFormat,
   type MeshFormat,
+  type VtkMeshFormat,
 } from './io/formats';
 export {
   surfaceValues,
@@ -191,6 +194,23 @@ export {
 export { exportBundle, bundleFileNames, bundleWorkEstimate, type BundleOptions, type BundleFile } from './io/export-bundle';
 export { exportWorkEstimate, assertExportFits, type ExportWorkEstimate, type GridExportFormat } from './io/export-cost';
 export { exportMesh } from './mesh/export-mesh';
+export {
+  exportVtkStructuredGrid,
+  exportVtkMesh,
+  deformationArrays,
+  VTK_DISPLACEMENT,
+  VTK_DISPLACEMENT_MAGNITUDE,
+  VTK_DET_J,
+  type VtkPointArray,
+  type VtkStructuredGrid,
+  type VtkTriangleMesh,
+  type VtkGridFormat,
+} from './io/export-vtk';
+export { exportVtkSurface } from './io/export-vtk-surface';
+export { exportDeformedMeshVtk } from './mesh/export-vtk-mesh';
+// Lattice files of other FFD tools (src/core/io/lattice-file.ts).
+export { PLOT3D_FORMAT, readPlot3d, writePlot3d } from './io/lattice-files/plot3d';
+export { VTK_FORMAT, VTS_FORMAT, writeLatticeVtk } from './io/lattice-files/vtk';
 export { figureFromLattice, niceStep, FIGURE_COLOURS, type FigureData } from './io/export-figure';
 export { type DecimalSeparator } from './io/export-text';
 export { exportCsv, csvCell, parseCsv, exportGridCsv, parseGridCsv, type CsvCell, type GridCsv, type GridCsvOptions } from './io/export-csv';

@@ -8,10 +8,10 @@
  */
 import { FfdError } from '../errors';
 import { MAX_DOCUMENT_CHARS, MAX_WORK_BYTES } from '../limits';
-import type { ExportFormatId, MeshFormat } from './formats';
+import type { ExportFormatId, MeshFormat, VtkMeshFormat } from './formats';
 
 /** The formats written from a dense grid (png is drawn by the page from what it shows, never from a grid). */
-export type GridExportFormat = Exclude<ExportFormatId, MeshFormat | 'scene' | 'png'>;
+export type GridExportFormat = Exclude<ExportFormatId, MeshFormat | VtkMeshFormat | 'scene' | 'png'>;
 
 interface FormatCost {
   /** Numbers written per sample, per coordinate. */
@@ -33,6 +33,9 @@ const COSTS: Record<GridExportFormat, FormatCost> = {
   pmatrix: { numbers: 1, streamed: false, grids: 2 },
   bmatrix: { numbers: 1, streamed: false, grids: 2 },
   json: { numbers: 1, streamed: true, grids: 1 },
+  // Per sample 3 point coordinates, 3 displacement components, |d| and det J (2D: z = 0 written too): 5 per coordinate.
+  vts: { numbers: 5, streamed: false, grids: 2 },
+  vtk: { numbers: 5, streamed: false, grids: 2 },
   gnuplot: { numbers: 2, streamed: false, grids: 1 },
   'gnuplot-data': { numbers: 2, streamed: false, grids: 1 },
   tikz: { numbers: 2, streamed: false, grids: 1 },

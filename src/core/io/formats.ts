@@ -3,11 +3,14 @@
  * `ffd export all` names its files by, and what the page's menus (the editor's exports, the file panel, the 3D
  * downloads, the theory figures) iterate. Pure data; the text of a format comes from its kind's writer:
  * - `values` (a ValueGrid: surface samples or control points): exportValues(grid, {format: id, …});
- * - `grid` (the dense grid as JSON): exportGridJson(lattice, counts, …);
+ * - `grid` (the dense grid written whole): exportGridJson(lattice, counts, …) for JSON, exportVtkSurface(lattice,
+ *   counts, id, …) for the VTK structured grids (`vts`, `vtk`: points, displacement, |displacement|, det J);
  * - `figure` (FigureData: lattice and surface): exportFigure(fig, {format: id, …}); `data` is the gnuplot data file
  *   that exportGnuplot writes beside a script that does not inline it;
  * - `scene` (a Lattice): serializeScene(lattice, name);
  * - `mesh` (a Mesh): exportMesh(mesh, id, comment);
+ * - `vtk-mesh` (a mesh deformed by a 3D lattice, with its point data): exportDeformedMeshVtk(lattice, mesh, deformed,
+ *   id) — written by `ffd map --out FILE.vtu|.vtp|.vtk`, never offered where only the deformed mesh is at hand;
  * - `image` (a picture of what the page shows): the page draws it (src/ui/png.ts); the CLI writes none.
  */
 import { FfdError } from '../errors';
@@ -15,8 +18,9 @@ import { FfdError } from '../errors';
 export type ValueFormat = 'csv' | 'text' | 'table' | 'latex' | 'latex-tabular' | 'latex-booktabs' | 'pmatrix' | 'bmatrix' | 'matlab';
 export type FigureFormat = 'gnuplot' | 'tikz' | 'svg';
 export type MeshFormat = 'obj' | 'stl' | 'stl-ascii';
-export type ExportFormatId = ValueFormat | FigureFormat | MeshFormat | 'json' | 'gnuplot-data' | 'scene' | 'png';
-export type ExportKind = 'values' | 'grid' | 'figure' | 'data' | 'scene' | 'mesh' | 'image';
+export type VtkMeshFormat = 'vtu' | 'vtp' | 'vtk-polydata';
+export type ExportFormatId = ValueFormat | FigureFormat | MeshFormat | VtkMeshFormat | 'json' | 'vts' | 'vtk' | 'gnuplot-data' | 'scene' | 'png';
+export type ExportKind = 'values' | 'grid' | 'figure' | 'data' | 'scene' | 'mesh' | 'vtk-mesh' | 'image';
 
 /**
  * Options that change a format's output: `output` positions or displacements, `digits` decimals, `decimal` a
@@ -41,6 +45,7 @@ export interface ExportFormat {
 }
 
 const TEX = 'application/x-tex';
+const XML = 'application/xml';
 /** The formats whose files are bytes. */
 const BINARY: readonly ExportFormatId[] = ['stl', 'png'];
 const LATEX: readonly FormatOption[] = ['output', 'digits', 'decimal', 'title', 'label'];
@@ -62,6 +67,8 @@ export const EXPORT_FORMATS: readonly ExportFormat[] = [
   format('pmatrix', 'values', 'LaTeX pmatrix', '.tex', TEX, MATRIX, 'one point per matrix row, ( )'),
   format('bmatrix', 'values', 'LaTeX bmatrix', '.tex', TEX, MATRIX, 'one point per matrix row, [ ]'),
   format('matlab', 'values', 'Matlab', '.m', 'text/plain', ['output', 'digits', 'title', 'name'], 'S = [ … ]; one point per row'),
+  format('vts', 'grid', 'VTK structured grid (XML)', '.vts', XML, [], 'the grid as a VTK XML structured grid for ParaView (ASCII): points, displacement, |displacement|, det J'),
+  format('vtk', 'grid', 'VTK structured grid (legacy)', '.vtk', 'text/plain', [], 'the grid as a legacy VTK STRUCTURED_GRID (ASCII): points, displacement, |displacement|, det J'),
   format('gnuplot', 'figure', 'Gnuplot', '.gp', 'text/plain', ['title', 'terminal'], 'the figure (lattice + surface) as a gnuplot script'),
   format('tikz', 'figure', 'TikZ', '.tex', TEX, ['title', 'digits'], 'the figure as a TikZ picture'),
   format('svg', 'figure', 'SVG', '.svg', 'image/svg+xml', ['title'], 'the figure as an SVG document'),
@@ -70,6 +77,9 @@ export const EXPORT_FORMATS: readonly ExportFormat[] = [
   format('obj', 'mesh', 'OBJ', '.obj', 'model/obj', ['comment'], 'Wavefront OBJ: vertices and triangles'),
   format('stl', 'mesh', 'STL (binary)', '.stl', 'model/stl', [], 'binary STL'),
   format('stl-ascii', 'mesh', 'STL (ASCII)', '.stl', 'model/stl', [], 'ASCII STL'),
+  format('vtu', 'vtk-mesh', 'VTK unstructured grid (XML)', '.vtu', XML, [], 'the deformed mesh as a VTK XML unstructured grid of triangles: displacement, |displacement|, det J'),
+  format('vtp', 'vtk-mesh', 'VTK polydata (XML)', '.vtp', XML, [], 'the deformed mesh as VTK XML polydata: displacement, |displacement|, det J'),
+  format('vtk-polydata', 'vtk-mesh', 'VTK polydata (legacy)', '.vtk', 'text/plain', [], 'the deformed mesh as legacy VTK POLYDATA: displacement, |displacement|, det J'),
   format('png', 'image', 'PNG', '.png', 'image/png', [], 'a picture of a figure as shown, at 1×, 2× or 4× its size on screen'),
 ];
 
@@ -95,3 +105,4 @@ export const VALUE_FORMATS = formatIds(['values']) as readonly ValueFormat[];
 export const DECIMAL_COMMA_FORMATS = formatIds(['values'], 'decimal') as readonly ValueFormat[];
 export const FIGURE_FORMATS = formatIds(['figure']) as readonly FigureFormat[];
 export const MESH_FORMATS = formatIds(['mesh']) as readonly MeshFormat[];
+export const VTK_MESH_FORMATS = formatIds(['vtk-mesh']) as readonly VtkMeshFormat[];

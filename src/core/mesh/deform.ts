@@ -8,6 +8,8 @@ export interface DeformedMesh {
   mesh: Mesh;
   /** Vertices outside the frame (left in place). */
   outside: number;
+  /** Per vertex: 1 where it was inside the frame and deformed, 0 where it was left in place. */
+  inside: Uint8Array;
 }
 
 /** Returns a new mesh (same triangles) with deformed vertices. Allocates the positions. */
@@ -16,5 +18,5 @@ export function deformMesh(lattice: Lattice, mesh: Mesh): DeformedMesh {
   const { points, inside } = mapPoints(lattice, mesh.positions);
   let outside = 0;
   for (let i = 0; i < inside.length; i++) if (!inside[i]) outside++;
-  return { mesh: { positions: points, indices: mesh.indices }, outside };
+  return { mesh: { positions: points, indices: mesh.indices }, outside, inside };
 }
