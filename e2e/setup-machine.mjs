@@ -19,6 +19,7 @@ const NEEDS = [
   { what: 'TikZ (the TikZ figure exports)', groups: ['unit'], packages: ['texlive-pictures'], present: () => kpse('tikz.sty') },
   { what: 'Octave (loads the exported .m files)', groups: ['unit'], packages: ['octave'], present: () => runs('octave-cli', ['--version']) },
   { what: 'rsvg-convert (renders the exported SVG)', groups: ['unit'], packages: ['librsvg2-bin'], present: () => runs('rsvg-convert', ['--version']) },
+  { what: "VTK for Debian's /usr/bin/python3 (reads the exported .vts/.vtu/.vtp/.vtk files)", groups: ['unit'], packages: ['python3-vtk9'], present: () => runs('/usr/bin/python3', ['-c', 'import vtk']) },
 ];
 
 function runs(command, args) {

@@ -1,5 +1,6 @@
 /**
- * The real programs that consume the exports (gnuplot, pdflatex, octave, rsvg-convert). A test that needs one
+ * The real programs that consume the exports (gnuplot, pdflatex, octave, rsvg-convert, VTK under Debian's
+ * /usr/bin/python3). A test that needs one
  * finds it here. `npm test` installs them first where it can (e2e/setup-machine.mjs); when one is missing anyway,
  * its tests fail and say how to install it — they are never skipped.
  */
@@ -7,6 +8,11 @@ import { spawnSync, type SpawnSyncReturns } from 'node:child_process';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+
+/** Debian's Python, which has VTK (python3-vtk9); not the `python3` on PATH, which may be another one. */
+export const VTK_PYTHON = '/usr/bin/python3';
+/** The arguments that print VTK's version under VTK_PYTHON (and fail without VTK). */
+export const VTK_VERSION_ARGS = ['-c', 'import vtk; print("VTK " + vtk.vtkVersion.GetVTKVersion())'];
 
 export interface Tool {
   readonly command: string;
@@ -19,6 +25,7 @@ const INSTALL: Record<string, string> = {
   pdflatex: 'sudo apt-get install -y texlive-latex-base texlive-latex-recommended texlive-pictures (booktabs, TikZ)',
   'octave-cli': 'sudo apt-get install -y --no-install-recommends octave',
   'rsvg-convert': 'sudo apt-get install -y librsvg2-bin',
+  [VTK_PYTHON]: 'sudo apt-get install -y --no-install-recommends python3-vtk9 (Debian\'s VTK for /usr/bin/python3)',
 };
 
 /** The tool if `command versionArgs` runs; null otherwise. */
@@ -112,4 +119,29 @@ export function renderSvg(tool: Tool, dir: string, svg: string, name: string): [
   expect(r.stderr).toBe('');
   expect(r.status).toBe(0);
   return pngSize(join(dir, `${name}.png`));
+}
+
+/** What the real VTK reads from a file (tests/exports/read-vtk.py): points and point data as VTK holds them. */
+export interface VtkContents {
+  readonly type: string;
+  /** Structured grids: points per axis (i, j, k). */
+  readonly dimensions?: number[];
+  readonly points: number[][];
+  readonly arrays: Record<string, number[][]>;
+  readonly vectors: string | null;
+  readonly scalars: string | null;
+  /** Meshes: the point ids of each cell, and VTK's cell type of each (5 = VTK_TRIANGLE). */
+  readonly cells?: number[][];
+  readonly cellTypes?: number[];
+}
+
+/**
+ * Reads .vts/.vtu/.vtp/.vtk files with VTK, all in one Python process (starting VTK takes about a second); any
+ * error or warning VTK reports fails the test.
+ */
+export function readVtkFiles(tool: Tool, paths: readonly string[]): VtkContents[] {
+  const r = run(tool.command, [join(__dirname, 'read-vtk.py'), ...paths]);
+  expect(r.stderr, paths.join(' ')).toBe('');
+  expect(r.status, paths.join(' ')).toBe(0);
+  return JSON.parse(r.stdout) as VtkContents[];
 }
