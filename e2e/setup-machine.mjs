@@ -20,6 +20,7 @@ const NEEDS = [
   { what: 'Octave (loads the exported .m files)', groups: ['unit'], packages: ['octave'], present: () => runs('octave-cli', ['--version']) },
   { what: 'rsvg-convert (renders the exported SVG)', groups: ['unit'], packages: ['librsvg2-bin'], present: () => runs('rsvg-convert', ['--version']) },
   { what: "VTK for Debian's /usr/bin/python3 (reads the exported .vts/.vtu/.vtp/.vtk files)", groups: ['unit'], packages: ['python3-vtk9'], present: () => runs('/usr/bin/python3', ['-c', 'import vtk']) },
+  { what: "numpy for Debian's /usr/bin/python3 (runs pyGeo's PLOT3D reading lines on the exported .xyz files)", groups: ['unit'], packages: ['python3-numpy'], present: () => runs('/usr/bin/python3', ['-c', 'import numpy']) },
 ];
 
 function runs(command, args) {

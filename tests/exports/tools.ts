@@ -25,7 +25,7 @@ const INSTALL: Record<string, string> = {
   pdflatex: 'sudo apt-get install -y texlive-latex-base texlive-latex-recommended texlive-pictures (booktabs, TikZ)',
   'octave-cli': 'sudo apt-get install -y --no-install-recommends octave',
   'rsvg-convert': 'sudo apt-get install -y librsvg2-bin',
-  [VTK_PYTHON]: 'sudo apt-get install -y --no-install-recommends python3-vtk9 (Debian\'s VTK for /usr/bin/python3)',
+  [VTK_PYTHON]: 'sudo apt-get install -y --no-install-recommends python3-vtk9 python3-numpy (Debian\'s VTK and numpy for /usr/bin/python3)',
 };
 
 /** The tool if `command versionArgs` runs; null otherwise. */
