@@ -168,3 +168,14 @@ describeWithTool('VTK reads FFD Lab\'s VTK files', VTK_PYTHON, VTK_VERSION_ARGS,
     expect(readFileSync(join(tmp, 'cli-mesh.vtk'), 'utf8').split('\n').slice(0, 4)).toEqual(['# vtk DataFile Version 3.0', `deformed by FFD Lab from ${src}`, 'ASCII', 'DATASET POLYDATA']);
   });
 });
+
+it('a VTK document that cannot fit one string is refused before it is built, naming MAX_DOCUMENT_CHARS', () => {
+  const n = 1_500_000;
+  const positions = new Float64Array(3 * n);
+  expect(() => exportVtkMesh({ positions, indices: new Uint32Array(3 * n), arrays: [{ name: 'a', components: 3, values: positions }] }, 'vtu')).toThrow(
+    'vtk mesh needs about 412500000 characters of VTK text, more than the 268435456 of one document FFD Lab builds (MAX_DOCUMENT_CHARS) (got "1500000 points")',
+  );
+  expect(() => exportVtkStructuredGrid({ dim: 2, counts: [2, 2], points: [0, 0, 1, 0, 0, 1, 1, 1], arrays: [{ name: 'two words', components: 1, values: [1, 2, 3, 4] }] }, 'vts')).toThrow(
+    'vtk array name must be one word of letters, digits, _ . | -, not starting with a digit (got "two words")',
+  );
+});

@@ -43,7 +43,7 @@ const COSTS: Record<GridExportFormat, FormatCost> = {
 };
 
 /** Characters allowed per full-precision number with its separator ("-1.2345678901234567e-300,"). */
-const CHARS_PER_NUMBER = 25;
+export const CHARS_PER_NUMBER = 25;
 
 export interface ExportWorkEstimate {
   readonly points: number;

@@ -10,6 +10,8 @@
  * a + n0·(b + n1·c). 2D grids and vectors get z = 0 (dimensions n0 n1 1).
  */
 import { FfdError } from '../errors';
+import { MAX_DOCUMENT_CHARS } from '../limits';
+import { CHARS_PER_NUMBER } from './export-cost';
 import { formatExact } from './number-format';
 
 /** One array of point data: `components` numbers per point (2D vectors are written with z = 0). */
@@ -70,12 +72,24 @@ const NAME = /^[A-Za-z_][A-Za-z0-9_.|-]*$/;
 /** Numbers per line of the data. */
 const PER_LINE = 9;
 
-function checkArrays(arrays: readonly VtkPointArray[], points: number): void {
+/**
+ * Checks the arrays, and that the document fits one string (MAX_DOCUMENT_CHARS, at CHARS_PER_NUMBER a number):
+ * `extra` counts the numbers besides the points and arrays (cells). Before anything is built.
+ */
+function checkDocument(arrays: readonly VtkPointArray[], points: number, extra: number, what: string): void {
+  let numbers = 3 * points + extra;
   for (const a of arrays) {
     if (!NAME.test(a.name)) throw new FfdError('vtk array name', a.name, 'must be one word of letters, digits, _ . | -, not starting with a digit');
     if (a.values.length !== points * a.components)
       throw new FfdError(`vtk array ${a.name}`, a.values.length, `must hold ${a.components} numbers for each of the ${points} points`);
+    numbers += points * (a.components === 1 ? 1 : 3);
   }
+  if (numbers * CHARS_PER_NUMBER > MAX_DOCUMENT_CHARS)
+    throw new FfdError(
+      what,
+      `${points} points`,
+      `needs about ${numbers * CHARS_PER_NUMBER} characters of VTK text, more than the ${MAX_DOCUMENT_CHARS} of one document FFD Lab builds (MAX_DOCUMENT_CHARS)`,
+    );
 }
 
 /**
@@ -168,7 +182,7 @@ export function exportVtkStructuredGrid(grid: VtkStructuredGrid, format: VtkGrid
   if (counts.length !== dim) throw new FfdError('counts', Array.from(counts), `must have ${dim} entries`);
   const n = counts.reduce((x, y) => x * y, 1);
   if (grid.points.length !== n * dim) throw new FfdError('points', grid.points.length, `must hold ${dim} coordinates for each of the ${n} samples`);
-  checkArrays(grid.arrays, n);
+  checkDocument(grid.arrays, n, 0, 'vtk grid');
   const dims = [counts[0], counts[1], dim === 3 ? counts[2] : 1];
   const order = gridOrder(counts);
   const out: string[] = [];
@@ -207,8 +221,8 @@ export function exportVtkMesh(mesh: VtkTriangleMesh, format: VtkMeshFormat, titl
   const n = mesh.positions.length / 3;
   if (!Number.isInteger(n)) throw new FfdError('mesh.positions', mesh.positions.length, 'must hold whole xyz triples');
   if (mesh.indices.length % 3 !== 0) throw new FfdError('mesh.indices', mesh.indices.length, 'must hold whole triangles');
-  checkArrays(mesh.arrays, n);
   const triangles = mesh.indices.length / 3;
+  checkDocument(mesh.arrays, n, 5 * triangles, 'vtk mesh');
   const out: string[] = [];
   if (format === 'vtk-polydata') {
     out.push(...legacyHeader(title, 'POLYDATA'), `POINTS ${n} double`);
