@@ -153,11 +153,11 @@ export function readPlot3d(text: string, file: string): LatticeBlock[] {
     const points = new Float64Array(count * dim);
     const [ni, nj] = size;
     const nk = size.length === 3 ? size[2] : 1;
+    const what = `block ${b + 1} (${size.join('×')} = ${count} points)`;
     let z0 = 0;
     for (let c = 0; c < per; c++) {
       for (let p = 0; p < count; p++) {
         const word = w.next();
-        const what = `block ${b + 1} (${size.join('×')} = ${count} points)`;
         if (word === null)
           throw new FfdError(at(w.wordLine), 'the end of the file', `${what} must have ${count} ${COORDS.slice(0, per).join(', ')} values each; the file ends after ${p} of its ${COORDS[c]} values`);
         const v = parseDecimal(word);
