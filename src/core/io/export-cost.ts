@@ -9,10 +9,10 @@
 import { FfdError } from '../errors';
 import { slabRowCount } from '../lattice/grid-slabs';
 import { MAX_DOCUMENT_CHARS, MAX_WORK_BYTES } from '../limits';
-import type { ExportFormatId, MeshFormat } from './formats';
+import type { ExportFormatId, MeshFormat, VtkMeshFormat } from './formats';
 
 /** The formats written from a dense grid (png is drawn by the page from what it shows, never from a grid). */
-export type GridExportFormat = Exclude<ExportFormatId, MeshFormat | 'scene' | 'png'>;
+export type GridExportFormat = Exclude<ExportFormatId, MeshFormat | VtkMeshFormat | 'scene' | 'png'>;
 
 interface FormatCost {
   /** Numbers written per sample, per coordinate. */
@@ -34,6 +34,9 @@ const COSTS: Record<GridExportFormat, FormatCost> = {
   pmatrix: { numbers: 1, streamed: false, grids: 2 },
   bmatrix: { numbers: 1, streamed: false, grids: 2 },
   json: { numbers: 1, streamed: true, grids: 1 },
+  // Per sample 3 point coordinates, 3 displacement components, |d| and det J (2D: z = 0 written too): 5 per coordinate.
+  vts: { numbers: 5, streamed: false, grids: 2 },
+  vtk: { numbers: 5, streamed: false, grids: 2 },
   gnuplot: { numbers: 2, streamed: false, grids: 1 },
   'gnuplot-data': { numbers: 2, streamed: false, grids: 1 },
   tikz: { numbers: 2, streamed: false, grids: 1 },
@@ -41,7 +44,7 @@ const COSTS: Record<GridExportFormat, FormatCost> = {
 };
 
 /** Characters allowed per full-precision number with its separator ("-1.2345678901234567e-300,"). */
-const CHARS_PER_NUMBER = 25;
+export const CHARS_PER_NUMBER = 25;
 
 export interface ExportWorkEstimate {
   readonly points: number;
