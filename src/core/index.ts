@@ -29,6 +29,7 @@ export {
   MAX_JACOBIAN_SAMPLES,
   MAX_CHECK_DENSITY,
   MAX_CHECK_SUBDIVISIONS,
+  MAX_SENSITIVITY_ENTRIES,
   MAX_NAME_CHARS,
   EDITOR_MAX_SIZE_PER_AXIS,
   EDITOR_MAX_DEGREE,
@@ -104,6 +105,18 @@ export { axisBasisTable, type AxisBasisTable } from './lattice/basis-table';
 
 // Mapping: world points through the deformation, one point at normalised parameters.
 export { mapPoints, evaluateAtNormalised, type MapResult } from './lattice/map';
+
+// Sensitivities: ∂X/∂P and ∂X/∂w of embedded points as sparse CSR matrices, the adjoint product.
+export {
+  sensitivityMatrix,
+  assertSensitivityFits,
+  SENSITIVITY_INPUTS,
+  type CsrMatrix,
+  type Sensitivity,
+  type SensitivityInput,
+  type SensitivityOptions,
+} from './lattice/sensitivity';
+export { adjointProduct, type AdjointResult } from './lattice/adjoint';
 
 // Linear algebra (also as the `linalg` namespace, with the matrix helpers).
 export * as linalg from './linalg/index';
@@ -212,6 +225,16 @@ export { exportMatlab, type MatlabOptions } from './io/export-matlab';
 export { exportGnuplot, gnuplotData, type GnuplotTerminal, type GnuplotOptions, type GnuplotExport } from './io/export-gnuplot';
 export { exportTikz, type TikzOptions } from './io/export-tikz';
 export { exportSvgFigure, escapeXml, type SvgFigureOptions } from './io/export-svg';
+export {
+  sensitivityPieces,
+  exportSensitivity,
+  exportAdjointCsv,
+  SENSITIVITY_FORMATS,
+  SENSITIVITY_FORMAT_VERSION,
+  type SensitivityFormat,
+  type SensitivityMatrixId,
+  type SensitivityExportOptions,
+} from './io/export-sensitivity';
 
 // Timing: the evaluators against a clock the caller passes in (tables 3.3–3.5).
 export {

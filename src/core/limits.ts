@@ -49,6 +49,11 @@ export const MAX_JACOBIAN_SAMPLES = 1 << 24;
 /** Density and subdivision levels `ffd check` accepts. */
 export const MAX_CHECK_DENSITY = 1024;
 export const MAX_CHECK_SUBDIVISIONS = 20;
+/**
+ * Stored entries of a sensitivity matrix (sensitivityMatrix): M · Π (p_a + 1) for ∂X/∂P, plus dim times that for
+ * ∂X/∂w, checked before anything is allocated. 2²⁴ entries are 192 MiB of CSR arrays.
+ */
+export const MAX_SENSITIVITY_ENTRIES = 1 << 24;
 /** Characters of a scene's `name`, and of a LaTeX \label key. */
 export const MAX_NAME_CHARS = 200;
 

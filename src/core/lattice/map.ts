@@ -18,6 +18,22 @@ export interface MapResult {
   inside: Uint8Array;
 }
 
+/**
+ * The normalised parameters of the world point points[off ..] in the lattice's frame: its local coordinates
+ * clamped to [0, 1], written to out[oOff ..]. Returns whether the point is inside the frame (within
+ * INSIDE_TOLERANCE); only inside points are deformed. Allocates nothing.
+ */
+export function frameParameters(lattice: Lattice, points: ArrayLike<number>, off: number, out: Float64Array, oOff: number): boolean {
+  worldToLocal(lattice.frame, points, off, out, oOff);
+  let ok = true;
+  for (let a = 0; a < lattice.dim; a++) {
+    const s = out[oOff + a];
+    if (!(s >= -INSIDE_TOLERANCE && s <= 1 + INSIDE_TOLERANCE)) ok = false;
+    out[oOff + a] = Math.min(1, Math.max(0, s));
+  }
+  return ok;
+}
+
 /** Maps M points given as a flat M·dim array. Allocates the result arrays (or writes `out` when given). */
 export function mapPoints(lattice: Lattice, points: ArrayLike<number>, out?: Float64Array): MapResult {
   const dim = lattice.dim;
@@ -27,17 +43,11 @@ export function mapPoints(lattice: Lattice, points: ArrayLike<number>, out?: Flo
   const result = out ?? new Float64Array(points.length);
   const inside = new Uint8Array(m);
   const { ctrl, comps } = evaluationControl(lattice, 'deformed');
-  const local = new Float64Array(3);
   const params = new Float64Array(3);
   for (let i = 0; i < m; i++) {
-    worldToLocal(lattice.frame, points, i * dim, local, 0);
-    let ok = true;
-    for (let a = 0; a < dim; a++) {
-      const s = local[a];
-      if (!(s >= -INSIDE_TOLERANCE && s <= 1 + INSIDE_TOLERANCE)) ok = false;
-      params[a] = knotParameter(lattice, a, Math.min(1, Math.max(0, s)));
-    }
+    const ok = frameParameters(lattice, points, i * dim, params, 0);
     if (ok) {
+      for (let a = 0; a < dim; a++) params[a] = knotParameter(lattice, a, params[a]);
       evaluateAtKnotParameters(lattice, ctrl, comps, params, 0, result, i * dim);
       inside[i] = 1;
     } else for (let c = 0; c < dim; c++) result[i * dim + c] = points[i * dim + c];
