@@ -11,6 +11,7 @@ import { EXPORT_FLAGS, runExport } from './export';
 import { INVERSE_FLAGS, runInverse } from './inverse';
 import { MAP_FLAGS, runMap } from './map';
 import { SCENE_FLAGS, sceneFromArgs } from './scene-options';
+import { runSensitivity, SENSITIVITY_FLAGS } from './sensitivity';
 
 /** Format flags shown beside a format in the help. */
 const HELP_FLAGS: Partial<Record<FormatOption, string>> = { decimal: '--decimal comma', title: '--title', label: '--label', name: '--name', terminal: '--terminal' };
@@ -66,6 +67,11 @@ ${wrap(bundleFileNames(2).join(', ') + `; 3D lattices: all but ${bundleFileNames
           --point X,Y[,Z] --to X,Y[,Z]   a point of the deformed domain moves to a target (repeatable, in pairs)
           --pin border|boundary|I,J[,K];…   control points that must not move
           --limit L (spacing units, e.g. 0.48)  --scale-to-limit  --strict (exit 2 unless every request is met)
+  sensitivity  dX/dP of embedded points as a sparse matrix (rows: points, columns: control points)
+          --points FILE.csv (world points x,y[,z]; --parameters: normalised u,v[,w]) | --grid N[xM[xK]]
+          --format mtx|csv|json (default: --out's extension, else mtx)   --weights: dX/dw instead (NURBS)
+          --adjoint dIdX.csv (one row dI/dx,dI/dy[,dI/dz] per point): prints dI/dP per control point (+ dI/dw)
+          --out FILE [--force]
   check   injectivity report (JSON): displacement bound (0.48 in 2D, Choi & Lee 1/K₃ ≈ 0.4033 in 3D; uniform
           cubic B-splines only), sampled det J (--density H, default 8), certified Bernstein-form verdict
           (--subdivisions N, default 8)
@@ -96,6 +102,7 @@ const COMMANDS: Record<string, Record<string, FlagSpec>> = {
   bench: BENCH_FLAGS,
   inverse: { ...SCENE_FLAGS, ...INVERSE_FLAGS },
   check: { ...SCENE_FLAGS, ...CHECK_FLAGS },
+  sensitivity: { ...SCENE_FLAGS, ...SENSITIVITY_FLAGS },
 };
 
 export function main(argv: readonly string[]): number {
@@ -116,6 +123,7 @@ export function main(argv: readonly string[]): number {
     else if (command === 'export') runExport(lattice, args, gridFromArgs);
     else if (command === 'inverse') runInverse(lattice, args, name);
     else if (command === 'check') runCheck(lattice, args);
+    else if (command === 'sensitivity') runSensitivity(lattice, args, name);
     else process.stdout.write(serializeScene(lattice, name));
   }
   return 0;

@@ -60,10 +60,10 @@ export function parsePointsCsv(text: string, dim: number, source: string): Float
     seenData = true;
     if (cells.length !== dim)
       throw new CliError(`${source} line ${n + 1}: expected ${dim} comma-separated coordinates (${dim === 2 ? 'x,y' : 'x,y,z'}), got ${cells.length}: "${line.slice(0, 60)}"`);
-    for (const c of cells) {
-      const why = decimalProblem(c);
-      if (why !== null) throw new CliError(`${source} line ${n + 1}: "${c}" is not a finite number (it ${why})`);
-      values.push(parseDecimal(c));
+    for (let k = 0; k < cells.length; k++) {
+      const why = decimalProblem(cells[k]);
+      if (why !== null) throw new CliError(`${source} line ${n + 1}: "${cells[k]}" is not a finite number (it ${why}; column ${k + 1})`);
+      values.push(parseDecimal(cells[k]));
     }
     if (values.length / dim > MAX_MAP_POINTS) throw new CliError(`${source}: more than ${MAX_MAP_POINTS} points`);
   }

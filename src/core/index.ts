@@ -98,7 +98,7 @@ export {
 export { createFrame, defaultFrame, frameDeterminant, worldToLocal, localToWorld, type Frame } from './lattice/frame';
 
 // Evaluation: dense grids of normalised parameters, one point, the per-axis basis tables.
-export { gridCounts, validateCounts, sampleAt, OUTPUT_KINDS, type OutputKind } from './lattice/grid';
+export { gridCounts, validateCounts, sampleAt, gridParameters, OUTPUT_KINDS, type OutputKind } from './lattice/grid';
 export { evaluateGrid, METHODS, type Method, type EvaluateOptions } from './lattice/evaluate';
 export { assertBezierLattice } from './lattice/eval-bernstein';
 export { axisBasisTable, type AxisBasisTable } from './lattice/basis-table';

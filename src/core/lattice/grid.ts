@@ -43,6 +43,26 @@ export function sampleAt(a: number, n: number): number {
   return n === 1 ? 0 : a === n - 1 ? 1 : a / (n - 1);
 }
 
+/**
+ * The normalised parameters of every sample of a grid of `counts`, flat in the grid's order (first axis slowest):
+ * sample (a, b[, c]) holds (sampleAt(a, n_u), sampleAt(b, n_v)[, …]). Allocates the result (validate the counts
+ * and the size first).
+ */
+export function gridParameters(counts: readonly number[]): Float64Array {
+  const dim = counts.length;
+  let total = 1;
+  for (const n of counts) total *= n;
+  const out = new Float64Array(total * dim);
+  for (let p = 0; p < total; p++) {
+    let rest = p;
+    for (let a = dim - 1; a >= 0; a--) {
+      out[p * dim + a] = sampleAt(rest % counts[a], counts[a]);
+      rest = Math.floor(rest / counts[a]);
+    }
+  }
+  return out;
+}
+
 /** Knot-domain parameter of the normalised parameter s on one axis; s = 1 maps exactly to the domain's end. */
 export function knotParameter(lattice: Lattice, axis: number, s: number): number {
   const k = lattice.knots[axis];
