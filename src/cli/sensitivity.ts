@@ -100,6 +100,6 @@ export function runSensitivity(lattice: Lattice, args: ParsedArgs, name: string 
   const outside = m - sens.inside.reduce((a, b) => a + b, 0);
   const what = gradient !== undefined ? `dI/dP${weights ? ' and dI/dw' : ''} of ${sens.dXdP.cols} control points` : `${args.flags.has('weights') ? 'dX/dw' : 'dX/dP'} as ${format}`;
   process.stderr.write(
-    `ffd sensitivity: ${m} points × ${sens.dXdP.cols} control points, ${sens.dXdP.values.length} non-zeros in dX/dP${outside ? `, ${outside} outside the frame (zero rows)` : ''}; ${what}${out ? ` → ${out}` : ''}\n`,
+    `ffd sensitivity: ${m} point${m === 1 ? '' : 's'} × ${sens.dXdP.cols} control points, ${sens.dXdP.values.length} non-zeros in dX/dP${outside ? `, ${outside} outside the frame (zero rows)` : ''}; ${what}${out ? ` → ${out}` : ''}\n`,
   );
 }

@@ -55,7 +55,7 @@ function describe(lattice: Lattice, sens: Sensitivity, matrix: SensitivityMatrix
       ? `row m is ${point} in input order; entry (m, c) = dX_d/dP_d for every coordinate d = ${coords} (the full Jacobian is I_${dim} (x) S with coordinate-major order)`
       : `row ${base === 1 ? `(m-1)*${dim} + d` : `m*${dim} + d`} is coordinate d = ${base}..${dim - 1 + base} (${coords}) of ${point}; entry (row, c) = dX_d/dw_c = R_c (P_c,d - X_d)/w_c`;
   const outside = sens.inside.length - sens.inside.reduce((a, b) => a + b, 0);
-  const notes = outside > 0 ? `${outside} of the ${sens.inside.length} points ${outside === 1 ? 'lies' : 'lie'} outside the frame: their rows are zero` : '';
+  const notes = outside > 0 ? `${outside} of the ${sens.inside.length} points ${outside === 1 ? 'lies outside the frame: its row is zero' : 'lie outside the frame: their rows are zero'}` : '';
   return { title, latticeText, columns, rows, notes };
 }
 
