@@ -141,7 +141,10 @@ function ascii(text: string): string {
   return text.replace(/[^\x20-\x7e]/g, '?');
 }
 
-/** sensitivityPieces joined into one string. Allocates the string. */
+/**
+ * sensitivityPieces joined into one string. Allocates the string; a string holds at most about 2²⁹ characters
+ * (about 15 million Matrix Market entries), so stream sensitivityPieces for larger matrices, as `ffd sensitivity` does.
+ */
 export function exportSensitivity(lattice: Lattice, sens: Sensitivity, options: SensitivityExportOptions): string {
   return Array.from(sensitivityPieces(lattice, sens, options)).join('');
 }
