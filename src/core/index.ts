@@ -29,6 +29,7 @@ export {
   MAX_JACOBIAN_SAMPLES,
   MAX_CHECK_DENSITY,
   MAX_CHECK_SUBDIVISIONS,
+  MAX_SENSITIVITY_ENTRIES,
   MAX_NAME_CHARS,
   STREAM_SLAB_POINTS,
   EDITOR_MAX_SIZE_PER_AXIS,
@@ -98,7 +99,7 @@ export {
 export { createFrame, defaultFrame, frameDeterminant, worldToLocal, localToWorld, type Frame } from './lattice/frame';
 
 // Evaluation: dense grids of normalised parameters, one point, the per-axis basis tables.
-export { gridCounts, validateCounts, sampleAt, OUTPUT_KINDS, type OutputKind } from './lattice/grid';
+export { gridCounts, validateCounts, sampleAt, gridParameters, OUTPUT_KINDS, type OutputKind } from './lattice/grid';
 export { evaluateGrid, validateRows, METHODS, type Method, type EvaluateOptions, type RowRange } from './lattice/evaluate';
 export { gridSlabs, slabRowCount, type GridSlab, type GridSlabOptions } from './lattice/grid-slabs';
 export { assertBezierLattice } from './lattice/eval-bernstein';
@@ -106,6 +107,18 @@ export { axisBasisTable, type AxisBasisTable } from './lattice/basis-table';
 
 // Mapping: world points through the deformation, one point at normalised parameters.
 export { mapPoints, evaluateAtNormalised, type MapResult } from './lattice/map';
+
+// Sensitivities: ∂X/∂P and ∂X/∂w of embedded points as sparse CSR matrices, the adjoint product.
+export {
+  sensitivityMatrix,
+  assertSensitivityFits,
+  SENSITIVITY_INPUTS,
+  type CsrMatrix,
+  type Sensitivity,
+  type SensitivityInput,
+  type SensitivityOptions,
+} from './lattice/sensitivity';
+export { adjointProduct, type AdjointResult } from './lattice/adjoint';
 
 // Linear algebra (also as the `linalg` namespace, with the matrix helpers).
 export * as linalg from './linalg/index';
@@ -237,6 +250,16 @@ export { exportMatlab, type MatlabOptions } from './io/export-matlab';
 export { exportGnuplot, gnuplotData, type GnuplotTerminal, type GnuplotOptions, type GnuplotExport } from './io/export-gnuplot';
 export { exportTikz, type TikzOptions } from './io/export-tikz';
 export { exportSvgFigure, escapeXml, type SvgFigureOptions } from './io/export-svg';
+export {
+  sensitivityPieces,
+  exportSensitivity,
+  exportAdjointCsv,
+  SENSITIVITY_FORMATS,
+  SENSITIVITY_FORMAT_VERSION,
+  type SensitivityFormat,
+  type SensitivityMatrixId,
+  type SensitivityExportOptions,
+} from './io/export-sensitivity';
 
 // Timing: the evaluators against a clock the caller passes in (tables 3.3–3.5).
 export {
