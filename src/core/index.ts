@@ -157,6 +157,12 @@ export { parseDecimal, decimalProblem, parseDecimalInteger } from './io/decimal'
 export { parseJson } from './io/json';
 export { stripBom } from './io/text-input';
 
+// Lattice files of other FFD tools (PyGeM .prm, SU2 FFD boxes): the formats as data, each a reader and a writer.
+export { LATTICE_FILE_FORMATS, latticeFileFormat, latticeFormatForFile, latticeFileIds } from './io/lattice-files/index';
+export { PRM_FORMAT, readPrm, writePrm } from './io/lattice-files/prm';
+export { SU2_FORMAT, readSu2, writeSu2 } from './io/lattice-files/su2';
+export type { LatticeFileFormat, LatticeFileId, LatticeBlock, LatticeWriteOptions } from './io/lattice-file';
+
 // Exports: the formats as data, one entry point per kind (the page and the CLI write the same bytes), then the
 // building blocks.
 export {
