@@ -31,6 +31,7 @@ import {
 } from '../core';
 import { choice, CliError, flag, intFlag, type FlagSpec, type ParsedArgs } from './args';
 import { writeOutputFiles } from './files';
+import { runLatticeExport } from './lattice-files';
 import { stdoutWriter, type LineWriter } from './output';
 
 const TERMINALS = ['png', 'svg', 'wxt'] as const;
@@ -61,6 +62,8 @@ export const EXPORT_FLAGS: Record<string, FlagSpec> = {
   output: { value: true },
   digits: { value: true },
   decimal: { value: true },
+  deformed: { value: false },
+  into: { value: true },
   ...EXPORT_FORMAT_FLAGS,
 };
 
@@ -128,15 +131,24 @@ export function runFigure(lattice: Lattice, counts: readonly number[], method: M
   w.flush();
 }
 
-const EXPORT_WHAT = ['control', 'all'] as const;
+const EXPORT_WHAT = ['control', 'all', 'lattice'] as const;
 
-/** `ffd export control --format …` and `ffd export all --out DIR`; `countsOf` reads --density/--grid. */
-export function runExport(lattice: Lattice, args: ParsedArgs, countsOf: (lattice: Lattice, args: ParsedArgs) => number[]): void {
+/**
+ * `ffd export control --format …`, `ffd export all --out DIR` and `ffd export lattice --format ID`; `countsOf` reads
+ * --density/--grid, `name` is the scene's name.
+ */
+export function runExport(lattice: Lattice, args: ParsedArgs, countsOf: (lattice: Lattice, args: ParsedArgs) => number[], name?: string): void {
   const what = args.positional[0];
-  if (what === undefined) throw new CliError(`"ffd export" needs what to export: ${EXPORT_WHAT.join(' or ')} (see "ffd help")`);
+  if (what === undefined) throw new CliError(`"ffd export" needs what to export: ${EXPORT_WHAT.join(', ')} (see "ffd help")`);
   if (!(EXPORT_WHAT as readonly string[]).includes(what))
-    throw new CliError(`"ffd export ${what}": what must be ${EXPORT_WHAT.join(' or ')} (the surface is "ffd eval --format …")`);
+    throw new CliError(`"ffd export ${what}": what must be ${EXPORT_WHAT.join(', ')} (the surface is "ffd eval --format …")`);
   if (args.positional.length > 1) throw new CliError(`unexpected argument "${args.positional[1]}" for "ffd export ${what}"`);
+  if (what === 'lattice') {
+    rejectFlags(args, ['density', 'grid', 'method', 'output', 'digits', 'decimal', 'title', 'label', 'terminal'], '"ffd eval", "ffd export control" and "ffd export all"');
+    runLatticeExport(lattice, args, name);
+    return;
+  }
+  rejectFlags(args, ['deformed', 'into'], '"ffd export lattice"');
   const w = stdoutWriter();
   if (what === 'control') {
     rejectFlags(args, ['density', 'grid', 'method'], '"ffd eval" and "ffd export all"');

@@ -2,13 +2,14 @@
  * The `ffd` command: `npm run --silent ffd -- <command> [options]` (runs with tsx, no build step).
  * Errors print one line on stderr and exit with status 2; nothing prints a stack trace.
  */
-import { bundleFileNames, exportFileName, exportFormat, FfdError, MESH_FORMATS, serializeScene, type FormatOption } from '../core';
+import { bundleFileNames, exportFileName, exportFormat, FfdError, LATTICE_FILE_FORMATS, MESH_FORMATS, serializeScene, type FormatOption } from '../core';
 import { CliError, parseArgs, type FlagSpec } from './args';
 import { BENCH_FLAGS, runBench } from './bench';
 import { CHECK_FLAGS, runCheck } from './check';
 import { EVAL_FLAGS, EVAL_FORMATS, gridFromArgs, runEval } from './eval';
 import { EXPORT_FLAGS, runExport } from './export';
 import { INVERSE_FLAGS, runInverse } from './inverse';
+import { IMPORT_FLAGS, runImport } from './lattice-files';
 import { MAP_FLAGS, runMap } from './map';
 import { SCENE_FLAGS, sceneFromArgs } from './scene-options';
 
@@ -54,6 +55,12 @@ ${formatLines()}
   export  control --format FMT   the control points in a value format above (--output positions|displacements)
           all --out DIR          every export at once (--terminal for the gnuplot script, default png):
 ${wrap(bundleFileNames(2).join(', ') + `; 3D lattices: all but ${bundleFileNames(2).filter((n) => !bundleFileNames(3).includes(n)).join(', ')}`, 33)}
+  export  lattice --format ${LATTICE_FILE_FORMATS.map((f) => f.id).join('|')}   the lattice in another FFD tool's file:
+${LATTICE_FILE_FORMATS.map((f) => `            ${f.id.padEnd(16)}${f.label}, ${f.dims.join('D/')}D`).join('\n')}
+          [--deformed] (the deformed control points) [--out FILE [--force]] [--into MESH.su2] (su2: write the
+          box into a mesh, every other byte kept; --name TAG picks the box, default the scene's name)
+  import  FILE [--from ${LATTICE_FILE_FORMATS.filter((f) => f.read).map((f) => f.id).join('|')}] [--block K]   print the scene of another FFD tool's lattice
+          file (format from the extension; several blocks are listed on stderr, K = number from 1 or name)
   map     deform points: --points FILE.csv (lines x,y[,z]; "-" = standard input); prints x,y,X,Y
           or a mesh through a 3D lattice: --mesh FILE.obj|FILE.stl [--fit MARGIN] [--out FILE.obj|FILE.stl]
           [--mesh-format ${MESH_FORMATS.join('|')}] (default: OBJ on standard output)
@@ -85,6 +92,8 @@ Examples:
   npm run --silent ffd -- check --scene moved.json
   npm run --silent ffd -- eval --move 1,1=0.9,0.6 --output displacements --format latex --decimal comma
   npm run --silent ffd -- eval --move 1,1=0.3,0.4 --density 4 --format gnuplot | gnuplot -e "set terminal pngcairo; set output 'f.png'" -
+  npm run --silent ffd -- import wing.su2 --block WING > wing.json
+  npm run --silent ffd -- export lattice --scene wing.json --format su2 --deformed --into mesh.su2 --out mesh_def.su2
   npm run --silent ffd -- bench
 `;
 
@@ -94,6 +103,7 @@ const COMMANDS: Record<string, Record<string, FlagSpec>> = {
   export: { ...SCENE_FLAGS, ...EXPORT_FLAGS },
   scene: { ...SCENE_FLAGS },
   bench: BENCH_FLAGS,
+  import: IMPORT_FLAGS,
   inverse: { ...SCENE_FLAGS, ...INVERSE_FLAGS },
   check: { ...SCENE_FLAGS, ...CHECK_FLAGS },
 };
@@ -107,13 +117,14 @@ export function main(argv: readonly string[]): number {
   const specs = COMMANDS[command];
   if (!specs) throw new CliError(`unknown command "${command}" (commands: ${Object.keys(COMMANDS).join(', ')}; see "ffd help")`);
   const args = parseArgs(rest, specs, command);
-  if (args.positional.length > 0 && command !== 'export') throw new CliError(`unexpected argument "${args.positional[0]}" for "ffd ${command}"`);
+  if (args.positional.length > 0 && command !== 'export' && command !== 'import') throw new CliError(`unexpected argument "${args.positional[0]}" for "ffd ${command}"`);
   if (command === 'bench') runBench(args);
+  else if (command === 'import') runImport(args);
   else {
     const { lattice, name } = sceneFromArgs(args);
     if (command === 'eval') runEval(lattice, args);
     else if (command === 'map') runMap(lattice, args);
-    else if (command === 'export') runExport(lattice, args, gridFromArgs);
+    else if (command === 'export') runExport(lattice, args, gridFromArgs, name);
     else if (command === 'inverse') runInverse(lattice, args, name);
     else if (command === 'check') runCheck(lattice, args);
     else process.stdout.write(serializeScene(lattice, name));

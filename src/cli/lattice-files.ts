@@ -1,0 +1,88 @@
+/**
+ * The lattice files of other FFD tools on the command line (the registry src/core/io/lattice-files/index.ts):
+ * - `ffd import FILE [--from ID] [--block K]`: prints the scene of one block (the format from the extension unless
+ *   --from names it; several blocks are listed on stderr, --block chooses one by its 1-based number or its name);
+ * - `ffd export lattice --format ID [--deformed] [--out FILE [--force]] [--into MESH]`: the scene's lattice in
+ *   that format, on stdout or in FILE (the rules of files.ts: no link followed, an existing file only with --force).
+ * Files are read with the limits of input.ts before a byte is parsed.
+ */
+import {
+  LATTICE_FILE_FORMATS,
+  latticeFileFormat,
+  latticeFileIds,
+  latticeFormatForFile,
+  MAX_INPUT_BYTES,
+  MAX_MESH_FILE_CHARS,
+  serializeScene,
+  type LatticeBlock,
+  type Lattice,
+} from '../core';
+import { CliError, flag, type FlagSpec, type ParsedArgs } from './args';
+import { writeOutputFile } from './files';
+import { readInputText } from './input';
+
+export const IMPORT_FLAGS: Record<string, FlagSpec> = { from: { value: true }, block: { value: true } };
+
+const readable = () => LATTICE_FILE_FORMATS.filter((f) => f.read);
+
+function describeBlock(b: LatticeBlock, n: number): string {
+  const l = b.lattice;
+  return `  ${n}: ${b.name || '(unnamed)'} — ${l.dim}D, ${l.size.join('×')} control points, ${l.basis} of degree ${l.degree.join(',')}`;
+}
+
+/** The block --block names: a 1-based number or a block's name; the first when absent. */
+function chooseBlock(blocks: LatticeBlock[], file: string, k: string | undefined): LatticeBlock {
+  if (k === undefined) return blocks[0];
+  const names = blocks.map((b) => b.name).filter((n) => n !== '');
+  const choices = `1 to ${blocks.length}${names.length ? `, or a name: ${names.join(', ')}` : ''}`;
+  if (/^\d+$/.test(k.trim())) {
+    const n = Number(k);
+    if (n < 1 || n > blocks.length)
+      throw new CliError(`--block ${k} is out of range: "${file}" has ${blocks.length} block${blocks.length === 1 ? '' : 's'} (${choices})`);
+    return blocks[n - 1];
+  }
+  const b = blocks.find((x) => x.name === k);
+  if (!b) throw new CliError(`--block "${k}" names no block of "${file}" (${choices})`);
+  return b;
+}
+
+/** `ffd import FILE`: prints the scene JSON of the chosen block. */
+export function runImport(args: ParsedArgs): void {
+  const [file, extra] = args.positional;
+  if (file === undefined) throw new CliError(`"ffd import" needs a FILE (${readable().map((f) => f.extensions.join('|')).join(', ')})`);
+  if (extra !== undefined) throw new CliError(`unexpected argument "${extra}" for "ffd import"`);
+  const from = flag(args, 'from');
+  const ids = readable().map((f) => f.id);
+  if (from !== undefined && !ids.includes(from as never)) throw new CliError(`--from must be one of ${ids.join(', ')} (got "${from}")`);
+  const format = from !== undefined ? latticeFileFormat(from) : latticeFormatForFile(file);
+  if (!format?.read)
+    throw new CliError(`"${file}": the format is not known from its name; give --from ${ids.join('|')}`);
+  const text = readInputText(file, format.label, { bytes: MAX_INPUT_BYTES, name: 'MAX_INPUT_BYTES' });
+  const blocks = format.read(text, file);
+  if (blocks.length > 1) {
+    process.stderr.write(`"${file}" holds ${blocks.length} blocks:\n${blocks.map((b, i) => describeBlock(b, i + 1)).join('\n')}\n`);
+    if (flag(args, 'block') === undefined) process.stderr.write('printing block 1; choose another with --block K (its number or name)\n');
+  }
+  const block = chooseBlock(blocks, file, flag(args, 'block'));
+  process.stdout.write(serializeScene(block.lattice, block.name === '' ? undefined : block.name));
+}
+
+/** `ffd export lattice --format ID`: the lattice in a lattice file format; `name` is the scene's name. */
+export function runLatticeExport(lattice: Lattice, args: ParsedArgs, name: string | undefined): void {
+  const id = flag(args, 'format');
+  const ids = latticeFileIds();
+  if (id === undefined) throw new CliError(`"ffd export lattice" needs --format ${ids.join('|')}`);
+  if (!ids.includes(id as never)) throw new CliError(`--format must be one of ${ids.join(', ')} for "ffd export lattice" (got "${id}")`);
+  const format = latticeFileFormat(id);
+  if (!format.dims.includes(lattice.dim))
+    throw new CliError(`--format ${id} holds ${format.dims.join('D and ')}D lattices (the scene's lattice is ${lattice.dim}D)`);
+  const intoPath = flag(args, 'into');
+  if (intoPath !== undefined && id !== 'su2') throw new CliError('--into applies to --format su2 only');
+  const into = intoPath === undefined ? undefined : readInputText(intoPath, 'SU2 mesh', { bytes: MAX_MESH_FILE_CHARS, name: 'MAX_MESH_FILE_CHARS' });
+  const text = format.write(lattice, { deformed: args.flags.has('deformed'), name: flag(args, 'name') ?? name, into });
+  const out = flag(args, 'out');
+  if (out === undefined) {
+    if (args.flags.has('force')) throw new CliError('--force applies with --out only');
+    process.stdout.write(text);
+  } else writeOutputFile(out, text, args.flags.has('force'));
+}
