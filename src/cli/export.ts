@@ -139,9 +139,9 @@ const EXPORT_WHAT = ['control', 'all', 'lattice'] as const;
  */
 export function runExport(lattice: Lattice, args: ParsedArgs, countsOf: (lattice: Lattice, args: ParsedArgs) => number[], name?: string): void {
   const what = args.positional[0];
-  if (what === undefined) throw new CliError(`"ffd export" needs what to export: ${EXPORT_WHAT.join(', ')} (see "ffd help")`);
+  if (what === undefined) throw new CliError(`"ffd export" needs what to export: control or all, or lattice (another FFD tool's file; see "ffd help")`);
   if (!(EXPORT_WHAT as readonly string[]).includes(what))
-    throw new CliError(`"ffd export ${what}": what must be ${EXPORT_WHAT.join(', ')} (the surface is "ffd eval --format …")`);
+    throw new CliError(`"ffd export ${what}": what must be control or all (the surface is "ffd eval --format …"), or lattice`);
   if (args.positional.length > 1) throw new CliError(`unexpected argument "${args.positional[1]}" for "ffd export ${what}"`);
   if (what === 'lattice') {
     rejectFlags(args, ['density', 'grid', 'method', 'output', 'digits', 'decimal', 'title', 'label', 'terminal'], '"ffd eval", "ffd export control" and "ffd export all"');
