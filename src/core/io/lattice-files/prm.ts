@@ -24,6 +24,11 @@ import { fileLines, lineError, underLine, type FileLine } from './file-lines';
 const AXES = ['x', 'y', 'z'] as const;
 const BOX = 'Box info';
 const WEIGHTS = 'Parameters weights';
+/**
+ * Lengths, angles and μ come out of square roots, arc tangents and divisions, already rounded: they are printed to
+ * 15 significant digits (30 rather than 29.999999999999993), well inside the round trip's 1e-12.
+ */
+const tidy = (x: number) => formatExact(Number(x.toPrecision(15)));
 /** Relative tolerance of the writer's checks that the frame is a rotated box and the points sit where it puts them. */
 const BOX_TOLERANCE = 1e-9;
 
@@ -151,8 +156,8 @@ function localCoordinates(lattice: Lattice, d: Float64Array, p: number, out: num
 /**
  * Writes a 3D Bézier lattice (Bernstein, or B-spline with size = degree + 1 and clamped knots) whose frame is a
  * rotated box (orthogonal edges, right-handed) and whose undeformed points are evenly spaced in it, as PyGeM's
- * `write_parameters` lays the file out; the μ are the displacements when `deformed`, zero otherwise. Numbers in
- * shortest round-trip form. Throws FfdError for what a `.prm` cannot hold.
+ * `write_parameters` lays the file out; the μ are the displacements when `deformed`, zero otherwise. The origin in
+ * shortest round-trip form, lengths, angles and μ to 15 digits (see `tidy`). Throws FfdError for what a `.prm` cannot hold.
  */
 export function writePrm(lattice: Lattice, options: LatticeWriteOptions = {}): string {
   if (lattice.dim !== 3) throw new FfdError('lattice.dim', lattice.dim, 'must be 3: a PyGeM parameter file holds a 3D box');
@@ -189,10 +194,10 @@ export function writePrm(lattice: Lattice, options: LatticeWriteOptions = {}): s
     '[Box info]',
     '# Written by FFD Lab: a PyGeM FFD box (pygem.FFD.read_parameters reads it).',
     ...AXES.map((x, i) => `n control points ${x}: ${size[i]}`),
-    ...AXES.map((x, i) => `box length ${x}: ${formatExact(length[i])}`),
+    ...AXES.map((x, i) => `box length ${x}: ${tidy(length[i])}`),
     ...AXES.map((x, i) => `box origin ${x}: ${formatExact(lattice.frame.origin[i])}`),
     '# In degrees; the box is turned about z, then y, then x: R = Rx * Ry * Rz.',
-    ...AXES.map((x, i) => `rotation angle ${x}: ${formatExact(degrees[i])}`),
+    ...AXES.map((x, i) => `rotation angle ${x}: ${tidy(degrees[i])}`),
     '',
     '',
     '[Parameters weights]',
@@ -207,7 +212,7 @@ export function writePrm(lattice: Lattice, options: LatticeWriteOptions = {}): s
         for (let k = 0; k < size[2]; k++) {
           const p = controlIndex(lattice, i, j, k) * 3;
           for (let e = 0; e < 3; e++) mu[e] = options.deformed ? dot([d[p], d[p + 1], d[p + 2]], u[e]) / length[e] : 0;
-          lines.push(`${first ? `parameter ${AXES[axis]}: ` : ' '.repeat(13)}${i}   ${j}   ${k}   ${formatExact(mu[axis])}`);
+          lines.push(`${first ? `parameter ${AXES[axis]}: ` : ' '.repeat(13)}${i}   ${j}   ${k}   ${tidy(mu[axis])}`);
           first = false;
         }
     lines.push('');
