@@ -18,6 +18,7 @@ import { Editor } from './editor/editor';
 import { UrlSync } from './chrome/url-sync';
 import type { Section } from './sections/section';
 import { SectionSwitcher } from './sections/section-host';
+import { encodeState as encodeThreeDState } from './three-d/state';
 import { DEFAULT_PRESET_ID, presetById } from './state/presets';
 import { Store } from './state/store';
 
@@ -44,7 +45,18 @@ export class App {
       this.status.setBackend(state);
       this.editor.backendChanged(evaluator?.backend === 'webgpu' ? 'the GPU device is not usable' : `no WebGPU: ${state.reason}`);
     });
-    this.editor = new Editor({ store, announcer: this.announcer, status: this.status, backend: this.backend, initialPreset: preset });
+    this.editor = new Editor({
+      store,
+      announcer: this.announcer,
+      status: this.status,
+      backend: this.backend,
+      initialPreset: preset,
+      // The 3D tab starts from its state: remounted, it shows the lattice (around the sphere model).
+      openThreeD: (lattice) => {
+        this.sections.show(null);
+        this.sections.show('3d', encodeThreeDState({ model: 'sphere', wireframe: false, lattice }));
+      },
+    });
     drawPanesForPrint(this.editor);
     this.sections = new SectionSwitcher(byId('section-host'), store, {
       announce,

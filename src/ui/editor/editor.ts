@@ -3,6 +3,7 @@
  * plot panes, pointer and keyboard input, the panels of the registry, files and exports — and draws one frame per
  * animation frame when the store changed. State flows one way: the store changes, the editor draws.
  */
+import type { Lattice } from '../../core';
 import type { Announcer } from '../a11y/announcer';
 import type { StatusLine } from '../chrome/status-line';
 import type { FrameModel } from './compute/frame-model';
@@ -40,6 +41,8 @@ export interface EditorContext {
   readonly backend: Backend;
   /** The preset the store's initial scene is (null: another scene). */
   readonly initialPreset: Preset | null;
+  /** Shows a 3D lattice (from another FFD tool's file) in the 3D tab. */
+  readonly openThreeD: (lattice: Lattice, name: string) => void;
 }
 
 export class Editor {
@@ -92,7 +95,7 @@ export class Editor {
     this.interaction.attach(this.layout, this.grid);
     const say = (text: string, kind?: 'info' | 'error') => ctx.status.say(text, kind);
     const announce = (text: string) => ctx.announcer.say(text);
-    this.files = new Files(store, { say, announce, picture: (p) => this.usePicture(p) });
+    this.files = new Files(store, { say, announce, picture: (p) => this.usePicture(p), threeD: ctx.openThreeD });
     const exports = new EditorExports(store, {
       model: () => this.grid.model,
       gridError: () => this.grid.gridError,

@@ -1,11 +1,13 @@
 /**
- * The editor's files: save the scene (the scene JSON of the ffd command), open one (file picker or a file dropped
- * on the page; a bad file is refused with the field it fails on and the current scene stays), and the picture the
+ * The editor's files: save the scene (the scene JSON of the ffd command) or its lattice in another FFD tool's
+ * format, open one (file picker or a file dropped on the page; a bad file is refused with the field it fails on and
+ * the current scene stays; another tool's lattice file through lattice-file-open.ts), and the picture the
  * deformable-picture layer warps (it stays on this computer).
  */
-import { EDITOR_SCENE_LIMITS, MAX_INPUT_BYTES, parseScene, serializeScene } from '../../core';
+import { EDITOR_SCENE_LIMITS, latticeFileFormat, MAX_INPUT_BYTES, parseScene, serializeScene, type Lattice, type LatticeFileId } from '../../core';
 import { download, errorText, h } from '../dom';
 import { fileStem } from './export/page-exports';
+import { latticeFileAccept, LatticeFileOpener } from './lattice-file-open';
 import { messageLine, showMessage } from '../forms/form';
 import type { Store } from '../state/store';
 import type { MeshTexture } from './render/textured-mesh';
@@ -16,11 +18,15 @@ export interface FilesHost {
   announce(text: string): void;
   /** A picture for the deformable-picture layer was read. */
   picture(picture: { texture: MeshTexture; name: string }): void;
+  /** A 3D lattice from another tool's file: shown in the 3D tab. */
+  threeD(lattice: Lattice, name: string): void;
 }
 
 export class Files {
   /** What the last file action refused (shown in the Files panel). */
   readonly message = messageLine('file-message');
+  /** Another FFD tool's lattice files: the block chooser lives in the Files panel. */
+  readonly lattice: LatticeFileOpener;
   private readonly sceneInput: HTMLInputElement;
   private readonly imageInput: HTMLInputElement;
 
@@ -28,7 +34,20 @@ export class Files {
     private readonly store: Store,
     private readonly host: FilesHost,
   ) {
-    this.sceneInput = pickerInput('scene-file', '.json,application/json', (f) => void this.openScene(f));
+    this.lattice = new LatticeFileOpener({
+      open2d: (text) => this.setSceneText(text),
+      open3d: (lattice, name) => host.threeD(lattice, name),
+      opened: (text) => {
+        showMessage(this.message, null);
+        host.say(text);
+        host.announce(text);
+      },
+      refused: (text) => {
+        showMessage(this.message, text);
+        host.say(text, 'error');
+      },
+    });
+    this.sceneInput = pickerInput('scene-file', `.json,application/json,${latticeFileAccept()}`, (f) => void this.openScene(f));
     this.imageInput = pickerInput('image-file', 'image/*', (f) => void this.openImage(f));
     document.body.append(this.sceneInput, this.imageInput);
     this.installDrop();
@@ -48,6 +67,22 @@ export class Files {
     this.host.say('Scene saved as JSON (the scene format of the ffd command).');
   }
 
+  /** Downloads the lattice in another FFD tool's format (refusals, e.g. a lattice the format cannot hold, shown). */
+  saveLattice(id: LatticeFileId, deformed: boolean): void {
+    const st = this.store;
+    const format = latticeFileFormat(id);
+    try {
+      const text = format.write(st.lattice, { deformed, name: st.name });
+      download(`${fileStem(st.name)}${format.extensions[0]}`, text, 'text/plain');
+      showMessage(this.message, null);
+      this.host.say(`Lattice saved as ${format.label}${deformed ? ', deformed' : ''}.`);
+    } catch (e) {
+      const text = `The lattice was not saved as ${format.label}: ${errorText(e)}.`;
+      showMessage(this.message, text);
+      this.host.say(text, 'error');
+    }
+  }
+
   /** Replaces the scene from scene JSON (throws FfdError on a bad one, keeping the current scene). */
   setSceneText(text: string): void {
     // dim 2, at most 64 control points per axis and degree 5: checked on the raw fields, before any allocation.
@@ -59,6 +94,8 @@ export class Files {
   }
 
   async openScene(file: File): Promise<void> {
+    const format = this.lattice.formatOf(file);
+    if (format) return this.lattice.open(file, format);
     try {
       if (file.size > MAX_INPUT_BYTES) throw new Error(`${file.name} is ${file.size} bytes; scene files are at most ${MAX_INPUT_BYTES / 2 ** 20} MiB`);
       this.setSceneText(await file.text());

@@ -3,7 +3,7 @@
  * the lattice's shape, the tool, the selected point's coordinates and weight, the view (the morph), the injectivity
  * warnings, the exports and the status. It shows the view's state (sync*) and sends the user's intents back; it holds no state of its own.
  */
-import { EXPORT_FORMATS, PAGE_3D_MAX_SIZE_PER_AXIS, type ExportFormatId } from '../../core';
+import { EXPORT_FORMATS, LATTICE_FILE_FORMATS, PAGE_3D_MAX_SIZE_PER_AXIS, type ExportFormatId, type LatticeFileId } from '../../core';
 import { h } from '../dom';
 import { button, checkField, messageLine, numberField, section, selectField, showMessage, showValue, type NumberField } from '../forms/form';
 import { pngExportControl, type PngExportSource } from '../png-export-control';
@@ -36,6 +36,8 @@ export interface ThreeDIntents {
   reset(): void;
   /** An export of THREE_D_EXPORTS (its format id). */
   download(id: ExportFormatId): void;
+  /** The deformed lattice in another FFD tool's format (LATTICE_FILE_FORMATS of 3D lattices). */
+  latticeFile(id: LatticeFileId): void;
   /** The view as a PNG (the control's source). */
   readonly png: PngExportSource;
   /** The morph's t (the control's target). */
@@ -137,6 +139,11 @@ export class ThreeDPanel {
       section(
         'Export',
         row(...THREE_D_EXPORTS.map((f) => button(f.kind === 'scene' ? 'Lattice (scene JSON)' : f.label, () => intents.download(f.id), { testid: `3d-export-${f.id}`, title: f.description }))),
+        row(
+          ...LATTICE_FILE_FORMATS.filter((f) => f.dims.includes(3)).map((f) =>
+            button(`Lattice → ${f.label}`, () => intents.latticeFile(f.id), { testid: `3d-export-lattice-${f.id}`, title: `the deformed lattice as ${f.label}` }),
+          ),
+        ),
         pngExportControl('3d-export-png', 'the 3D view', intents.png),
       ),
       this.status,

@@ -4,7 +4,7 @@
  * (panel.ts). This module composes them, owns the section's state (the model, the lattice's shape, the wireframe),
  * its URL state, exports and automation surface.
  */
-import { exportFileName, exportFormat, exportMesh, MAX_INPUT_BYTES, serializeScene, type ExportFormatId, type Mesh, type MeshFormat } from '../../core';
+import { exportFileName, exportFormat, exportMesh, latticeFileFormat, MAX_INPUT_BYTES, serializeScene, type ExportFormatId, type Mesh, type MeshFormat } from '../../core';
 import { download, errorText, h } from '../dom';
 import type { MountedSection, SectionHost } from '../sections/section';
 import { triadAxes } from './axis-triad';
@@ -162,6 +162,16 @@ export function mountThreeD(host: SectionHost): MountedSection {
       changed(true);
     },
     download: (id) => download(...exportFile(id)),
+    latticeFile: (id) => {
+      const f = latticeFileFormat(id);
+      try {
+        download(`${base()}-lattice${f.extensions[0]}`, f.write(scene.lattice, { deformed: true, name: base() }), 'text/plain');
+        panel.fileError.textContent = '';
+      } catch (e) {
+        panel.fileError.textContent = `The lattice was not saved as ${f.label}: ${errorText(e)}.`;
+        host.announce(panel.fileError.textContent);
+      }
+    },
     png: { picture: (scale) => frame.picturePng(scale), stem: () => `${base()}-view` },
     morph: { get: () => state.morph, set: setMorph },
     resetView: () => {

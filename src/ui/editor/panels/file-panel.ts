@@ -2,12 +2,14 @@
  * Files: save and open the scene (the scene JSON format; open also by dropping a file on the page), the
  * displacement table in every value format and the figure in every figure format of the core's format table
  * (the thesis's two, LaTeX and CSV, one click away), the decimal separator of the table's files, and the thesis
- * figures as scene files to download (samples.ts), and the plot panes as a PNG picture at 1×, 2× or 4×.
+ * figures as scene files to download (samples.ts), and the plot panes as a PNG picture at 1×, 2× or 4×. Other FFD
+ * tools' lattice files (the core's LATTICE_FILE_FORMATS) open like scenes, with their blocks listed when there are
+ * several, and the lattice is saved in those of them that hold a 2D lattice.
  */
-import { EXPORT_FORMATS, type FigureFormat, type ValueFormat } from '../../../core';
+import { EXPORT_FORMATS, LATTICE_FILE_FORMATS, type FigureFormat, type LatticeFileId, type ValueFormat } from '../../../core';
 import { h } from '../../dom';
 import { pngExportControl, type PngExportSource } from '../../png-export-control';
-import { button, section, selectField } from '../../forms/form';
+import { button, checkField, section, selectField } from '../../forms/form';
 import { sampleLinks } from '../../sample-links';
 import { SCENE_SAMPLES } from '../../samples';
 import type { Store } from '../../state/store';
@@ -18,6 +20,8 @@ export interface FileActions {
   open(): void;
   table(id: ValueFormat): void;
   figure(id: FigureFormat): void;
+  /** The lattice in another FFD tool's format, undeformed or deformed. */
+  lattice(id: LatticeFileId, deformed: boolean): void;
   /** The plot panes as a PNG (the control's source). */
   readonly png: PngExportSource;
 }
@@ -34,6 +38,8 @@ export class FilePanel implements Panel {
     actions: FileActions,
     /** The message line of the file actions (owned by editor/files.ts, which says what a refused file lacks). */
     message: HTMLElement,
+    /** The block chooser of a lattice file with several blocks (editor/lattice-file-open.ts). */
+    blocks: HTMLElement,
   ) {
     this.decimal = selectField('Decimal separator', [['.', 'point (0.11)'], [',', 'comma (0,11, as the thesis)']], (v) =>
       store.setView((s) => (s.decimal = v as '.' | ',')),
@@ -47,14 +53,21 @@ export class FilePanel implements Panel {
     });
     const tableFormat = selectField('Table as', values.map((f) => [f.id, `${f.label} (${f.extension})`] as const), () => undefined, 'table-format');
     const figureFormat = selectField('Figure as', figures.map((f) => [f.id, `${f.label} (${f.extension})`] as const), () => undefined, 'figure-format');
+    const latticeFormats = LATTICE_FILE_FORMATS.filter((f) => f.dims.includes(2));
+    const latticeFormat = selectField('Lattice as', latticeFormats.map((f) => [f.id, f.label] as const), () => undefined, 'lattice-format');
+    const deformed = checkField('deformed control points', () => undefined, 'lattice-deformed');
     this.root = section(
       'Files',
       h(
         'div',
         { class: 'buttons' },
         button('Save scene (JSON)', actions.save, { testid: 'save-scene' }),
-        button('Open scene…', actions.open, { testid: 'open-scene', title: 'or drop a .json file on the page' }),
+        button('Open scene…', actions.open, {
+          testid: 'open-scene',
+          title: `or drop a .json file on the page; also ${LATTICE_FILE_FORMATS.filter((f) => f.read).map((f) => f.label).join(', ')}`,
+        }),
       ),
+      blocks,
       h('div', { class: 'buttons' }, ...quick),
       h(
         'div',
@@ -63,7 +76,10 @@ export class FilePanel implements Panel {
         button('Export table', () => actions.table(tableFormat.input.value as ValueFormat), { testid: 'export-table' }),
         figureFormat.row,
         button('Export figure', () => actions.figure(figureFormat.input.value as FigureFormat), { testid: 'export-figure' }),
+        latticeFormat.row,
+        button('Export lattice', () => actions.lattice(latticeFormat.input.value as LatticeFileId, deformed.input.checked), { testid: 'export-lattice' }),
       ),
+      deformed.row,
       pngExportControl('export-png', 'the plot panes', actions.png),
       this.decimal.row,
       message,
