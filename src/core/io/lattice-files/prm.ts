@@ -144,15 +144,6 @@ export function readPrm(text: string, file: string): LatticeBlock[] {
   return [{ name: '', lattice }];
 }
 
-/** μ of a displacement: its coordinates along the (orthogonal) edges, in fractions of each edge's length. */
-function localCoordinates(lattice: Lattice, d: Float64Array, p: number, out: number[]): void {
-  const ax = lattice.frame.axes;
-  for (let a = 0; a < 3; a++) {
-    const ex = ax[a * 3], ey = ax[a * 3 + 1], ez = ax[a * 3 + 2];
-    out[a] = (d[p] * ex + d[p + 1] * ey + d[p + 2] * ez) / (ex * ex + ey * ey + ez * ez);
-  }
-}
-
 /**
  * Writes a 3D Bézier lattice (Bernstein, or B-spline with size = degree + 1 and clamped knots) whose frame is a
  * rotated box (orthogonal edges, right-handed) and whose undeformed points are evenly spaced in it, as PyGeM's
