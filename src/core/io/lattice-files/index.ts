@@ -5,10 +5,12 @@
  */
 import { FfdError } from '../../errors';
 import type { LatticeFileFormat, LatticeFileId } from '../lattice-file';
+import { PLOT3D_FORMAT } from './plot3d';
 import { PRM_FORMAT } from './prm';
 import { SU2_FORMAT } from './su2';
+import { VTK_FORMAT, VTS_FORMAT } from './vtk';
 
-export const LATTICE_FILE_FORMATS: readonly LatticeFileFormat[] = [PRM_FORMAT, SU2_FORMAT];
+export const LATTICE_FILE_FORMATS: readonly LatticeFileFormat[] = [PRM_FORMAT, SU2_FORMAT, PLOT3D_FORMAT, VTS_FORMAT, VTK_FORMAT];
 
 /** The format with this id; throws FfdError listing the ids. */
 export function latticeFileFormat(id: string): LatticeFileFormat {
