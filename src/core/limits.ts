@@ -47,6 +47,11 @@ export const MAX_WORK_BYTES = 512 * 1024 * 1024;
  * csv, text, table, matlab and json this way): 2¹⁶ points, 2 MiB of positions and displacements in 2D.
  */
 export const STREAM_SLAB_POINTS = 1 << 16;
+/**
+ * Samples one streamed export writes at most: 2²⁵ (8192 × 4096; a CSV of about 3 GB). Memory no longer bounds a
+ * streamed export, so this bounds its work and its file, checked before anything is evaluated.
+ */
+export const MAX_STREAM_POINTS = 1 << 25;
 /** Characters of one exported document built in memory (V8 strings hold at most about 2²⁹). */
 export const MAX_DOCUMENT_CHARS = 1 << 28;
 /** det J samples of the sampled injectivity test (`ffd check --density`): about 10–20 s on one core. */

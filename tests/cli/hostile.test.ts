@@ -98,8 +98,8 @@ describe.runIf(NUL)('endless inputs stop at the limit', () => {
 
 describe('work that cannot fit is refused before it starts', () => {
   const cases: [string[], RegExp][] = [
-    [['eval', '--grid', '8192x8192', '--format', 'json'], /^ffd: grid gives 67108864 samples, needing about 1 GiB of memory for --format json, more than the 512 MiB FFD Lab allows \(MAX_WORK_BYTES\)/],
-    [['eval', '--density', '4096'], /^ffd: grid gives 151019521 samples, needing about 4\.5 GiB of memory for --format csv/],
+    [['eval', '--grid', '8192x8192', '--format', 'json'], /^ffd: grid gives 67108864 samples for --format json, more than the 33554432 samples one streamed export writes \(MAX_STREAM_POINTS\)/],
+    [['eval', '--density', '4096'], /^ffd: grid gives 151019521 samples for --format csv, more than the 33554432 samples/],
     [['eval', '--grid', '4096', '--format', 'latex'], /characters for --format latex, more than the 268435456 characters of one document FFD Lab builds \(MAX_DOCUMENT_CHARS\)/],
     [['export', 'all', '--out', join(tmp, 'never'), '--density', '2048'], /for "ffd export all", more than the 268435456 characters/],
     [['check', '--size', '64x64', '--density', '1024'], /^ffd: density gives 64513×64513 = 4161927169 det J samples, more than the 16777216 the sampled test computes \(MAX_JACOBIAN_SAMPLES\)/],

@@ -8,7 +8,7 @@
  */
 import { FfdError } from '../errors';
 import { slabRowCount } from '../lattice/grid-slabs';
-import { MAX_DOCUMENT_CHARS, MAX_WORK_BYTES } from '../limits';
+import { MAX_DOCUMENT_CHARS, MAX_STREAM_POINTS, MAX_WORK_BYTES } from '../limits';
 import type { ExportFormatId, MeshFormat, VtkMeshFormat } from './formats';
 
 /** The formats written from a dense grid (png is drawn by the page from what it shows, never from a grid). */
@@ -52,6 +52,8 @@ export interface ExportWorkEstimate {
   readonly bytes: number;
   /** Characters of the largest document built whole (0 when every format streams). */
   readonly largestDocument: number;
+  /** Samples written slab by slab (the points when a streamed format is asked for one at a time, else 0). */
+  readonly streamedPoints: number;
 }
 
 /**
@@ -76,7 +78,7 @@ export function exportWorkEstimate(dim: number, counts: readonly number[], forma
     largest = Math.max(largest, chars);
   }
   const arrays = Math.max(grids * points, streamedGrids * slab) * dim * 8;
-  return { points, bytes: arrays + 2 * documents, largestDocument: largest };
+  return { points, bytes: arrays + 2 * documents, largestDocument: largest, streamedPoints: streamedGrids > 0 ? points : 0 };
 }
 
 function size(bytes: number): string {
@@ -84,11 +86,17 @@ function size(bytes: number): string {
 }
 
 /**
- * Throws FfdError('grid', …) when the estimate passes MAX_WORK_BYTES or MAX_DOCUMENT_CHARS; `what` names the
- * work in the message ("--format json").
+ * Throws FfdError('grid', …) when the estimate passes MAX_STREAM_POINTS, MAX_WORK_BYTES or MAX_DOCUMENT_CHARS;
+ * `what` names the work in the message ("--format json").
  */
 export function assertExportFits(counts: readonly number[], estimate: ExportWorkEstimate, what: string): void {
   const grid = counts.join('x');
+  if (estimate.streamedPoints > MAX_STREAM_POINTS)
+    throw new FfdError(
+      'grid',
+      grid,
+      `gives ${estimate.streamedPoints} samples for ${what}, more than the ${MAX_STREAM_POINTS} samples one streamed export writes (MAX_STREAM_POINTS): sample fewer points`,
+    );
   if (estimate.largestDocument > MAX_DOCUMENT_CHARS)
     throw new FfdError(
       'grid',

@@ -30,7 +30,7 @@ export interface ValueGrid {
   readonly displacements: ArrayLike<number>;
   /**
    * A slab of a streamed export (export-stream.ts): positions and displacements hold only the first-axis samples
-   * [start, end), and valueExportLines yields the lines of that part of the whole document. Default: every sample.
+   * [start, end), and valueExportLines yields the lines of that part of the whole file. Default: every sample.
    */
   readonly rows?: RowRange;
 }

@@ -3,6 +3,7 @@
 // the whole-grid writers, whatever the slab size — including slabs that split the grid unevenly.
 import { describe, expect, it } from 'vitest';
 import {
+  assertExportFits,
   createLattice,
   evaluateGrid,
   exportValues,
@@ -11,6 +12,7 @@ import {
   gridSlabs,
   METHODS,
   slabRowCount,
+  MAX_STREAM_POINTS,
   STREAM_SLAB_POINTS,
   STREAMED_FORMATS,
   surfaceExportLines,
@@ -159,5 +161,16 @@ describe('work estimate of streamed formats', () => {
     expect(latex.bytes).toBe(2 * 100 * 100 * 2 * 8 + 2 * 100 * 100 * 2 * 25);
     // A plane larger than a slab is still one whole first-axis sample.
     expect(exportWorkEstimate(3, [2, 512, 512], ['text']).bytes).toBe(2 * 512 * 512 * 3 * 8);
+  });
+
+  it('a streamed export is bounded by MAX_STREAM_POINTS, checked before the work: 4096² passes, 8192² does not', () => {
+    expect(MAX_STREAM_POINTS).toBe(2 ** 25);
+    expect(() => assertExportFits([4096, 4096], exportWorkEstimate(2, [4096, 4096], ['csv']), '--format csv')).not.toThrow();
+    expect(() => assertExportFits([8192, 4096], exportWorkEstimate(2, [8192, 4096], ['json']), '--format json')).not.toThrow();
+    expect(() => assertExportFits([8192, 4097], exportWorkEstimate(2, [8192, 4097], ['json']), '--format json')).toThrow(
+      'grid gives 33562624 samples for --format json, more than the 33554432 samples one streamed export writes (MAX_STREAM_POINTS): sample fewer points (got "8192x4097")',
+    );
+    // Formats built whole are bounded by memory and document size instead.
+    expect(exportWorkEstimate(2, [8192, 8192], ['latex']).streamedPoints).toBe(0);
   });
 });
