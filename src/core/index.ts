@@ -120,11 +120,16 @@ export {
   type ManipConstraint,
   type ManipOptions,
   type ManipResult,
+  type LinearRowResidual,
 } from './manip/direct';
+export { ENERGY_KINDS, DEFAULT_LAMBDA, energyMatrix, type EnergyKind, type EnergySpec } from './manip/energy';
+export { mirrorOf, MIRROR_TOLERANCE, type Mirror, type SymmetrySpec } from './manip/symmetry';
+export { lockMask, describeLock, type LockSpec, type PointLock } from './manip/locks';
+export { polygonArea, type MeasureChange } from './manip/linear-constraints';
 export type { ManipLimitReport, LimitViolation, InfeasibleConstraint } from './manip/limit';
 export type { ConstraintConflict } from './manip/conflicts';
 export { invertPoint, type InvertOptions, type InvertResult, type InvertStatus } from './manip/invert';
-export { pinMask, borderControlMask, boundaryControlMask, type PinSpec } from './manip/pins';
+export { pinMask, borderControlMask, boundaryControlMask, continuityMask, SIDES, type ContinuitySpec, type PinSpec, type Side } from './manip/pins';
 
 // Injectivity checks: displacement bounds, the Jacobian (at a point, on a grid, certified), the report.
 export { displacementBound, LEE_2D_BOUND, CHOI_LEE_K3, CHOI_LEE_3D_BOUND, type DisplacementBoundReport } from './check/bound';

@@ -21,7 +21,8 @@ export function findConflicts(
   pinned: Uint8Array,
   residuals: Float64Array,
   tol: number,
-  rank: number,
+  /** The rank of the solved system, said as a comparison ("rank 1 < 2 constraints", "rank 5 of 7 rows"). */
+  rankNote: string,
   scale: number,
 ): ConstraintConflict[] {
   const dim = lattice.dim;
@@ -71,7 +72,7 @@ export function findConflicts(
     if (rest.length > 0)
       conflicts.push({
         constraints: rest,
-        reason: `these constraints are linearly dependent (rank ${rank} < ${k} constraints) with inconsistent targets; the least-squares answer misses them`,
+        reason: `these constraints are linearly dependent (${rankNote}) with inconsistent targets; the least-squares answer misses them`,
       });
   }
   return conflicts;

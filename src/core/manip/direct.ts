@@ -10,6 +10,12 @@
  *
  * Any basis: with fixed weights a NURBS map is linear in the control points, so the same holds exactly with the
  * rational basis R_i (see basis-row.ts); nothing is linearised.
+ *
+ * Smooth solutions, symmetry, continuity, locks and extra linear rows (docs/mathematics.md#smooth-direct-manipulation):
+ * continuity pins rings (pins.ts); any other option switches to the weighted solve of smooth-solve.ts, which
+ * minimises ‖ΔP‖²_W (energy.ts) over the allowed displacements ΔP = T y (reduced-unknowns.ts: pins, locks.ts,
+ * symmetry.ts) subject to the point rows and the rows of linear-constraints.ts. Without them (energy 'norm') the
+ * min-norm path above runs unchanged, bit for bit.
  */
 import { FfdError } from '../errors';
 import { evaluateAtKnotParameters } from '../lattice/eval-pointwise';
@@ -19,10 +25,17 @@ import { matrix, multiply } from '../linalg/matrix';
 import { defaultRankTol, pinvOfSvd, rankOfSingularValues } from '../linalg/pinv';
 import { svd } from '../linalg/svd';
 import { latticeSpacing, maxDisplacement, type MaxDisplacement } from '../check/spacing';
-import { constraintRows, validateParameters } from './basis-row';
+import { constraintRows, validateParameters, type ConstraintRows } from './basis-row';
 import { findConflicts, type ConstraintConflict } from './conflicts';
 import { applyLimit, type ManipLimitReport } from './limit';
-import { borderControlMask, pinMask, type PinSpec } from './pins';
+import { validateEnergy, energyMatrix, type EnergySpec } from './energy';
+import { areaRow, barycentreRows, measureChange, volumeRow, type LinearRow, type MeasureChange } from './linear-constraints';
+import { lockMask, type LockSpec } from './locks';
+import { borderControlMask, continuityMask, pinMask, type ContinuitySpec, type PinSpec } from './pins';
+import { expandReduced, reducedUnknowns } from './reduced-unknowns';
+import { solveWeighted } from './smooth-solve';
+import { mirrorOf, type SymmetrySpec } from './symmetry';
+import type { Mesh } from '../mesh/mesh';
 
 export interface ManipConstraint {
   /** Normalised parameters (u, v[, w]) ∈ [0, 1]^dim of the point on the deformed surface. */
@@ -47,6 +60,26 @@ export interface ManipOptions {
   onLimit?: 'report' | 'scale';
   /** Singular values ≤ this count as zero (default max(k, n)·ε·σ₁, linalg/pinv.ts). */
   rankTolerance?: number;
+  /** The energy ΔP minimises: 'norm' (default, ‖ΔP‖₂), 'membrane' or 'bending' mixed with λ·I (energy.ts). */
+  energy?: EnergySpec;
+  /** A mirror plane: mirrored control points move mirrored, points on it within it (symmetry.ts). */
+  symmetry?: SymmetrySpec;
+  /** C⁰/C¹/C² continuity with the undeformed space outside the frame, on every side or per side (pins.ts). */
+  continuity?: ContinuitySpec;
+  /** The axes control points may move along, for all or per point (locks.ts). */
+  lock?: LockSpec;
+  /** Embedded world points (flat, dim each) whose deformed barycentre stays put. */
+  fixBarycentre?: ArrayLike<number>;
+  /** 2D: a closed polygon of embedded world points (flat) whose area is preserved to first order. */
+  preserveArea?: ArrayLike<number>;
+  /** 3D: a closed triangle mesh of embedded world points whose volume is preserved to first order. */
+  preserveVolume?: Mesh;
+}
+
+/** The residual cᵀΔP of one extra linear row (0 is met). */
+export interface LinearRowResidual {
+  label: string;
+  residual: number;
 }
 
 export interface ManipResult {
@@ -55,10 +88,16 @@ export interface ManipResult {
   /** lattice.displacements + delta (a new array). */
   displacements: Float64Array;
   constraints: number;
-  /** Free control points that influence some constraint (the unknowns; dim coordinates each). */
+  /**
+   * Free control points that influence some constraint (the unknowns; dim coordinates each); with the weighted
+   * solve, every free control point (the energy couples them all).
+   */
   unknowns: number;
+  /** Columns of the reduced system: unknowns·dim for the min-norm path, fewer with locks or symmetry. */
+  reducedUnknowns: number;
+  /** Pinned control points (pins, border and continuity rings). */
   pinned: number;
-  /** Rank of the k × unknowns matrix B. */
+  /** Rank of the k × unknowns matrix B, or with the weighted solve of its (k·dim + extra rows) × reduced matrix. */
   rank: number;
   singularValues: Float64Array;
   /** Requested ΔQ, k·dim. */
@@ -75,6 +114,12 @@ export interface ManipResult {
   /** Largest total control displacement in spacing units (after the solve). */
   maxDisplacement: MaxDisplacement;
   limit: ManipLimitReport | null;
+  /** The energy used and its λ (0 for norm). */
+  energy: { kind: EnergySpec['kind']; lambda: number };
+  /** The extra linear rows (barycentre, area, volume) and their residuals cᵀΔP after the step. */
+  linear: LinearRowResidual[];
+  /** The exact area (2D) or volume (3D) change of the preserved shape after the step; null without one. */
+  measure: MeasureChange | null;
 }
 
 /** A constraint counts as met when its residual is ≤ EXACT_TOLERANCE·max(1, max |ΔQ|). */
@@ -149,12 +194,115 @@ export function solveDirectManipulation(
     const border = borderControlMask(lattice);
     for (let i = 0; i < N; i++) pinned[i] |= border[i];
   }
+  if (options.continuity !== undefined) {
+    const rings = continuityMask(lattice, options.continuity);
+    for (let i = 0; i < N; i++) pinned[i] |= rings[i];
+  }
   let nPinned = 0;
   for (let i = 0; i < N; i++) nPinned += pinned[i];
   if (nPinned === N) throw new FfdError('pin', `${nPinned} of ${N} control points`, 'leaves no free control point to move');
 
-  // Sparse rows, then the column map of free control points in the union of supports.
+  const energy = validateEnergy(options.energy);
+  const mirror = options.symmetry === undefined ? null : mirrorOf(lattice, options.symmetry);
+  const lock = lockMask(lattice, options.lock);
+  const extra = linearRows(lattice, options);
   const rows = constraintRows(lattice, params, k);
+  const delta = new Float64Array(N * dim);
+  let solved: { unknowns: number; reduced: number; rank: number; singularValues: Float64Array; rankNote: string };
+  if (energy.kind === 'norm' && !mirror && !lock && extra.length === 0) solved = solveMinNorm(lattice, rows, dq, pinned, tolOpt, delta);
+  else {
+    const T = reducedUnknowns(lattice, pinned, lock, mirror);
+    if (T.count === 0) throw new FfdError('lock', options.lock ?? options.symmetry, 'leaves no control point free to move (with the pins and the mirror plane)');
+    const w = solveWeighted(lattice, rows, dq, extra, energyMatrix(lattice, energy.kind, energy.lambda), T, tolOpt);
+    expandReduced(T, w.y, dim, lock, mirror, delta);
+    solved = { unknowns: T.freePoints, reduced: T.count, rank: w.rank, singularValues: w.singularValues, rankNote: `rank ${w.rank} of ${w.rows} rows` };
+  }
+
+  // Limit: check, prove infeasibility per constraint, optionally scale.
+  const spacing = latticeSpacing(lattice);
+  const { limit, scale } = limitValue === undefined ? { limit: null, scale: 1 } : applyLimit(lattice, spacing, limitValue, onLimit, delta, dq, rows, pinned);
+
+  // Achieved B ΔP and residuals against the request.
+  const { idx: rowIdx, val: rowVal, len: rowLen, stride: S } = rows;
+  const achieved = new Float64Array(k * dim);
+  for (let c = 0; c < k; c++)
+    for (let e = 0; e < rowLen[c]; e++) {
+      const i = rowIdx[c * S + e];
+      const b = rowVal[c * S + e];
+      for (let a = 0; a < dim; a++) achieved[c * dim + a] += b * delta[i * dim + a];
+    }
+  const residuals = new Float64Array(k);
+  let res2 = 0, qmax = 0;
+  for (let c = 0; c < k; c++) {
+    let r2 = 0;
+    for (let a = 0; a < dim; a++) {
+      const r = achieved[c * dim + a] - dq[c * dim + a];
+      r2 += r * r;
+      qmax = Math.max(qmax, Math.abs(dq[c * dim + a]));
+    }
+    residuals[c] = Math.sqrt(r2);
+    res2 += r2;
+  }
+  const exactTol = EXACT_TOLERANCE * Math.max(1, qmax);
+  const linear = extra.map((row) => {
+    let s = 0;
+    for (let e = 0; e < delta.length; e++) s += row.coef[e] * delta[e];
+    return { label: row.label, residual: s };
+  });
+  const displacements = new Float64Array(N * dim);
+  for (let i = 0; i < displacements.length; i++) displacements[i] = lattice.displacements[i] + delta[i];
+  const maxDisp = maxDisplacement(lattice, spacing, displacements);
+  if (limit) limit.max = maxDisp.value;
+  const shape = options.preserveArea !== undefined ? { polygon: options.preserveArea } : options.preserveVolume !== undefined ? { mesh: options.preserveVolume } : null;
+
+  const conflicts = findConflicts(lattice, params, dq, rows, pinned, residuals, exactTol, solved.rankNote, scale);
+  return {
+    delta,
+    displacements,
+    constraints: k,
+    unknowns: solved.unknowns,
+    reducedUnknowns: solved.reduced,
+    pinned: nPinned,
+    rank: solved.rank,
+    singularValues: solved.singularValues,
+    requested: dq,
+    achieved,
+    residual: Math.sqrt(res2),
+    residuals,
+    exact: scale === 1 && residuals.every((r) => r <= exactTol) && linear.every((l) => Math.abs(l.residual) <= exactTol),
+    conflicts,
+    maxDisplacement: maxDisp,
+    limit,
+    energy,
+    linear,
+    measure: shape ? measureChange(lattice, displacements, shape) : null,
+  };
+}
+
+/** The extra linear rows the options ask for (barycentre, area, volume). Allocates. */
+function linearRows(lattice: Lattice, options: ManipOptions): LinearRow[] {
+  const rows: LinearRow[] = [];
+  if (options.fixBarycentre !== undefined) rows.push(...barycentreRows(lattice, options.fixBarycentre));
+  if (options.preserveArea !== undefined) rows.push(areaRow(lattice, options.preserveArea));
+  if (options.preserveVolume !== undefined) rows.push(volumeRow(lattice, options.preserveVolume));
+  return rows;
+}
+
+/**
+ * The minimum-norm path (thesis eq. 3.14 generalised): ΔP = B⁺ΔQ over the free control points some constraint
+ * touches (zero columns get zero displacement in the min-norm solution anyway). Writes delta. Allocates.
+ */
+function solveMinNorm(
+  lattice: Lattice,
+  rows: ConstraintRows,
+  dq: Float64Array,
+  pinned: Uint8Array,
+  tolOpt: number | undefined,
+  delta: Float64Array,
+): { unknowns: number; reduced: number; rank: number; singularValues: Float64Array; rankNote: string } {
+  const dim = lattice.dim;
+  const N = controlCount(lattice);
+  const k = rows.len.length;
   const { idx: rowIdx, val: rowVal, len: rowLen, stride: S } = rows;
   const col = new Int32Array(N).fill(-1);
   const cols: number[] = [];
@@ -179,58 +327,8 @@ export function solveDirectManipulation(
   const tol = tolOpt ?? defaultRankTol(k, n, sv.length > 0 ? sv[0] : 0);
   const rank = rankOfSingularValues(sv, tol);
   const X = multiply(pinvOfSvd(dec, k, n, tol), Q); // n × dim
-
-  const delta = new Float64Array(N * dim);
   for (let j = 0; j < n; j++) for (let a = 0; a < dim; a++) delta[cols[j] * dim + a] = X.data[j * dim + a];
-
-  // Limit: check, prove infeasibility per constraint, optionally scale.
-  const spacing = latticeSpacing(lattice);
-  const { limit, scale } = limitValue === undefined ? { limit: null, scale: 1 } : applyLimit(lattice, spacing, limitValue, onLimit, delta, dq, rows, pinned);
-
-  // Achieved B ΔP and residuals against the request.
-  const achieved = new Float64Array(k * dim);
-  for (let c = 0; c < k; c++)
-    for (let e = 0; e < rowLen[c]; e++) {
-      const i = rowIdx[c * S + e];
-      const b = rowVal[c * S + e];
-      for (let a = 0; a < dim; a++) achieved[c * dim + a] += b * delta[i * dim + a];
-    }
-  const residuals = new Float64Array(k);
-  let res2 = 0, qmax = 0;
-  for (let c = 0; c < k; c++) {
-    let r2 = 0;
-    for (let a = 0; a < dim; a++) {
-      const r = achieved[c * dim + a] - dq[c * dim + a];
-      r2 += r * r;
-      qmax = Math.max(qmax, Math.abs(dq[c * dim + a]));
-    }
-    residuals[c] = Math.sqrt(r2);
-    res2 += r2;
-  }
-  const exactTol = EXACT_TOLERANCE * Math.max(1, qmax);
-  const displacements = new Float64Array(N * dim);
-  for (let i = 0; i < displacements.length; i++) displacements[i] = lattice.displacements[i] + delta[i];
-  const maxDisp = maxDisplacement(lattice, spacing, displacements);
-  if (limit) limit.max = maxDisp.value;
-
-  const conflicts = findConflicts(lattice, params, dq, rows, pinned, residuals, exactTol, rank, scale);
-  return {
-    delta,
-    displacements,
-    constraints: k,
-    unknowns: n,
-    pinned: nPinned,
-    rank,
-    singularValues: sv,
-    requested: dq,
-    achieved,
-    residual: Math.sqrt(res2),
-    residuals,
-    exact: scale === 1 && residuals.every((r) => r <= exactTol),
-    conflicts,
-    maxDisplacement: maxDisp,
-    limit,
-  };
+  return { unknowns: n, reduced: n * dim, rank, singularValues: sv, rankNote: `rank ${rank} < ${k} constraints` };
 }
 
 /**

@@ -1,6 +1,7 @@
 /**
- * Sets of control points by role: the lattice border, and the control points that shape the boundary of the
- * deformed domain. One flag per control point (flat index, lattice/lattice.ts layout), 1 = in the set.
+ * Sets of control points by role: the lattice border, the control points that shape the boundary of the
+ * deformed domain, and the rings that give C⁰/C¹/C² continuity with the undeformed space around the frame. One
+ * flag per control point (flat index, lattice/lattice.ts layout), 1 = in the set.
  */
 import { basisFuns, findSpan } from '../basis/bspline';
 import { FfdError } from '../errors';
@@ -76,6 +77,78 @@ export function pinMask(lattice: Lattice, pin: PinSpec | undefined, field = 'pin
       idx = controlIndex(lattice, item[0], item[1], item[2] ?? 0);
     }
     mask[idx] = 1;
+  }
+  return mask;
+}
+
+/** The sides of the parameter box: u0 is u = 0, u1 is u = 1, and so on. */
+export const SIDES = ['u0', 'u1', 'v0', 'v1', 'w0', 'w1'] as const;
+export type Side = (typeof SIDES)[number];
+
+/** Continuity order with the undeformed space outside the frame: one for every side, or per side (absent: free). */
+export type ContinuitySpec = 0 | 1 | 2 | Partial<Record<Side, 0 | 1 | 2>>;
+
+/**
+ * Along one axis, the order of the first non-zero derivative of each control index's basis function at the end
+ * of the domain (side 0: U[p], side 1: U[n]) from inside; Infinity when the function is zero near that end.
+ * N_j with U[p] inside its support is non-zero there (order 0); one whose support starts at U[p] vanishes to
+ * order p + 1 − m, m the multiplicity of U[p] among its knots U[j..j+p+1] (NURBS Book §2.3, P2.5); the right end
+ * alike. Allocates.
+ */
+function vanishingOrder(knots: Float64Array, p: number, n: number, side: 0 | 1): Float64Array {
+  const ord = new Float64Array(n).fill(Infinity);
+  const u = side === 0 ? knots[p] : knots[n];
+  for (let j = 0; j < n; j++) {
+    const lo = knots[j], hi = knots[j + p + 1];
+    if (side === 0 ? !(lo <= u && u < hi) : !(lo < u && u <= hi)) continue;
+    if (lo < u && u < hi) ord[j] = 0;
+    else {
+      let m = 0;
+      for (let r = j; r <= j + p + 1; r++) if (knots[r] === u) m++;
+      ord[j] = p + 1 - m;
+    }
+  }
+  return ord;
+}
+
+/**
+ * The control points to pin for C^c continuity of the deformation with the undeformed space across each side
+ * (docs/mathematics.md#smooth-direct-manipulation): those whose basis function has a non-zero derivative of
+ * order ≤ c on that side. Clamped knots and Bernstein: the outer c + 1 rings; uniform cubic knots: three rings for
+ * every c ≤ 2. Throws FfdError naming the field. Allocates the mask.
+ */
+export function continuityMask(lattice: Lattice, spec: ContinuitySpec): Uint8Array {
+  const dim = lattice.dim;
+  const orders = new Array<number>(2 * dim).fill(-1);
+  const check = (v: unknown, field: string): number => {
+    if (v !== 0 && v !== 1 && v !== 2) throw new FfdError(field, v, 'must be 0, 1 or 2 (C⁰, C¹ or C² continuity)');
+    return v;
+  };
+  if (typeof spec === 'number') orders.fill(check(spec, 'continuity'));
+  else if (spec && typeof spec === 'object') {
+    for (const key of Object.keys(spec)) {
+      const s = SIDES.indexOf(key as Side);
+      if (s < 0 || s >= 2 * dim) throw new FfdError('continuity', key, `must name sides among ${SIDES.slice(0, 2 * dim).join(', ')}`);
+      orders[s] = check(spec[key as Side], `continuity.${key}`);
+    }
+  } else throw new FfdError('continuity', spec, 'must be 0, 1, 2 or per side {u0, u1, v0, …}');
+  const ring: Uint8Array[] = [];
+  for (let a = 0; a < dim; a++) {
+    const n = lattice.size[a], p = lattice.degree[a];
+    const t = new Uint8Array(n);
+    for (const side of [0, 1] as const) {
+      const c = orders[2 * a + side];
+      if (c < 0) continue;
+      const ord = vanishingOrder(lattice.knots[a], p, n, side);
+      for (let j = 0; j < n; j++) if (ord[j] <= c) t[j] = 1;
+    }
+    ring.push(t);
+  }
+  const count = controlCount(lattice);
+  const mask = new Uint8Array(count);
+  for (let i = 0; i < count; i++) {
+    const m = controlMultiIndex(lattice, i);
+    for (let a = 0; a < dim; a++) if (ring[a][m[a]]) mask[i] = 1;
   }
   return mask;
 }
