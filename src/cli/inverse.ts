@@ -1,7 +1,9 @@
 /**
  * `ffd inverse`: direct manipulation (thesis FFD3, eq. 3.14, on any lattice): `--at U,V[,W] --by DX,DY[,DZ]`
  * pairs (in order), `--point X,Y[,Z] --to X2,Y2[,Z2]` pairs (a point of the current deformed domain, found by point
- * inversion), `--pin border|boundary|I,J[,K];…`, `--limit L` (spacing units), `--scale-to-limit`, `--strict`.
+ * inversion), `--pin border|boundary|I,J[,K];…`, `--limit L` (spacing units), `--scale-to-limit`, `--strict`, and
+ * the smooth-manipulation flags of inverse-options.ts (--energy, --symmetry, --continuity, --lock,
+ * --fix-barycentre, --preserve-area / --preserve-volume).
  * Prints the resulting scene (JSON, with the name of the `--scene` file when it has one) on stdout and a report on
  * stderr.
  */
@@ -16,6 +18,7 @@ import {
   type ManipOptions,
 } from '../core';
 import { CliError, flag, numberTuple, type FlagSpec, type ParsedArgs } from './args';
+import { SMOOTH_FLAGS, smoothOptions, smoothReport } from './inverse-options';
 
 export const INVERSE_FLAGS: Record<string, FlagSpec> = {
   at: { value: true, repeat: true },
@@ -26,6 +29,7 @@ export const INVERSE_FLAGS: Record<string, FlagSpec> = {
   limit: { value: true },
   'scale-to-limit': { value: false },
   strict: { value: false },
+  ...SMOOTH_FLAGS,
 };
 
 const fmt = (x: number) => (x === 0 ? '0' : Math.abs(x) >= 1e-3 && Math.abs(x) < 1e6 ? formatSignificant(x, 6) : x.toExponential(3));
@@ -97,11 +101,13 @@ export function runInverse(lattice: Lattice, args: ParsedArgs, name?: string): v
   if (scaleToLimit && options.limit === undefined) throw new CliError('--scale-to-limit needs --limit');
   if (scaleToLimit) options.onLimit = 'scale';
   const strict = args.flags.has('strict');
+  smoothOptions(lattice, args, options);
 
   const r = applyDirectManipulation(lattice, constraints, options);
   const lines: string[] = [];
   lines.push(`ffd inverse: ${r.constraints} constraint${r.constraints === 1 ? '' : 's'}, ${r.unknowns} free control points in reach (${r.pinned} pinned), rank ${r.rank}`);
   labels.forEach((l, c) => lines.push(`  [${c}] ${l}: residual ${fmt(r.residuals[c])}`));
+  lines.push(...smoothReport(options, r, fmt));
   lines.push(`  residual ‖BΔP − ΔQ‖ = ${fmt(r.residual)}${r.exact ? ' (every constraint met)' : ''}`);
   const m = r.maxDisplacement;
   lines.push(

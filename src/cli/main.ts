@@ -66,6 +66,12 @@ ${wrap(bundleFileNames(2).join(', ') + `; 3D lattices: all but ${bundleFileNames
           --point X,Y[,Z] --to X,Y[,Z]   a point of the deformed domain moves to a target (repeatable, in pairs)
           --pin border|boundary|I,J[,K];…   control points that must not move
           --limit L (spacing units, e.g. 0.48)  --scale-to-limit  --strict (exit 2 unless every request is met)
+          --energy norm|membrane|bending[:λ]   minimise ‖ΔP‖²_W: W = I, first or second differences + λI
+          --symmetry x|y|z[=C]   mirror plane (default through the frame centre): mirrored points move mirrored
+          --continuity 0|1|2 or u0=1,u1=0,…   pin the rings for C⁰/C¹/C² continuity with the space outside
+          --lock x|y|z[,…]  --lock I,J[,K]=z   the axes control points may move along (all, or one point)
+          --fix-barycentre FILE.csv   embedded points whose barycentre stays put
+          --preserve-area FILE.csv (2D polygon) | --preserve-volume FILE.obj|FILE.stl (3D)   linearised
   check   injectivity report (JSON): displacement bound (0.48 in 2D, Choi & Lee 1/K₃ ≈ 0.4033 in 3D; uniform
           cubic B-splines only), sampled det J (--density H, default 8), certified Bernstein-form verdict
           (--subdivisions N, default 8)

@@ -92,11 +92,12 @@ export function runMap(lattice: Lattice, args: ParsedArgs): void {
   w.flush();
 }
 
-function readMesh(path: string): Mesh {
+/** Reads an OBJ or STL mesh file (by its extension); `flagName` names the flag in the error. */
+export function readMesh(path: string, flagName = '--mesh'): Mesh {
   const ext = extname(path).toLowerCase();
   if (ext === '.obj') return parseObj(readInputText(path, 'mesh file', MESH_LIMIT), path);
   if (ext === '.stl') return parseStl(readInputBytes(path, 'mesh file', MESH_LIMIT), path);
-  throw new CliError(`--mesh must name an .obj or .stl file (got "${path}")`);
+  throw new CliError(`${flagName} must name an .obj or .stl file (got "${path}")`);
 }
 
 function runMapMesh(lattice: Lattice, args: ParsedArgs, path: string): void {

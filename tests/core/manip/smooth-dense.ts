@@ -114,7 +114,7 @@ export function denseMinimiser(W: Float64Array, R: Rows, dim: number): Vec {
   for (let e = 0; e < n && Z.length < n - Q.length; e++) {
     const u = new Float64Array(n);
     u[e] = 1;
-    let z = u;
+    let z: Vec = u;
     for (let pass = 0; pass < 2; pass++) {
       z = projectOut(Q, z);
       for (const w of Z) {
