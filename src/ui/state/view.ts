@@ -2,6 +2,7 @@
  * The view state: everything about the page that is not the lattice (mode, density, evaluator, layers, the
  * direct-manipulation handles). It travels in the URL with the scene, so a shared link reproduces the exact page.
  */
+import { defaultDirectOptions, directOptionsFromObject, directOptionsToObject, type DirectSolveOptions } from './direct-options';
 import { COMPARE_MAX_DENSITY, EDITOR_MAX_DENSITY, EDITOR_MAX_GRID_AXIS, EDITOR_MAX_GRID_POINTS, FfdError, METHODS, type Method } from '../../core';
 import { SCHEME_IDS, type SchemeId } from '../editor/compute/schemes';
 
@@ -59,7 +60,7 @@ export interface ViewState {
   layers: Layers;
   /** Decimal separator of the displacement table and the LaTeX export (the thesis prints commas). */
   decimal: '.' | ',';
-  direct: { handles: DirectHandle[]; guard: boolean };
+  direct: { handles: DirectHandle[]; guard: boolean; solve: DirectSolveOptions };
 }
 
 export function defaultView(): ViewState {
@@ -70,7 +71,7 @@ export function defaultView(): ViewState {
     compare: { left: 'deboor', right: 'bernstein', table: 'left' },
     layers: { surface: 'both', ghost: true, vectors: false, arrows: true, heat: 'none', picture: false },
     decimal: '.',
-    direct: { handles: [], guard: true },
+    direct: { handles: [], guard: true, solve: defaultDirectOptions() },
   };
 }
 
@@ -79,7 +80,7 @@ export function cloneView(v: ViewState): ViewState {
     ...v,
     compare: { ...v.compare },
     layers: { ...v.layers },
-    direct: { guard: v.direct.guard, handles: v.direct.handles.map((hd) => ({ ...hd })) },
+    direct: { guard: v.direct.guard, handles: v.direct.handles.map((hd) => ({ ...hd })), solve: { ...v.direct.solve } },
   };
 }
 
@@ -142,7 +143,8 @@ export function viewFromObject(doc: unknown): ViewState {
   if (doc.direct !== undefined) {
     const d = doc.direct;
     if (!isObject(d)) throw new FfdError('view.direct', d, 'must be an object');
-    onlyKeys('view.direct', d, ['guard', 'handles']);
+    onlyKeys('view.direct', d, ['guard', 'handles', 'energy', 'symmetry', 'continuity', 'lock']);
+    v.direct.solve = directOptionsFromObject(d, 'view.direct', 2);
     if (d.guard !== undefined) v.direct.guard = bool('view.direct.guard', d.guard);
     if (d.handles !== undefined) {
       if (!Array.isArray(d.handles) || d.handles.length > 64)
@@ -168,6 +170,6 @@ export function viewToObject(v: ViewState): Record<string, unknown> {
     compare: { ...v.compare },
     layers: { ...v.layers },
     decimal: v.decimal,
-    direct: { guard: v.direct.guard, handles: v.direct.handles.map((hd) => [hd.u, hd.v, hd.pinned]) },
+    direct: { guard: v.direct.guard, handles: v.direct.handles.map((hd) => [hd.u, hd.v, hd.pinned]), ...directOptionsToObject(v.direct.solve) },
   };
 }

@@ -13,6 +13,8 @@ import { MODEL_SAMPLES } from '../samples';
 import type { Scene3D, Warnings } from './scene3d';
 import { BUILTIN_MODELS, type BuiltinModel } from './models';
 import type { LatticeShape } from './scene3d';
+import { DirectOptionsFields } from '../forms/direct-options-fields';
+import type { DirectSolveOptions } from '../state/direct-options';
 
 /** The 3D lattice's size per axis and degree (checked when applied; the arrow keys step within them). */
 export const SIZE_RULE = { min: 2, max: PAGE_3D_MAX_SIZE_PER_AXIS } as const;
@@ -26,6 +28,8 @@ export interface ThreeDIntents {
   /** The lattice's shape fields changed (read them with panel.shape()); returns the refusal or null. */
   shape(): string | null;
   wireframe(on: boolean): void;
+  /** A Direct solve option was chosen (energy, mirror, continuity, lock). */
+  directOptions(patch: Partial<DirectSolveOptions>): void;
   /** Coordinate c of the selected point was typed; returns a refusal or null. */
   coordinate(c: number, value: number): string | null;
   weight(value: number): string | null;
@@ -72,6 +76,7 @@ export class ThreeDPanel {
   private readonly warnDet = h('p', { class: 'ffd3d-warn' });
   private readonly status = h('p', { class: 'ffd3d-status' });
   private readonly morph: MorphControl;
+  private readonly direct: DirectOptionsFields;
 
   constructor(intents: ThreeDIntents) {
     this.note.dataset.testid = '3d-note';
@@ -100,6 +105,7 @@ export class ThreeDPanel {
     const toolDirect = h('input', { type: 'radio', name: 'ffd3d-tool', value: 'direct' });
     toolDirect.dataset.testid = '3d-tool-direct';
     this.wire = checkField('Wireframe', (on) => intents.wireframe(on), '3d-wireframe');
+    this.direct = new DirectOptionsFields(3, '3d-direct-', (patch) => intents.directOptions(patch));
     this.coords = [0, 1, 2].map((c) =>
       numberField('xyz'[c], { testid: `3d-coord-${'xyz'[c]}`, message: this.coordError }, (v) => intents.coordinate(c, v)),
     );
@@ -123,6 +129,7 @@ export class ThreeDPanel {
         'Tool',
         row(h('label', {}, this.toolPoints, 'Control points'), h('label', {}, toolDirect, 'Direct (grab the surface)')),
         this.wire.row,
+        this.direct.root,
       ),
       section(
         'Selection',
@@ -228,6 +235,11 @@ export class ThreeDPanel {
         ? `Warning: det J ≤ 0 at ${d.folded} of ${d.samples} samples of the lattice volume (min ${fmt(d.min)}): the model folds.`
         : `det J on the lattice volume: min ${fmt(d.min)}, max ${fmt(d.max)} (${d.samples} samples), no fold.`;
     this.warnDet.className = `ffd3d-warn ${d.folded > 0 ? 'bad' : 'ok'}`;
+  }
+
+  /** The Direct tool's solve options, as the section's state holds them. */
+  syncDirect(o: DirectSolveOptions): void {
+    this.direct.sync(o);
   }
 
   syncMorph(): void {

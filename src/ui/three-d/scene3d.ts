@@ -10,7 +10,9 @@ import {
   frameAroundBounds,
   meshBounds,
   sampleJacobian,
+  FfdError,
   solveDirectManipulation,
+  type ManipOptions,
   worldToLocal,
   type BasisKind,
   type Lattice,
@@ -184,17 +186,30 @@ export class Scene3D {
     return [clamp01(local[0]), clamp01(local[1]), clamp01(local[2])];
   }
 
+  /** The Direct tool's solve options (energy, mirror, continuity, lock), set from the section's state. */
+  directOptions: ManipOptions = {};
+  /** Why the last Direct solve was refused (the lattice then stays), or null. */
+  directError: string | null = null;
+
   /**
    * Direct manipulation: the surface point at parameters `at` moves by `by` from the state saved at begin()
-   * (minimum-norm ΔP, Moore–Penrose). Returns the solve's residual.
+   * (minimum-norm ΔP, Moore–Penrose, or the options' energy and constraints). Returns the solve's residual
+   * (Infinity when the options refuse the lattice: directError says why).
    */
   directFromStart(at: readonly number[], by: readonly number[]): number {
     const start = this.pending?.displacements ?? this.lattice.displacements.slice();
     const l = cloneLattice(this.lattice);
     l.displacements.set(start);
-    const r = solveDirectManipulation(l, [{ at, by }]);
-    this.lattice.displacements.set(r.displacements);
-    return r.residual;
+    try {
+      const r = solveDirectManipulation(l, [{ at, by }], this.directOptions);
+      this.directError = null;
+      this.lattice.displacements.set(r.displacements);
+      return r.residual;
+    } catch (e) {
+      if (!(e instanceof FfdError)) throw e;
+      this.directError = e.message;
+      return Infinity;
+    }
   }
 
   warnings(): Warnings {

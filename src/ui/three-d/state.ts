@@ -1,15 +1,19 @@
 /**
  * The 3D mode's URL state (the `t=` value): URLSearchParams text with `m` the model (a built-in id or `file`),
  * `wf=1` for the wireframe, `s` the lattice as a scene object (the scene file format without `format`, `version`
- * and `displacements`) and `d` the non-zero displacements, sparse: `index:dx,dy,dz` joined by `;`. DOM-free.
+ * and `displacements`) and `d` the non-zero displacements, sparse: `index:dx,dy,dz` joined by `;`, and `do` the
+ * Direct tool's solve options that differ from the defaults (JSON, state/direct-options.ts). DOM-free.
  */
 import { PAGE_3D_SCENE_LIMITS, SCENE_FORMAT, SCENE_VERSION, sceneFromObject, sceneToObject, type Lattice } from '../../core';
 import { isBuiltinModel, type BuiltinModel } from './models';
+import { defaultDirectOptions, directOptionsFromObject, directOptionsToObject, type DirectSolveOptions } from '../state/direct-options';
 
 export interface ThreeDState {
   model: BuiltinModel | 'file';
   wireframe: boolean;
   lattice: Lattice;
+  /** The Direct tool's solve options (absent: the defaults). */
+  direct?: DirectSolveOptions;
 }
 
 export function encodeState(s: ThreeDState): string {
@@ -26,6 +30,8 @@ export function encodeState(s: ThreeDState): string {
   for (let i = 0; i < d.length / 3; i++)
     if (d[3 * i] !== 0 || d[3 * i + 1] !== 0 || d[3 * i + 2] !== 0) parts.push(`${i}:${d[3 * i]},${d[3 * i + 1]},${d[3 * i + 2]}`);
   if (parts.length) p.set('d', parts.join(';'));
+  const opts = s.direct ? directOptionsToObject(s.direct) : {};
+  if (Object.keys(opts).length) p.set('do', JSON.stringify(opts));
   return p.toString();
 }
 
@@ -60,5 +66,17 @@ export function decodeState(text: string): ThreeDState {
       }
     }
   }
-  return { model, wireframe: p.get('wf') === '1', lattice };
+  let direct = defaultDirectOptions();
+  const dopt = p.get('do');
+  if (dopt !== null) {
+    let o: unknown;
+    try {
+      o = JSON.parse(dopt);
+    } catch {
+      throw new RangeError('3D state: the Direct options (do=) are not valid JSON');
+    }
+    if (typeof o !== 'object' || o === null || Array.isArray(o)) throw new RangeError('3D state: the Direct options (do=) must be an object');
+    direct = directOptionsFromObject(o as Record<string, unknown>, '3D state do', 3);
+  }
+  return { model, wireframe: p.get('wf') === '1', lattice, direct };
 }

@@ -16,6 +16,7 @@ import { builtinMesh, isBuiltinModel, readModelFile, type BuiltinModel } from '.
 import { ThreeDPanel } from './panel';
 import { DEFAULT_SHAPE, fitLattice, Scene3D, type LatticeShape } from './scene3d';
 import { decodeState, encodeState } from './state';
+import { defaultDirectOptions, manipOptionsOf, type DirectSolveOptions } from '../state/direct-options';
 import './three-d.css';
 
 const VIEW_LABEL =
@@ -32,11 +33,13 @@ interface ThreeDState {
   note: string;
   /** The morph's t: the view draws the displacements scaled by t (1: deformed; the lattice does not change). */
   morph: number;
+  /** The Direct tool's solve options (energy, mirror, continuity, lock). */
+  direct: DirectSolveOptions;
 }
 
 /** The scene of the link's state, or the default one (with a note saying why). */
 function restore(saved: string | null): { scene: Scene3D; state: ThreeDState } {
-  const state: ThreeDState = { model: 'sphere', fileName: '', wireframe: false, shape: { ...DEFAULT_SHAPE, size: [...DEFAULT_SHAPE.size] }, note: '', morph: 1 };
+  const state: ThreeDState = { model: 'sphere', fileName: '', wireframe: false, shape: { ...DEFAULT_SHAPE, size: [...DEFAULT_SHAPE.size] }, note: '', morph: 1, direct: defaultDirectOptions() };
   if (saved) {
     try {
       const st = decodeState(saved);
@@ -45,6 +48,7 @@ function restore(saved: string | null): { scene: Scene3D; state: ThreeDState } {
         state.note = 'This link was made with a model file of its own, which a link cannot carry: the sphere stands in; load the file again (the lattice is refitted).';
       state.model = id;
       state.wireframe = st.wireframe;
+      state.direct = st.direct ?? defaultDirectOptions();
       const l = st.lattice;
       state.shape = { size: [...l.size] as [number, number, number], basis: l.basis, knots: l.knotKind === 'uniform' ? 'uniform' : 'clamped', degree: Math.max(...l.degree) };
       return { scene: new Scene3D(builtinMesh(id), l), state };
@@ -65,7 +69,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
     const [, m, n] = scene.lattice.size;
     return `${Math.floor(i / (m * n))},${Math.floor(i / n) % m},${i % n}`;
   };
-  const writeState = () => host.writeState(encodeState({ model: state.model, wireframe: state.wireframe, lattice: scene.lattice }));
+  const writeState = () => host.writeState(encodeState({ model: state.model, wireframe: state.wireframe, lattice: scene.lattice, direct: state.direct }));
   /** The lattice changed (a move in progress: `final` false; a finished edit: true). */
   const changed = (final: boolean) => {
     // An edit shows the lattice as it is: the morph ends at the deformed mesh (drags act on t = 1).
@@ -147,6 +151,12 @@ export function mountThreeD(host: SectionHost): MountedSection {
       writeState();
       frame.request();
     },
+    directOptions: (patch) => {
+      Object.assign(state.direct, patch);
+      scene.directOptions = manipOptionsOf(state.direct);
+      panel.syncDirect(state.direct);
+      writeState();
+    },
     coordinate: (c, v) => edited(() => scene.setCoordinate(scene.selected[0], c, v)),
     weight: (v) => edited(() => scene.setWeight(scene.selected[0], v)),
     leaveEntry: () => {
@@ -189,7 +199,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
       const m = deformation.backend === 'pending' ? 'deforming…' : `mesh deformed on ${deformation.backend === 'webgpu' ? 'the GPU (WebGPU point mapping)' : 'the CPU'}`;
       const r = render.active === 'webgpu' ? 'WebGPU render' : `Canvas2D fallback render${render.reason ? ` (${render.reason})` : ''}`;
       const counts = `${scene.mesh.positions.length / 3} vertices, ${scene.mesh.indices.length / 3} triangles`;
-      panel.setStatus(mappingNote || `${counts} · ${m} · ${r}${host.evaluator() ? '' : ' · detecting the backend'}`);
+      panel.setStatus(scene.directError ? `Direct drag refused: ${scene.directError}` : mappingNote || `${counts} · ${m} · ${r}${host.evaluator() ? '' : ' · detecting the backend'}`);
       container.dataset.renderer = render.active;
       container.dataset.meshBackend = deformation.backend;
       container.classList.toggle('presentation', host.presentation());
@@ -228,6 +238,8 @@ export function mountThreeD(host: SectionHost): MountedSection {
   panel.sync(state.model, state.shape, state.wireframe, state.note);
   panel.syncSelection(scene, indexText);
   panel.syncWarnings(warnings);
+  scene.directOptions = manipOptionsOf(state.direct);
+  panel.syncDirect(state.direct);
   deformation.request();
   frame.request();
 
@@ -274,7 +286,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
         },
         /** Resolves when the mesh matches the lattice, the renderer is settled and a frame has been drawn. */
         settled: () => frame.whenSettled(),
-        state: () => encodeState({ model: state.model, wireframe: state.wireframe, lattice: scene.lattice }),
+        state: () => encodeState({ model: state.model, wireframe: state.wireframe, lattice: scene.lattice, direct: state.direct }),
       };
     },
   };

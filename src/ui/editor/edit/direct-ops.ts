@@ -2,8 +2,10 @@
  * Direct manipulation edits (FFD3): surface handles at fixed parameters (u, v), dragged or nudged; the lattice
  * follows by the minimum-norm solution ΔP = B⁺ΔQ of src/core/manip (thesis eq. 3.14 for one point). The moved
  * handles get ΔQ = the drag vector, pinned handles ΔQ = 0 (they stay), other handles are free and ride along.
+ * The panel's solve options (energy, mirror, continuity, lock: state/direct-options.ts) come from the store.
  */
-import { evaluateAtNormalised, solveDirectManipulation, type Lattice, type ManipResult } from '../../../core';
+import { evaluateAtNormalised, FfdError, solveDirectManipulation, type Lattice, type ManipResult } from '../../../core';
+import { manipOptionsOf } from '../../state/direct-options';
 import type { Store } from '../../state/store';
 import type { DirectHandle } from '../../state/view';
 
@@ -28,6 +30,8 @@ export interface DirectDrag {
   scale: number;
   /** The last solve (rank, residual, the 0.48 report on the control displacements). */
   result: ManipResult | null;
+  /** Why the last solve was refused (the lattice then stays as it was), e.g. a mirror plane it is not symmetric about. */
+  error: string | null;
 }
 
 export function handlePosition(l: Lattice, hd: DirectHandle): Float64Array {
@@ -42,7 +46,7 @@ export function beginDirectDrag(store: Store, moving: number[]): DirectDrag {
     if (moveSet.has(k)) constraints.push({ at: [hd.u, hd.v], moving: true });
     else if (hd.pinned) constraints.push({ at: [hd.u, hd.v], moving: false });
   });
-  return { start: Float64Array.from(store.lattice.displacements), moving, constraints, delta: [0, 0], clipped: false, scale: 1, result: null };
+  return { start: Float64Array.from(store.lattice.displacements), moving, constraints, delta: [0, 0], clipped: false, scale: 1, result: null, error: null };
 }
 
 /**
@@ -66,11 +70,19 @@ export function applyDirectDrag(store: Store, drag: DirectDrag, dx: number, dy: 
   drag.scale = scale;
   drag.delta = [cx, cy];
   const from: Lattice = { ...l, displacements: drag.start };
-  const result = solveDirectManipulation(
-    from,
-    drag.constraints.map((c) => ({ at: c.at, by: c.moving ? [cx, cy] : [0, 0] })),
-    { limit: GUARD },
-  );
+  let result: ManipResult;
+  try {
+    result = solveDirectManipulation(
+      from,
+      drag.constraints.map((c) => ({ at: c.at, by: c.moving ? [cx, cy] : [0, 0] })),
+      { limit: GUARD, ...manipOptionsOf(store.view.direct.solve) },
+    );
+  } catch (e) {
+    if (!(e instanceof FfdError)) throw e;
+    drag.error = e.message;
+    return;
+  }
+  drag.error = null;
   drag.result = result;
   l.displacements.set(result.displacements);
 }

@@ -12,11 +12,13 @@ import { removeHandles, togglePins } from '../edit/direct-ops';
 import type { Store } from '../../state/store';
 import { button, checkField, COORD, messageLine, numberField, section, showMessage, showValue } from '../../forms/form';
 import type { Panel, PanelContext } from './panel';
+import { DirectOptionsFields } from '../../forms/direct-options-fields';
 import { controlBoundText } from './bound-text';
 
 export class DirectPanel implements Panel {
   readonly root: HTMLElement;
   private readonly guard;
+  private readonly solve: DirectOptionsFields;
   private readonly guardState = h('p', { class: 'state' });
   private readonly boundState = h('p', { class: 'state' });
   private readonly foldState = h('p', { class: 'state' });
@@ -61,6 +63,7 @@ export class DirectPanel implements Panel {
       store.setView((v) => (v.direct.guard = on)),
       'guard',
     );
+    this.solve = new DirectOptionsFields(2, 'direct-', (patch) => store.setView((v) => Object.assign(v.direct.solve, patch)));
     this.guardState.dataset.testid = 'guard-state';
     this.foldState.dataset.testid = 'fold-state';
     this.boundState.dataset.testid = 'bound-state';
@@ -72,7 +75,7 @@ export class DirectPanel implements Panel {
       h(
         'p',
         { class: 'hint' },
-        'Drag any point of the surface: the lattice follows by the minimum-norm solution ΔP = B⁺ΔQ. ',
+        'Drag any point of the surface: the lattice follows by the minimum-norm solution ΔP = B⁺ΔQ, or the smoothest one of the energy chosen below. ',
         'Shift+click adds points that move together; pinned points (P) stay where they are.',
       ),
       h('p', { class: 'hint' }, 'Or type it, as in the thesis: a point of the surface and its displacement ΔQ.'),
@@ -93,6 +96,8 @@ export class DirectPanel implements Panel {
         this.list,
       )),
       h('div', { class: 'buttons' }, this.pinBtn, this.removeBtn),
+      h('h3', {}, 'Solve'),
+      this.solve.root,
     );
   }
 
@@ -111,6 +116,7 @@ export class DirectPanel implements Panel {
       showValue(this.qy.input, coord(o[1] + (ax[1] + ax[3]) / 2));
     }
     this.guard.input.checked = st.view.direct.guard;
+    this.solve.sync(st.view.direct.solve);
     const d = ctx.directDrag;
     const gx = GUARD * spacing(l, 0);
     const gy = GUARD * spacing(l, 1);
@@ -122,8 +128,10 @@ export class DirectPanel implements Panel {
         ? ` · B is ${r.constraints}×${r.unknowns}, rank ${r.rank}; ${r.exact ? `targets met (residual ${formatSmall(r.residual)})` : `least squares only (residual ${formatSmall(r.residual)})`}`
         : '';
       const held = `held at ±${GUARD}: the drag scaled by ${coord(d.scale)}, its direction kept`;
-      this.guardState.textContent = `ΔQ = (${coord(dx)}, ${coord(dy)}) — ${d.clipped ? held : inside ? `within ±${GUARD}` : `beyond ±${GUARD}`}${solve}`;
-      this.guardState.dataset.state = d.clipped ? 'clipped' : inside ? 'ok' : 'beyond';
+      this.guardState.textContent = d.error
+        ? `Refused: ${d.error}`
+        : `ΔQ = (${coord(dx)}, ${coord(dy)}) — ${d.clipped ? held : inside ? `within ±${GUARD}` : `beyond ±${GUARD}`}${solve}`;
+      this.guardState.dataset.state = d.error ? 'refused' : d.clipped ? 'clipped' : inside ? 'ok' : 'beyond';
       if (r?.limit) this.lastLimit = `Control displacements after this drag: max |ΔP|∞ = ${coord(r.limit.max)} lattice steps (${r.limit.status === 'within' ? `within ${GUARD}` : `${r.limit.violatingCount} point${r.limit.violatingCount === 1 ? '' : 's'} beyond ${GUARD}`}).`;
     } else {
       this.guardState.textContent = guardText(st.view.direct.guard, displacementBound(l).applicable);
