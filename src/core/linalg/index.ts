@@ -32,7 +32,7 @@ export {
   solveMinNorm,
   penroseResiduals,
 } from './pinv';
-export { cholesky, forwardSubstitute, backSubstituteTransposed } from './cholesky';
+export { type Cholesky, cholesky, forwardSubstitute, backSubstituteTransposed } from './cholesky';
 export {
   type Rref,
   type Skeleton,

@@ -88,19 +88,29 @@ export function reducedUnknowns(lattice: Lattice, pinned: Uint8Array, lock: Uint
       }
     }
   }
+  // Coordinate columns in axis-major order: W ⊗ I does not couple axes, so W_r is then block diagonal and banded
+  // (the envelope Cholesky of linalg/cholesky.ts skips the zeros).
+  const order = Array.from(point, (_, p) => p);
+  if (!mirror || aligned) {
+    const axis = (p: number) => vec.slice(p * dim, (p + 1) * dim).findIndex((x) => x !== 0);
+    const key = order.map(axis);
+    order.sort((p, q) => key[p] - key[q] || p - q);
+  }
+  const pick = (src: number[], w: number) => order.flatMap((p) => src.slice(p * w, (p + 1) * w));
   return {
     count: point.length,
-    point: Int32Array.from(point),
-    partner: Int32Array.from(partner),
-    vec: Float64Array.from(vec),
-    mirrorVec: Float64Array.from(mirrorVec),
+    point: Int32Array.from(pick(point, 1)),
+    partner: Int32Array.from(pick(partner, 1)),
+    vec: Float64Array.from(pick(vec, dim)),
+    mirrorVec: Float64Array.from(pick(mirrorVec, dim)),
     freePoints,
   };
 }
 
 /**
  * ΔP = T y, written into delta (N·dim, zeroed first): the representatives' displacements summed from the
- * columns, the partners' as R times them (so the result is mirror-symmetric to one rounding), locked
+ * columns, the partners' as R times them (so the result is mirror-symmetric to one rounding; a point with several
+ * columns is mirrored once per column, the same value each time), locked
  * coordinates exactly 0. Allocates nothing.
  */
 export function expandReduced(T: ReducedUnknowns, y: Float64Array, dim: number, lock: Uint8Array | null, mirror: Mirror | null, delta: Float64Array): void {
@@ -113,7 +123,7 @@ export function expandReduced(T: ReducedUnknowns, y: Float64Array, dim: number, 
     const R = mirror.reflection;
     for (let p = 0; p < T.count; p++) {
       const i = T.point[p], j = T.partner[p];
-      if (j < 0 || (p > 0 && T.point[p - 1] === i)) continue;
+      if (j < 0) continue;
       for (let a = 0; a < dim; a++) {
         let s = 0;
         for (let b = 0; b < dim; b++) s += R[a * dim + b] * delta[i * dim + b];

@@ -45,22 +45,30 @@ export function solveWeighted(
   const r = k * dim + extra.length;
   const { point, partner, vec, mirrorVec } = T;
 
-  // W_r = Tᵀ (W ⊗ I) T: each column has its representative entry and, mirrored, its partner's.
+  // W_r = Tᵀ (W ⊗ I) T, summed over the non-zeros of W: column p touches its representative (vector t_p) and its
+  // mirror partner (R t_p); colsAt lists the columns touching each control point.
+  const colsAt: number[][] = Array.from({ length: N }, () => []);
+  for (let p = 0; p < m; p++) {
+    colsAt[point[p]].push(p);
+    if (partner[p] >= 0) colsAt[partner[p]].push(p);
+  }
+  const at = (q: number, k: number) => (point[q] === k ? vec : mirrorVec);
   const Wr = matrix(m, m);
-  const dot = (x: Float64Array, p: number, y: Float64Array, q: number) => {
-    let s = 0;
-    for (let a = 0; a < dim; a++) s += x[p * dim + a] * y[q * dim + a];
-    return s;
-  };
   for (let p = 0; p < m; p++)
-    for (let q = 0; q <= p; q++) {
-      const ip = point[p], iq = point[q], jp = partner[p], jq = partner[q];
-      let s = W[ip * N + iq] * dot(vec, p, vec, q);
-      if (jq >= 0) s += W[ip * N + jq] * dot(vec, p, mirrorVec, q);
-      if (jp >= 0) s += W[jp * N + iq] * dot(mirrorVec, p, vec, q);
-      if (jp >= 0 && jq >= 0) s += W[jp * N + jq] * dot(mirrorVec, p, mirrorVec, q);
-      Wr.data[p * m + q] = s;
-      Wr.data[q * m + p] = s;
+    for (let side = 0; side < 2; side++) {
+      const i = side === 0 ? point[p] : partner[p];
+      if (i < 0) continue;
+      const vp = side === 0 ? vec : mirrorVec;
+      for (let k = 0; k < N; k++) {
+        const wik = W[i * N + k];
+        if (wik === 0) continue;
+        for (const q of colsAt[k]) {
+          const vq = at(q, k);
+          let d = 0;
+          for (let a = 0; a < dim; a++) d += vp[p * dim + a] * vq[q * dim + a];
+          Wr.data[p * m + q] += wik * d;
+        }
+      }
     }
   let L;
   try {
