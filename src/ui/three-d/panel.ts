@@ -129,7 +129,6 @@ export class ThreeDPanel {
         'Tool',
         row(h('label', {}, this.toolPoints, 'Control points'), h('label', {}, toolDirect, 'Direct (grab the surface)')),
         this.wire.row,
-        this.direct.root,
       ),
       section(
         'Selection',
@@ -146,6 +145,7 @@ export class ThreeDPanel {
         row(...THREE_D_EXPORTS.map((f) => button(f.kind === 'scene' ? 'Lattice (scene JSON)' : f.label, () => intents.download(f.id), { testid: `3d-export-${f.id}`, title: f.description }))),
         pngExportControl('3d-export-png', 'the 3D view', intents.png),
       ),
+      section('Direct solve', this.direct.root),
       this.status,
     );
   }
