@@ -75,7 +75,7 @@ export class DirectPanel implements Panel {
       h(
         'p',
         { class: 'hint' },
-        'Drag any point of the surface: the lattice follows by the minimum-norm solution ΔP = B⁺ΔQ, or the smoothest one of the energy chosen below. ',
+        'Drag any point of the surface: the lattice follows by the minimum-norm solution ΔP = B⁺ΔQ. ',
         'Shift+click adds points that move together; pinned points (P) stay where they are.',
       ),
       h('p', { class: 'hint' }, 'Or type it, as in the thesis: a point of the surface and its displacement ΔQ.'),
