@@ -122,6 +122,7 @@ export {
   type ManipResult,
 } from './manip/direct';
 export type { ManipLimitReport, LimitViolation, InfeasibleConstraint } from './manip/limit';
+export { foldFreeFraction, type NoFoldOptions, type NoFoldReport, type NoFoldTest } from './manip/no-fold';
 export type { ConstraintConflict } from './manip/conflicts';
 export { invertPoint, type InvertOptions, type InvertResult, type InvertStatus } from './manip/invert';
 export { pinMask, borderControlMask, boundaryControlMask, type PinSpec } from './manip/pins';

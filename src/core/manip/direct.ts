@@ -22,6 +22,7 @@ import { latticeSpacing, maxDisplacement, type MaxDisplacement } from '../check/
 import { constraintRows, validateParameters } from './basis-row';
 import { findConflicts, type ConstraintConflict } from './conflicts';
 import { applyLimit, type ManipLimitReport } from './limit';
+import { restrictToFoldFree, type NoFoldOptions, type NoFoldReport } from './no-fold';
 import { borderControlMask, pinMask, type PinSpec } from './pins';
 
 export interface ManipConstraint {
@@ -47,6 +48,11 @@ export interface ManipOptions {
   onLimit?: 'report' | 'scale';
   /** Singular values ≤ this count as zero (default max(k, n)·ε·σ₁, linalg/pinv.ts). */
   rankTolerance?: number;
+  /**
+   * Fold-free: apply only the largest fraction of ΔP (after `limit` scaling) whose result is proven injective
+   * (no-fold.ts; docs/mathematics.md#fold-free-direct-manipulation); true, or the certified test's options.
+   */
+  noFold?: boolean | NoFoldOptions;
 }
 
 export interface ManipResult {
@@ -75,6 +81,8 @@ export interface ManipResult {
   /** Largest total control displacement in spacing units (after the solve). */
   maxDisplacement: MaxDisplacement;
   limit: ManipLimitReport | null;
+  /** With `noFold`: the fraction applied, the proof and where it stopped (no-fold.ts); else null. */
+  fold: NoFoldReport | null;
 }
 
 /** A constraint counts as met when its residual is ≤ EXACT_TOLERANCE·max(1, max |ΔQ|). */
@@ -214,7 +222,7 @@ export function solveDirectManipulation(
   if (limit) limit.max = maxDisp.value;
 
   const conflicts = findConflicts(lattice, params, dq, rows, pinned, residuals, exactTol, rank, scale);
-  return {
+  const result: ManipResult = {
     delta,
     displacements,
     constraints: k,
@@ -230,7 +238,12 @@ export function solveDirectManipulation(
     conflicts,
     maxDisplacement: maxDisp,
     limit,
+    fold: null,
   };
+  const noFold = options.noFold;
+  if (noFold !== undefined && typeof noFold !== 'boolean' && (typeof noFold !== 'object' || noFold === null))
+    throw new FfdError('noFold', noFold, 'must be true, false or the options {maxSubdivisions, maxPatches}');
+  return noFold ? restrictToFoldFree(lattice, result, noFold === true ? {} : noFold) : result;
 }
 
 /**
