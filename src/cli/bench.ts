@@ -3,7 +3,9 @@
  * reference, the per-point-basis `pointwise` evaluator, Bernstein tables (Bézier lattices only) and the separable
  * `fast` evaluator (f64 and f32 output) in one run: warm-up, then the median of several runs. The slow methods
  * run on a smaller grid (printed) so the benchmark stays short; throughput (points/s) makes them comparable.
+ * `--manip`: the direct-manipulation solve per option variant instead (bench-manip.ts).
  */
+import { loadavg } from 'node:os';
 import {
   benchmarkLattice,
   DEBOOR_GRID_CAP,
@@ -18,6 +20,7 @@ import {
   type Timing,
 } from '../core';
 import { CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } from './args';
+import { runManipBenchmark } from './bench-manip';
 
 export const BENCH_FLAGS: Record<string, FlagSpec> = {
   lattice: { value: true },
@@ -26,6 +29,7 @@ export const BENCH_FLAGS: Record<string, FlagSpec> = {
   runs: { value: true },
   json: { value: false },
   thesis: { value: false },
+  manip: { value: false },
 };
 
 export interface BenchRow {
@@ -95,7 +99,39 @@ function runThesisBench(args: ParsedArgs): void {
   process.stdout.write(lines.join('\n') + '\n');
 }
 
+/** `--manip`: median time per direct-manipulation solve, per option variant and drag. */
+function runManipBench(args: ParsedArgs): void {
+  for (const f of ['grid', 'degree', 'thesis'])
+    if (args.flags.has(f)) throw new CliError(`--${f} cannot be combined with --manip (a uniform cubic lattice, one point dragged)`);
+  const size = sizeList(flag(args, 'lattice') ?? '16x16', 'lattice', 2, 3);
+  if (size.some((n) => n < 4)) throw new CliError(`--lattice must have at least 4 control points per axis for --manip (got ${size.join('x')})`);
+  const runs = intFlag(args, 'runs', 15, 1, 1000);
+  const rows = runManipBenchmark(size, runs);
+  const load = loadavg().map((x) => x.toFixed(2)).join(' ');
+  if (args.flags.has('json')) {
+    process.stdout.write(JSON.stringify({ lattice: size, load, rows }, null, 2) + '\n');
+    return;
+  }
+  const lines = [
+    `FFD Lab direct-manipulation benchmark — uniform cubic ${size.join('×')} lattice, the centre point dragged along x; ${runs} runs after a warm-up, median (min–max); Node ${process.version}, load average ${load}`,
+    'variant             drag                      median ms   (min–max)             fraction  certificates',
+  ];
+  for (const r of rows)
+    lines.push(
+      [
+        r.variant.padEnd(19),
+        r.drag.padEnd(24),
+        r.medianMs.toFixed(2).padStart(11),
+        `(${r.minMs.toFixed(2)}–${r.maxMs.toFixed(2)})`.padEnd(22).padStart(24),
+        (r.fraction === null ? '—' : r.fraction.toFixed(4)).padStart(8),
+        (r.certifications === null ? '—' : String(r.certifications)).padStart(13),
+      ].join(' '),
+    );
+  process.stdout.write(lines.join('\n') + '\n');
+}
+
 export function runBench(args: ParsedArgs): void {
+  if (args.flags.has('manip')) return runManipBench(args);
   if (args.flags.has('thesis')) return runThesisBench(args);
   const size = sizeList(flag(args, 'lattice') ?? '25x25', 'lattice', 2, 3);
   const grid = sizeList(flag(args, 'grid') ?? (size.length === 2 ? '2048' : '256'), 'grid', 1, 3);

@@ -1,7 +1,8 @@
 /**
  * `ffd inverse`: direct manipulation (thesis FFD3, eq. 3.14, on any lattice): `--at U,V[,W] --by DX,DY[,DZ]`
  * pairs (in order), `--point X,Y[,Z] --to X2,Y2[,Z2]` pairs (a point of the current deformed domain, found by point
- * inversion), `--pin border|boundary|I,J[,K];…`, `--limit L` (spacing units), `--scale-to-limit`, `--strict`.
+ * inversion), `--pin border|boundary|I,J[,K];…`, `--limit L` (spacing units), `--scale-to-limit`, `--no-fold` (only the
+ * largest step proven injective, docs/mathematics.md#fold-free-direct-manipulation), `--strict`.
  * Prints the resulting scene (JSON, with the name of the `--scene` file when it has one) on stdout and a report on
  * stderr.
  */
@@ -25,6 +26,7 @@ export const INVERSE_FLAGS: Record<string, FlagSpec> = {
   pin: { value: true },
   limit: { value: true },
   'scale-to-limit': { value: false },
+  'no-fold': { value: false },
   strict: { value: false },
 };
 
@@ -96,6 +98,7 @@ export function runInverse(lattice: Lattice, args: ParsedArgs, name?: string): v
   const scaleToLimit = args.flags.has('scale-to-limit');
   if (scaleToLimit && options.limit === undefined) throw new CliError('--scale-to-limit needs --limit');
   if (scaleToLimit) options.onLimit = 'scale';
+  if (args.flags.has('no-fold')) options.noFold = true;
   const strict = args.flags.has('strict');
 
   const r = applyDirectManipulation(lattice, constraints, options);
@@ -124,12 +127,26 @@ export function runInverse(lattice: Lattice, args: ParsedArgs, name?: string): v
       problems.push(msg);
     }
   }
+  const f = r.fold;
+  if (f) {
+    const test = f.test === 'displacement-bound' ? 'the displacement bound' : 'the certified Bernstein-form det J test';
+    const pct = `${formatSignificant(100 * f.fraction, 4)} %`;
+    if (f.status === 'full') lines.push(`  no-fold: the whole step (${pct}) is proven fold-free by ${test}: ${f.claim}`);
+    else if (f.status === 'start-not-proven') {
+      lines.push(`  no-fold: 0 % applied: ${f.claim}`);
+      problems.push('the lattice before the step is not certified fold-free, so --no-fold applied nothing');
+    } else {
+      lines.push(`  no-fold: ${pct} of the step applied, proven fold-free by ${test} (${f.certifications} certificates)`);
+      lines.push(`  no-fold: ${f.undecided ? 'UNDECIDED' : 'folded'} at ${formatSignificant(100 * f.stop!.fraction, 4)} %: ${f.stop!.claim}`);
+      problems.push(`--no-fold stopped at ${pct} of the step (${f.undecided ? 'the certified test is undecided beyond it' : 'a larger step folds'})`);
+    }
+  }
   for (const c of r.conflicts) {
     const msg = `constraint${c.constraints.length > 1 ? 's' : ''} ${c.constraints.map((i) => `[${i}]`).join(', ')}: ${c.reason}`;
     lines.push(`  warning: ${msg}`);
     problems.push(msg);
   }
-  if (!r.exact && r.conflicts.length === 0 && !(r.limit && r.limit.status === 'scaled'))
+  if (!r.exact && r.conflicts.length === 0 && !(r.limit && r.limit.status === 'scaled') && !(f && f.fraction < 1))
     problems.push(`the constraints are not met (residual ${fmt(r.residual)})`);
   process.stderr.write(lines.join('\n') + '\n');
   if (strict && problems.length > 0) throw new CliError(`--strict: ${problems[0]}`);

@@ -60,12 +60,14 @@ ${wrap(bundleFileNames(2).join(', ') + `; 3D lattices: all but ${bundleFileNames
   scene   print the scene (JSON) built from the options, e.g. to save and edit it
   bench   time the evaluators: --lattice 25x25 --grid 2048 --runs 7 --degree 3 --json
           --thesis: tables 3.3–3.5 re-run (4×4 lattice, densities 1, 2, 4, 8) beside the thesis's 2017 numbers
+          --manip: median ms per direct-manipulation solve, plain and --no-fold (--lattice 16x16 --runs 15)
   inverse direct manipulation (min-norm ΔP = B⁺ΔQ, thesis eq. 3.14 on any lattice); prints the new scene,
           a report (rank, residual, max |ΔP|, limit) on stderr
           --at U,V[,W] --by DX,DY[,DZ]   a point at normalised parameters moves by a vector (repeatable, in pairs)
           --point X,Y[,Z] --to X,Y[,Z]   a point of the deformed domain moves to a target (repeatable, in pairs)
           --pin border|boundary|I,J[,K];…   control points that must not move
           --limit L (spacing units, e.g. 0.48)  --scale-to-limit  --strict (exit 2 unless every request is met)
+          --no-fold   apply only the largest step proven fold-free (certified det J); stderr gives the fraction
   check   injectivity report (JSON): displacement bound (0.48 in 2D, Choi & Lee 1/K₃ ≈ 0.4033 in 3D; uniform
           cubic B-splines only), sampled det J (--density H, default 8), certified Bernstein-form verdict
           (--subdivisions N, default 8)

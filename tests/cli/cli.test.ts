@@ -209,3 +209,27 @@ describe('ffd bench --thesis', () => {
     expect(ffd(['bench', '--thesis', '--grid', '64']).err).toMatch(/--grid cannot be combined with --thesis/);
   });
 });
+
+describe('ffd bench --manip', () => {
+  it('times each option variant per drag: plain and noFold, the fraction noFold applied (not a timed test)', { timeout: 60_000 }, () => {
+    const r = ffd(['bench', '--manip', '--lattice', '8x8', '--runs', '2', '--json']);
+    expect(r.code).toBe(0);
+    const doc = JSON.parse(r.out);
+    expect(doc.lattice).toEqual([8, 8]);
+    const rows = doc.rows as { variant: string; drag: string; runs: number; medianMs: number; fraction: number | null }[];
+    expect(rows.map((x) => `${x.variant} / ${x.drag}`)).toEqual([
+      'plain (min-norm) / small (0.2 spacing)',
+      'noFold / small (0.2 spacing)',
+      'plain (min-norm) / folding (1.5 spacings)',
+      'noFold / folding (1.5 spacings)',
+    ]);
+    for (const x of rows) expect([x.runs, x.medianMs >= 0]).toEqual([2, true]);
+    expect(rows[1].fraction).toBe(1);
+    expect(rows[3].fraction).toBeGreaterThan(0.5);
+    expect(rows[3].fraction).toBeLessThan(1);
+    const text = ffd(['bench', '--manip', '--lattice', '6x6', '--runs', '1']);
+    expect(text.out).toMatch(/^FFD Lab direct-manipulation benchmark — uniform cubic 6×6 lattice/);
+    expect(text.out).toMatch(/load average/);
+    expect(ffd(['bench', '--manip', '--grid', '64']).err).toMatch(/--grid cannot be combined with --manip/);
+  });
+});

@@ -7,6 +7,12 @@ import { bernstein, CHOI_LEE_3D_BOUND, evaluateAtNormalised, parseScene } from '
 import { ffd } from '../util/ffd';
 
 const tmp = mkdtempSync(join(tmpdir(), 'ffd-inverse-'));
+let scenes = 0;
+function writeScene(text: string): string {
+  const file = join(tmp, `scene-${scenes++}.json`);
+  writeFileSync(file, text);
+  return file;
+}
 
 /** Each case spawns tsx (≈ 0.5–1 s); a loaded machine needs more than the 5 s default per test. */
 const SLOW = { timeout: 60_000 };
@@ -71,6 +77,28 @@ describe('ffd inverse', SLOW, () => {
     expect(t.code).toBe(2);
     expect(t.out).toBe('');
     expect(t.err.trim().split('\n').pop()).toMatch(/^ffd: --strict: the min-norm solution exceeds --limit 0\.48/);
+  });
+  it('--no-fold applies the largest step proven fold-free: the fraction, the residual and the test on stderr; --strict refuses', () => {
+    const args = ['inverse', '--size', '6x6', '--basis', 'bspline', '--knots', 'uniform', '--at', '0.5,0.5', '--by', '1.5,0', '--no-fold'];
+    const r = ffd(args);
+    expect(r.code).toBe(0);
+    const m = /no-fold: ([\d.]+) % of the step applied, proven fold-free by the certified Bernstein-form det J test/.exec(r.err);
+    expect(m).not.toBeNull();
+    const s = Number(m![1]) / 100;
+    expect(s).toBeGreaterThan(0.5);
+    expect(s).toBeLessThan(1);
+    expect(r.err).toMatch(/no-fold: folded at [\d.]+ %: σ·det J < 0 at parameters/);
+    expect(r.err).toMatch(/residual ‖BΔP − ΔQ‖ = [\d.]+\n/);
+    const { lattice } = parseScene(r.out);
+    const check = ffd(['check', '--scene', writeScene(r.out)]);
+    expect(JSON.parse(check.out).certified.verdict).toBe('proven-injective-locally');
+    expect(lattice.displacements.some((d) => d !== 0)).toBe(true);
+    const strict = ffd([...args, '--strict']);
+    expect(strict.code).toBe(2);
+    expect(strict.err).toMatch(/--strict: --no-fold stopped at [\d.]+ % of the step \(a larger step folds\)/);
+    const small = ffd(['inverse', '--at', '0.5,0.5', '--by', '0.1,0', '--no-fold', '--strict']);
+    expect(small.code).toBe(0);
+    expect(small.err).toMatch(/no-fold: the whole step \(100 %\) is proven fold-free by the certified Bernstein-form det J test/);
   });
   it('conflicting constraints are reported; with --strict they are an error', () => {
     const args = ['inverse', '--at', '0.5,0.5', '--by', '0.1,0', '--at', '0.5,0.5', '--by', '0,0.1'];
