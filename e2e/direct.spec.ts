@@ -1,7 +1,8 @@
 /**
  * Direct mode (thesis FFD3) with real mouse and keyboard input: a dragged surface point moves by the drag vector
  * and the lattice follows by the minimum-norm solution ΔP_ij = B_i(u)B_j(v) ΔQ / Σ (B_k(u)B_l(v))² (eq. 3.14);
- * the 0.48 guard holds; pinned points stay; arrows move a held point by 0.01; folds are reported.
+ * the fold-free guard holds a long drag at the proven step; pinned points stay; arrows move a held point by 0.01; folds
+ * are reported.
  */
 import type { Page } from '@playwright/test';
 import { expect, test } from './fixtures';
@@ -27,7 +28,7 @@ test('dragging a surface point: it follows the mouse, the lattice follows by eq.
   await page.mouse.move(from.x, from.y);
   await page.mouse.down();
   await page.mouse.move(from.x + 0.3 * m.unit, from.y - 0.2 * m.unit, { steps: 6 });
-  await expect(page.getByTestId('guard-state')).toContainText('within ±0.48');
+  await expect(page.getByTestId('guard-state')).toContainText('the whole drag: certified fold-free (Bernstein det J)');
   await page.mouse.up();
   await settle(page);
 
@@ -57,7 +58,7 @@ test('dragging a surface point: it follows the mouse, the lattice follows by eq.
   expect(errors).toEqual([]);
 });
 
-test('the 0.48 guard holds a long drag; pinned points stay; arrows move a held point by 0.01', async ({ page }) => {
+test('the fold-free guard holds a long drag at the proven step; pinned points stay; arrows move a held point by 0.01', async ({ page }) => {
   const errors = collectErrors(page);
   const m = await mapping(page);
   const l0 = await lattice(page);
@@ -72,20 +73,22 @@ test('the 0.48 guard holds a long drag; pinned points stay; arrows move a held p
   const pinned = (st.handles as { u: number; v: number; pinned: boolean }[])[0];
   expect(pinned.pinned).toBe(true);
 
-  // Drag the centre 2 lattice units to the right: the guard holds ΔQ at 0.48.
+  // Drag the centre 2 lattice units to the right: the map would fold, the guard stops at the proven step.
   const l1 = await lattice(page);
   const from = scr(at(l1, 0.5, 0.5));
   await page.mouse.move(from.x, from.y);
   await page.mouse.down();
   await page.mouse.move(from.x + 2 * m.unit, from.y, { steps: 8 });
-  await expect(page.getByTestId('guard-state')).toContainText('held at ±0.48');
+  await expect(page.getByTestId('guard-state')).toContainText('of the drag: certified fold-free (Bernstein det J)');
   await page.mouse.up();
   st = await page.evaluate(() => window.ffdLab.state());
   const moved = (st.handles as { u: number; v: number }[])[1];
   const l2 = await lattice(page);
   const d = [at(l2, moved.u, moved.v)[0] - at(l1, moved.u, moved.v)[0], at(l2, moved.u, moved.v)[1] - at(l1, moved.u, moved.v)[1]];
-  expect(Math.abs(d[0] - 0.48)).toBeLessThan(1e-9);
+  expect(d[0]).toBeGreaterThan(0.2);
+  expect(d[0]).toBeLessThan(2);
   expect(Math.abs(d[1])).toBeLessThan(1e-9);
+  await expect(page.getByTestId('fold-state')).toContainText('No fold');
   // The pinned point did not move.
   const p1 = at(l1, pinned.u, pinned.v);
   const p2 = at(l2, pinned.u, pinned.v);

@@ -63,7 +63,7 @@ test('Compare after a resize: the Bernstein side reads the lattice as one Bézie
   expect(errors).toEqual([]);
 });
 
-test("a guarded Direct move keeps the cursor's direction: (0.75, 0.56) moves the point by (0.48, 0.3584)", async ({ page }) => {
+test("a guarded Direct move that would fold stops at the proven step and keeps the cursor's direction: (2, 1.5) moves the point by s·(2, 1.5)", async ({ page }) => {
   const errors = collectErrors(page);
   await page.getByTestId('mode-direct').click();
   await settle(page);
@@ -71,7 +71,7 @@ test("a guarded Direct move keeps the cursor's direction: (0.75, 0.56) moves the
   await expect(page.getByTestId('guard-state')).toContainText("shortened as a whole so it keeps the cursor's direction");
   const before = await page.evaluate(() => window.ffdLab.lattice());
   const q = bezier44(before.base, before.displacements, 0.5, 0.5);
-  for (const [id, v] of [['direct-x', q[0]], ['direct-y', q[1]], ['direct-dx', 0.75], ['direct-dy', 0.56]] as const) {
+  for (const [id, v] of [['direct-x', q[0]], ['direct-y', q[1]], ['direct-dx', 2], ['direct-dy', 1.5]] as const) {
     await page.getByTestId(id).fill(String(v));
     await page.getByTestId(id).press('Tab');
   }
@@ -81,8 +81,11 @@ test("a guarded Direct move keeps the cursor's direction: (0.75, 0.56) moves the
   const after = await page.evaluate(() => window.ffdLab.lattice());
   const q0 = bezier44(before.base, before.displacements, hd.u, hd.v);
   const q1 = bezier44(after.base, after.displacements, hd.u, hd.v);
-  expect(Math.abs(q1[0] - q0[0] - 0.48)).toBeLessThan(1e-9);
-  expect(Math.abs(q1[1] - q0[1] - 0.3584)).toBeLessThan(1e-9);
+  const s = (q1[0] - q0[0]) / 2;
+  expect(s).toBeGreaterThan(0.2);
+  expect(s).toBeLessThan(1);
+  expect(Math.abs(q1[1] - q0[1] - 1.5 * s)).toBeLessThan(1e-9);
+  await expect(page.getByTestId('fold-state')).toContainText('No fold');
   expect(errors).toEqual([]);
 });
 

@@ -5,6 +5,7 @@
  */
 import { EXPORT_FORMATS, PAGE_3D_MAX_SIZE_PER_AXIS, type ExportFormatId } from '../../core';
 import { h } from '../dom';
+import { foldGuardText } from '../editor/panels/fold-guard-text';
 import { button, checkField, messageLine, numberField, section, selectField, showMessage, showValue, type NumberField } from '../forms/form';
 import { pngExportControl, type PngExportSource } from '../png-export-control';
 import { MorphControl, type MorphTarget } from '../morph-control';
@@ -70,6 +71,8 @@ export class ThreeDPanel {
   private readonly redoBtn: HTMLButtonElement;
   private readonly warnBound = h('p', { class: 'ffd3d-warn' });
   private readonly warnDet = h('p', { class: 'ffd3d-warn' });
+  /** The Direct guard's verdict on the last drag (hidden until a Direct drag). */
+  private readonly warnFold = h('p', { class: 'ffd3d-warn' });
   private readonly status = h('p', { class: 'ffd3d-status' });
   private readonly morph: MorphControl;
 
@@ -78,6 +81,8 @@ export class ThreeDPanel {
     this.selection.dataset.testid = '3d-selection';
     this.warnBound.dataset.testid = '3d-bound';
     this.warnDet.dataset.testid = '3d-detj';
+    this.warnFold.dataset.testid = '3d-fold';
+    this.warnFold.hidden = true;
     this.status.dataset.testid = '3d-status';
     this.modelSelect = selectField('Model', BUILTIN_MODELS.map((m) => [m.id, m.label] as const), (v) => intents.model(v as BuiltinModel), '3d-model');
     this.modelSelect.input.append(h('option', { value: 'file', disabled: true }, 'Your file'));
@@ -133,7 +138,7 @@ export class ThreeDPanel {
         row(this.undoBtn, this.redoBtn, button('Reset lattice', () => intents.reset(), { testid: '3d-reset' })),
       ),
       section('View', row(button('Reset view', () => intents.resetView(), { testid: '3d-reset-view', title: 'Back to the initial camera (key 0 or Home on the view)' })), this.morph.root),
-      section('Injectivity', this.warnBound, this.warnDet),
+      section('Injectivity', this.warnBound, this.warnDet, this.warnFold),
       section(
         'Export',
         row(...THREE_D_EXPORTS.map((f) => button(f.kind === 'scene' ? 'Lattice (scene JSON)' : f.label, () => intents.download(f.id), { testid: `3d-export-${f.id}`, title: f.description }))),
@@ -228,6 +233,12 @@ export class ThreeDPanel {
         ? `Warning: det J ≤ 0 at ${d.folded} of ${d.samples} samples of the lattice volume (min ${fmt(d.min)}): the model folds.`
         : `det J on the lattice volume: min ${fmt(d.min)}, max ${fmt(d.max)} (${d.samples} samples), no fold.`;
     this.warnDet.className = `ffd3d-warn ${d.folded > 0 ? 'bad' : 'ok'}`;
+    const f = warnings.fold;
+    this.warnFold.hidden = f === null;
+    if (f) {
+      this.warnFold.textContent = `Direct drag: ${foldGuardText(f)}.`;
+      this.warnFold.className = `ffd3d-warn ${f.status === 'full' ? 'ok' : 'bad'}`;
+    }
   }
 
   syncMorph(): void {

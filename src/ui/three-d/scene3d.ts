@@ -15,6 +15,7 @@ import {
   type BasisKind,
   type Lattice,
   type Mesh,
+  type NoFoldReport,
 } from '../../core';
 
 export interface LatticeShape {
@@ -49,6 +50,8 @@ interface Snapshot {
 export interface Warnings {
   bound: { applicable: boolean; bound: number | null; max: number; holds: boolean | null; reason: string };
   detJ: { min: number; max: number; folded: number; samples: number };
+  /** The fold-free guard of the last Direct drag (core/manip/no-fold.ts), or null before one. */
+  fold: NoFoldReport | null;
 }
 
 export class Scene3D {
@@ -58,6 +61,8 @@ export class Scene3D {
   private undoStack: Snapshot[] = [];
   private redoStack: Snapshot[] = [];
   private pending: Snapshot | null = null;
+  /** The guard's report of the last Direct drag step (directFromStart), or null. */
+  lastFold: NoFoldReport | null = null;
 
   constructor(public mesh: Mesh, lattice: Lattice) {
     this.lattice = lattice;
@@ -186,14 +191,17 @@ export class Scene3D {
 
   /**
    * Direct manipulation: the surface point at parameters `at` moves by `by` from the state saved at begin()
-   * (minimum-norm ΔP, Moore–Penrose). Returns the solve's residual.
+   * (minimum-norm ΔP, Moore–Penrose), guarded: only the largest fraction proven fold-free is applied (the 3D bound
+   * where it applies and holds, else the certified det J test; docs/mathematics.md#fold-free-direct-manipulation),
+   * so a drag never shows a folded model. Returns the solve's residual; the guard's report is `lastFold`.
    */
   directFromStart(at: readonly number[], by: readonly number[]): number {
     const start = this.pending?.displacements ?? this.lattice.displacements.slice();
     const l = cloneLattice(this.lattice);
     l.displacements.set(start);
-    const r = solveDirectManipulation(l, [{ at, by }]);
+    const r = solveDirectManipulation(l, [{ at, by }], { noFold: true });
     this.lattice.displacements.set(r.displacements);
+    this.lastFold = r.fold;
     return r.residual;
   }
 
@@ -203,6 +211,7 @@ export class Scene3D {
     return {
       bound: { applicable: b.applicable, bound: b.bound, max: b.maxDisplacement.value, holds: b.holds, reason: b.reason },
       detJ: { min: j.min, max: j.max, folded: j.foldedSamples, samples: j.samples },
+      fold: this.lastFold,
     };
   }
 

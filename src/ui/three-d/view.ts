@@ -255,6 +255,8 @@ export function mountThreeD(host: SectionHost): MountedSection {
         renderer: frame.renderer.kind,
         bound: { applicable: b.applicable, bound: b.bound, max: b.max, holds: b.holds },
         detJ: { ...warnings.detJ },
+        /** The Direct guard's report of the last drag step: the fraction applied and the test that proved it. */
+        fold: warnings.fold && { fraction: warnings.fold.fraction, status: warnings.fold.status, test: warnings.fold.test },
         /** The deformed vertices (flat xyz). */
         positions: () => Array.from(deformation.positions),
         /** The vertices as drawn now (the morph applied). */

@@ -2,19 +2,16 @@
  * Direct manipulation edits (FFD3): surface handles at fixed parameters (u, v), dragged or nudged; the lattice
  * follows by the minimum-norm solution ΔP = B⁺ΔQ of src/core/manip (thesis eq. 3.14 for one point). The moved
  * handles get ΔQ = the drag vector, pinned handles ΔQ = 0 (they stay), other handles are free and ride along.
+ * The guard (on by default) is the core's noFold step: the largest fraction of the drag proven fold-free, by the
+ * displacement bound where it applies and holds, else by the certified det J test
+ * (docs/mathematics.md#fold-free-direct-manipulation); the whole ΔP is scaled, so the drag keeps its direction.
  */
 import { evaluateAtNormalised, solveDirectManipulation, type Lattice, type ManipResult } from '../../../core';
 import type { Store } from '../../state/store';
 import type { DirectHandle } from '../../state/view';
 
-/** The thesis's bound on the surface point's displacement (FFD3 accepts ΔQ ∈ [−0.48, 0.48]², §3.3.3). */
+/** Theorem 17's bound (2D, lattice steps): the panel reports the control displacements of a drag against it. */
 export const GUARD = 0.48;
-
-/** World length of one lattice step along axis a (the unit of the 0.48 guard). */
-export function spacing(l: Lattice, a: number): number {
-  const ax = l.frame.axes;
-  return Math.hypot(ax[a * 2], ax[a * 2 + 1]) / (l.size[a] - 1);
-}
 
 export interface DirectDrag {
   /** Control displacements when the drag began (every step solves from here). */
@@ -22,11 +19,11 @@ export interface DirectDrag {
   /** Indices of the moving handles. */
   readonly moving: number[];
   readonly constraints: { at: [number, number]; moving: boolean }[];
-  /** Last applied ΔQ (after the guard), whether the guard shortened it, and by which factor (1: not). */
+  /** Last applied ΔQ (after the guard), whether the guard shortened it, and the fraction applied (1: all of it). */
   delta: [number, number];
   clipped: boolean;
   scale: number;
-  /** The last solve (rank, residual, the 0.48 report on the control displacements). */
+  /** The last solve (rank, residual, the 0.48 report on the control displacements, the guard's `fold` report). */
   result: ManipResult | null;
 }
 
@@ -46,31 +43,21 @@ export function beginDirectDrag(store: Store, moving: number[]): DirectDrag {
 }
 
 /**
- * The factor in (0, 1] that brings the drag vector (dx, dy) within the guard box ±gx × ±gy: the whole vector is
- * shortened, so ΔQ keeps the cursor's direction and ends on the box's edge.
- */
-export function guardScale(dx: number, dy: number, gx: number, gy: number): number {
-  return Math.min(1, Math.abs(dx) > gx ? gx / Math.abs(dx) : 1, Math.abs(dy) > gy ? gy / Math.abs(dy) : 1);
-}
-
-/**
- * Applies the drag vector (world units). With the guard on, a vector beyond ±0.48 lattice steps on an axis is
- * scaled as a whole (guardScale) to the box's edge: the point stays on the line towards the cursor.
+ * Applies the drag vector (world units). With the guard on, only the largest fraction of the solved ΔP proven
+ * fold-free is applied (result.fold): the held points move by that fraction of the vector, towards the cursor.
  */
 export function applyDirectDrag(store: Store, drag: DirectDrag, dx: number, dy: number): void {
   const l = store.lattice;
-  const scale = store.view.direct.guard ? guardScale(dx, dy, GUARD * spacing(l, 0), GUARD * spacing(l, 1)) : 1;
-  const cx = dx * scale;
-  const cy = dy * scale;
-  drag.clipped = scale < 1;
-  drag.scale = scale;
-  drag.delta = [cx, cy];
   const from: Lattice = { ...l, displacements: drag.start };
   const result = solveDirectManipulation(
     from,
-    drag.constraints.map((c) => ({ at: c.at, by: c.moving ? [cx, cy] : [0, 0] })),
-    { limit: GUARD },
+    drag.constraints.map((c) => ({ at: c.at, by: c.moving ? [dx, dy] : [0, 0] })),
+    { limit: GUARD, noFold: store.view.direct.guard },
   );
+  const scale = result.fold ? result.fold.fraction : 1;
+  drag.clipped = scale < 1;
+  drag.scale = scale;
+  drag.delta = [dx * scale, dy * scale];
   drag.result = result;
   l.displacements.set(result.displacements);
 }

@@ -1,18 +1,19 @@
 /**
- * Direct mode (thesis FFD3): the surface points held, pinned or moving together, the 0.48 guard on the surface
- * displacement ΔQ (§3.3.3), the one-to-one bound on the control displacements (Theorem 17, where it applies) and
- * fold warnings from det J on the drawn grid.
+ * Direct mode (thesis FFD3): the surface points held, pinned or moving together, the fold-free guard (the largest
+ * step proven one-to-one, docs/mathematics.md#fold-free-direct-manipulation), the one-to-one bound on the control
+ * displacements (Theorem 17, where it applies) and fold warnings from det J on the drawn grid.
  */
 import { displacementBound } from '../../../core';
 import { h } from '../../dom';
 import { coord } from '../../a11y/labels';
 import { formatSmall } from '../compute/stats';
-import { GUARD, spacing } from '../edit/direct-ops';
+import { GUARD } from '../edit/direct-ops';
 import { removeHandles, togglePins } from '../edit/direct-ops';
 import type { Store } from '../../state/store';
 import { button, checkField, COORD, messageLine, numberField, section, showMessage, showValue } from '../../forms/form';
 import type { Panel, PanelContext } from './panel';
 import { controlBoundText } from './bound-text';
+import { foldGuardText } from './fold-guard-text';
 
 export class DirectPanel implements Panel {
   readonly root: HTMLElement;
@@ -24,6 +25,8 @@ export class DirectPanel implements Panel {
   private readonly empty = h('p', { class: 'hint' }, 'No surface point held yet: click or tap the surface, or drag it.');
   private listTable!: HTMLTableElement;
   private lastLimit = '';
+  /** The guard's verdict on the last drag shown (kept in the idle text after the drag ends). */
+  private lastGuard = '';
   private readonly pinBtn: HTMLButtonElement;
   private readonly removeBtn: HTMLButtonElement;
 
@@ -57,7 +60,7 @@ export class DirectPanel implements Panel {
       const [x, y, dx, dy] = vals as number[];
       showMessage(this.formMessage, apply(x, y, dx, dy));
     }, { testid: 'direct-apply', title: 'the thesis FFD3 input: a point of the surface and its displacement vector' });
-    this.guard = checkField(`Limit the surface displacement ΔQ to ±${GUARD} (thesis FFD3)`, (on) =>
+    this.guard = checkField('Stop each drag before it folds (a proven step: the 0.48 bound or the certified det J test)', (on) =>
       store.setView((v) => (v.direct.guard = on)),
       'guard',
     );
@@ -112,21 +115,22 @@ export class DirectPanel implements Panel {
     }
     this.guard.input.checked = st.view.direct.guard;
     const d = ctx.directDrag;
-    const gx = GUARD * spacing(l, 0);
-    const gy = GUARD * spacing(l, 1);
     if (d) {
       const [dx, dy] = d.delta;
-      const inside = Math.abs(dx) <= gx + 1e-12 && Math.abs(dy) <= gy + 1e-12;
       const r = d.result;
+      const fold = r?.fold ?? null;
+      const met = r && (r.exact || (fold !== null && fold.fraction < 1));
       const solve = r
-        ? ` · B is ${r.constraints}×${r.unknowns}, rank ${r.rank}; ${r.exact ? `targets met (residual ${formatSmall(r.residual)})` : `least squares only (residual ${formatSmall(r.residual)})`}`
+        ? ` · B is ${r.constraints}×${r.unknowns}, rank ${r.rank}; ${met ? `targets met${fold && fold.fraction < 1 ? ' for the applied fraction' : ''} (residual ${formatSmall(r.residual)})` : `least squares only (residual ${formatSmall(r.residual)})`}`
         : '';
-      const held = `held at ±${GUARD}: the drag scaled by ${coord(d.scale)}, its direction kept`;
-      this.guardState.textContent = `ΔQ = (${coord(dx)}, ${coord(dy)}) — ${d.clipped ? held : inside ? `within ±${GUARD}` : `beyond ±${GUARD}`}${solve}`;
-      this.guardState.dataset.state = d.clipped ? 'clipped' : inside ? 'ok' : 'beyond';
+      const verdict = fold ? foldGuardText(fold) : 'guard off: the whole drag, fold or not';
+      this.lastGuard = verdict;
+      this.guardState.textContent = `ΔQ = (${coord(dx)}, ${coord(dy)}) — ${verdict}${solve}`;
+      this.guardState.dataset.state = !fold ? 'unguarded' : fold.status === 'full' ? 'ok' : fold.status === 'stopped' ? 'clipped' : 'held';
       if (r?.limit) this.lastLimit = `Control displacements after this drag: max |ΔP|∞ = ${coord(r.limit.max)} lattice steps (${r.limit.status === 'within' ? `within ${GUARD}` : `${r.limit.violatingCount} point${r.limit.violatingCount === 1 ? '' : 's'} beyond ${GUARD}`}).`;
     } else {
-      this.guardState.textContent = guardText(st.view.direct.guard, displacementBound(l).applicable);
+      const last = this.lastGuard ? ` Last drag: ${this.lastGuard}.` : '';
+      this.guardState.textContent = guardText(st.view.direct.guard, displacementBound(l).applicable) + last;
       this.guardState.dataset.state = 'idle';
     }
     this.boundState.textContent = `${this.lastLimit ? this.lastLimit + ' ' : ''}${controlBoundText(l)}`;
@@ -166,15 +170,15 @@ export class DirectPanel implements Panel {
 }
 
 /**
- * What the guard does on this lattice: it always limits the surface displacement ΔQ (the thesis's FFD3 step); where
- * the one-to-one bound applies (uniform cubic B-spline lattices) that bound speaks for the control displacements,
- * elsewhere det J on the drawn grid does.
+ * What the guard does on this lattice: it stops each drag at the largest step proven fold-free — by the one-to-one
+ * bound on the control displacements where it applies (uniform cubic B-spline lattices) and holds, else by the
+ * certified Bernstein-form det J test.
  */
 export function guardText(on: boolean, boundApplies: boolean): string {
-  const where = boundApplies
-    ? 'On this lattice the one-to-one bound below also applies, to the control displacements ΔP.'
-    : 'The one-to-one bound on ΔP applies to uniform cubic B-spline lattices only; on this one the guard is the thesis\'s step limit, and det J (the fold check below) says whether the map stays one-to-one.';
+  const proof = boundApplies
+    ? `proven by the ${GUARD} bound on the control displacements ΔP below where it holds, else by the certified Bernstein-form det J test`
+    : `proven by the certified Bernstein-form det J test (the ${GUARD} bound on ΔP applies to uniform cubic B-spline lattices only, not to this one)`;
   return on
-    ? `Each drag moves the surface by at most ±${GUARD} lattice steps per axis (ΔQ), shortened as a whole so it keeps the cursor's direction. ${where}`
-    : `Guard off: a drag may move the surface by more than ±${GUARD} (ΔQ). ${where}`;
+    ? `Each drag stops before the map folds, at the largest step ${proof}; the step is shortened as a whole so it keeps the cursor's direction.`
+    : `Guard off: a drag moves the surface as far as asked, fold or not; det J (the fold check below) says whether the map stays one-to-one.`;
 }
