@@ -7,7 +7,7 @@ import { h } from '../dom';
 const MODES: readonly (readonly [string, string])[] = [
   ['Compare (FFD1)', "Two methods side by side on the thesis's 4×4 lattice — de Boor and Bernstein by default — with the density h = 1…10, the live displacement table and how far the methods differ."],
   ['Lattice (FFD2)', 'Any lattice: size, degree per axis, clamped, uniform or custom knots, NURBS weights, grid or Greville placement. Drag the red control points; large grids are evaluated on the GPU where WebGPU works.'],
-  ['Direct (FFD3)', 'Drag any point of the deformed surface: the lattice follows by the minimum-norm pseudoinverse. Hold several points (P pins one), watch the 0.48 guard and the det J fold warnings.'],
+  ['Direct (FFD3)', 'Drag any point of the deformed surface: the lattice follows by the minimum-norm pseudoinverse. Hold several points (P pins one); the guard stops a drag at the largest step proven fold-free; watch the det J fold warnings.'],
   ['3D', 'A model inside a 3D lattice: orbit, pan and zoom; drag control points (hold X, Y or Z for an axis) or grab the surface; the Choi–Lee bound and det J say whether the model folds.'],
   ['Theory', "The thesis's chapter 2 as live figures: curves, basis functions, de Boor step by step, NURBS, the pseudoinverse, one-to-one deformations and the timing tables."],
 ];
