@@ -10,9 +10,11 @@
 import { describe, expect, it } from 'vitest';
 import {
   certifyJacobian,
+  controlCount,
   controlIndex,
   createLattice,
   evaluateAtNormalised,
+  sampleJacobian,
   solveDirectManipulation,
   type Lattice,
   type ManipConstraint,
@@ -238,4 +240,23 @@ describe('noFold in 3D: a 6×6×6 uniform cubic lattice, the centre dragged by 1
     expect(minDet3(beyond, 150)).toBeLessThanOrEqual(0);
     expect(minDet3({ ...l, displacements: plain.displacements }, 60)).toBeLessThanOrEqual(0);
   }, 60_000);
+});
+
+describe('noFold on a NURBS lattice (the displacement bound does not apply)', () => {
+  it('a 5×5 cubic NURBS lattice with unequal weights: the plain drag folds, the noFold step is certified and unfolded on a 600×600 grid', () => {
+    const size = [5, 5];
+    const weights = Array.from({ length: 25 }, (_, i) => 1 + 0.5 * Math.sin(1.3 * i));
+    const l = createLattice({ size, basis: 'nurbs', degree: 3, weights, frame: { origin: [0, 0], axes: [[4, 0], [0, 4]] } });
+    expect(controlCount(l)).toBe(25);
+    const drag: ManipConstraint[] = [{ at: [0.5, 0.5], by: [2.5, 1] }];
+    const plain = solveDirectManipulation(l, drag);
+    expect(certifyJacobian({ ...l, displacements: plain.displacements }).verdict).toBe('folded');
+    const r = solveDirectManipulation(l, drag, { noFold: true });
+    expect([r.fold!.status, r.fold!.test]).toEqual(['stopped', 'certified-det-j']);
+    const m = { ...l, displacements: r.displacements };
+    expect(certifyJacobian(m).verdict).toBe('proven-injective-locally');
+    // The core's sampled det J (check/jacobian-grid.ts, pointwise evaluation: not the Bernstein expansion of certify).
+    expect(sampleJacobian(m, { counts: [600, 600] }).foldedSamples).toBe(0);
+    expect(certifyJacobian(at(l, plain.delta, r.fold!.fraction * 1.01)).verdict).not.toBe('proven-injective-locally');
+  });
 });
