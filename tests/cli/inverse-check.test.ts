@@ -87,7 +87,7 @@ describe('ffd inverse', SLOW, () => {
     const s = Number(m![1]) / 100;
     expect(s).toBeGreaterThan(0.5);
     expect(s).toBeLessThan(1);
-    expect(r.err).toMatch(/no-fold: folded at [\d.]+ %: σ·det J < 0 at parameters/);
+    expect(r.err).toMatch(/no-fold: folded at [\d.]+ %: (σ·det J < 0|det J = 0) at parameters/);
     expect(r.err).toMatch(/residual ‖BΔP − ΔQ‖ = [\d.]+\n/);
     const { lattice } = parseScene(r.out);
     const check = ffd(['check', '--scene', writeScene(r.out)]);

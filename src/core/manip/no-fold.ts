@@ -46,7 +46,10 @@ export interface NoFoldReport {
   claim: string;
   /** The certificate of the applied step (of P₀ for start-not-proven); null when the displacement bound proved it. */
   certified: CertifiedReport | null;
-  /** The smallest step found NOT proven and why (folded, or undecided at the subdivision limit); null when full. */
+  /**
+   * The smallest step known NOT to be proven and why: a failed certificate (folded, or undecided at the subdivision
+   * limit) or a root of det J(x; s) at a point (folded); null when full.
+   */
   stop: { fraction: number; verdict: 'folded' | 'undecided'; claim: string } | null;
   /** True when the search stopped at an undecided certificate (a larger step may be fold-free, but is not proven). */
   undecided: boolean;
@@ -139,12 +142,18 @@ export function foldFreeFraction(lattice: Lattice, delta: Float64Array, options:
       claim: `the lattice before the step is not certified fold-free (${start.claim}); nothing applied`,
     });
 
-  const sampledFold = sampledFoldFraction(lattice, sigma, place);
-  // Bracket: lo proven (loReport), hi not provable (det J ≤ 0 somewhere at hi, or a failed certificate there);
-  // stopAt/stopReport: the smallest step whose certificate failed.
+  const pct = (x: number) => `${(100 * x).toPrecision(4)} %`;
+  const where = (x: ArrayLike<number>) => Array.from(x, (v) => +v.toPrecision(6)).join(', ');
+  // Bracket: lo proven (loReport), hi not provable; stop: the smallest step known not to be proven, and why.
   let lo = 0, loReport = start;
-  let hi = sampledFold ?? 1;
-  let stopAt = 1, stopReport = whole;
+  let hi = 1;
+  let stop: NonNullable<NoFoldReport['stop']> = { fraction: 1, verdict: whole.verdict === 'undecided' ? 'undecided' : 'folded', claim: whole.claim };
+  const block = (s: number, verdict: 'folded' | 'undecided', claim: string): void => {
+    hi = Math.min(hi, s);
+    if (s < stop.fraction) stop = { fraction: s, verdict, claim };
+  };
+  const sampled = sampledFoldFraction(lattice, sigma, place);
+  if (sampled) block(sampled.fraction, 'folded', `det J = 0 at the sample at parameters (${where(sampled.at)})`);
   const tryStep = (s: number): boolean => {
     const r = certify(s);
     if (r.verdict === 'proven-injective-locally') {
@@ -152,39 +161,36 @@ export function foldFreeFraction(lattice: Lattice, delta: Float64Array, options:
       loReport = r;
       return true;
     }
-    hi = Math.min(hi, s);
-    if (s < stopAt) {
-      stopAt = s;
-      stopReport = r;
-    }
+    block(s, r.verdict === 'undecided' ? 'undecided' : 'folded', r.claim);
     // The certificate's fold location: det J there is a polynomial in s whose first root bounds hi exactly.
-    if (r.verdict === 'folded' && r.location) hi = Math.min(hi, pointFoldFraction(place, r.location, sigma, s));
+    if (r.verdict === 'folded' && r.location) {
+      const root = pointFoldFraction(place, r.location, sigma, s);
+      if (root < s) block(root, 'folded', `det J = 0 at parameters (${where(r.location)}), where the certificate at ${pct(s)} found the fold`);
+    }
     return false;
   };
   for (let i = 0; i < MAX_REFINEMENTS && hi - lo > REL_GAP * hi; i++) if (tryStep(hi * (1 - REL_GAP))) break;
   for (let i = 0; i < MAX_BISECTIONS && hi - lo > REL_GAP * hi; i++) tryStep((lo + hi) / 2);
-  const verdict = stopReport.verdict === 'undecided' ? 'undecided' : 'folded';
-  const pct = (x: number) => `${(100 * x).toPrecision(4)} %`;
+  const undecided = stop.verdict === 'undecided';
   return finish({
-    sampledFold,
+    sampledFold: sampled ? sampled.fraction : null,
     fraction: lo,
     status: 'stopped',
     test: 'certified-det-j',
     certified: loReport,
-    stop: { fraction: stopAt, verdict, claim: stopReport.claim },
-    undecided: verdict === 'undecided',
-    claim:
-      verdict === 'undecided'
-        ? `stopped at ${pct(lo)} of the step, the last one certified fold-free: at ${pct(stopAt)} the certified test is undecided (${stopReport.claim})`
-        : `stopped at ${pct(lo)} of the step, certified fold-free; at ${pct(stopAt)} it is not (${stopReport.claim})`,
+    stop,
+    undecided,
+    claim: undecided
+      ? `stopped at ${pct(lo)} of the step, the last one certified fold-free: at ${pct(stop.fraction)} the certified test is undecided (${stop.claim})`
+      : `stopped at ${pct(lo)} of the step, certified fold-free; at ${pct(stop.fraction)} it is not (${stop.claim})`,
   });
 }
 
 /**
- * The predictor (module doc, step 3): the smallest first root in (0, 1] of σ·det J(x; s) over a grid of samples x,
- * or null. `place(s)` returns the lattice at fraction s. Allocates the grids.
+ * The predictor (module doc, step 3): the smallest first root in (0, 1] of σ·det J(x; s) over a grid of samples x
+ * and that sample's parameters, or null. `place(s)` returns the lattice at fraction s. Allocates the grids.
  */
-function sampledFoldFraction(lattice: Lattice, sigma: 1 | -1, place: (s: number) => Lattice): number | null {
+function sampledFoldFraction(lattice: Lattice, sigma: 1 | -1, place: (s: number) => Lattice): { fraction: number; at: number[] } | null {
   const dim = lattice.dim;
   const cap = dim === 2 ? 129 : 33;
   const counts = cellCounts(lattice).map((c) => Math.min(cap, Math.max(17, 4 * c + 1)));
@@ -193,14 +199,25 @@ function sampledFoldFraction(lattice: Lattice, sigma: 1 | -1, place: (s: number)
   for (let j = 0; j <= dim; j++) grids.push(jacobianGrid(place(j / dim), counts) as Float64Array);
   const v = new Float64Array(4);
   const p = new Float64Array(4);
-  let best = Infinity;
+  let best = Infinity, bestAt = -1;
   for (let i = 0; i < total; i++) {
     for (let j = 0; j <= dim; j++) v[j] = sigma * grids[j][i];
     if (!(v[0] > 0)) continue;
     monomial(v, dim, p);
-    best = Math.min(best, firstRoot(p, Math.min(best, 1)));
+    const r = firstRoot(p, Math.min(best, 1));
+    if (r < best) {
+      best = r;
+      bestAt = i;
+    }
   }
-  return Number.isFinite(best) ? best : null;
+  if (bestAt < 0) return null;
+  // Sample i of the grid (first axis slowest) at parameters a/(n − 1) per axis.
+  const at: number[] = new Array(dim);
+  for (let a = dim - 1, rest = bestAt; a >= 0; a--) {
+    at[a] = (rest % counts[a]) / (counts[a] - 1);
+    rest = Math.floor(rest / counts[a]);
+  }
+  return { fraction: best, at };
 }
 
 /**
