@@ -119,14 +119,16 @@ export class DirectPanel implements Panel {
       const [dx, dy] = d.delta;
       const r = d.result;
       const fold = r?.fold ?? null;
-      const met = r && (r.exact || (fold !== null && fold.fraction < 1));
+      // A step scaled by the guard meets the targets scaled alike when the whole solve had no conflict.
+      const met = r && (r.exact || (fold !== null && fold.fraction < 1 && r.conflicts.length === 0));
       const solve = r
         ? ` · B is ${r.constraints}×${r.unknowns}, rank ${r.rank}; ${met ? `targets met${fold && fold.fraction < 1 ? ' for the applied fraction' : ''} (residual ${formatSmall(r.residual)})` : `least squares only (residual ${formatSmall(r.residual)})`}`
         : '';
       const verdict = fold ? foldGuardText(fold) : 'guard off: the whole drag, fold or not';
       this.lastGuard = verdict;
       this.guardState.textContent = `ΔQ = (${coord(dx)}, ${coord(dy)}) — ${verdict}${solve}`;
-      this.guardState.dataset.state = !fold ? 'unguarded' : fold.status === 'full' ? 'ok' : fold.status === 'stopped' ? 'clipped' : 'held';
+      // ok: the whole drag proven; clipped: stopped short (or held still); beyond: unguarded, nothing proven.
+      this.guardState.dataset.state = !fold ? 'beyond' : fold.status === 'full' ? 'ok' : 'clipped';
       if (r?.limit) this.lastLimit = `Control displacements after this drag: max |ΔP|∞ = ${coord(r.limit.max)} lattice steps (${r.limit.status === 'within' ? `within ${GUARD}` : `${r.limit.violatingCount} point${r.limit.violatingCount === 1 ? '' : 's'} beyond ${GUARD}`}).`;
     } else {
       const last = this.lastGuard ? ` Last drag: ${this.lastGuard}.` : '';
