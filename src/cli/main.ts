@@ -71,6 +71,7 @@ ${LATTICE_FILE_FORMATS.map((f) => `            ${f.id.padEnd(16)}${f.label}, ${f
           --csv [--grid N]: the CSV writer of "ffd eval" against a plain loop writing the same bytes (default 1024²)
           --degrees: the fast evaluator at degrees 1–5, 2D and 3D, against cubic
           --map: point mapping (1 M points; 6×6×6 cubic, 4×4×4 Bernstein, 5×5×5 NURBS) against a plain per-vertex loop
+          --manip: median ms per direct-manipulation solve, plain and --no-fold (--lattice 16x16 --runs 15)
   inverse direct manipulation (min-norm ΔP = B⁺ΔQ, thesis eq. 3.14 on any lattice); prints the new scene,
           a report (rank, residual, max |ΔP|, limit) on stderr
           --at U,V[,W] --by DX,DY[,DZ]   a point at normalised parameters moves by a vector (repeatable, in pairs)
@@ -83,6 +84,7 @@ ${LATTICE_FILE_FORMATS.map((f) => `            ${f.id.padEnd(16)}${f.label}, ${f
           --lock x|y|z[,…]  --lock I,J[,K]=z   the axes control points may move along (all, or one point)
           --fix-barycentre FILE.csv   embedded points whose barycentre stays put
           --preserve-area FILE.csv (2D polygon) | --preserve-volume FILE.obj|FILE.stl (3D)   linearised
+          --no-fold   apply only the largest step proven fold-free (certified det J); stderr gives the fraction
   sensitivity  dX/dP of embedded points as a sparse matrix (rows: points, columns: control points)
           --points FILE.csv (world points x,y[,z]; --parameters: normalised u,v[,w]) | --grid N[xM[xK]]
           --format mtx|csv|json (default: --out's extension, else mtx)   --weights: dX/dw instead (NURBS)

@@ -143,6 +143,7 @@ export { mirrorOf, MIRROR_TOLERANCE, type Mirror, type SymmetrySpec } from './ma
 export { lockMask, describeLock, type LockSpec, type PointLock } from './manip/locks';
 export { polygonArea, type MeasureChange } from './manip/linear-constraints';
 export type { ManipLimitReport, LimitViolation, InfeasibleConstraint } from './manip/limit';
+export { foldFreeFraction, type NoFoldOptions, type NoFoldReport, type NoFoldTest } from './manip/no-fold';
 export type { ConstraintConflict } from './manip/conflicts';
 export { invertPoint, type InvertOptions, type InvertResult, type InvertStatus } from './manip/invert';
 export { pinMask, borderControlMask, boundaryControlMask, continuityMask, SIDES, type ContinuitySpec, type PinSpec, type Side } from './manip/pins';

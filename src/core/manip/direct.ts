@@ -36,6 +36,7 @@ import { expandReduced, reducedUnknowns } from './reduced-unknowns';
 import { solveWeighted } from './smooth-solve';
 import { mirrorOf, type SymmetrySpec } from './symmetry';
 import type { Mesh } from '../mesh/mesh';
+import { restrictToFoldFree, type NoFoldOptions, type NoFoldReport } from './no-fold';
 
 export interface ManipConstraint {
   /** Normalised parameters (u, v[, w]) ∈ [0, 1]^dim of the point on the deformed surface. */
@@ -74,6 +75,11 @@ export interface ManipOptions {
   preserveArea?: ArrayLike<number>;
   /** 3D: a closed triangle mesh of embedded world points whose volume is preserved to first order. */
   preserveVolume?: Mesh;
+  /**
+   * Fold-free: apply only the largest fraction of ΔP (after `limit` scaling) whose result is proven injective
+   * (no-fold.ts; docs/mathematics.md#fold-free-direct-manipulation); true, or the certified test's options.
+   */
+  noFold?: boolean | NoFoldOptions;
 }
 
 /** The residual cᵀΔP of one extra linear row (0 is met). */
@@ -120,6 +126,8 @@ export interface ManipResult {
   linear: LinearRowResidual[];
   /** The exact area (2D) or volume (3D) change of the preserved shape after the step; null without one. */
   measure: MeasureChange | null;
+  /** With `noFold`: the fraction applied, the proof and where it stopped (no-fold.ts); else null. */
+  fold: NoFoldReport | null;
 }
 
 /** A constraint counts as met when its residual is ≤ EXACT_TOLERANCE·max(1, max |ΔQ|). */
@@ -256,7 +264,7 @@ export function solveDirectManipulation(
   const shape = options.preserveArea !== undefined ? { polygon: options.preserveArea } : options.preserveVolume !== undefined ? { mesh: options.preserveVolume } : null;
 
   const conflicts = findConflicts(lattice, params, dq, rows, pinned, residuals, exactTol, solved.rankNote, scale);
-  return {
+  const result: ManipResult = {
     delta,
     displacements,
     constraints: k,
@@ -275,8 +283,20 @@ export function solveDirectManipulation(
     limit,
     energy,
     linear,
-    measure: shape ? measureChange(lattice, displacements, shape) : null,
+    measure: null,
+    fold: null,
   };
+  const noFold = options.noFold;
+  if (noFold !== undefined && typeof noFold !== 'boolean' && (typeof noFold !== 'object' || noFold === null))
+    throw new FfdError('noFold', noFold, 'must be true, false or the options {maxSubdivisions, maxPatches}');
+  if (noFold) {
+    restrictToFoldFree(lattice, result, noFold === true ? {} : noFold);
+    // The extra rows are linear in ΔP: their residuals scale with the applied fraction.
+    const s = result.fold!.fraction;
+    for (const l of linear) l.residual *= s;
+  }
+  if (shape) result.measure = measureChange(lattice, result.displacements, shape);
+  return result;
 }
 
 /** The extra linear rows the options ask for (barycentre, area, volume). Allocates. */
