@@ -51,9 +51,21 @@ function parseEnergy(text: string): ManipOptions['energy'] {
 }
 
 function parseSymmetry(lattice: Lattice, text: string): ManipOptions['symmetry'] {
+  const dim = lattice.dim;
+  const slash = text.indexOf('/');
+  if (slash >= 0) {
+    // An oblique plane (2D: a line) by a point on it and its normal.
+    const point = numberTuple(text.slice(0, slash), '--symmetry POINT/NORMAL: the point', dim, dim);
+    const normal = numberTuple(text.slice(slash + 1), '--symmetry POINT/NORMAL: the normal', dim, dim);
+    if (normal.every((x) => x === 0)) throw new CliError(`--symmetry POINT/NORMAL: the normal must not be zero (got "${text}")`);
+    return { point, normal };
+  }
   const m = /^([xyz])(?:=(.+))?$/.exec(text.trim());
-  const axes = 'xyz'.slice(0, lattice.dim);
-  if (!m || !axes.includes(m[1])) throw new CliError(`--symmetry must be ${axes.split('').join('|')}[=C], the mirror plane axis = C (default: through the frame centre; got "${text}")`);
+  const axes = 'xyz'.slice(0, dim);
+  if (!m || !axes.includes(m[1]))
+    throw new CliError(
+      `--symmetry must be ${axes.split('').join('|')}[=C], the mirror plane axis = C (default: through the frame centre), or POINT/NORMAL (e.g. ${dim === 2 ? '2,2/1,1' : '2,2,2/1,1,0'}) (got "${text}")`,
+    );
   return { axis: m[1] as 'x' | 'y' | 'z', ...(m[2] === undefined ? {} : { at: decimal(m[2], `--symmetry ${m[1]}=C`) }) };
 }
 
@@ -136,7 +148,7 @@ export function smoothReport(options: ManipOptions, r: ManipResult, fmt: (x: num
   const e = r.energy;
   lines.push(`  energy ${e.kind}${e.kind === 'norm' ? ' (min ‖ΔP‖₂)' : ` (λ = ${fmt(e.lambda)})`}, ${r.reducedUnknowns} reduced unknowns`);
   const s = options.symmetry;
-  if (s) lines.push(`  symmetry: ${'axis' in s ? `mirror ${s.axis} = ${s.at ?? 'frame centre'}` : 'mirror plane'}`);
+  if (s) lines.push(`  symmetry: ${'axis' in s ? `mirror ${s.axis} = ${s.at ?? 'frame centre'}` : `mirror plane through (${Array.from(s.point).join(', ')}) with normal (${Array.from(s.normal).join(', ')})`}`);
   const c = options.continuity;
   if (c !== undefined)
     lines.push(`  continuity: ${typeof c === 'number' ? `C${c} on every side` : Object.entries(c).map(([k, v]) => `${k} C${v}`).join(', ')}`);

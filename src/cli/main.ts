@@ -79,7 +79,7 @@ ${LATTICE_FILE_FORMATS.map((f) => `            ${f.id.padEnd(16)}${f.label}, ${f
           --pin border|boundary|I,J[,K];…   control points that must not move
           --limit L (spacing units, e.g. 0.48)  --scale-to-limit  --strict (exit 2 unless every request is met)
           --energy norm|membrane|bending[:λ]   minimise ‖ΔP‖²_W: W = I, first or second differences + λI
-          --symmetry x|y|z[=C]   mirror plane (default through the frame centre): mirrored points move mirrored
+          --symmetry x|y|z[=C] | X,Y[,Z]/NX,NY[,NZ]   mirror plane (axis = C, default the frame centre; or point/normal)
           --continuity 0|1|2 or u0=1,u1=0,…   pin the rings for C⁰/C¹/C² continuity with the space outside
           --lock x|y|z[,…]  --lock I,J[,K]=z   the axes control points may move along (all, or one point)
           --fix-barycentre FILE.csv   embedded points whose barycentre stays put

@@ -28,6 +28,28 @@ describe('ffd inverse: energy, symmetry, continuity, locks, linear constraints',
     expect(r.err).toMatch(/continuity: C1 on every side/);
   });
 
+  it('--symmetry POINT/NORMAL: an oblique mirror line, the library solve with {point, normal}; bad planes refused in one line', () => {
+    // The default 5×5 frame is the square [0, 4]²: the diagonal through (2, 2) with normal (1, −1) mirrors it onto itself.
+    const r = ffd(['inverse', '--size', '5x5', '--at', '0.3,0.6', '--by', '0.2,0.1', '--symmetry', '2,2/1,-1']);
+    expect(r.code).toBe(0);
+    const { lattice } = parseScene(r.out);
+    const ref = solveDirectManipulation(createLattice({ size: [5, 5] }), [{ at: [0.3, 0.6], by: [0.2, 0.1] }], { symmetry: { point: [2, 2], normal: [1, -1] } });
+    expect(Array.from(lattice.displacements)).toEqual(Array.from(ref.displacements));
+    // Control point (i, j) mirrors to (j, i), its displacement (dx, dy) to (dy, dx).
+    const a = controlIndex(lattice, 1, 3), b = controlIndex(lattice, 3, 1);
+    expect(lattice.displacements[a * 2]).toBeCloseTo(lattice.displacements[b * 2 + 1], 12);
+    expect(r.err).toMatch(/symmetry: mirror plane through \(2, 2\) with normal \(1, -1\)/);
+    for (const [bad, message] of [
+      ['2,2/0,0', /^ffd: --symmetry POINT\/NORMAL: the normal must not be zero \(got "2,2\/0,0"\)\n$/],
+      ['2,2,2/1,0', /^ffd: --symmetry POINT\/NORMAL: the point must be 2 comma-separated numbers \(got "2,2,2"\)\n$/],
+      ['q', /^ffd: --symmetry must be x\|y\[=C\], .* or POINT\/NORMAL \(e\.g\. 2,2\/1,1\) \(got "q"\)\n$/],
+    ] as const) {
+      const e = ffd(['inverse', '--size', '5x5', '--at', '0.3,0.6', '--by', '0.2,0.1', '--symmetry', bad]);
+      expect(e.code).toBe(2);
+      expect(e.err).toMatch(message);
+    }
+  });
+
   it('--lock and --continuity per side, --fix-barycentre and --preserve-area files', () => {
     const r = ffd(['inverse', '--size', '6x6', '--at', '0.5,0.5', '--by', '0.2,0.3', '--lock', 'y', '--lock', '2,2=x,y', '--continuity', 'u0=1,v1=0']);
     expect(r.code).toBe(0);
