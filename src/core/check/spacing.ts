@@ -21,8 +21,26 @@ export interface LatticeSpacing {
 /** Relative tolerance for "the undeformed points form an affine grid". */
 const GRID_TOLERANCE = 1e-9;
 
-/** The spacing vectors of the lattice (see LatticeSpacing). Allocates the result. */
+/**
+ * Spacings computed before, by the undeformed control points they were computed from (a lattice's `base` never
+ * changes; editing moves `displacements` only, and copies of a lattice share its base and frame). An interactive
+ * solve then costs no pass over all control points to find them again.
+ */
+const spacingCache = new WeakMap<Float64Array, { frame: Lattice['frame']; spacing: LatticeSpacing }>();
+
+/**
+ * The spacing vectors of the lattice (see LatticeSpacing): computed once per undeformed lattice (base and frame),
+ * then the same object. Do not modify the result.
+ */
 export function latticeSpacing(lattice: Lattice): LatticeSpacing {
+  const cached = spacingCache.get(lattice.base);
+  if (cached && cached.frame === lattice.frame) return cached.spacing;
+  const spacing = computeSpacing(lattice);
+  spacingCache.set(lattice.base, { frame: lattice.frame, spacing });
+  return spacing;
+}
+
+function computeSpacing(lattice: Lattice): LatticeSpacing {
   const dim = lattice.dim;
   const base = lattice.base;
   const size = lattice.size;
@@ -35,8 +53,14 @@ export function latticeSpacing(lattice: Lattice): LatticeSpacing {
   for (let i = 0; i < lattice.frame.axes.length; i++) scale = Math.max(scale, Math.abs(lattice.frame.axes[i]));
   const n = controlCount(lattice);
   let affine = true;
+  const m = [0, 0, 0];
   for (let idx = 0; idx < n && affine; idx++) {
-    const m = controlMultiIndex(lattice, idx);
+    // The multi-index of idx (first axis slowest), without allocating one per control point.
+    let rest = idx;
+    for (let a = dim - 1; a >= 0; a--) {
+      m[a] = rest % size[a];
+      rest = (rest - m[a]) / size[a];
+    }
     for (let c = 0; c < dim; c++) {
       let expect = base[c];
       for (let a = 0; a < dim; a++) expect += m[a] * vectors[a * dim + c];
