@@ -2,7 +2,7 @@
  * Point inversion: the normalised parameters u ∈ [0, 1]^dim of a point X of the DEFORMED domain, F(u) = X, so
  * that a user can grab the deformed surface anywhere (the constraint then is "the point at u moves to X′").
  *
- * Robust start: the nearest samples of a coarse parameter grid (several are tried). Iteration: damped Newton on
+ * Robust start: the caller's guess, then the nearest samples of a coarse parameter grid (several are tried). Iteration: damped Newton on
  * the analytic Jacobian (check/jacobian.ts), i.e. Levenberg–Marquardt steps (JᵀJ + λI) δ = −Jᵀ(F(u) − X) with
  * λ = 0 (pure Newton) while it reduces ‖F − X‖, increased otherwise, each step projected back onto the box
  * [0, 1]^dim. Outcomes are reported, never guessed: `converged` (‖F(u) − X‖ ≤ tolerance), `outside` (the
@@ -45,8 +45,9 @@ export interface InvertResult {
 }
 
 /**
- * Finds u with F(u) = X (see the module doc). Throws FfdError when X is not dim finite numbers or an option is
- * invalid. Allocates the coarse grid and the result; the iterations allocate nothing.
+ * Finds u with F(u) = X (see the module doc): from `start` first when given, then (only if that does not converge)
+ * from the nearest samples of the coarse grid. Throws FfdError when X is not dim finite numbers or an option is
+ * invalid. Allocates the result (and the coarse grid when it is needed); the iterations allocate nothing.
  */
 export function invertPoint(lattice: Lattice, X: ArrayLike<number>, options: InvertOptions = {}): InvertResult {
   const dim = lattice.dim;
@@ -68,26 +69,6 @@ export function invertPoint(lattice: Lattice, X: ArrayLike<number>, options: Inv
     return c;
   });
 
-  // Nearest coarse samples (a partial selection, nStarts small).
-  const grid = evaluateGrid(lattice, counts);
-  const total = grid.length / dim;
-  const best = new Int32Array(nStarts).fill(-1);
-  const bestD = new Float64Array(nStarts).fill(Infinity);
-  for (let i = 0; i < total; i++) {
-    let d = 0;
-    for (let c = 0; c < dim; c++) d += (grid[i * dim + c] - X[c]) ** 2;
-    if (d < bestD[nStarts - 1]) {
-      let j = nStarts - 1;
-      while (j > 0 && bestD[j - 1] > d) {
-        bestD[j] = bestD[j - 1];
-        best[j] = best[j - 1];
-        j--;
-      }
-      bestD[j] = d;
-      best[j] = i;
-    }
-  }
-
   const u = new Float64Array(3), trial = new Float64Array(3), F = new Float64Array(3), Ft = new Float64Array(3);
   const J = new Float64Array(9), Jt = new Float64Array(9), step = new Float64Array(3);
   const outParams = new Float64Array(dim), outPoint = new Float64Array(dim);
@@ -99,9 +80,17 @@ export function invertPoint(lattice: Lattice, X: ArrayLike<number>, options: Inv
     for (let a = 0; a < dim; a++) if (!(s[a] >= 0 && s[a] <= 1)) throw new FfdError(`start[${a}]`, s[a], 'must be a number in [0, 1]');
     startList.push(-2);
   }
-  for (const b of best) if (b >= 0) startList.push(b);
-
-  for (const s of startList) {
+  // The coarse grid is evaluated only when the given start does not converge (the page starts from the nearest
+  // drawn sample, so a pick costs the iterations only, whatever the lattice's size).
+  let coarseTried = false;
+  for (let si = 0; ; si++) {
+    if (si === startList.length) {
+      if (coarseTried) break;
+      coarseTried = true;
+      for (const b of nearestSamples(lattice, counts, X, nStarts)) if (b >= 0) startList.push(b);
+      if (si === startList.length) break;
+    }
+    const s = startList[si];
     if (s === -2) for (let a = 0; a < dim; a++) u[a] = options.start![a];
     else {
       let rest = s;
@@ -152,6 +141,30 @@ export function invertPoint(lattice: Lattice, X: ArrayLike<number>, options: Inv
   for (let a = 0; a < dim; a++) if (outParams[a] === 0 || outParams[a] === 1) onBoundary = true;
   const status: InvertStatus = converged ? 'converged' : onBoundary ? 'outside' : 'not-converged';
   return { params: outParams, point: outPoint, distance: outDist, iterations, converged, status };
+}
+
+/** Flat indices of the nStarts samples of a `counts` grid nearest to X (−1 where there are fewer). Allocates the grid. */
+function nearestSamples(lattice: Lattice, counts: readonly number[], X: ArrayLike<number>, nStarts: number): Int32Array {
+  const dim = lattice.dim;
+  const grid = evaluateGrid(lattice, counts);
+  const total = grid.length / dim;
+  const best = new Int32Array(nStarts).fill(-1);
+  const bestD = new Float64Array(nStarts).fill(Infinity);
+  for (let i = 0; i < total; i++) {
+    let d = 0;
+    for (let c = 0; c < dim; c++) d += (grid[i * dim + c] - X[c]) ** 2;
+    if (d < bestD[nStarts - 1]) {
+      let j = nStarts - 1;
+      while (j > 0 && bestD[j - 1] > d) {
+        bestD[j] = bestD[j - 1];
+        best[j] = best[j - 1];
+        j--;
+      }
+      bestD[j] = d;
+      best[j] = i;
+    }
+  }
+  return best;
 }
 
 function dist2(F: Float64Array, X: ArrayLike<number>, dim: number): number {

@@ -61,6 +61,23 @@ describe('invertPoint', () => {
     expect(r.params[1]).toBeCloseTo(0.5, 6);
     expect(r.distance).toBeCloseTo(7, 6);
   });
+  it('a good start converges from itself (few iterations, no coarse samples); a bad one falls back to the coarse samples', () => {
+    const l = createLattice({ size: [64, 64], displacements: Array.from({ length: 64 * 64 * 2 }, (_, i) => 0.3 * Math.sin(0.7 * i)) });
+    const u = [0.37, 0.61];
+    const x = evaluateAtNormalised(l, u);
+    const near = invertPoint(l, x, { start: [0.369, 0.611] });
+    const plain = invertPoint(l, x);
+    expect(near.converged).toBe(true);
+    expect(near.iterations).toBeLessThanOrEqual(6);
+    expect(Math.abs(near.params[0] - u[0]) + Math.abs(near.params[1] - u[1])).toBeLessThan(1e-10);
+    expect(Math.abs(near.params[0] - plain.params[0]) + Math.abs(near.params[1] - plain.params[1])).toBeLessThan(1e-10);
+    // A start at the far corner of a gently deformed lattice still ends at u (from itself or from the coarse samples).
+    const mild = createLattice({ size: [64, 64], displacements: Array.from({ length: 64 * 64 * 2 }, (_, i) => 0.05 * Math.sin(0.7 * i)) });
+    const y = evaluateAtNormalised(mild, u);
+    const far = invertPoint(mild, y, { start: [1, 0] });
+    expect(far.converged).toBe(true);
+    expect(Math.abs(far.params[0] - u[0]) + Math.abs(far.params[1] - u[1])).toBeLessThan(1e-10);
+  });
   it('rejects malformed points and options', () => {
     const l = createLattice({ size: [4, 4] });
     expect(() => invertPoint(l, [1, NaN])).toThrow(FfdError);
