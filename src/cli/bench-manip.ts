@@ -15,7 +15,7 @@ export const MANIP_VARIANTS: readonly { name: string; options: ManipOptions }[] 
   { name: 'bending', options: { energy: { kind: 'bending' } } },
   { name: 'bending + noFold', options: { energy: { kind: 'bending' }, noFold: true } },
   { name: 'mirror y', options: { symmetry: { axis: 'y' } } },
-  { name: 'continuity C¹', options: { continuity: 1 } },
+  { name: 'C¹ at side u0', options: { continuity: { u0: 1 } } },
   { name: 'lock: x only', options: { lock: 'x' } },
 ];
 

@@ -217,16 +217,16 @@ describe('ffd bench --manip', () => {
     const doc = JSON.parse(r.out);
     expect(doc.lattice).toEqual([8, 8]);
     const rows = doc.rows as { variant: string; drag: string; runs: number; medianMs: number; fraction: number | null }[];
-    expect(rows.map((x) => `${x.variant} / ${x.drag}`)).toEqual([
-      'plain (min-norm) / small (0.2 spacing)',
-      'noFold / small (0.2 spacing)',
-      'plain (min-norm) / folding (1.5 spacings)',
-      'noFold / folding (1.5 spacings)',
-    ]);
+    const variants = ['plain (min-norm)', 'noFold', 'membrane', 'bending', 'bending + noFold', 'mirror y', 'C¹ at side u0', 'lock: x only'];
+    const drags = ['small (0.2 spacing)', 'folding (1.5 spacings)'];
+    expect(rows.map((x) => `${x.variant} / ${x.drag}`)).toEqual(drags.flatMap((d) => variants.map((v) => `${v} / ${d}`)));
     for (const x of rows) expect([x.runs, x.medianMs >= 0]).toEqual([2, true]);
-    expect(rows[1].fraction).toBe(1);
-    expect(rows[3].fraction).toBeGreaterThan(0.5);
-    expect(rows[3].fraction).toBeLessThan(1);
+    const row = (v: string, d: number) => rows.find((x) => x.variant === v && x.drag === drags[d])!;
+    expect(row('noFold', 0).fraction).toBe(1);
+    expect(row('noFold', 1).fraction).toBeGreaterThan(0.5);
+    expect(row('noFold', 1).fraction).toBeLessThan(1);
+    // Options without noFold apply the whole step and report no fraction.
+    expect(row('bending', 1).fraction).toBeNull();
     const text = ffd(['bench', '--manip', '--lattice', '6x6', '--runs', '1']);
     expect(text.out).toMatch(/^FFD Lab direct-manipulation benchmark — uniform cubic 6×6 lattice/);
     expect(text.out).toMatch(/load average/);

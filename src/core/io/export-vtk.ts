@@ -139,9 +139,13 @@ function xmlPointData(out: string[], arrays: readonly VtkPointArray[], n: number
   out.push('</PointData>');
 }
 
-function xmlDocument(type: string, body: string[], title: string): string {
-  const comment = title === '' ? [] : [`<!-- ${title.replace(/-{2,}/g, '-')} -->`];
-  return ['<?xml version="1.0"?>', ...comment, `<VTKFile type="${type}" version="1.0" byte_order="LittleEndian" header_type="UInt64">`, ...body, '</VTKFile>', ''].join('\n');
+/**
+ * The XML document around a dataset. It carries no comment: the page also ships as one HTML file (build:single)
+ * whose inline <script> cannot hold an XML comment's opening, and the minifier folds any way of building it. The
+ * title goes into the legacy format's title line only.
+ */
+function xmlDocument(type: string, body: string[]): string {
+  return ['<?xml version="1.0"?>', `<VTKFile type="${type}" version="1.0" byte_order="LittleEndian" header_type="UInt64">`, ...body, '</VTKFile>', ''].join('\n');
 }
 
 function legacyHeader(title: string, dataset: string): string[] {
@@ -176,7 +180,7 @@ function legacyPointData(out: string[], arrays: readonly VtkPointArray[], n: num
   }
 }
 
-/** A structured grid as XML `.vts` or legacy `.vtk` text; `title` is the legacy title line or an XML comment. Allocates. */
+/** A structured grid as XML `.vts` or legacy `.vtk` text; `title` is the legacy title line. Allocates. */
 export function exportVtkStructuredGrid(grid: VtkStructuredGrid, format: VtkGridFormat, title = ''): string {
   const { dim, counts } = grid;
   if (counts.length !== dim) throw new FfdError('counts', Array.from(counts), `must have ${dim} entries`);
@@ -199,7 +203,7 @@ export function exportVtkStructuredGrid(grid: VtkStructuredGrid, format: VtkGrid
   out.push('<Points>');
   xmlArray(out, 'Points', 'Float64', 3, grid.points, dim, n, order);
   out.push('</Points>', '</Piece>', '</StructuredGrid>');
-  return xmlDocument('StructuredGrid', out, title);
+  return xmlDocument('StructuredGrid', out);
 }
 
 function connectivity(out: string[], indices: ArrayLike<number>, triangles: number): void {
@@ -215,7 +219,7 @@ function connectivity(out: string[], indices: ArrayLike<number>, triangles: numb
 
 /**
  * A triangle mesh as XML `.vtu` (UnstructuredGrid of VTK_TRIANGLE cells), XML `.vtp` (PolyData polys) or legacy
- * `.vtk` POLYDATA; `title` is the legacy title line or an XML comment. Allocates.
+ * `.vtk` POLYDATA; `title` is the legacy title line. Allocates.
  */
 export function exportVtkMesh(mesh: VtkTriangleMesh, format: VtkMeshFormat, title = ''): string {
   const n = mesh.positions.length / 3;
@@ -246,5 +250,5 @@ export function exportVtkMesh(mesh: VtkTriangleMesh, format: VtkMeshFormat, titl
     out.push('</DataArray>', '</Cells>');
   } else out.push('</Polys>');
   out.push('</Piece>', `</${type}>`);
-  return xmlDocument(type, out, title);
+  return xmlDocument(type, out);
 }
