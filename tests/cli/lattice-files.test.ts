@@ -83,7 +83,7 @@ describe('ffd export lattice', () => {
     expect(b.code).toBe(2);
     expect(b.err).toMatch(/lattice.basis must be Bernstein/);
     expect(existsSync(out)).toBe(false);
-    expect(ffd(['export', 'lattice', '--size', '3x3', '--format', 'vtk']).err).toMatch(/--format must be one of prm, su2 for "ffd export lattice"/);
+    expect(ffd(['export', 'lattice', '--size', '3x3', '--format', 'obj']).err).toMatch(/--format must be one of prm, su2, plot3d, vts, vtk for "ffd export lattice"/);
     expect(ffd(['export', 'control', '--deformed']).err).toMatch(/--deformed applies to "ffd export lattice" only/);
     expect(ffd(['export', 'lattice', '--size', '3x3x3', '--basis', 'bernstein', '--format', 'prm', '--into', F + 'two-boxes.su2']).err).toMatch(/--into applies to --format su2 only/);
   });
