@@ -10,7 +10,7 @@
  */
 import { FfdError } from '../errors';
 import { MAX_SENSITIVITY_ENTRIES } from '../limits';
-import { basisSupport } from '../manip/basis-row';
+import { basisSupport, supportSize } from '../manip/basis-row';
 import { controlCount, deformedControlPoints, type Lattice } from './lattice';
 import { frameParameters } from './map';
 
@@ -48,13 +48,6 @@ export interface Sensitivity {
    * mapPoints leaves an outside point unchanged, whatever the lattice, so its rows are rows of zeros (empty).
    */
   readonly inside: Uint8Array;
-}
-
-/** Non-zero basis products at one point at most: Π (p_a + 1). */
-function supportSize(lattice: Lattice): number {
-  let s = 1;
-  for (let a = 0; a < lattice.dim; a++) s *= lattice.degree[a] + 1;
-  return s;
 }
 
 /**

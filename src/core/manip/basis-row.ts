@@ -16,7 +16,7 @@ const bu = new Float64Array(3 * STRIDE);
 const spans = new Int32Array(3);
 
 /** Largest number of non-zero basis products at one point: Π (p_a + 1). */
-function supportSize(lattice: Lattice): number {
+export function supportSize(lattice: Lattice): number {
   let s = 1;
   for (let a = 0; a < lattice.dim; a++) s *= lattice.degree[a] + 1;
   return s;
