@@ -249,7 +249,7 @@ test('the URL holds the scene: a reload and a fresh tab reproduce it exactly', a
   await page.getByTestId('density').fill('7');
   await page.getByTestId('density').press('Enter');
   const hash = await page.evaluate(() => window.ffdLab.url());
-  expect(hash).toMatch(/^#s=1\.[A-Za-z0-9_-]+$/);
+  expect(hash).toMatch(/^#s=1\.[A-Za-z0-9_-]+&lang=en$/);
   const scene = await page.evaluate(() => window.ffdLab.scene());
 
   await page.reload();

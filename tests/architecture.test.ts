@@ -32,12 +32,23 @@ describe('architecture', () => {
       expect(src, relative(ROOT, f)).not.toMatch(/\b(document|window|navigator|GPUDevice|GPUBuffer|process)\./);
     }
   });
-  it('src/cli uses src/core and Node only', () => {
+  it('src/cli uses src/core, src/i18n and Node only', () => {
     for (const f of files(join(ROOT, 'src/cli')))
       for (const spec of imports(f)) {
         if (!spec.startsWith('.')) expect(spec, relative(ROOT, f)).toMatch(/^node:/);
-        else expect(['core', 'cli']).toContain(layer(f, spec));
+        else expect(['core', 'i18n', 'cli']).toContain(layer(f, spec));
       }
+  });
+  it('src/i18n (the catalogues) uses src/core only: no DOM, no Node, usable by the page and the CLI alike', () => {
+    const i18n = files(join(ROOT, 'src/i18n'));
+    expect(i18n.length).toBeGreaterThan(3);
+    for (const f of i18n) {
+      for (const spec of imports(f)) {
+        expect(spec.startsWith('.'), `${relative(ROOT, f)} imports package "${spec}"`).toBe(true);
+        expect(['core', 'i18n']).toContain(layer(f, spec));
+      }
+      expect(readFileSync(f, 'utf8'), relative(ROOT, f)).not.toMatch(/\b(document|window|navigator|process)\./);
+    }
   });
   it('only src/gpu imports shaders (WGSL ?raw)', () => {
     for (const f of files(join(ROOT, 'src')))
@@ -47,8 +58,9 @@ describe('architecture', () => {
 });
 
 describe('the shape of the code', () => {
-  it('no file under src/ is over 400 lines (one concept per file)', () => {
+  it("no file under src/ is over 400 lines (one concept per file; a language's catalogue is one concept: its messages)", () => {
     const long = files(join(ROOT, 'src'))
+      .filter((f) => !relative(ROOT, f).startsWith(join('src', 'i18n', 'messages')))
       .map((f) => ({ f: relative(ROOT, f), n: readFileSync(f, 'utf8').split('\n').length }))
       .filter((x) => x.n > 400);
     expect(long).toEqual([]);

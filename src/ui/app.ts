@@ -10,6 +10,7 @@ import { Help } from './chrome/help';
 import { Presentation } from './chrome/presentation';
 import { drawPanesForPrint } from './chrome/print';
 import { StatusLine } from './chrome/status-line';
+import { reopenIn } from './chrome/language';
 import { installTheme, setTheme } from './chrome/theme';
 import { Toolbar } from './chrome/toolbar';
 import { byId } from './dom';
@@ -85,6 +86,7 @@ export class App {
       share: () => void this.url.share(),
       toggleControls: () => store.setPage({ controls: !store.page.controls }),
       help: () => this.help.open(),
+      setLanguage: (lang) => void this.url.settled().then(() => reopenIn(lang, location.href)),
     });
     const hint = firstRunHint(() => this.help.open());
     if (hint) byId('plots').append(hint);

@@ -1,4 +1,5 @@
 /** Small DOM helpers shared by the panels and the overlay. */
+import { errorMessage } from '../i18n/errors';
 
 export const SVG_NS = 'http://www.w3.org/2000/svg';
 
@@ -59,7 +60,7 @@ export function select(id: string, options: readonly (readonly [string, string])
   return e;
 }
 
-/** Message text of anything thrown. */
+/** Message text of anything thrown, in the page's language (i18n/errors.ts). */
 export function errorText(e: unknown): string {
-  return e instanceof Error ? e.message : String(e);
+  return errorMessage(e);
 }

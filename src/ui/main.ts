@@ -5,6 +5,7 @@
 import './style.css';
 import './chrome/embed.css';
 import { App } from './app';
+import { installLanguage } from './chrome/language';
 import { automation } from './automation';
 import { fontsLoaded } from './fonts';
 import { registerServiceWorker } from './offline';
@@ -20,6 +21,7 @@ let app: App | null = null;
 async function start(): Promise<void> {
   try {
     await fontsLoaded();
+    installLanguage();
     app = new App();
     for (const s of SECTIONS) app.registerSection(s);
     await app.start();

@@ -3,6 +3,7 @@
  * share, help. In presentation mode one row stays: the title, the tabs, Controls (opens the controls column),
  * Help and Present.
  */
+import { language, LANGUAGE_NAMES, LANGUAGES, t, type Language } from '../../i18n';
 import { h } from '../dom';
 import { PRESETS } from '../state/presets';
 import { MODES, type Mode } from '../state/view';
@@ -19,6 +20,8 @@ export interface ToolbarActions {
   share(): void;
   toggleControls(): void;
   help(): void;
+  /** Reopens the page in another language, keeping its state. */
+  setLanguage(lang: Language): void;
 }
 
 const MODE_TEXT: Record<Mode, [string, string]> = {
@@ -37,6 +40,8 @@ export class Toolbar {
   private readonly controlsBtn: HTMLButtonElement;
   private readonly redoBtn: HTMLButtonElement;
   private readonly presets: HTMLSelectElement;
+  /** The language switch: each language named in itself. */
+  private readonly lang: HTMLSelectElement;
   /** The tab list (sections append their tabs after the modes). */
   readonly tablist: HTMLElement;
 
@@ -63,6 +68,11 @@ export class Toolbar {
       if (this.presets.value) actions.preset(this.presets.value);
     });
     this.presets.addEventListener('blur', () => (this.presets.value = ''));
+    this.lang = h('select', { 'aria-label': t('lang.label'), title: t('lang.title') });
+    this.lang.dataset.testid = 'lang';
+    for (const l of LANGUAGES) this.lang.append(h('option', { value: l, lang: l }, LANGUAGE_NAMES[l]));
+    this.lang.value = language();
+    this.lang.addEventListener('change', () => actions.setLanguage(this.lang.value as Language));
     this.presentBtn = button('Present', actions.togglePresentation, { testid: 'presentation', title: 'full screen, large type, thick lines, high contrast', class: 'stays' });
     this.controlsBtn = button('Controls', actions.toggleControls, { testid: 'controls', title: 'show or hide the controls beside the figure', class: 'stays presentation-only' });
     this.controlsBtn.setAttribute('aria-controls', 'side');
@@ -92,6 +102,7 @@ export class Toolbar {
         this.presets,
         this.undoBtn,
         this.redoBtn,
+        this.lang,
         button('Theme', actions.toggleTheme, { testid: 'theme', title: 'light / dark' }),
         button('Copy link', actions.share, { testid: 'share', title: 'copy a link that reproduces this exact page' }),
         this.controlsBtn,

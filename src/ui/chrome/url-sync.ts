@@ -2,10 +2,13 @@
  * The page state in the URL fragment (state/url.ts): written debounced after every change (not during a gesture),
  * read when the page opens on a link and when the fragment changes (following a changed link is one undo step),
  * and the link copied by Share. Beside the editor's `s=`, `view=<section>&t=<section state>` say which section
- * is shown and `embed=1` that only the figure is (page.embed), with a link to the same address without it.
+ * is shown, `embed=1` that only the figure is (page.embed), with a link to the same address without it, and
+ * `lang=` the page's language (chrome/language.ts).
  */
 import type { Lattice } from '../../core';
+import { language } from '../../i18n';
 import { errorText } from '../dom';
+import { LANG_PARAM, languageInHash, reopenIn } from './language';
 import type { SectionSwitcher } from '../sections/section-host';
 import { decodeState, EMBED_PARAM, embedRequested, encodeState, withoutEmbed } from '../state/url';
 import type { Store } from '../state/store';
@@ -65,6 +68,7 @@ export class UrlSync {
       if (state !== null) extra.set('t', state);
     }
     if (st.page.embed) extra.set(EMBED_PARAM, '1');
+    extra.set(LANG_PARAM, language());
     if (extra.size > 0) frag += `&${extra.toString()}`;
     if (location.hash.slice(1) !== frag) {
       this.ownHash = '#' + frag;
@@ -76,6 +80,9 @@ export class UrlSync {
   /** Reads the link: the section it shows and the scene it holds (a bad one is refused, saying why). */
   async load(initial: boolean): Promise<void> {
     if (!initial && location.hash === this.ownHash) return;
+    // A followed link in another language reopens the page in it (the page is built in one language).
+    const asked = languageInHash(location.hash);
+    if (!initial && asked !== null && asked !== language()) return reopenIn(asked, location.href);
     const params = new URLSearchParams(location.hash.replace(/^#/, ''));
     this.store.setPage({ embed: embedRequested(location.hash) });
     this.openLink.href = withoutEmbed(location.href);

@@ -1,0 +1,96 @@
+/**
+ * Error messages in the language in effect (docs/architecture.md#languages). The library's errors (FfdError) keep
+ * their field, value and rule in English words — the keys scripts match on, the same in every language — and the
+ * page and the CLI show them through `errorMessage`, which renders the rule in the language in effect.
+ *
+ * A rule is translated by matching it against the English catalogue's `rule.*` messages, read as patterns (each
+ * `{name}` matches any text): the first that matches the whole rule gives its words, and the captured values (counts,
+ * bounds, names) are put into the same message of the language in effect, numbers in its notation. A rule no
+ * pattern matches stays in English: the catalogue test lists every rule of src/core and fails on one without a
+ * pattern.
+ */
+import { formatValue } from '../core/errors';
+import { render } from './catalogue';
+import { CATALOGUES, language, t, type MessageKey } from './index';
+import type { Language } from './languages';
+import { localiseNumberText } from './number';
+
+interface Pattern {
+  key: MessageKey;
+  regex: RegExp;
+  names: string[];
+  /** The English text's length: longer patterns are tried first. */
+  length: number;
+}
+
+let patterns: Pattern[] | null = null;
+
+function escape(text: string): string {
+  return text.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+}
+
+/** The English rule messages as whole-text patterns, longest first (the most specific wins). */
+function rulePatterns(): Pattern[] {
+  if (patterns) return patterns;
+  patterns = (Object.keys(CATALOGUES.en) as MessageKey[])
+    .filter((k) => k.startsWith('rule.'))
+    .map((key) => {
+      const message = CATALOGUES.en[key];
+      const text = typeof message === 'string' ? message : message.other;
+      const names: string[] = [];
+      const source = text
+        .split(/(\{[A-Za-z][A-Za-z0-9]*\})/)
+        .map((part) => {
+          const m = /^\{([A-Za-z][A-Za-z0-9]*)\}$/.exec(part);
+          if (!m) return escape(part);
+          names.push(m[1]);
+          return '([\\s\\S]+?)';
+        })
+        .join('');
+      return { key, regex: new RegExp(`^${source}$`), names, length: text.length };
+    })
+    .sort((a, b) => b.length - a.length);
+  return patterns;
+}
+
+/** The `rule.*` key whose English pattern matches the rule, with the captured values, or null. */
+export function matchRule(rule: string): { key: MessageKey; values: Record<string, string> } | null {
+  for (const p of rulePatterns()) {
+    const m = p.regex.exec(rule);
+    if (!m) continue;
+    const values: Record<string, string> = {};
+    p.names.forEach((n, i) => (values[n] = m[i + 1]));
+    return { key: p.key, values };
+  }
+  return null;
+}
+
+/** The rule in the language: its catalogue message with the captured values, or the rule itself if none matches. */
+export function translateRule(rule: string, lang: Language = language()): string {
+  if (lang === 'en') return rule;
+  const match = matchRule(rule);
+  if (!match) return rule;
+  const values: Record<string, string> = {};
+  for (const [k, v] of Object.entries(match.values)) values[k] = localiseNumberText(v, lang);
+  return render(lang, CATALOGUES[lang][match.key], values);
+}
+
+interface RuleError {
+  readonly field: string;
+  readonly value: unknown;
+  readonly rule: string;
+}
+
+function isRuleError(e: unknown): e is RuleError {
+  return e instanceof Error && typeof (e as Partial<RuleError>).field === 'string' && typeof (e as Partial<RuleError>).rule === 'string' && 'value' in e;
+}
+
+/**
+ * What went wrong, in the language in effect: an FfdError's field, rule and value (the English message, unchanged, in
+ * English), any other error's message.
+ */
+export function errorMessage(e: unknown): string {
+  if (!(e instanceof Error)) return String(e);
+  if (language() === 'en' || !isRuleError(e)) return e.message;
+  return t('error.withValue', { field: e.field, rule: translateRule(e.rule), value: typeof e.value === 'number' ? localiseNumberText(formatValue(e.value), language()) : formatValue(e.value) });
+}

@@ -1,0 +1,80 @@
+/**
+ * The catalogues (src/i18n/messages): every language has every key of the English one with the same placeholders and
+ * its own plural forms; every key is used; every rule of an FfdError has a `rule.*` message, so an error reads in
+ * the language of the page and the CLI.
+ */
+import { readFileSync } from 'node:fs';
+import { join, relative } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { CATALOGUES, LANGUAGES, placeholders, type MessageKey } from '../../src/i18n';
+import { matchRule } from '../../src/i18n/errors';
+import { ffdErrorRules, literals, ROOT, sourceFiles } from './source-scan';
+
+const EN_KEYS = Object.keys(CATALOGUES.en).sort() as MessageKey[];
+const CATALOGUE_DIR = join(ROOT, 'src/i18n/messages');
+
+describe('message catalogues', () => {
+  it('the English catalogue has messages', () => {
+    expect(EN_KEYS.length).toBeGreaterThan(0);
+  });
+
+  for (const lang of LANGUAGES) {
+    it(`${lang} has exactly the keys of the English catalogue`, () => {
+      expect(Object.keys(CATALOGUES[lang]).sort()).toEqual(EN_KEYS);
+    });
+
+    it(`${lang} uses each message's placeholders, no more and no fewer`, () => {
+      const wrong = EN_KEYS.filter((k) => placeholders(CATALOGUES[lang][k]).join() !== placeholders(CATALOGUES.en[k]).join());
+      expect(wrong.map((k) => `${k}: ${placeholders(CATALOGUES[lang][k]).join()} ≠ ${placeholders(CATALOGUES.en[k]).join()}`)).toEqual([]);
+    });
+
+    it(`${lang}'s plural messages have exactly the language's plural forms and count with {count}`, () => {
+      const categories = new Intl.PluralRules(lang).resolvedOptions().pluralCategories.slice().sort();
+      const plural = EN_KEYS.filter((k) => typeof CATALOGUES[lang][k] !== 'string');
+      for (const k of plural) {
+        expect(Object.keys(CATALOGUES[lang][k]).sort(), `${lang} ${k}`).toEqual(categories);
+        expect(typeof CATALOGUES.en[k], `${k} is plural in en too`).toBe('object');
+      }
+      for (const k of EN_KEYS.filter((k) => typeof CATALOGUES.en[k] !== 'string')) {
+        expect(typeof CATALOGUES[lang][k], `${lang} ${k} is plural`).toBe('object');
+      }
+    });
+
+    it(`${lang} has no empty message and no stray white space at either end`, () => {
+      for (const k of EN_KEYS) {
+        const m = CATALOGUES[lang][k];
+        for (const form of typeof m === 'string' ? [m] : Object.values(m)) {
+          expect(form.length, `${lang} ${k}`).toBeGreaterThan(0);
+          expect(form, `${lang} ${k}`).toBe(form.trim());
+        }
+      }
+    });
+  }
+
+  it('every key is used: it appears as a string literal outside the catalogues (rule.* keys: each matches a rule)', () => {
+    const used = new Set<string>();
+    for (const f of sourceFiles(join(ROOT, 'src')).filter((f) => !f.startsWith(CATALOGUE_DIR)))
+      for (const l of literals(f)) used.add(l.text);
+    const matched = new Set<string>();
+    for (const f of sourceFiles(join(ROOT, 'src')))
+      for (const r of ffdErrorRules(f)) for (const text of r.texts ?? []) {
+        const m = matchRule(text);
+        if (m) matched.add(m.key);
+      }
+    const unused = EN_KEYS.filter((k) => (k.startsWith('rule.') ? !matched.has(k) : !used.has(k)));
+    expect(unused).toEqual([]);
+  });
+
+  it('every FfdError rule written in src/ has a rule.* message (so it reads in every language)', () => {
+    const missing: string[] = [];
+    for (const f of sourceFiles(join(ROOT, 'src')))
+      for (const r of ffdErrorRules(f)) for (const text of r.texts ?? []) if (!matchRule(text)) missing.push(`${r.file}:${r.line} ${JSON.stringify(text)}`);
+    expect(missing).toEqual([]);
+  });
+
+  it('the catalogues are the only files that hold messages (one file per language)', () => {
+    const files = sourceFiles(CATALOGUE_DIR).map((f) => relative(CATALOGUE_DIR, f)).sort();
+    expect(files).toEqual(LANGUAGES.map((l) => `${l}.ts`).sort());
+    for (const l of LANGUAGES) expect(readFileSync(join(CATALOGUE_DIR, `${l}.ts`), 'utf8')).toContain(`export const ${l}`);
+  });
+});
