@@ -41,7 +41,7 @@ export default defineConfig<FfdLabTestOptions>({
       use: { webgpu: false },
       testIgnore: [
         '**/*.webgpu.spec.ts',
-        ...['layout', 'a11y', 'theory-layout', 'theory-teaching', 'theory-png', 'csp', 'hostile', 'embed', 'print', 'offline', 'editor-behaviour', 'lecture-tools', 'lattice-files'].map((n) => `**/${n}.spec.ts`),
+        ...['layout', 'a11y', 'theory-layout', 'theory-teaching', 'theory-png', 'csp', 'hostile', 'embed', 'print', 'offline', 'editor-behaviour', 'lecture-tools', 'lattice-files', 'languages'].map((n) => `**/${n}.spec.ts`),
       ],
     },
   ],
