@@ -15,7 +15,14 @@ import { literals, ROOT, sourceFiles, type Literal } from './source-scan';
 /** Text that is the same in every language, with the reason. */
 const ALLOWED: Record<string, string> = {
   'FFD Lab': 'the product name',
+  Posuny: "the thesis's own name of FFD1's displacement matrix in the Matlab export (a variable name)",
+  Aplus: "a key of the pseudoinverse panel's matrix tables (data-matrix), not shown",
+  Bplus: "a key of the pseudoinverse panel's matrix tables (data-matrix), not shown",
+  Cplus: "a key of the pseudoinverse panel's matrix tables (data-matrix), not shown",
+  'C⁺B⁺ = SVD pinv(A)': 'a formula: the Penrose check of the skeleton product against the SVD pseudoinverse',
 };
+/** Code that reads like words: CSS class lists, XML/SVG markup, TeX and TikZ (commands, key=value options). */
+const CODE_TEXT = [/^[a-z][a-z0-9]*(-[a-z0-9]+)+( [a-z][a-z0-9]*(-[a-z0-9]+)+)*$/, /^\s*<[?!a-zA-Z/]/, /\\[a-zA-Z]+/, /^[a-z][a-z ]*(=[^,]+)?(,[a-z][a-z ]*(=[^,]+)?)+$/];
 /** CSS font shorthands and family names (code that names the shipped fonts). */
 const FONT = /^(\d00 1em )?"?(Atkinson Hyperlegible (Next|Mono) Variable|DejaVu Sans)"?$/;
 
@@ -103,7 +110,7 @@ const ANY_WORD = /[A-Za-z]{2,}/;
 /** Whether the literal is text the page would show, by what it reads and where it stands. */
 export function isInlineText(lit: Literal): boolean {
   const text = lit.text.trim();
-  if (text in ALLOWED || FONT.test(text)) return false;
+  if (text in ALLOWED || FONT.test(text) || CODE_TEXT.some((r) => r.test(text))) return false;
   const where = place(lit);
   if (where === 'code') return false;
   if (where === 'text') return ANY_WORD.test(text.replace(/\{\}/g, ''));
