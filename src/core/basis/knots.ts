@@ -67,7 +67,9 @@ export function validateKnots(knots: ArrayLike<number>, n: number, p: number, fi
       throw new FfdError(
         field,
         Array.from(knots),
-        `may repeat ${atEnd ? 'an end knot' : 'an interior knot'} at most ${limit} times (degree ${p}${atEnd ? ' + 1' : ''}): ${knots[i]} appears ${mult} times`,
+        atEnd
+          ? `may repeat an end knot at most ${limit} times (degree ${p} + 1): ${knots[i]} appears ${mult} times`
+          : `may repeat an interior knot at most ${limit} times (degree ${p}): ${knots[i]} appears ${mult} times`,
       );
     i = j + 1;
   }

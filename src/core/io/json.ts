@@ -22,7 +22,8 @@ class Reader {
 
   fail(rule: string, at = this.pos): never {
     const near = this.text.slice(at, at + 20);
-    throw new FfdError(this.field, near === '' ? 'the end of the text' : near, `must be valid JSON (${rule} at ${this.where(at)})`);
+    const { line, column } = this.position(at);
+    throw new FfdError(this.field, near === '' ? 'the end of the text' : near, `must be valid JSON (${rule} at line ${line}, column ${column})`);
   }
 
   space(): void {
@@ -59,8 +60,10 @@ class Reader {
       const keyAt = this.pos;
       if (this.text.charCodeAt(this.pos) !== QUOTE) this.fail('a key in double quotes expected');
       const key = this.string();
-      if (Object.prototype.hasOwnProperty.call(out, key))
-        throw new FfdError(this.pathField(key), key, `is given twice (a JSON object names each key once; ${this.where(keyAt)})`);
+      if (Object.prototype.hasOwnProperty.call(out, key)) {
+        const { line, column } = this.position(keyAt);
+        throw new FfdError(this.pathField(key), key, `is given twice (a JSON object names each key once; line ${line}, column ${column})`);
+      }
       this.space();
       if (this.text.charCodeAt(this.pos) !== 0x3a) this.fail('":" expected after the key');
       this.pos++;
@@ -102,15 +105,16 @@ class Reader {
     return `${f}.${key}`;
   }
 
-  where(at: number): string {
-    let line = 1, col = 1;
+  /** The line and column (from 1) of the character at `at`; the messages spell them out where they are made. */
+  position(at: number): { line: number; column: number } {
+    let line = 1, column = 1;
     for (let i = 0; i < at; i++) {
       if (this.text.charCodeAt(i) === 0x0a) {
         line++;
-        col = 1;
-      } else col++;
+        column = 1;
+      } else column++;
     }
-    return `line ${line}, column ${col}`;
+    return { line, column };
   }
 
   string(): string {

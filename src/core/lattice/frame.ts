@@ -53,7 +53,9 @@ export function createFrame(dim: 2 | 3, origin: ArrayLike<number>, axes: ArrayLi
     throw new FfdError(
       'frame.axes',
       axesValue(),
-      `must span a volume a double holds: the axes are independent, but their lengths (${lengths.map((l) => l.toPrecision(3)).join(', ')}) give a determinant that ${det === Infinity ? 'overflows' : 'underflows'} (scale the coordinates ${det === Infinity ? 'down' : 'up'})`,
+      det === Infinity
+        ? `must span a volume a double holds: the axes are independent, but their lengths (${lengths.map((l) => l.toPrecision(3)).join(', ')}) give a determinant that overflows (scale the coordinates down)`
+        : `must span a volume a double holds: the axes are independent, but their lengths (${lengths.map((l) => l.toPrecision(3)).join(', ')}) give a determinant that underflows (scale the coordinates up)`,
     );
   return frame;
 }

@@ -60,7 +60,9 @@ export function assertSensitivityFits(lattice: Lattice, points: number, weights 
     throw new FfdError(
       'points',
       points,
-      `must give at most ${MAX_SENSITIVITY_ENTRIES} sensitivity entries (MAX_SENSITIVITY_ENTRIES): ${points} points × ${supportSize(lattice)} basis products${weights ? ` × (1 + ${lattice.dim}) with the weights` : ''} = ${entries}`,
+      weights
+        ? `must give at most ${MAX_SENSITIVITY_ENTRIES} sensitivity entries (MAX_SENSITIVITY_ENTRIES): ${points} points × ${supportSize(lattice)} basis products × (1 + ${lattice.dim}) with the weights = ${entries}`
+        : `must give at most ${MAX_SENSITIVITY_ENTRIES} sensitivity entries (MAX_SENSITIVITY_ENTRIES): ${points} points × ${supportSize(lattice)} basis products = ${entries}`,
     );
 }
 

@@ -129,12 +129,18 @@ export function readPlot3d(text: string, file: string): LatticeBlock[] {
     const size: number[] = [];
     for (let a = 0; a < per; a++) {
       const word = w.next();
-      const name = `block ${b + 1}'s ${'ijk'[a]} dimension`;
-      if (word === null) throw new FfdError(at(w.wordLine), 'the end of the file', `must hold ${name} (the header lists ${per} dimensions per block)`);
+      const axis = 'ijk'[a];
+      if (word === null) throw new FfdError(at(w.wordLine), 'the end of the file', `must hold block ${b + 1}'s ${axis} dimension (the header lists ${per} dimensions per block)`);
       const v = parseDecimalInteger(word);
       const min = per === 3 && a === 2 ? 1 : 2;
       if (!(v >= min && v <= MAX_SIZE_PER_AXIS))
-        throw new FfdError(at(w.wordLine), word, `${name} must be a whole number from ${min} to ${MAX_SIZE_PER_AXIS}${min === 1 ? ' (nk = 1: a 2D grid)' : ' (FFD Lab lattices have 2 points per axis at least)'}`);
+        throw new FfdError(
+          at(w.wordLine),
+          word,
+          min === 1
+            ? `block ${b + 1}'s ${axis} dimension must be a whole number from ${min} to ${MAX_SIZE_PER_AXIS} (nk = 1: a 2D grid)`
+            : `block ${b + 1}'s ${axis} dimension must be a whole number from ${min} to ${MAX_SIZE_PER_AXIS} (FFD Lab lattices have 2 points per axis at least)`,
+        );
       size.push(v);
     }
     const count = size.reduce((x, y) => x * y, 1);
@@ -153,21 +159,20 @@ export function readPlot3d(text: string, file: string): LatticeBlock[] {
     const points = new Float64Array(count * dim);
     const [ni, nj] = size;
     const nk = size.length === 3 ? size[2] : 1;
-    const what = `block ${b + 1} (${size.join('×')} = ${count} points)`;
     let z0 = 0;
     for (let c = 0; c < per; c++) {
       for (let p = 0; p < count; p++) {
         const word = w.next();
         if (word === null)
-          throw new FfdError(at(w.wordLine), 'the end of the file', `${what} must have ${count} ${COORDS.slice(0, per).join(', ')} values each; the file ends after ${p} of its ${COORDS[c]} values`);
+          throw new FfdError(at(w.wordLine), 'the end of the file', `block ${b + 1} (${size.join('×')} = ${count} points) must have ${count} ${COORDS.slice(0, per).join(', ')} values each; the file ends after ${p} of its ${COORDS[c]} values`);
         const v = parseDecimal(word);
         if (Number.isNaN(v))
-          throw new FfdError(at(w.wordLine), word, `${what}: its ${COORDS[c]} value ${p + 1} must be a decimal number such as 0.25, -1.5 or 2e-3`);
+          throw new FfdError(at(w.wordLine), word, `block ${b + 1} (${size.join('×')} = ${count} points): its ${COORDS[c]} value ${p + 1} must be a decimal number such as 0.25, -1.5 or 2e-3`);
         const i = p % ni, j = Math.floor(p / ni) % nj, k = Math.floor(p / (ni * nj));
         if (c < dim) points[(dim === 3 ? (i * nj + j) * nk + k : i * nj + j) * dim + c] = v;
         else if (p === 0) z0 = v;
         else if (v !== z0)
-          throw new FfdError(at(w.wordLine), word, `${what} has nk = 1, so it is read as a 2D lattice and every z must be the same (the first is ${formatExact(z0)})`);
+          throw new FfdError(at(w.wordLine), word, `block ${b + 1} (${size.join('×')} = ${count} points) has nk = 1, so it is read as a 2D lattice and every z must be the same (the first is ${formatExact(z0)})`);
       }
     }
     out.push({ name: `block ${b + 1}`, lattice: blockLattice(dim, flat ? [ni, nj] : size, points, at(dimsLines[b]), b) });

@@ -83,7 +83,7 @@ class Cursor {
     const [rest, line] = this.keyword(keyword, context);
     const n = parseDecimalInteger(rest);
     if (!Number.isInteger(n) || n < 0 || n > max)
-      throw lineError(this.file, line, keyword, rest, `must be a whole number from 0${max < Number.MAX_SAFE_INTEGER ? ` to ${max}` : ''}`);
+      throw lineError(this.file, line, keyword, rest, max < Number.MAX_SAFE_INTEGER ? `must be a whole number from 0 to ${max}` : 'must be a whole number from 0');
     return [n, line];
   }
   numbers(count: number, what: string): [number[], FileLine] {
@@ -137,7 +137,15 @@ function readBox(c: Cursor, text: string, meshDim: 2 | 3 | null, context: string
   const dim: 2 | 3 = c.peek()?.text.trim().startsWith('FFD_DEGREE_K=') ? 3 : 2;
   if (dim === 3) degree.push(c.count('FFD_DEGREE_K=', where)[0]);
   if (meshDim !== null && meshDim !== dim)
-    throw lineError(c.file, degreeLine, '', degreeLine.text.trim(), `must describe a ${meshDim}D box like the mesh (NDIME= ${meshDim}): ${dim === 3 ? 'FFD_DEGREE_K= is for 3D' : 'FFD_DEGREE_K= is missing'}`);
+    throw lineError(
+      c.file,
+      degreeLine,
+      '',
+      degreeLine.text.trim(),
+      dim === 3
+        ? `must describe a ${meshDim}D box like the mesh (NDIME= ${meshDim}): FFD_DEGREE_K= is for 3D`
+        : `must describe a ${meshDim}D box like the mesh (NDIME= ${meshDim}): FFD_DEGREE_K= is missing`,
+    );
   const [blendText, blendLine] = c.keyword('FFD_BLENDING=', where);
   if (blendText !== 'BEZIER' && blendText !== 'BSPLINE_UNIFORM')
     throw lineError(c.file, blendLine, 'FFD_BLENDING', blendText, 'must be BEZIER or BSPLINE_UNIFORM');
@@ -162,7 +170,13 @@ function readBox(c: Cursor, text: string, meshDim: 2 | 3 | null, context: string
   const expected = layers[0] * layers[1] * layers[2];
   const [nPoints, pointsLine] = c.count('FFD_CONTROL_POINTS=', where);
   if (nPoints !== 0 && nPoints !== expected)
-    throw lineError(c.file, pointsLine, 'FFD_CONTROL_POINTS', nPoints, `must be 0 or ${layers.join(' × ')} = ${expected} (the degrees + 1 per axis${dim === 2 ? ', 2 layers in 2D' : ''})`);
+    throw lineError(
+      c.file,
+      pointsLine,
+      'FFD_CONTROL_POINTS',
+      nPoints,
+      dim === 2 ? `must be 0 or ${layers.join(' × ')} = ${expected} (the degrees + 1 per axis, 2 layers in 2D)` : `must be 0 or ${layers.join(' × ')} = ${expected} (the degrees + 1 per axis)`,
+    );
   let points: Float64Array | null = null;
   if (nPoints > 0) {
     points = new Float64Array(expected * 3);
