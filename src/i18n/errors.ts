@@ -5,9 +5,11 @@
  *
  * A rule is translated by matching it against the English catalogue's `rule.*` messages, read as patterns (each
  * `{name}` matches any text): the first that matches the whole rule gives its words, and the captured values (counts,
- * bounds, names) are put into the same message of the language in effect, numbers in its notation. A rule no
- * pattern matches stays in English: the catalogue test lists every rule of src/core and fails on one without a
- * pattern.
+ * bounds, names) are put into the same message of the language in effect, numbers in its notation. Two names say
+ * more: `{count}` is the number the message's plural form agrees with (a whole number), and `{rule}` is a rule
+ * inside the rule (an error that explains another: "…that the pins do not remove ({rule})"), translated in turn.
+ * A rule no pattern matches stays in English: the catalogue test lists every rule of src/core and fails on one
+ * without a pattern.
  */
 import { formatValue } from '../core/errors';
 import { render } from './catalogue';
@@ -70,8 +72,9 @@ export function translateRule(rule: string, lang: Language = language()): string
   if (lang === 'en') return rule;
   const match = matchRule(rule);
   if (!match) return rule;
-  const values: Record<string, string> = {};
-  for (const [k, v] of Object.entries(match.values)) values[k] = localiseNumberText(v, lang);
+  const values: Record<string, string | number> = {};
+  for (const [k, v] of Object.entries(match.values))
+    values[k] = k === 'rule' ? translateRule(v, lang) : k === 'count' && /^\d+$/.test(v) ? Number(v) : localiseNumberText(v, lang);
   return render(lang, CATALOGUES[lang][match.key], values);
 }
 

@@ -76,13 +76,36 @@ export interface Rule {
   texts: string[] | null;
 }
 
-/** The rule (third argument) of every `new FfdError(field, value, rule)` in the file. */
+/**
+ * The library's functions that make an FfdError of a rule handed to them, and which argument that rule is: the
+ * lattice files' lineError (the rule of a bad line), the JSON reader's fail (the reason its "must be valid JSON
+ * ({rule} at …)" names, translated as a rule of its own). `file` limits a method to the file that declares it.
+ */
+const RULE_BUILDERS: readonly { name: string; index: number; file?: string }[] = [
+  { name: 'lineError', index: 4 },
+  { name: 'fail', index: 0, file: 'src/core/io/json.ts' },
+];
+
+function builderIndex(call: ts.CallExpression, file: string): number | null {
+  const callee = call.expression;
+  const name = ts.isIdentifier(callee) ? callee.text : ts.isPropertyAccessExpression(callee) ? callee.name.text : null;
+  const builder = RULE_BUILDERS.find((b) => b.name === name && (b.file === undefined || b.file === file));
+  return builder && call.arguments.length > builder.index ? builder.index : null;
+}
+
+/** The rule of every `new FfdError(field, value, rule)` in the file, and of every call of a RULE_BUILDERS function. */
 export function ffdErrorRules(file: string): Rule[] {
   const src = parse(file);
+  const name = relative(ROOT, file);
   const out: Rule[] = [];
   const visit = (node: ts.Node): void => {
+    const line = (): number => src.getLineAndCharacterOfPosition(node.getStart()).line + 1;
     if (ts.isNewExpression(node) && ts.isIdentifier(node.expression) && node.expression.text === 'FfdError' && node.arguments && node.arguments.length === 3)
-      out.push({ file: relative(ROOT, file), line: src.getLineAndCharacterOfPosition(node.getStart()).line + 1, texts: possibleTexts(node.arguments[2]) });
+      out.push({ file: name, line: line(), texts: possibleTexts(node.arguments[2]) });
+    if (ts.isCallExpression(node)) {
+      const index = builderIndex(node, name);
+      if (index !== null) out.push({ file: name, line: line(), texts: possibleTexts(node.arguments[index]) });
+    }
     ts.forEachChild(node, visit);
   };
   visit(src);
