@@ -4,8 +4,9 @@
  * page and the CLI show them through `errorMessage`, which renders the rule in the language in effect.
  *
  * A rule is translated by matching it against the English catalogue's `rule.*` messages, read as patterns (each
- * `{name}` matches any text): the first that matches the whole rule gives its words, and the captured values (counts,
- * bounds, names) are put into the same message of the language in effect, numbers in its notation. Two names say
+ * `{name}` matches any text; the patterns with the most fixed text are tried first): the first that matches the
+ * whole rule gives its words, and the captured values (counts, bounds, names) are put into the same message of the
+ * language in effect, numbers in its notation. Two names say
  * more: `{count}` is the number the message's plural form agrees with (a whole number), and `{rule}` is a rule
  * inside the rule (an error that explains another: "…that the pins do not remove ({rule})"), translated in turn.
  * A rule no pattern matches stays in English: the catalogue test lists every rule of src/core and fails on one
@@ -21,7 +22,7 @@ interface Pattern {
   key: MessageKey;
   regex: RegExp;
   names: string[];
-  /** The English text's length: longer patterns are tried first. */
+  /** The English text's length without its placeholders: patterns with more fixed words are tried first. */
   length: number;
 }
 
@@ -31,7 +32,10 @@ function escape(text: string): string {
   return text.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
 }
 
-/** The English rule messages as whole-text patterns, longest first (the most specific wins). */
+/**
+ * The English rule messages as whole-text patterns, the most fixed text first (the most specific wins: "must be 2 or
+ * 3" before "must be {value}", though the latter's text is longer).
+ */
 function rulePatterns(): Pattern[] {
   if (patterns) return patterns;
   patterns = (Object.keys(CATALOGUES.en) as MessageKey[])
@@ -49,7 +53,7 @@ function rulePatterns(): Pattern[] {
           return '([\\s\\S]+?)';
         })
         .join('');
-      return { key, regex: new RegExp(`^${source}$`), names, length: text.length };
+      return { key, regex: new RegExp(`^${source}$`), names, length: text.replace(/\{[A-Za-z][A-Za-z0-9]*\}/g, '').length };
     })
     .sort((a, b) => b.length - a.length);
   return patterns;
