@@ -3,6 +3,7 @@
  * the editor, the sections beside it, the URL state and the backend. It only wires them together; each part lives
  * in its own module (docs/architecture.md).
  */
+import { t } from '../i18n';
 import { Announcer } from './a11y/announcer';
 import { mirrorBodyState } from './chrome/body-state';
 import { firstRunHint } from './chrome/first-run';
@@ -44,7 +45,7 @@ export class App {
     const announce = (text: string) => this.announcer.say(text);
     this.backend = new Backend(store, (state, evaluator) => {
       this.status.setBackend(state);
-      this.editor.backendChanged(evaluator?.backend === 'webgpu' ? 'the GPU device is not usable' : `no WebGPU: ${state.reason}`);
+      this.editor.backendChanged(evaluator?.backend === 'webgpu' ? t('chrome.backend.deviceUnusable') : t('chrome.backend.noWebgpu', { reason: state.reason ?? '' }));
     });
     this.editor = new Editor({
       store,
@@ -80,7 +81,7 @@ export class App {
       toggleTheme: () => {
         const next = store.page.theme === 'dark' ? 'light' : 'dark';
         setTheme(store, next);
-        this.announcer.say(`${next} theme`);
+        this.announcer.say(t(next === 'dark' ? 'chrome.theme.dark' : 'chrome.theme.light'));
       },
       togglePresentation: () => void this.presentation.toggle(),
       share: () => void this.url.share(),

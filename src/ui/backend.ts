@@ -5,6 +5,8 @@
  * adapter does not hold the page back; a failed compilation or a device lost for good falls back to the CPU.
  */
 import { adapterLabel, createEvaluator, type AutoEvaluator } from '../gpu';
+import { t } from '../i18n';
+import { countText } from './chrome/count-text';
 import type { BackendState } from './chrome/status-line';
 import { errorText } from './dom';
 import type { Store } from './state/store';
@@ -15,11 +17,9 @@ import type { Store } from './state/store';
  */
 export const GPU_MIN_POINTS = 129 * 129;
 
-const CPU_DETAIL = 'every grid evaluated on the CPU (f64)';
-
 export class Backend {
   private current: AutoEvaluator | null = null;
-  private described: BackendState = { active: 'cpu', reason: 'detecting WebGPU…', adapter: null, detail: CPU_DETAIL };
+  private described: BackendState = { active: 'cpu', reason: t('chrome.renderer.detecting'), adapter: null, detail: t('chrome.backend.cpuDetail') };
 
   constructor(
     private readonly store: Store,
@@ -44,30 +44,29 @@ export class Backend {
     if (gpu)
       void gpu.warmUp('modules').catch((e: unknown) => {
         evaluator.destroy();
-        this.fallBack(`the WebGPU shaders could not be built: ${errorText(e)}`);
+        this.fallBack(t('chrome.backend.shadersFailed', { error: errorText(e) }));
       });
   }
 
   /** Adopts the evaluator (WebGPU or its CPU fallback) as it is now. */
   use(e: AutoEvaluator): void {
     this.current = e;
-    const points = GPU_MIN_POINTS.toLocaleString('en');
     this.described =
       e.backend === 'webgpu' && e.adapter
         ? {
             active: 'webgpu',
             reason: null,
-            adapter: `${adapterLabel(e.adapter)}${e.adapter.software ? ', software adapter' : ''}`,
-            detail: `Lattice/Direct grids above ${points} points evaluated on the GPU (f32); Compare, smaller grids, tables and exports on the CPU (f64)`,
+            adapter: e.adapter.software ? t('chrome.backend.softwareAdapter', { adapter: adapterLabel(e.adapter) }) : adapterLabel(e.adapter),
+            detail: t('chrome.backend.gpuDetail', { points: countText(GPU_MIN_POINTS) }),
           }
-        : { active: 'cpu', reason: e.reason ?? 'WebGPU not available', adapter: null, detail: CPU_DETAIL };
+        : { active: 'cpu', reason: e.reason ?? t('chrome.backend.unavailable'), adapter: null, detail: t('chrome.backend.cpuDetail') };
     this.publish();
   }
 
   /** Falls back to the CPU for good, saying why. */
   fallBack(reason: string): void {
     this.current = null;
-    this.described = { active: 'cpu', reason, adapter: this.described.adapter, detail: CPU_DETAIL };
+    this.described = { active: 'cpu', reason, adapter: this.described.adapter, detail: t('chrome.backend.cpuDetail') };
     this.publish();
   }
 

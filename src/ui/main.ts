@@ -4,8 +4,11 @@
  */
 import './style.css';
 import './chrome/embed.css';
+import { t } from '../i18n';
 import { App } from './app';
+import { errorText } from './dom';
 import { installLanguage } from './chrome/language';
+import { localisePageText } from './chrome/page-text';
 import { automation } from './automation';
 import { fontsLoaded } from './fonts';
 import { registerServiceWorker } from './offline';
@@ -20,15 +23,16 @@ let app: App | null = null;
 
 async function start(): Promise<void> {
   try {
-    await fontsLoaded();
     installLanguage();
+    localisePageText();
+    await fontsLoaded();
     app = new App();
     for (const s of SECTIONS) app.registerSection(s);
     await app.start();
   } catch (e) {
     const status = document.getElementById('status');
     if (status) {
-      status.textContent = `The page could not start: ${e instanceof Error ? e.message : String(e)}`;
+      status.textContent = t('chrome.startFailed', { error: errorText(e) });
       status.classList.add('error');
     }
     throw e;

@@ -4,6 +4,7 @@
  * again from 0. With prefers-reduced-motion the button does not animate: each press steps t by MORPH_STEP. The
  * control shows the t its target holds (sync) and writes the user's t back; it holds no t of its own.
  */
+import { num, t } from '../i18n';
 import { h } from './dom';
 
 /** Duration of one play from 0 to 1, ms. */
@@ -38,11 +39,14 @@ export class MorphControl {
   /** The t this control wrote last while playing (another writer stops the play). */
   private written = NaN;
 
-  /** `prefix` '' gives the test ids play and morph; '3d-' gives 3d-play and 3d-morph. */
+  /**
+   * `prefix` '' gives the test ids play and morph; '3d-' gives 3d-play and 3d-morph. `what` is what morphs, in the
+   * page's language as "the morph of …" reads it (in Czech the genitive: „plochy“, „modelu“).
+   */
   constructor(private readonly target: MorphTarget, prefix: string, what: string) {
-    this.play = h('button', { type: 'button', 'aria-pressed': 'false', title: `Play the morph of ${what} from undeformed to deformed` }, 'Play');
+    this.play = h('button', { type: 'button', 'aria-pressed': 'false', title: t('chrome.morph.playTitle', { what }) }, t('chrome.morph.play'));
     this.play.dataset.testid = `${prefix}play`;
-    this.slider = h('input', { type: 'range', min: '0', max: '1', step: String(SLIDER_STEP), 'aria-label': `Morph of ${what}: t from 0 (undeformed) to 1 (deformed)` });
+    this.slider = h('input', { type: 'range', min: '0', max: '1', step: String(SLIDER_STEP), 'aria-label': t('chrome.morph.slider', { what }) });
     this.slider.dataset.testid = `${prefix}morph`;
     this.value = h('output', { class: 'morph-value', 'aria-hidden': 'true' });
     this.play.addEventListener('click', () => (this.frame ? this.pause() : this.start()));
@@ -50,7 +54,7 @@ export class MorphControl {
       this.pause();
       target.set(Number(this.slider.value));
     });
-    this.root = h('div', { class: 'morph', role: 'group', 'aria-label': `Morph of ${what}` }, this.play, this.slider, this.value);
+    this.root = h('div', { class: 'morph', role: 'group', 'aria-label': t('chrome.morph.group', { what }) }, this.play, this.slider, this.value);
     this.sync();
   }
 
@@ -60,11 +64,12 @@ export class MorphControl {
 
   /** Shows the target's t (and stops a play that someone else's t interrupted). */
   sync(): void {
-    const t = this.target.get();
-    if (this.frame && t !== this.written) this.pause();
-    this.slider.value = String(t);
-    this.slider.setAttribute('aria-valuetext', `t = ${t.toFixed(2)}`);
-    this.value.textContent = `t = ${t.toFixed(2)}`;
+    const value = this.target.get();
+    if (this.frame && value !== this.written) this.pause();
+    this.slider.value = String(value);
+    const text = t('chrome.morph.value', { t: num(value, 2) });
+    this.slider.setAttribute('aria-valuetext', text);
+    this.value.textContent = text;
   }
 
   start(): void {
@@ -75,7 +80,7 @@ export class MorphControl {
     if (this.target.get() >= 1) this.write(0);
     this.last = performance.now();
     this.play.setAttribute('aria-pressed', 'true');
-    this.play.textContent = 'Pause';
+    this.play.textContent = t('chrome.morph.pause');
     this.frame = requestAnimationFrame((now) => this.tick(now));
   }
 
@@ -83,7 +88,7 @@ export class MorphControl {
     if (this.frame) cancelAnimationFrame(this.frame);
     this.frame = 0;
     this.play.setAttribute('aria-pressed', 'false');
-    this.play.textContent = 'Play';
+    this.play.textContent = t('chrome.morph.play');
   }
 
   destroy(): void {

@@ -4,6 +4,7 @@
  * the built site: the dev server has no sw.js, and the single file (`npm run build:single`, mode "single") needs
  * none. Browsers without service workers (an insecure http:// address) simply stay online-only.
  */
+import { t } from '../i18n';
 import { errorText } from './dom';
 
 export function registerServiceWorker(): void {
@@ -11,7 +12,7 @@ export function registerServiceWorker(): void {
   const register = (): void => {
     // Relative to the page, so the worker's scope is the site's folder under any base path.
     navigator.serviceWorker.register('./sw.js').catch((e: unknown) => {
-      console.warn(`FFD Lab works online only here: the service worker ./sw.js could not be registered (${errorText(e)})`);
+      console.warn(t('chrome.offline.unregistered', { error: errorText(e) }));
     });
   };
   // After the page's own loading, so that precaching never competes with the first frame.

@@ -4,6 +4,7 @@
  * document of its own with the styles the page's stylesheet gives it written onto its elements (an SVG drawn as an
  * image sees no page stylesheet), and the layers are placed where they lie inside a root element.
  */
+import { t } from '../i18n';
 import { layersToPng, type PngLayer } from './png';
 
 /** The style properties an overlay's look depends on (copied as presentation attributes). */
@@ -18,7 +19,7 @@ export function copyCanvas(source: HTMLCanvasElement): HTMLCanvasElement {
   c.width = Math.max(1, source.width);
   c.height = Math.max(1, source.height);
   const g = c.getContext('2d');
-  if (!g) throw new Error('this browser gives no 2D canvas to copy the view into');
+  if (!g) throw new Error(t('chrome.png.noCopyCanvas'));
   g.drawImage(source, 0, 0);
   return c;
 }

@@ -8,6 +8,7 @@
  * fetched from the page's origin and inlined as a data: URL. The PNG then shows the same text on every machine.
  */
 import { exportFileName, exportFormat } from '../core';
+import { t } from '../i18n';
 import { download } from './dom';
 
 /** The scales the page offers (device pixels per CSS pixel of the picture). */
@@ -147,13 +148,13 @@ async function svgImage(svg: string): Promise<HTMLImageElement> {
  * layer is stretched to it or to its place, an SVG layer drawn at that size), on `background` when given, as a PNG Blob.
  */
 export async function layersToPng(layers: readonly PngLayer[], widthCss: number, heightCss: number, scale: number, background?: string): Promise<Blob> {
-  if (!(widthCss > 0 && heightCss > 0)) throw new RangeError(`picture size must be positive, got ${widthCss}×${heightCss} CSS px`);
-  if (!(scale > 0 && scale <= 8)) throw new RangeError(`PNG scale must be in (0, 8], got ${scale}`);
+  if (!(widthCss > 0 && heightCss > 0)) throw new RangeError(t('chrome.png.badSize', { width: widthCss, height: heightCss }));
+  if (!(scale > 0 && scale <= 8)) throw new RangeError(t('chrome.png.badScale', { scale }));
   const canvas = document.createElement('canvas');
   canvas.width = Math.round(widthCss * scale);
   canvas.height = Math.round(heightCss * scale);
   const g = canvas.getContext('2d');
-  if (!g) throw new Error('this browser gives no 2D canvas for the PNG');
+  if (!g) throw new Error(t('chrome.png.noCanvas'));
   if (background) {
     g.fillStyle = background;
     g.fillRect(0, 0, canvas.width, canvas.height);
@@ -165,7 +166,7 @@ export async function layersToPng(layers: readonly PngLayer[], widthCss: number,
     const at = placed[i].at;
     g.drawImage(img, at.x * scale, at.y * scale, at.width * scale, at.height * scale);
   });
-  return new Promise((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the canvas gave no PNG'))), 'image/png'));
+  return new Promise((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error(t('chrome.png.noPng')))), 'image/png'));
 }
 
 /** One SVG document as a PNG of round(widthCss · scale) × round(heightCss · scale) pixels, on `background` when given. */

@@ -6,6 +6,8 @@
  * empty canvas — nor an empty print: browsers print a WebGPU canvas blank, so Canvas2D draws while the page prints.
  */
 import type { GpuDevice, GpuEvaluator } from '../gpu';
+import { t, type MessageKey } from '../i18n';
+import { errorMessage } from '../i18n/errors';
 
 /** What the choice needs of a renderer. */
 export interface ChosenRenderer {
@@ -33,7 +35,10 @@ export interface RendererKinds<R extends ChosenRenderer> {
 
 export interface RenderState {
   readonly active: 'webgpu' | 'canvas2d';
-  /** Why Canvas2D draws (null when WebGPU does). */
+  /**
+   * Why Canvas2D draws (null when WebGPU does): one of the fixed reasons below, as they are (the page compares them;
+   * reasonText gives the words to show), or a reason in the page's language.
+   */
   readonly reason: string | null;
 }
 
@@ -42,6 +47,22 @@ export const STARTING = 'starting the WebGPU renderer…';
 export const DETECTING = 'detecting WebGPU…';
 export const REBUILDING = 'the GPU device was lost; rebuilding it…';
 export const PRINTING = 'printing (a browser prints a WebGPU canvas blank)';
+const CHOSEN = 'Canvas2D chosen (ffdLab.setRenderer)';
+
+/** The fixed reasons' words in the page's language. */
+const FIXED_REASON: Readonly<Record<string, MessageKey>> = {
+  [STARTING]: 'chrome.renderer.starting',
+  [DETECTING]: 'chrome.renderer.detecting',
+  [REBUILDING]: 'chrome.renderer.rebuilding',
+  [PRINTING]: 'chrome.renderer.printing',
+  [CHOSEN]: 'chrome.renderer.chosen',
+};
+
+/** A render state's reason as the page shows it: a fixed reason in the page's language, any other as it is. */
+export function reasonText(reason: string): string {
+  const key = FIXED_REASON[reason];
+  return key === undefined ? reason : t(key);
+}
 
 export class RendererChoice<R extends ChosenRenderer, T extends RenderTarget<R> = RenderTarget<R>> {
   /** 'canvas2d' keeps every pane on Canvas2D (automation: ffdLab.setRenderer). */
@@ -104,7 +125,7 @@ export class RendererChoice<R extends ChosenRenderer, T extends RenderTarget<R> 
     const rebuilding = this.watched?.gpu.state === 'rebuilding';
     const reason =
       this.forced === 'canvas2d'
-        ? 'Canvas2D chosen (ffdLab.setRenderer)'
+        ? CHOSEN
         : this.printing
           ? PRINTING
           : this.failure
@@ -128,7 +149,7 @@ export class RendererChoice<R extends ChosenRenderer, T extends RenderTarget<R> 
           r.destroy();
         } else {
           r.onFailure = (reason) => {
-            this.failure = `WebGPU render failed: ${reason}`;
+            this.failure = t('chrome.renderer.failed', { reason });
             this.redraw();
           };
           pane.useRenderer(r, canvas);
@@ -138,7 +159,7 @@ export class RendererChoice<R extends ChosenRenderer, T extends RenderTarget<R> 
       },
       (e: unknown) => {
         this.pending.delete(pane);
-        this.failure = `the WebGPU renderer could not be built: ${e instanceof Error ? e.message : String(e)}`;
+        this.failure = t('chrome.renderer.unbuilt', { error: errorMessage(e) });
         this.redraw();
       },
     );

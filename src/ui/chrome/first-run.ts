@@ -2,6 +2,7 @@
  * The first-run hint: one line in plain words under the figure the first time the page is opened, until the user
  * dismisses it (remembered in localStorage; for this visit only where storage is refused).
  */
+import { t } from '../../i18n';
 import { h } from '../dom';
 
 const KEY = 'ffd-lab-hint-dismissed';
@@ -17,14 +18,14 @@ function dismissed(): boolean {
 /** The hint element, or null when it was dismissed before. `help` opens the help dialog. */
 export function firstRunHint(help: () => void): HTMLElement | null {
   if (dismissed()) return null;
-  const more = h('button', { type: 'button', class: 'link-button' }, 'Help (?)');
+  const more = h('button', { type: 'button', class: 'link-button' }, t('chrome.hint.help'));
   more.addEventListener('click', help);
-  const close = h('button', { type: 'button' }, 'Dismiss');
+  const close = h('button', { type: 'button' }, t('chrome.hint.dismiss'));
   close.dataset.testid = 'dismiss-hint';
   const hint = h(
     'p',
     { class: 'first-run', role: 'note' },
-    'Drag a red control point to bend the surface; Direct mode lets you drag the surface itself. ',
+    `${t('chrome.hint.text')} `,
     more,
     ' ',
     close,

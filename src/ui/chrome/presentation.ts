@@ -2,6 +2,7 @@
  * Presentation mode: large type and thick lines (CSS on the `presentation` class, written from the store), full
  * screen where the browser allows, and the side panels that fold away for it (they open again as they were).
  */
+import { t } from '../../i18n';
 import type { Store } from '../state/store';
 
 export class Presentation {
@@ -44,6 +45,6 @@ export class Presentation {
       this.enteredFullscreen = false;
       await document.exitFullscreen().catch(() => undefined);
     }
-    this.announce(on ? 'presentation mode' : 'presentation mode off');
+    this.announce(t(on ? 'chrome.presentation.on' : 'chrome.presentation.off'));
   }
 }

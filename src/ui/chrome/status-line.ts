@@ -2,8 +2,10 @@
  * The status line: the active backend (with the reason when it is the CPU), the renderer of the canvas (with the
  * reason when it is the Canvas2D fallback), the frame time and the grid.
  */
+import { num, t } from '../../i18n';
 import { h } from '../dom';
-import type { RenderState } from '../renderer-choice';
+import { reasonText, type RenderState } from '../renderer-choice';
+import { countText } from './count-text';
 
 export interface BackendState {
   readonly active: 'webgpu' | 'cpu';
@@ -30,9 +32,9 @@ export class StatusLine {
     this.timing.dataset.testid = 'frame-time';
     this.renderer.dataset.testid = 'renderer';
     root.replaceChildren(
-      h('span', { class: 'status-key' }, 'backend ', this.backend),
+      h('span', { class: 'status-key' }, `${t('chrome.status.backend')} `, this.backend),
       this.reason,
-      h('span', { class: 'status-key' }, 'drawn by ', this.renderer),
+      h('span', { class: 'status-key' }, `${t('chrome.status.drawnBy')} `, this.renderer),
       this.renderReason,
       h('span', { class: 'status-item minor' }, this.timing),
       h('span', { class: 'status-item minor' }, this.grid),
@@ -42,7 +44,7 @@ export class StatusLine {
 
   setBackend(b: BackendState): void {
     this.backend.textContent = b.active;
-    this.reason.textContent = b.active === 'cpu' ? ` (${b.reason ?? 'CPU'})` : ` (${b.adapter ?? 'adapter'})`;
+    this.reason.textContent = b.active === 'cpu' ? ` (${b.reason ?? t('chrome.status.cpu')})` : ` (${b.adapter ?? t('chrome.status.adapter')})`;
     this.reason.title = `${this.reason.textContent.trim()} — ${b.detail}`;
     this.backend.title = b.detail;
   }
@@ -52,15 +54,17 @@ export class StatusLine {
     if (text === this.renderText) return;
     this.renderText = text;
     this.renderer.textContent = r.active;
-    this.renderReason.textContent = r.reason ? ` (${r.reason})` : '';
-    this.renderReason.title = r.reason ?? '';
-    this.renderer.title = r.active === 'webgpu' ? 'the canvas is drawn with WebGPU' : 'the canvas is drawn with the Canvas2D fallback';
+    const reason = r.reason === null ? null : reasonText(r.reason);
+    this.renderReason.textContent = reason ? ` (${reason})` : '';
+    this.renderReason.title = reason ?? '';
+    this.renderer.title = t(r.active === 'webgpu' ? 'chrome.status.drawnWebgpu' : 'chrome.status.drawnCanvas2d');
   }
 
   /** `where`: what evaluated this frame's grid ("CPU f64", "GPU f32"). */
   setFrame(totalMs: number, computeMs: number, drawMs: number, counts: readonly number[] | null, where: string): void {
-    const timing = `frame ${totalMs.toFixed(1)} ms (evaluate ${computeMs.toFixed(1)}, draw ${drawMs.toFixed(1)})`;
-    const grid = counts ? `grid ${counts[0]}×${counts[1]} = ${(counts[0] * counts[1]).toLocaleString('en')} points, ${where}` : '';
+    const timing = t('chrome.status.frame', { total: num(totalMs, 1), evaluate: num(computeMs, 1), draw: num(drawMs, 1) });
+    const n = counts ? counts[0] * counts[1] : 0;
+    const grid = counts ? t('chrome.status.grid', { count: n, points: countText(n), nu: counts[0], nv: counts[1], where }) : '';
     // Their boxes may cut them with an ellipsis on a narrow screen: the whole text is their title.
     for (const [el, text] of [
       [this.timing, timing],

@@ -3,7 +3,7 @@
  * share, help. In presentation mode one row stays: the title, the tabs, Controls (opens the controls column),
  * Help and Present.
  */
-import { language, LANGUAGE_NAMES, LANGUAGES, t, type Language } from '../../i18n';
+import { language, LANGUAGE_NAMES, LANGUAGES, t, type Language, type MessageKey } from '../../i18n';
 import { h } from '../dom';
 import { PRESETS } from '../state/presets';
 import { MODES, type Mode } from '../state/view';
@@ -24,10 +24,11 @@ export interface ToolbarActions {
   setLanguage(lang: Language): void;
 }
 
-const MODE_TEXT: Record<Mode, [string, string]> = {
-  compare: ['Compare', 'FFD1: two methods side by side on the 4×4 lattice'],
-  lattice: ['Lattice', 'FFD2: any size, degree, knots, weights'],
-  direct: ['Direct', 'FFD3: drag the surface, the lattice follows'],
+/** Each mode's tab name and its title (what it does). */
+const MODE_TEXT: Record<Mode, [MessageKey, MessageKey]> = {
+  compare: ['chrome.mode.compare', 'chrome.mode.compare.title'],
+  lattice: ['chrome.mode.lattice', 'chrome.mode.lattice.title'],
+  direct: ['chrome.mode.direct', 'chrome.mode.direct.title'],
 };
 
 export class Toolbar {
@@ -50,16 +51,16 @@ export class Toolbar {
     private readonly actions: ToolbarActions,
   ) {
     this.tabs = MODES.map((m) => {
-      const b = h('button', { type: 'button', role: 'tab', title: MODE_TEXT[m][1], 'aria-selected': 'false' });
+      const b = h('button', { type: 'button', role: 'tab', title: t(MODE_TEXT[m][1]), 'aria-selected': 'false' });
       b.dataset.testid = `mode-${m}`;
       b.dataset.mode = m;
-      b.append(h('span', { class: 'tab-name' }, MODE_TEXT[m][0]), h('span', { class: 'tab-sub' }, ` ${['FFD1', 'FFD2', 'FFD3'][MODES.indexOf(m)]}`));
+      b.append(h('span', { class: 'tab-name' }, t(MODE_TEXT[m][0])), h('span', { class: 'tab-sub' }, ` ${['FFD1', 'FFD2', 'FFD3'][MODES.indexOf(m)]}`));
       b.addEventListener('click', () => actions.setMode(m));
       return b;
     });
-    this.presets = h('select', { 'aria-label': 'thesis figures' });
+    this.presets = h('select', { 'aria-label': t('chrome.presets.label') });
     this.presets.dataset.testid = 'presets';
-    this.presets.append(h('option', { value: '' }, 'Thesis figures…'));
+    this.presets.append(h('option', { value: '' }, t('chrome.presets.choose')));
     for (const p of PRESETS) this.presets.append(h('option', { value: p.id }, p.label));
     // While the list has the focus it shows the figure just loaded, so the arrow keys step on to the next one
     // (resetting it at once sent every ArrowDown back to the first figure); leaving it shows “Thesis figures…”
@@ -73,12 +74,12 @@ export class Toolbar {
     for (const l of LANGUAGES) this.lang.append(h('option', { value: l, lang: l }, LANGUAGE_NAMES[l]));
     this.lang.value = language();
     this.lang.addEventListener('change', () => actions.setLanguage(this.lang.value as Language));
-    this.presentBtn = button('Present', actions.togglePresentation, { testid: 'presentation', title: 'full screen, large type, thick lines, high contrast', class: 'stays' });
-    this.controlsBtn = button('Controls', actions.toggleControls, { testid: 'controls', title: 'show or hide the controls beside the figure', class: 'stays presentation-only' });
+    this.presentBtn = button(t('chrome.toolbar.present'), actions.togglePresentation, { testid: 'presentation', title: t('chrome.toolbar.present.title'), class: 'stays' });
+    this.controlsBtn = button(t('chrome.toolbar.controls'), actions.toggleControls, { testid: 'controls', title: t('chrome.toolbar.controls.title'), class: 'stays presentation-only' });
     this.controlsBtn.setAttribute('aria-controls', 'side');
-    this.undoBtn = button('Undo', () => store.undo(), { testid: 'undo', title: 'Undo (Ctrl+Z)' });
-    this.redoBtn = button('Redo', () => store.redo(), { testid: 'redo', title: 'Redo (Ctrl+Shift+Z)' });
-    this.tablist = h('div', { class: 'tabs', role: 'tablist', 'aria-label': 'mode' }, ...this.tabs);
+    this.undoBtn = button(t('chrome.toolbar.undo'), () => store.undo(), { testid: 'undo', title: t('chrome.toolbar.undo.title') });
+    this.redoBtn = button(t('chrome.toolbar.redo'), () => store.redo(), { testid: 'redo', title: t('chrome.toolbar.redo.title') });
+    this.tablist = h('div', { class: 'tabs', role: 'tablist', 'aria-label': t('chrome.modes.label') }, ...this.tabs);
     // Arrow keys move between the tabs (modes and sections), as in the ARIA tabs pattern.
     this.tablist.addEventListener('keydown', (e) => {
       const d = e.key === 'ArrowRight' ? 1 : e.key === 'ArrowLeft' ? -1 : 0;
@@ -103,10 +104,10 @@ export class Toolbar {
         this.undoBtn,
         this.redoBtn,
         this.lang,
-        button('Theme', actions.toggleTheme, { testid: 'theme', title: 'light / dark' }),
-        button('Copy link', actions.share, { testid: 'share', title: 'copy a link that reproduces this exact page' }),
+        button(t('chrome.toolbar.theme'), actions.toggleTheme, { testid: 'theme', title: t('chrome.toolbar.theme.title') }),
+        button(t('chrome.toolbar.share'), actions.share, { testid: 'share', title: t('chrome.toolbar.share.title') }),
         this.controlsBtn,
-        button('Help', actions.help, { testid: 'help', title: 'keyboard shortcuts and what each mode does (?)', class: 'stays' }),
+        button(t('chrome.toolbar.help'), actions.help, { testid: 'help', title: t('chrome.toolbar.help.title'), class: 'stays' }),
         this.presentBtn,
       ),
     );
@@ -116,10 +117,10 @@ export class Toolbar {
   update(): void {
     const mode = this.store.view.mode;
     const sectionShown = this.store.page.section !== null;
-    for (const t of this.tabs) {
-      const on = !sectionShown && t.dataset.mode === mode;
-      t.setAttribute('aria-selected', String(on));
-      t.tabIndex = on ? 0 : -1;
+    for (const tab of this.tabs) {
+      const on = !sectionShown && tab.dataset.mode === mode;
+      tab.setAttribute('aria-selected', String(on));
+      tab.tabIndex = on ? 0 : -1;
     }
     this.presentBtn.setAttribute('aria-pressed', String(this.store.page.presentation));
     this.controlsBtn.setAttribute('aria-expanded', String(this.store.page.controls));
@@ -128,7 +129,7 @@ export class Toolbar {
     // The figure the scene came from reads "… (edited)" in the list once it is edited (and not after an Undo back).
     const origin = this.actions.presetState();
     PRESETS.forEach((p, i) => {
-      const text = `${p.label}${origin?.edited && origin.preset.id === p.id ? ' (edited)' : ''}`;
+      const text = origin?.edited && origin.preset.id === p.id ? t('chrome.presets.edited', { label: p.label }) : p.label;
       const option = this.presets.options[i + 1];
       if (option.text !== text) option.text = text;
     });

@@ -6,7 +6,7 @@
  * `lang=` the page's language (chrome/language.ts).
  */
 import type { Lattice } from '../../core';
-import { language } from '../../i18n';
+import { language, t } from '../../i18n';
 import { errorText } from '../dom';
 import { LANG_PARAM, languageInHash, reopenIn } from './language';
 import type { SectionSwitcher } from '../sections/section-host';
@@ -88,7 +88,7 @@ export class UrlSync {
     this.openLink.href = withoutEmbed(location.href);
     const view = params.get('view');
     if (view !== null && !this.sections.ids.includes(view))
-      this.host.say(`The link asks for the view "${view}", which this page does not have; showing the editor.`, 'error');
+      this.host.say(t('chrome.url.unknownView', { view }), 'error');
     this.sections.show(view, params.get('t'));
     try {
       const s = await decodeState(location.hash);
@@ -102,7 +102,7 @@ export class UrlSync {
         });
       this.host.opened(s.name, s.lattice);
     } catch (e) {
-      const msg = `The link's scene could not be read (${errorText(e)}); showing ${initial ? 'the default scene' : 'the current scene'} instead.`;
+      const msg = t(initial ? 'chrome.url.unreadDefault' : 'chrome.url.unreadCurrent', { error: errorText(e) });
       this.host.say(msg, 'error');
       this.host.announce(msg);
     }
@@ -114,9 +114,9 @@ export class UrlSync {
     const url = location.href;
     try {
       await navigator.clipboard.writeText(url);
-      this.host.say('Link copied: it reproduces this exact scene.');
+      this.host.say(t('chrome.url.copied'));
     } catch {
-      this.host.say(`Link (copy it from the address bar): ${url.length > SHOWN_LINK_CHARS ? url.slice(0, SHOWN_LINK_CHARS - 3) + '…' : url}`);
+      this.host.say(t('chrome.url.notCopied', { url: url.length > SHOWN_LINK_CHARS ? url.slice(0, SHOWN_LINK_CHARS - 3) + '…' : url }));
     }
   }
 }

@@ -35,7 +35,10 @@ export interface MountedSection {
 export interface Section {
   /** URL id: lower case, e.g. 'theory', '3d'. */
   readonly id: string;
-  /** Tab label. */
+  /**
+   * Tab label, in the page's language: a getter that calls t() (sections are defined at module level, before the
+   * language is set).
+   */
   readonly title: string;
   mount(host: SectionHost): MountedSection;
 }

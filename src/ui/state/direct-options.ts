@@ -4,6 +4,7 @@
  * and written to the URL here, turned into the core's ManipOptions by manipOptionsOf. DOM-free.
  */
 import { ENERGY_KINDS, FfdError, type EnergyKind, type ManipOptions } from '../../core';
+import { t, type MessageKey } from '../../i18n';
 
 export type MirrorChoice = 'none' | 'x' | 'y' | 'z';
 export type ContinuityChoice = 'none' | '0' | '1' | '2';
@@ -24,6 +25,11 @@ export function defaultDirectOptions(): DirectSolveOptions {
   return { energy: 'norm', symmetry: 'none', continuity: 'none', lock: 'none' };
 }
 
+/** Each energy's name in the selector. */
+const ENERGY_LABEL: Record<EnergyKind, MessageKey> = { norm: 'state.direct.energy.norm', membrane: 'state.direct.energy.membrane', bending: 'state.direct.energy.bending' };
+/** What the solve minimises, per energy. */
+const ENERGY_GOAL: Record<EnergyKind, MessageKey> = { norm: 'state.direct.goal.norm', membrane: 'state.direct.goal.membrane', bending: 'state.direct.goal.bending' };
+
 /** The labels of the panel's selectors, per dimension (z only in 3D). */
 export function directChoiceLabels(dim: 2 | 3): {
   energy: [EnergyKind, string][];
@@ -33,10 +39,10 @@ export function directChoiceLabels(dim: 2 | 3): {
 } {
   const axes = (['x', 'y', 'z'] as const).slice(0, dim);
   return {
-    energy: [['norm', 'Norm (min ‖ΔP‖)'], ['membrane', 'Membrane (first differences)'], ['bending', 'Bending (thin plate)']],
-    symmetry: [['none', 'none'], ...axes.map((a) => [a, `mirror ${a}`] as [MirrorChoice, string])],
-    continuity: [['none', 'free border'], ['0', 'C⁰ (1 ring pinned)'], ['1', 'C¹ (2 rings)'], ['2', 'C² (3 rings)']],
-    lock: [['none', 'all axes'], ...axes.map((a) => [a, `along ${a} only`] as [LockChoice, string])],
+    energy: ENERGY_KINDS.map((k) => [k, t(ENERGY_LABEL[k])] as [EnergyKind, string]),
+    symmetry: [['none', t('state.direct.symmetry.none')], ...axes.map((a) => [a, t('state.direct.symmetry.axis', { axis: a })] as [MirrorChoice, string])],
+    continuity: [['none', t('state.direct.continuity.none')], ['0', t('state.direct.continuity.0')], ['1', t('state.direct.continuity.1')], ['2', t('state.direct.continuity.2')]],
+    lock: [['none', t('state.direct.lock.none')], ...axes.map((a) => [a, t('state.direct.lock.axis', { axis: a })] as [LockChoice, string])],
   };
 }
 
@@ -76,9 +82,9 @@ export function manipOptionsOf(o: DirectSolveOptions): ManipOptions {
 
 /** One line for the panel: what the solve minimises and keeps. */
 export function describeDirectOptions(o: DirectSolveOptions): string {
-  const parts = [o.energy === 'norm' ? 'minimum-norm ΔP = B⁺ΔQ' : `smoothest ΔP (${o.energy} energy)`];
-  if (o.symmetry !== 'none') parts.push(`mirrored about the frame's ${o.symmetry} centre line`);
-  if (o.continuity !== 'none') parts.push(`C${'⁰¹²'[Number(o.continuity)]} with the space outside the frame`);
-  if (o.lock !== 'none') parts.push(`control points move along ${o.lock} only`);
-  return `The solve: ${parts.join('; ')}.`;
+  const parts = [t(ENERGY_GOAL[o.energy])];
+  if (o.symmetry !== 'none') parts.push(t('state.direct.goal.symmetry', { axis: o.symmetry }));
+  if (o.continuity !== 'none') parts.push(t('state.direct.goal.continuity', { order: '⁰¹²'[Number(o.continuity)] }));
+  if (o.lock !== 'none') parts.push(t('state.direct.goal.lock', { axis: o.lock }));
+  return t('state.direct.solve', { parts: parts.join('; ') });
 }

@@ -5,13 +5,19 @@
  * program's range (FFD1: 1..10, FFD2: 1..4).
  */
 import { controlIndex, createLattice, type Lattice } from '../../core';
+import { CATALOGUES, t, type MessageKey } from '../../i18n';
 import { defaultView, type Mode, type ViewState } from './view';
 
 export interface Preset {
   readonly id: string;
-  /** Menu text. */
+  /**
+   * The scene's name: the English menu text, the same in every language (scene files and links carry it, and a scene
+   * is recognised as this preset by it).
+   */
+  readonly name: string;
+  /** Menu text, in the page's language. */
   readonly label: string;
-  /** One sentence for the caption. */
+  /** One sentence for the caption, in the page's language. */
   readonly caption: string;
   build(): { lattice: Lattice; name: string; view: ViewState };
 }
@@ -26,18 +32,24 @@ export const GENERAL_LATTICE_SIZE = [10, 12] as const;
 
 function preset(
   id: string,
-  label: string,
-  caption: string,
+  label: MessageKey,
+  caption: MessageKey,
   size: readonly number[],
   moves: readonly Move[],
   mode: Mode,
   density: number,
   tweak: (v: ViewState) => void = () => {},
 ): Preset {
+  const name = CATALOGUES.en[label] as string;
   return {
     id,
-    label,
-    caption,
+    name,
+    get label() {
+      return t(label);
+    },
+    get caption() {
+      return t(caption);
+    },
     build() {
       const lattice = createLattice({ size });
       for (const [i, j, dx, dy] of moves) {
@@ -49,7 +61,7 @@ function preset(
       view.mode = mode;
       view.density = density;
       tweak(view);
-      return { lattice, name: label, view };
+      return { lattice, name, view };
     },
   };
 }
@@ -61,12 +73,12 @@ const M89: Move = [8, 9, -0.8, -0.9];
 const M11B: Move = [1, 1, 0.9, 0.6];
 
 export const PRESETS: readonly Preset[] = [
-  preset('fig-3-2', 'Fig. 3.2 — undeformed 4×4', 'The undeformed 4×4 lattice and its surface (thesis fig. 3.2).', [4, 4], [], 'compare', 4),
-  preset('fig-3-3', 'Fig. 3.3 — [1;1] by (0.3, 0.4)', 'Control point [1;1] moved by (0.3, 0.4) to (1.3, 1.4) (thesis fig. 3.3).', [4, 4], [M11], 'compare', 4),
+  preset('fig-3-2', 'state.preset.fig32', 'state.preset.fig32.caption', [4, 4], [], 'compare', 4),
+  preset('fig-3-3', 'state.preset.fig33', 'state.preset.fig33.caption', [4, 4], [M11], 'compare', 4),
   preset(
     'fig-3-4',
-    'Fig. 3.4 — plus [2;2] by (0.1, −0.2)',
-    '[1;1] moved by (0.3, 0.4), then [2;2] by (0.1, −0.2) to (2.1, 1.8) (thesis fig. 3.4).',
+    'state.preset.fig34',
+    'state.preset.fig34.caption',
     [4, 4],
     [M11, M22],
     'compare',
@@ -74,8 +86,8 @@ export const PRESETS: readonly Preset[] = [
   ),
   preset(
     'table-3-1',
-    'Table 3.1/3.2 — [1;1] by (0.9, 0.6), density 2',
-    'The thesis tables 3.1 (de Boor) and 3.2 (Bernstein): [1;1] moved by (0.9, 0.6), 7×7 surface points.',
+    'state.preset.table31',
+    'state.preset.table31.caption',
     [4, 4],
     [M11B],
     'compare',
@@ -83,8 +95,8 @@ export const PRESETS: readonly Preset[] = [
   ),
   preset(
     'fig-3-6',
-    'Fig. 3.6 — undeformed general lattice',
-    'A general lattice, undeformed: with clamped knots and control points on the integer grid the surface points bunch at the border (thesis figs. 3.6, 3.9).',
+    'state.preset.fig36',
+    'state.preset.fig36.caption',
     GENERAL_LATTICE_SIZE,
     [],
     'lattice',
@@ -92,8 +104,8 @@ export const PRESETS: readonly Preset[] = [
   ),
   preset(
     'fig-3-7',
-    'Fig. 3.7 — general lattice, [6;8] by (0.8, 0.6)',
-    'General lattice (10×12, cubic, clamped, de Boor), control point [6;8] moved by (0.8, 0.6) (thesis fig. 3.7).',
+    'state.preset.fig37',
+    'state.preset.fig37.caption',
     GENERAL_LATTICE_SIZE,
     [M68],
     'lattice',
@@ -102,8 +114,8 @@ export const PRESETS: readonly Preset[] = [
   ),
   preset(
     'fig-3-8',
-    'Fig. 3.8 — plus [8;9] by (−0.8, −0.9)',
-    'General lattice (10×12), [6;8] moved by (0.8, 0.6) and [8;9] by (−0.8, −0.9) (thesis fig. 3.8).',
+    'state.preset.fig38',
+    'state.preset.fig38.caption',
     GENERAL_LATTICE_SIZE,
     [M68, M89],
     'lattice',
@@ -112,8 +124,8 @@ export const PRESETS: readonly Preset[] = [
   ),
   preset(
     'fig-3-11',
-    'Fig. 3.11 — [1;1] by (0.9, 0.6), density 4',
-    'de Boor (left) and Bernstein (right) agree: [1;1] moved by (0.9, 0.6), density 4 (thesis fig. 3.11).',
+    'state.preset.fig311',
+    'state.preset.fig311.caption',
     [4, 4],
     [M11B],
     'compare',
@@ -122,8 +134,8 @@ export const PRESETS: readonly Preset[] = [
   ),
   preset(
     'fig-3-12',
-    'Fig. 3.12 — the same, density 8',
-    'de Boor (left) and Bernstein (right), [1;1] moved by (0.9, 0.6), density 8: 25×25 surface points (thesis fig. 3.12).',
+    'state.preset.fig312',
+    'state.preset.fig312.caption',
     [4, 4],
     [M11B],
     'compare',

@@ -4,6 +4,7 @@
  * nudge, a typed value, a preset — is one undo step.
  */
 import { cloneLattice, sceneToObject, type Lattice } from '../../core';
+import { t } from '../../i18n';
 import { defaultPage, type PageState } from './page';
 import { cloneView, type DirectHandle, type ViewState } from './view';
 
@@ -190,10 +191,10 @@ export class Store {
   }
 
   /** Sets the morph's t (a view value: the lattice does not change, no undo step). */
-  setMorph(t: number): void {
-    if (!(t >= 0 && t <= 1)) throw new RangeError(`morph t must be a number from 0 to 1, got ${t}`);
-    if (t === this.morphT) return;
-    this.morphT = t;
+  setMorph(value: number): void {
+    if (!(value >= 0 && value <= 1)) throw new RangeError(t('state.morph.range', { t: value }));
+    if (value === this.morphT) return;
+    this.morphT = value;
     this.notify('morph');
   }
 
