@@ -5,6 +5,7 @@
  */
 import { mapPoints as mapPointsCpu, meshBounds, vertexNormals, type Mesh } from '../../core';
 import type { AutoEvaluator } from '../../gpu';
+import { t } from '../../i18n';
 import { errorText } from '../dom';
 import type { Scene3D } from './scene3d';
 
@@ -94,7 +95,7 @@ export class Deformation {
       } catch (e) {
         pts = mapPointsCpu(lattice, mesh.positions).points;
         backend = 'cpu';
-        this.host.failed(`GPU mapping failed (${errorText(e)}); the CPU was used`);
+        this.host.failed(t('three.gpuMappingFailed', { reason: errorText(e) }));
       }
       if (this.stopped) return;
       if (mesh !== this.scene.mesh) {

@@ -6,6 +6,7 @@
 import { meshBounds, vertexNormals } from '../../core';
 import { morphInto } from '../editor/compute/morph';
 import type { AutoEvaluator } from '../../gpu';
+import { t } from '../../i18n';
 import { h } from '../dom';
 import { picturePng } from '../picture';
 import { DETECTING, REBUILDING, RendererChoice, STARTING, type RenderState, type RenderTarget } from '../renderer-choice';
@@ -193,7 +194,7 @@ export class ThreeDFrame implements RenderTarget<MeshRenderer> {
       this.lastEvaluator = ev;
       this.host.evaluatorChanged();
     }
-    if (ev) this.choice.noGpuReason(ev.backend === 'webgpu' ? 'the GPU device is not usable' : `no WebGPU: ${ev.reason ?? 'not available'}`);
+    if (ev) this.choice.noGpuReason(ev.backend === 'webgpu' ? t('three.noGpu.device') : t('three.noGpu.reason', { reason: ev.reason ?? t('three.noGpu.unavailable') }));
     this.choice.ensure([this], ev?.backend === 'webgpu' ? ev.gpu : null);
     this.renderState = this.choice.state([this]);
     const vp = this.viewport();

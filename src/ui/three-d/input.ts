@@ -5,6 +5,7 @@
  * Escape leaves the point; 0 or Home resets the view; Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo. One drag is one undo step.
  */
 import { controlMultiIndex } from '../../core';
+import { t } from '../../i18n';
 import { controlPointLabel3d } from '../a11y/labels';
 import { orbit, pan, screenRay, viewDirection, zoom, type OrbitCamera, type Ray } from './camera';
 import { dragDelta, type Axis } from './drag';
@@ -116,7 +117,7 @@ export class ThreeDInput {
       frame.overlay.focus(hit);
       scene.begin();
       this.drag = { kind: 'points', ray: screenRay(frame.camera, vp, p.x, p.y), anchor: scene.controlPoint(hit) };
-      host.announce(scene.selected.length > 1 ? `${scene.selected.length} points selected` : `Point ${host.indexText(hit)} selected`);
+      host.announce(scene.selected.length > 1 ? t('three.announce.selected', { count: scene.selected.length }) : t('three.announce.point', { index: host.indexText(hit) }));
     } else if (e.button === 0 && !host.pointsTool() && !e.shiftKey) {
       const ray = screenRay(frame.camera, vp, p.x, p.y);
       const hitMesh = pickMesh(ray, this.deformation.positions, scene.mesh.indices);
@@ -180,8 +181,8 @@ export class ThreeDInput {
 
   private keyDown(e: KeyboardEvent): void {
     const { scene, frame, host } = this;
-    const t = e.target as HTMLElement | null;
-    if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA')) return;
+    const target = e.target as HTMLElement | null;
+    if (target && (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA')) return;
     const a = axisOfKey(e.key);
     if (a !== null && !e.ctrlKey && !e.metaKey) {
       this.axisHeld = a;
@@ -198,18 +199,18 @@ export class ThreeDInput {
       if (scene.redo()) host.changed(true);
       return;
     }
-    const onHandle = frame.overlay.handleIndexOf(t);
-    if (t !== frame.view && onHandle < 0) return;
+    const onHandle = frame.overlay.handleIndexOf(target);
+    if (target !== frame.view && onHandle < 0) return;
     if ((e.key === '0' || e.key === 'Home') && !mod && !e.altKey) {
       e.preventDefault();
       frame.resetView();
-      host.announce('view reset');
+      host.announce(t('three.announce.viewReset'));
       return;
     }
     if (onHandle >= 0 && e.key === 'Enter') {
       // Enter on a point opens its numeric entry (as in the 2D editor).
       e.preventDefault();
-      if (scene.selected.length > 1) host.announce(`${scene.selected.length} points selected: arrows move them together; select one to type its coordinates`);
+      if (scene.selected.length > 1) host.announce(t('three.announce.entryMany', { count: scene.selected.length }));
       host.openEntry();
       return;
     }

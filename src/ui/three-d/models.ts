@@ -3,14 +3,30 @@
  * with size limits and messages that say what is wrong. DOM-free (the file's bytes are passed in).
  */
 import { cylinder, MAX_INPUT_BYTES, parseObj, parseStl, subdividedBox, torus, uvSphere, validateMesh, type Mesh } from '../../core';
+import { errorMessage } from '../../i18n/errors';
+import { num, t, type MessageKey } from '../../i18n';
 
 export type BuiltinModel = 'sphere' | 'torus' | 'box' | 'bar';
-export const BUILTIN_MODELS: readonly { id: BuiltinModel; label: string }[] = [
-  { id: 'sphere', label: 'Sphere' },
-  { id: 'torus', label: 'Torus' },
-  { id: 'box', label: 'Subdivided box' },
-  { id: 'bar', label: 'Cylinder bar' },
+/**
+ * The built-in models: `name` is the model's name in the language (the panel's choice), `spoken` the short name an
+ * announcement says. `label` is the English name the sample files' list (ui/samples.ts) shows.
+ */
+export const BUILTIN_MODELS: readonly { id: BuiltinModel; label: string; name: MessageKey; spoken: MessageKey }[] = [
+  { id: 'sphere', label: 'Sphere', name: 'three.model.sphere', spoken: 'three.model.spoken.sphere' },
+  { id: 'torus', label: 'Torus', name: 'three.model.torus', spoken: 'three.model.spoken.torus' },
+  { id: 'box', label: 'Subdivided box', name: 'three.model.box', spoken: 'three.model.spoken.box' },
+  { id: 'bar', label: 'Cylinder bar', name: 'three.model.bar', spoken: 'three.model.spoken.bar' },
 ];
+
+/** The short name of a built-in model an announcement says, in the language. */
+export function spokenModelName(id: BuiltinModel): string {
+  return t(BUILTIN_MODELS.find((m) => m.id === id)!.spoken);
+}
+
+/** The refusal of a file larger than the page reads (its name, its size in MiB with one decimal, the limit). */
+export function tooBigText(name: string, bytes: number): string {
+  return t('three.file.tooBig', { name, size: num(bytes / 2 ** 20, 1), max: MAX_INPUT_BYTES / 2 ** 20 });
+}
 
 /** The most triangles the page deforms interactively (files are read up to the core's MAX_INPUT_BYTES). */
 export const MAX_USER_TRIANGLES = 1_000_000;
@@ -44,21 +60,20 @@ export class ModelFileError extends Error {
  */
 export function readModelFile(name: string, bytes: Uint8Array): Mesh {
   const ext = name.toLowerCase().match(/\.([a-z0-9]+)$/)?.[1] ?? '';
-  if (ext !== 'obj' && ext !== 'stl') throw new ModelFileError(`${name}: not an .obj or .stl file`);
-  if (bytes.length === 0) throw new ModelFileError(`${name}: the file is empty`);
-  if (bytes.length > MAX_INPUT_BYTES)
-    throw new ModelFileError(`${name}: ${(bytes.length / 2 ** 20).toFixed(1)} MiB is more than the ${MAX_INPUT_BYTES / 2 ** 20} MiB this page reads`);
+  if (ext !== 'obj' && ext !== 'stl') throw new ModelFileError(t('three.file.notModel', { name }));
+  if (bytes.length === 0) throw new ModelFileError(t('three.file.empty', { name }));
+  if (bytes.length > MAX_INPUT_BYTES) throw new ModelFileError(tooBigText(name, bytes.length));
   let mesh: Mesh;
   try {
     mesh = ext === 'obj' ? parseObj(new TextDecoder().decode(bytes), name) : parseStl(bytes, name);
     validateMesh(mesh, name);
   } catch (e) {
     // The core's messages name the file already ("a.obj must contain at least one triangle …").
-    const message = (e as Error).message;
+    const message = errorMessage(e);
     throw new ModelFileError(message.startsWith(name) ? message : `${name}: ${message}`);
   }
   const triangles = mesh.indices.length / 3;
   if (triangles > MAX_USER_TRIANGLES)
-    throw new ModelFileError(`${name}: ${triangles} triangles is more than the ${MAX_USER_TRIANGLES} this page deforms interactively (use ffd map --mesh)`);
+    throw new ModelFileError(t('three.file.tooManyTriangles', { name, triangles, max: MAX_USER_TRIANGLES }));
   return mesh;
 }

@@ -9,6 +9,7 @@
  * input; the focused one's dot is drawn with a focus ring.
  */
 import { controlMultiIndex, type Lattice } from '../../core';
+import { t } from '../../i18n';
 import { controlPointLabel3d } from '../a11y/labels';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -34,7 +35,7 @@ export class LatticeOverlay {
     this.dotLayer = document.createElementNS(SVG, 'g');
     this.dotLayer.setAttribute('aria-hidden', 'true');
     this.handleLayer = document.createElementNS(SVG, 'g');
-    this.handleLayer.setAttribute('aria-label', '3D control lattice');
+    this.handleLayer.setAttribute('aria-label', t('three.overlay.label'));
     this.svg.append(this.edges, this.dotLayer, this.handleLayer);
     parent.append(this.svg);
   }
@@ -123,7 +124,7 @@ export class LatticeOverlay {
       hEl.setAttribute('data-index', controlMultiIndex(lattice, a).join(','));
       hEl.setAttribute('tabindex', '0');
       hEl.setAttribute('role', 'button');
-      hEl.setAttribute('aria-roledescription', 'draggable point');
+      hEl.setAttribute('aria-roledescription', t('three.overlay.handle'));
       this.handleEls.push(hEl);
       handles.append(hEl);
     }

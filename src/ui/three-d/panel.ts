@@ -3,7 +3,8 @@
  * the lattice's shape, the tool, the selected point's coordinates and weight, the view (the morph), the injectivity
  * warnings, the exports and the status. It shows the view's state (sync*) and sends the user's intents back; it holds no state of its own.
  */
-import { EXPORT_FORMATS, LATTICE_FILE_FORMATS, PAGE_3D_MAX_SIZE_PER_AXIS, type ExportFormatId, type LatticeFileId } from '../../core';
+import { EXPORT_FORMATS, LATTICE_FILE_FORMATS, PAGE_3D_MAX_SIZE_PER_AXIS, type ExportFormatId, type LatticeFileId, type MeshFormat } from '../../core';
+import { language, localiseNumberText, t } from '../../i18n';
 import { h } from '../dom';
 import { foldGuardText } from '../editor/panels/fold-guard-text';
 import { button, checkField, messageLine, numberField, section, selectField, showMessage, showValue, type NumberField } from '../forms/form';
@@ -12,6 +13,8 @@ import { MorphControl, type MorphTarget } from '../morph-control';
 import { sampleLinks } from '../sample-links';
 import { MODEL_SAMPLES } from '../samples';
 import type { Scene3D, Warnings } from './scene3d';
+import { boundReasonText } from './bound-reason';
+import { exportText, latticeFileName } from './export-names';
 import { BUILTIN_MODELS, type BuiltinModel } from './models';
 import type { LatticeShape } from './scene3d';
 import { DirectOptionsFields } from '../forms/direct-options-fields';
@@ -51,10 +54,13 @@ export interface ThreeDIntents {
   resetView(): void;
 }
 
-/** The 3D exports: the deformed mesh in every mesh format of the core's table, and the lattice as a scene. */
+/** The 3D exports: the deformed mesh in every mesh format of the core's table, and the lattice as a scene (export-names.ts names each). */
 export const THREE_D_EXPORTS = EXPORT_FORMATS.filter((f) => f.kind === 'mesh' || f.kind === 'scene');
 
+/** A coordinate or a weight as its field holds it: six significant digits, JavaScript's notation. */
 const fmt = (x: number) => (Math.abs(x) < 5e-13 ? '0' : String(Number(x.toPrecision(6))));
+/** The same number in the text of the panel, in the language's notation (decimal comma in Czech). */
+const fmtText = (x: number) => localiseNumberText(fmt(x), language());
 
 export class ThreeDPanel {
   readonly root: HTMLElement;
@@ -91,9 +97,9 @@ export class ThreeDPanel {
     this.warnFold.dataset.testid = '3d-fold';
     this.warnFold.hidden = true;
     this.status.dataset.testid = '3d-status';
-    this.modelSelect = selectField('Model', BUILTIN_MODELS.map((m) => [m.id, m.label] as const), (v) => intents.model(v as BuiltinModel), '3d-model');
-    this.modelSelect.input.append(h('option', { value: 'file', disabled: true }, 'Your file'));
-    this.fileInput = h('input', { type: 'file', accept: '.obj,.stl', 'aria-label': 'Load an OBJ or STL file' });
+    this.modelSelect = selectField(t('three.model'), BUILTIN_MODELS.map((m) => [m.id, t(m.name)] as const), (v) => intents.model(v as BuiltinModel), '3d-model');
+    this.modelSelect.input.append(h('option', { value: 'file', disabled: true }, t('three.model.file')));
+    this.fileInput = h('input', { type: 'file', accept: '.obj,.stl', 'aria-label': t('three.file.load') });
     this.fileInput.dataset.testid = '3d-file';
     this.fileInput.addEventListener('change', () => {
       const f = this.fileInput.files?.[0];
@@ -102,62 +108,67 @@ export class ThreeDPanel {
     });
     const shapeChanged = () => intents.shape();
     this.sizes = [0, 1, 2].map((a) =>
-      numberField(`size along ${'uvw'[a]}`, { ...SIZE_RULE, integer: true, step: 1, testid: `3d-size-${'uvw'[a]}`, message: this.shapeError }, shapeChanged),
+      numberField(t('three.size', { axis: 'uvw'[a] }), { ...SIZE_RULE, integer: true, step: 1, testid: `3d-size-${'uvw'[a]}`, message: this.shapeError }, shapeChanged),
     );
-    this.basis = selectField('basis', [['bspline', 'B-spline'], ['bernstein', 'Bernstein (Sederberg–Parry)'], ['nurbs', 'NURBS']], () => void shapeChanged(), '3d-basis');
-    this.knots = selectField('knots', [['clamped', 'clamped'], ['uniform', 'uniform (3D bound applies at degree 3)']], () => void shapeChanged(), '3d-knots');
-    this.degree = numberField('degree', { ...DEGREE_RULE, integer: true, step: 1, testid: '3d-degree', message: this.shapeError }, shapeChanged);
+    this.basis = selectField(t('three.basis'), [['bspline', t('three.basis.bspline')], ['bernstein', t('three.basis.bernstein')], ['nurbs', t('three.basis.nurbs')]], () => void shapeChanged(), '3d-basis');
+    this.knots = selectField(t('three.knots'), [['clamped', t('three.knots.clamped')], ['uniform', t('three.knots.uniformOption')]], () => void shapeChanged(), '3d-knots');
+    this.degree = numberField(t('three.degree'), { ...DEGREE_RULE, integer: true, step: 1, testid: '3d-degree', message: this.shapeError }, shapeChanged);
     this.toolPoints = h('input', { type: 'radio', name: 'ffd3d-tool', value: 'points', checked: true });
     this.toolPoints.dataset.testid = '3d-tool-points';
     const toolDirect = h('input', { type: 'radio', name: 'ffd3d-tool', value: 'direct' });
     toolDirect.dataset.testid = '3d-tool-direct';
-    this.wire = checkField('Wireframe', (on) => intents.wireframe(on), '3d-wireframe');
+    this.wire = checkField(t('three.wireframe'), (on) => intents.wireframe(on), '3d-wireframe');
     this.direct = new DirectOptionsFields(3, '3d-direct-', (patch) => intents.directOptions(patch));
     this.coords = [0, 1, 2].map((c) =>
       numberField('xyz'[c], { testid: `3d-coord-${'xyz'[c]}`, message: this.coordError }, (v) => intents.coordinate(c, v)),
     );
-    this.weight = numberField('weight', { min: 0.01, max: 100, step: 0.1, testid: '3d-weight', message: this.coordError }, (v) => intents.weight(v));
+    this.weight = numberField(t('three.weight'), { min: 0.01, max: 100, step: 0.1, testid: '3d-weight', message: this.coordError }, (v) => intents.weight(v));
     for (const f of [...this.coords, this.weight])
       f.input.addEventListener('keydown', (e) => {
         if (e.key !== 'Escape') return;
         e.preventDefault();
         intents.leaveEntry();
       });
-    this.undoBtn = button('Undo', () => intents.undo(), { testid: '3d-undo' });
-    this.redoBtn = button('Redo', () => intents.redo(), { testid: '3d-redo' });
+    this.undoBtn = button(t('three.undo'), () => intents.undo(), { testid: '3d-undo' });
+    this.redoBtn = button(t('three.redo'), () => intents.redo(), { testid: '3d-redo' });
     const row = (...c: (Node | string)[]) => h('div', { class: 'ffd3d-row' }, ...c);
-    this.morph = new MorphControl(intents.morph, '3d-', 'the model');
+    this.morph = new MorphControl(intents.morph, '3d-', t('three.morph.what'));
     this.root = h(
       'aside',
-      { class: 'ffd3d-panel side', 'aria-label': '3D controls' },
-      section('Model', this.modelSelect.row, row(this.fileInput), sampleLinks('Sample models (OBJ) to download', MODEL_SAMPLES, '3d-samples'), this.fileError, this.note),
-      section('Lattice', row(...this.sizes.map((f) => f.row)), this.basis.row, this.knots.row, this.degree.row, this.shapeError),
+      { class: 'ffd3d-panel side', 'aria-label': t('three.panel.label') },
+      section(t('three.model'), this.modelSelect.row, row(this.fileInput), sampleLinks(t('three.samples'), MODEL_SAMPLES, '3d-samples'), this.fileError, this.note),
+      section(t('three.section.lattice'), row(...this.sizes.map((f) => f.row)), this.basis.row, this.knots.row, this.degree.row, this.shapeError),
       section(
-        'Tool',
-        row(h('label', {}, this.toolPoints, 'Control points'), h('label', {}, toolDirect, 'Direct (grab the surface)')),
+        t('three.section.tool'),
+        row(h('label', {}, this.toolPoints, t('three.tool.points')), h('label', {}, toolDirect, t('three.tool.direct'))),
         this.wire.row,
       ),
       section(
-        'Selection',
+        t('three.section.selection'),
         this.selection,
         row(...this.coords.map((f) => f.row)),
         this.weight.row,
         this.coordError,
-        row(this.undoBtn, this.redoBtn, button('Reset lattice', () => intents.reset(), { testid: '3d-reset' })),
+        row(this.undoBtn, this.redoBtn, button(t('three.resetLattice'), () => intents.reset(), { testid: '3d-reset' })),
       ),
-      section('View', row(button('Reset view', () => intents.resetView(), { testid: '3d-reset-view', title: 'Back to the initial camera (key 0 or Home on the view)' })), this.morph.root),
-      section('Injectivity', this.warnBound, this.warnDet, this.warnFold),
+      section(t('three.section.view'), row(button(t('three.resetView'), () => intents.resetView(), { testid: '3d-reset-view', title: t('three.resetView.title') })), this.morph.root),
+      section(t('three.section.injectivity'), this.warnBound, this.warnDet, this.warnFold),
       section(
-        'Export',
-        row(...THREE_D_EXPORTS.map((f) => button(f.kind === 'scene' ? 'Lattice (scene JSON)' : f.label, () => intents.download(f.id), { testid: `3d-export-${f.id}`, title: f.description }))),
+        t('three.section.export'),
+        row(
+          ...THREE_D_EXPORTS.map((f) => {
+            const text = exportText(f.id as MeshFormat | 'scene');
+            return button(text.label, () => intents.download(f.id), { testid: `3d-export-${f.id}`, title: text.description });
+          }),
+        ),
         row(
           ...LATTICE_FILE_FORMATS.filter((f) => f.dims.includes(3)).map((f) =>
-            button(`Lattice → ${f.label}`, () => intents.latticeFile(f.id), { testid: `3d-export-lattice-${f.id}`, title: `the deformed lattice as ${f.label}` }),
+            button(t('three.export.lattice', { format: latticeFileName(f.id) }), () => intents.latticeFile(f.id), { testid: `3d-export-lattice-${f.id}`, title: t('three.export.lattice.title', { format: latticeFileName(f.id) }) }),
           ),
         ),
-        pngExportControl('3d-export-png', 'the 3D view', intents.png),
+        pngExportControl('3d-export-png', t('three.png.what'), intents.png),
       ),
-      section('Direct solve', this.direct.root),
+      section(t('three.section.direct'), this.direct.root),
       this.status,
     );
   }
@@ -172,7 +183,7 @@ export class ThreeDPanel {
     const basis = this.basis.input.value as LatticeShape['basis'];
     const read = (f: NumberField) => {
       const v = f.read();
-      if (v === null) throw new RangeError(this.shapeError.textContent ?? 'refused');
+      if (v === null) throw new RangeError(this.shapeError.textContent ?? t('three.shape.refused'));
       return v;
     };
     const size = this.sizes.map(read) as [number, number, number];
@@ -214,10 +225,10 @@ export class ThreeDPanel {
     this.redoBtn.disabled = !scene.canRedo;
     this.selection.textContent =
       s.length === 0
-        ? 'No point selected (click a handle; shift-click adds)'
+        ? t('three.selection.none')
         : s.length === 1
-          ? `Point [${indexText(s[0])}]`
-          : `${s.length} points selected (moved together)`;
+          ? t('three.selection.one', { index: indexText(s[0]) })
+          : t('three.selection.many', { count: s.length });
     const one = s.length === 1;
     const owner = one ? String(s[0]) : '';
     this.coords.forEach((f, c) => {
@@ -233,24 +244,24 @@ export class ThreeDPanel {
   syncWarnings(warnings: Warnings): void {
     const b = warnings.bound;
     if (!b.applicable) {
-      this.warnBound.textContent = `Displacement bound: not applicable — ${b.reason}. Largest |ΔP|∞ = ${fmt(b.max)} spacing.`;
+      this.warnBound.textContent = t('three.bound.na', { reason: boundReasonText(b.reason), max: fmtText(b.max) });
       this.warnBound.className = 'ffd3d-warn';
     } else {
       this.warnBound.textContent = b.holds
-        ? `Largest |ΔP|∞ = ${fmt(b.max)} < ${fmt(b.bound!)} of the spacing (Choi–Lee): one-to-one.`
-        : `Warning: largest |ΔP|∞ = ${fmt(b.max)} ≥ ${fmt(b.bound!)} of the spacing (Choi–Lee bound): injectivity is not guaranteed.`;
+        ? t('three.bound.holds', { max: fmtText(b.max), bound: fmtText(b.bound!) })
+        : t('three.bound.fails', { max: fmtText(b.max), bound: fmtText(b.bound!) });
       this.warnBound.className = `ffd3d-warn ${b.holds ? 'ok' : 'bad'}`;
     }
     const d = warnings.detJ;
     this.warnDet.textContent =
       d.folded > 0
-        ? `Warning: det J ≤ 0 at ${d.folded} of ${d.samples} samples of the lattice volume (min ${fmt(d.min)}): the model folds.`
-        : `det J on the lattice volume: min ${fmt(d.min)}, max ${fmt(d.max)} (${d.samples} samples), no fold.`;
+        ? t('three.detj.folded', { count: d.folded, samples: d.samples, min: fmtText(d.min) })
+        : t('three.detj.ok', { count: d.samples, min: fmtText(d.min), max: fmtText(d.max) });
     this.warnDet.className = `ffd3d-warn ${d.folded > 0 ? 'bad' : 'ok'}`;
     const f = warnings.fold;
     this.warnFold.hidden = f === null;
     if (f) {
-      this.warnFold.textContent = `Direct drag: ${foldGuardText(f)}.`;
+      this.warnFold.textContent = t('three.fold', { text: foldGuardText(f) });
       this.warnFold.className = `ffd3d-warn ${f.status === 'full' ? 'ok' : 'bad'}`;
     }
   }

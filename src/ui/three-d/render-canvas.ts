@@ -2,6 +2,7 @@
  * The Canvas2D fallback of the 3D mode (no WebGPU): the deformed mesh as flat-shaded triangles sorted back to front
  * (painter's algorithm) and its wireframe. Above PAINT_LIMIT triangles only the wireframe is drawn.
  */
+import { t } from '../../i18n';
 import { projectPoints, type Viewport } from './camera';
 
 export const PAINT_LIMIT = 60_000;
@@ -14,7 +15,7 @@ export class CanvasMeshRenderer {
 
   constructor(readonly canvas: HTMLCanvasElement) {
     const ctx = canvas.getContext('2d');
-    if (!ctx) throw new Error('the canvas has no 2D context');
+    if (!ctx) throw new Error(t('three.render.no2dContext'));
     this.ctx = ctx;
   }
 

@@ -8,6 +8,7 @@
  * renderer choice, ui/renderer-choice.ts) and says why.
  */
 import { GrowableBuffer, WGSL_FILES, type GpuDevice } from '../../gpu';
+import { t } from '../../i18n';
 
 /** Unique undirected edges of a triangle list as a line-list index array. Allocates. */
 export function edgeIndices(indices: ArrayLike<number>): Uint32Array {
@@ -70,7 +71,7 @@ export class GpuMeshRenderer {
     const device = gpu.device;
     this.device = device;
     const ctx = canvas.getContext('webgpu');
-    if (!ctx) throw new Error('the canvas has no WebGPU context');
+    if (!ctx) throw new Error(t('three.render.noWebgpuContext'));
     this.context = ctx;
     this.format = navigator.gpu.getPreferredCanvasFormat();
     ctx.configure({ device, format: this.format, alphaMode: 'opaque' });
@@ -97,7 +98,7 @@ export class GpuMeshRenderer {
     this.lines = make('line-list', 'fsLine', 0);
     const invalid = device.popErrorScope();
     this.checked = Promise.all([checked, invalid]).then(([, err]) => {
-      if (err) throw new Error(`the 3D render pipelines are invalid: ${err.message}`);
+      if (err) throw new Error(t('three.render.pipelinesInvalid', { message: err.message }));
     });
     this.uniform = device.createBuffer({ label: 'ffd-3d-view', size: 96, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.bindGroup = device.createBindGroup({ label: 'ffd-3d-view', layout, entries: [{ binding: 0, resource: { buffer: this.uniform } }] });
@@ -146,7 +147,7 @@ export class GpuMeshRenderer {
       this.fail(e instanceof Error ? e.message : String(e));
     }
     const report = (e: GPUError | null) => {
-      if (e) this.fail(`WebGPU render failed: ${e.message}`);
+      if (e) this.fail(t('three.render.failed', { message: e.message }));
     };
     void device.popErrorScope().then(report, () => undefined);
     void device.popErrorScope().then(report, () => undefined);

@@ -19,6 +19,8 @@ import {
   type Mesh,
   type NoFoldReport,
 } from '../../core';
+import { t } from '../../i18n';
+import { errorMessage } from '../../i18n/errors';
 
 export interface LatticeShape {
   size: [number, number, number];
@@ -130,7 +132,7 @@ export class Scene3D {
 
   /** Sets coordinate c of the deformed control point i (numeric entry); one history step. */
   setCoordinate(i: number, c: number, value: number): void {
-    if (!Number.isFinite(value)) throw new RangeError(`coordinate ${'xyz'[c]} must be a finite number (got ${value})`);
+    if (!Number.isFinite(value)) throw new RangeError(t('three.coordinate.finite', { axis: 'xyz'[c], value }));
     this.begin();
     this.lattice.displacements[3 * i + c] = value - this.lattice.base[3 * i + c];
     this.commit();
@@ -138,8 +140,8 @@ export class Scene3D {
 
   /** Sets the NURBS weight of control point i; one history step. */
   setWeight(i: number, w: number): void {
-    if (!this.lattice.weights) throw new RangeError('weights apply to the nurbs basis only');
-    if (!(w > 0) || !Number.isFinite(w)) throw new RangeError(`weight must be a finite number greater than 0 (got ${w})`);
+    if (!this.lattice.weights) throw new RangeError(t('three.weight.nurbsOnly'));
+    if (!(w > 0) || !Number.isFinite(w)) throw new RangeError(t('three.weight.positive', { value: w }));
     this.begin();
     this.lattice.weights[i] = w;
     this.commit();
@@ -215,7 +217,7 @@ export class Scene3D {
       return r.residual;
     } catch (e) {
       if (!(e instanceof FfdError)) throw e;
-      this.directError = e.message;
+      this.directError = errorMessage(e);
       return Infinity;
     }
   }

@@ -5,6 +5,7 @@
  * Direct tool's solve options that differ from the defaults (JSON, state/direct-options.ts). DOM-free.
  */
 import { PAGE_3D_SCENE_LIMITS, SCENE_FORMAT, SCENE_VERSION, sceneFromObject, sceneToObject, type Lattice } from '../../core';
+import { t } from '../../i18n';
 import { isBuiltinModel, type BuiltinModel } from './models';
 import { defaultDirectOptions, directOptionsFromObject, directOptionsToObject, type DirectSolveOptions } from '../state/direct-options';
 
@@ -39,29 +40,29 @@ export function encodeState(s: ThreeDState): string {
 export function decodeState(text: string): ThreeDState {
   const p = new URLSearchParams(text);
   const model = p.get('m') ?? 'sphere';
-  if (model !== 'file' && !isBuiltinModel(model)) throw new RangeError(`3D state: model "${model}" is not a built-in model or "file"`);
+  if (model !== 'file' && !isBuiltinModel(model)) throw new RangeError(t('three.state.model', { model }));
   const s = p.get('s');
-  if (s === null) throw new RangeError('3D state: no lattice (s=)');
+  if (s === null) throw new RangeError(t('three.state.noLattice'));
   let doc: unknown;
   try {
     doc = JSON.parse(s);
   } catch {
-    throw new RangeError('3D state: the lattice (s=) is not valid JSON');
+    throw new RangeError(t('three.state.latticeJson'));
   }
-  if (typeof doc !== 'object' || doc === null || Array.isArray(doc)) throw new RangeError('3D state: the lattice (s=) must be an object');
+  if (typeof doc !== 'object' || doc === null || Array.isArray(doc)) throw new RangeError(t('three.state.latticeObject'));
   const { lattice } = sceneFromObject({ format: SCENE_FORMAT, version: SCENE_VERSION, ...(doc as Record<string, unknown>) }, PAGE_3D_SCENE_LIMITS);
-  if (lattice.dim !== 3) throw new RangeError(`3D state: the lattice must be 3D (dim is ${lattice.dim})`);
+  if (lattice.dim !== 3) throw new RangeError(t('three.state.not3d', { dim: lattice.dim }));
   const d = p.get('d');
   if (d) {
     const n = lattice.displacements.length / 3;
     for (const part of d.split(';')) {
       const m = /^(\d+):([^,]+),([^,]+),([^,]+)$/.exec(part);
-      if (!m) throw new RangeError(`3D state: displacement "${part.slice(0, 40)}" must be index:dx,dy,dz`);
+      if (!m) throw new RangeError(t('three.state.displacement', { part: part.slice(0, 40) }));
       const i = Number(m[1]);
-      if (i >= n) throw new RangeError(`3D state: displacement index ${i} must be below ${n}`);
+      if (i >= n) throw new RangeError(t('three.state.displacementIndex', { index: i, count: n }));
       for (let c = 0; c < 3; c++) {
         const v = Number(m[c + 2]);
-        if (!Number.isFinite(v)) throw new RangeError(`3D state: displacement ${i} has a non-finite ${'xyz'[c]} (${m[c + 2]})`);
+        if (!Number.isFinite(v)) throw new RangeError(t('three.state.displacementValue', { index: i, axis: 'xyz'[c], value: m[c + 2] }));
         lattice.displacements[3 * i + c] = v;
       }
     }
@@ -73,10 +74,10 @@ export function decodeState(text: string): ThreeDState {
     try {
       o = JSON.parse(dopt);
     } catch {
-      throw new RangeError('3D state: the Direct options (do=) are not valid JSON');
+      throw new RangeError(t('three.state.directJson'));
     }
-    if (typeof o !== 'object' || o === null || Array.isArray(o)) throw new RangeError('3D state: the Direct options (do=) must be an object');
-    direct = directOptionsFromObject(o as Record<string, unknown>, '3D state do', 3);
+    if (typeof o !== 'object' || o === null || Array.isArray(o)) throw new RangeError(t('three.state.directObject'));
+    direct = directOptionsFromObject(o as Record<string, unknown>, t('three.state.directField'), 3);
   }
   return { model, wireframe: p.get('wf') === '1', lattice, direct };
 }

@@ -5,6 +5,7 @@
  * its URL state, exports and automation surface.
  */
 import { exportFileName, exportFormat, exportMesh, latticeFileFormat, MAX_INPUT_BYTES, serializeScene, type ExportFormatId, type Mesh, type MeshFormat } from '../../core';
+import { t, type MessageKey } from '../../i18n';
 import { download, errorText, h } from '../dom';
 import type { MountedSection, SectionHost } from '../sections/section';
 import { triadAxes } from './axis-triad';
@@ -12,16 +13,20 @@ import { viewMatrix } from './camera';
 import { Deformation } from './deformation';
 import { ThreeDFrame } from './frame';
 import { ThreeDInput } from './input';
-import { builtinMesh, isBuiltinModel, readModelFile, type BuiltinModel } from './models';
+import { builtinMesh, isBuiltinModel, readModelFile, spokenModelName, tooBigText, type BuiltinModel } from './models';
+import { latticeFileName } from './export-names';
 import { ThreeDPanel } from './panel';
 import { DEFAULT_SHAPE, fitLattice, Scene3D, type LatticeShape } from './scene3d';
 import { decodeState, encodeState } from './state';
 import { defaultDirectOptions, manipOptionsOf, type DirectSolveOptions } from '../state/direct-options';
 import './three-d.css';
 
-const VIEW_LABEL =
-  '3D view: drag to orbit, right-drag to pan, wheel to zoom; drag a control point to move it (hold X, Y or Z for an axis); arrow keys nudge the selection, Page Up/Down along z; 0 or Home resets the view; Tab reaches each control point';
-const HINT = 'drag: orbit · right/shift-drag: pan · wheel: zoom · 0/Home: reset view · X/Y/Z held: axis drag · Tab: points · arrows, PgUp/PgDn: nudge';
+/** The basis's name in an announcement (the shape's basis id in English, its name in other languages). */
+const SPOKEN_BASIS: Record<LatticeShape['basis'], MessageKey> = {
+  bspline: 'three.basis.spoken.bspline',
+  bernstein: 'three.basis.spoken.bernstein',
+  nurbs: 'three.basis.spoken.nurbs',
+};
 
 /** The section's state: what the URL carries, and what it cannot (a file's name). */
 interface ThreeDState {
@@ -45,7 +50,7 @@ function restore(saved: string | null): { scene: Scene3D; state: ThreeDState } {
       const st = decodeState(saved);
       const id = st.model === 'file' ? 'sphere' : st.model;
       if (st.model === 'file')
-        state.note = 'This link was made with a model file of its own, which a link cannot carry: the sphere stands in; load the file again (the lattice is refitted).';
+        state.note = t('three.note.file');
       state.model = id;
       state.wireframe = st.wireframe;
       state.direct = st.direct ?? defaultDirectOptions();
@@ -53,7 +58,7 @@ function restore(saved: string | null): { scene: Scene3D; state: ThreeDState } {
       state.shape = { size: [...l.size] as [number, number, number], basis: l.basis, knots: l.knotKind === 'uniform' ? 'uniform' : 'clamped', degree: Math.max(...l.degree) };
       return { scene: new Scene3D(builtinMesh(id), l), state };
     } catch (e) {
-      state.note = `The link's 3D state could not be read (${errorText(e)}); the default scene is shown.`;
+      state.note = t('three.note.unreadable', { reason: errorText(e) });
     }
   }
   const mesh = builtinMesh('sphere');
@@ -67,7 +72,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
 
   const indexText = (i: number) => {
     const [, m, n] = scene.lattice.size;
-    return `${Math.floor(i / (m * n))},${Math.floor(i / n) % m},${i % n}`;
+    return t('three.index', { i: Math.floor(i / (m * n)), j: Math.floor(i / n) % m, k: i % n });
   };
   const writeState = () => host.writeState(encodeState({ model: state.model, wireframe: state.wireframe, lattice: scene.lattice, direct: state.direct }));
   /** The lattice changed (a move in progress: `final` false; a finished edit: true). */
@@ -83,9 +88,9 @@ export function mountThreeD(host: SectionHost): MountedSection {
     }
     frame.request();
   };
-  const setMorph = (t: number) => {
-    if (!(t >= 0 && t <= 1)) throw new RangeError(`morph t must be a number from 0 to 1, got ${t}`);
-    state.morph = t;
+  const setMorph = (morph: number) => {
+    if (!(morph >= 0 && morph <= 1)) throw new RangeError(t('three.morph.range', { t: morph }));
+    state.morph = morph;
     frame.upload(false);
     frame.request();
     panel.syncMorph();
@@ -109,7 +114,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
       panel.shapeRefused(null);
       panel.sync(state.model, state.shape, state.wireframe, state.note);
       changed(true);
-      host.announce(`Lattice ${next.size.join('×')}, ${next.basis}`);
+      host.announce(t('three.announce.lattice', { size: next.size.join('×'), basis: t(SPOKEN_BASIS[next.basis]) }));
       return null;
     } catch (e) {
       panel.shapeRefused(errorText(e));
@@ -142,7 +147,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
       state.note = '';
       panel.fileError.textContent = '';
       setMesh(builtinMesh(id), id);
-      host.announce(`Model: ${id}`);
+      host.announce(t('three.announce.model', { name: spokenModelName(id) }));
     },
     file: (f) => void openFile(f),
     shape: applyShape,
@@ -178,7 +183,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
         download(`${base()}-lattice${f.extensions[0]}`, f.write(scene.lattice, { deformed: true, name: base() }), 'text/plain');
         panel.fileError.textContent = '';
       } catch (e) {
-        panel.fileError.textContent = `The lattice was not saved as ${f.label}: ${errorText(e)}.`;
+        panel.fileError.textContent = t('three.latticeFile.failed', { format: latticeFileName(f.id), reason: errorText(e) });
         host.announce(panel.fileError.textContent);
       }
     },
@@ -186,7 +191,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
     morph: { get: () => state.morph, set: setMorph },
     resetView: () => {
       frame.resetView();
-      host.announce('view reset');
+      host.announce(t('three.announce.viewReset'));
     },
   });
   const deformation = new Deformation(scene, {
@@ -206,16 +211,18 @@ export function mountThreeD(host: SectionHost): MountedSection {
     morph: () => state.morph,
     evaluatorChanged: () => deformation.request(),
     drawn: (render) => {
-      const m = deformation.backend === 'pending' ? 'deforming…' : `mesh deformed on ${deformation.backend === 'webgpu' ? 'the GPU (WebGPU point mapping)' : 'the CPU'}`;
-      const r = render.active === 'webgpu' ? 'WebGPU render' : `Canvas2D fallback render${render.reason ? ` (${render.reason})` : ''}`;
-      const counts = `${scene.mesh.positions.length / 3} vertices, ${scene.mesh.indices.length / 3} triangles`;
-      panel.setStatus(scene.directError ? `Direct drag refused: ${scene.directError}` : mappingNote || `${counts} · ${m} · ${r}${host.evaluator() ? '' : ' · detecting the backend'}`);
+      const m = t(deformation.backend === 'pending' ? 'three.status.deforming' : deformation.backend === 'webgpu' ? 'three.status.gpu' : 'three.status.cpu');
+      const r = render.active === 'webgpu' ? t('three.status.webgpu') : render.reason ? t('three.status.canvasWhy', { reason: render.reason }) : t('three.status.canvas');
+      const counts = `${t('three.status.vertices', { count: scene.mesh.positions.length / 3 })}, ${t('three.status.triangles', { count: scene.mesh.indices.length / 3 })}`;
+      const parts = [counts, m, r];
+      if (!host.evaluator()) parts.push(t('three.status.detecting'));
+      panel.setStatus(scene.directError ? t('three.status.directRefused', { reason: scene.directError }) : mappingNote || parts.join(' · '));
       container.dataset.renderer = render.active;
       container.dataset.meshBackend = deformation.backend;
       container.classList.toggle('presentation', host.presentation());
     },
-  }, VIEW_LABEL);
-  frame.view.append(h('div', { class: 'ffd3d-hint' }, HINT));
+  }, t('three.view.label'));
+  frame.view.append(h('div', { class: 'ffd3d-hint' }, t('three.view.hint')));
   const input = new ThreeDInput(scene, frame, deformation, {
     announce: (t) => host.announce(t),
     presentation: () => host.presentation(),
@@ -232,13 +239,13 @@ export function mountThreeD(host: SectionHost): MountedSection {
 
   async function openFile(f: File): Promise<void> {
     try {
-      if (f.size > MAX_INPUT_BYTES) throw new Error(`${f.name}: ${(f.size / 2 ** 20).toFixed(1)} MiB is more than the ${MAX_INPUT_BYTES / 2 ** 20} MiB this page reads`);
+      if (f.size > MAX_INPUT_BYTES) throw new Error(tooBigText(f.name, f.size));
       const mesh = readModelFile(f.name, new Uint8Array(await f.arrayBuffer()));
       state.fileName = f.name;
       panel.fileError.textContent = '';
       state.note = '';
       setMesh(mesh, 'file');
-      host.announce(`Loaded ${f.name}: ${mesh.positions.length / 3} vertices`);
+      host.announce(t('three.announce.loaded', { name: f.name, count: mesh.positions.length / 3 }));
     } catch (e) {
       panel.fileError.textContent = errorText(e);
       host.announce(errorText(e));
