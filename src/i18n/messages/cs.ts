@@ -33,7 +33,7 @@ export const cs: Record<MessageKey, Message> = {
   'three.section.injectivity': 'Prostota deformace',
   'three.section.export': 'Export',
   'three.section.direct': 'Řešení přímé manipulace',
-  'three.size': 'počet bodů ve směru {axis}',
+  'three.size': 'počet podél {axis}',
   'three.basis': 'báze',
   'three.basis.bspline': 'B-spline',
   'three.basis.bernstein': 'Bernsteinova (Sederberg–Parry)',
