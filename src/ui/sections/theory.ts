@@ -2,6 +2,7 @@
  * The theory section: thesis chapter 2 as live figures, one panel at a time (sub-tabs), and the timing
  * comparison of tables 3.3–3.5. URL state `t=p=<panel>&<panel parameters>`.
  */
+import { t } from '../../i18n';
 import type { Section } from './section';
 import { theoryPanels } from '../teaching/panels';
 import type { MountedPanel } from '../teaching/panel';
@@ -9,7 +10,9 @@ import '../teaching/teaching.css';
 
 export const theorySection: Section = {
   id: 'theory',
-  title: 'Theory',
+  get title() {
+    return t('theory.section.title');
+  },
   mount(host) {
     const root = host.root;
     const wrap = document.createElement('div');
@@ -18,7 +21,7 @@ export const theorySection: Section = {
     const tabs = document.createElement('div');
     tabs.className = 'tp-tabs';
     tabs.setAttribute('role', 'tablist');
-    tabs.setAttribute('aria-label', 'Theory panels');
+    tabs.setAttribute('aria-label', t('theory.section.tabs'));
     wrap.appendChild(tabs);
     const body = document.createElement('div');
     body.className = 'tp-body';
@@ -61,7 +64,7 @@ export const theorySection: Section = {
       b.textContent = `${i + 1} ${p.title}`;
       b.addEventListener('click', () => {
         open(p.id, new URLSearchParams(), true);
-        host.announce(`Theory panel: ${p.title}`);
+        host.announce(t('theory.section.opened', { title: p.title }));
       });
       b.addEventListener('keydown', (e) => {
         const k = theoryPanels.findIndex((q) => q.id === current?.id);

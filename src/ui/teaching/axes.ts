@@ -1,5 +1,5 @@
 /** Numbered axes of the theory figures (pure): where the ticks go and how they read. */
-import { fmt } from './math';
+import { fmtText } from './math';
 
 /** One axis of a figure: its title, and explicit ticks with their text where the default numbers do not fit. */
 export interface AxisSpec {
@@ -19,13 +19,16 @@ export function niceTicks(lo: number, hi: number, maxCount: number): number[] {
   return out;
 }
 
-/** The text of each tick: the spec's format, or the number with as many decimals as the tick spacing needs. */
+/**
+ * The text of each tick: the spec's format, or the number with as many decimals as the tick spacing needs, in the
+ * language's notation.
+ */
 export function tickTexts(ticks: readonly number[], spec: AxisSpec): string[] {
   if (spec.format) return ticks.map(spec.format);
   const step = ticks.length > 1 ? Math.abs(ticks[1] - ticks[0]) : 1;
   let decimals = 0;
   while (decimals < 6 && Math.abs(step * 10 ** decimals - Math.round(step * 10 ** decimals)) > 1e-6) decimals++;
-  return ticks.map((v) => fmt(v, decimals));
+  return ticks.map((v) => fmtText(v, decimals));
 }
 
 /** The ticks of an axis over [lo, hi]: the spec's own inside the range, or round ones. */

@@ -1,14 +1,15 @@
 /** Panel 2: B-spline basis functions N_i^k on an editable knot vector (figs. 2.4–2.8), with the Bernstein basis. */
 import { bernsteinAll, coxDeBoor } from '../../core';
+import { t } from '../../i18n';
 import { exportButtons, Figure, htmlEl } from './figure';
 import { linkSymbols, prose } from './formula';
-import { exactText, fmt, knotContinuity, knotPreset, parseKnots, type KnotContinuity, type Pt } from './math';
+import { exactText, knotContinuity, knotPreset, local, parseKnots, texNumber, type KnotContinuity, type Pt } from './math';
 import { block, type Panel } from './panel';
 import type { LegendEntry, Sketch, SketchOptions } from './sketch';
 
 const UNIT_TICKS = { ticks: [0, 0.5, 1] };
-export const BASIS_FIGURE: SketchOptions = { world: [0, 5, -0.25, 1.15], width: 640, height: 380, label: 'B-spline basis functions', x: { title: 't' }, y: UNIT_TICKS };
-export const BERNSTEIN_FIGURE: SketchOptions = { world: [0, 1, -0.05, 1.05], width: 640, height: 260, label: 'Bernstein basis', x: { title: 't ∈ [0,1]' }, y: UNIT_TICKS };
+export const BASIS_FIGURE: SketchOptions = { world: [0, 5, -0.25, 1.15], width: 640, height: 380, get label() { return t('theory.basis.figure'); }, x: { title: 't' }, y: UNIT_TICKS };
+export const BERNSTEIN_FIGURE: SketchOptions = { world: [0, 1, -0.05, 1.05], width: 640, height: 260, get label() { return t('theory.basis.bernsteinFigure'); }, x: { title: 't ∈ [0,1]' }, y: UNIT_TICKS };
 /** The opening state: a clamped cubic with seven functions, its domain [0, 4] and the partition of unity visible. */
 const DEFAULT_KNOTS = [0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4];
 /** Colour classes of the functions (repeating after eight). */
@@ -32,9 +33,14 @@ export function basisState(params: URLSearchParams): { knots: number[]; k: numbe
   };
 }
 
+/** The interval [a, b] of knot values as TeX in the language's notation ("[0, 4]"; Czech "[0; 4]"). */
+function domainTex(a: number, b: number): string {
+  return t('theory.basis.interval', { a: texNumber(exactText(a)), b: texNumber(exactText(b)) });
+}
+
 /** The legend of n functions named `name` (one entry per colour while they fit, else one for all). */
 function functionLegend(name: (i: number) => string, n: number, all: string): LegendEntry[] {
-  if (n > COLOURS) return [{ cls: 'tp-c0', text: `${all} (colours repeat)`, mark: 'line', sym: 'N' }];
+  if (n > COLOURS) return [{ cls: 'tp-c0', text: t('theory.basis.coloursRepeat', { all }), mark: 'line', sym: 'N' }];
   return Array.from({ length: n }, (_, i) => ({ cls: `tp-c${i % COLOURS} tp-solid`, text: name(i), mark: 'line', sym: 'N' }));
 }
 
@@ -52,7 +58,7 @@ export function drawBasis(fig: Sketch, knots: readonly number[], k: number): Kno
   fig.legend([
     ...functionLegend((i) => `N_${i}^${k}`, Math.max(0, nFun), `N_i^${k}`),
     ...(nFun > 0 ? [{ cls: 'tp-sum', text: 'Σ N_i^k', mark: 'line', sym: 'sum' } as const] : []),
-    ...(domain ? [{ cls: 'tp-domain-key', text: 'domain', mark: 'fill', sym: 'domain' } as const] : []),
+    ...(domain ? [{ cls: 'tp-domain-key', text: t('theory.basis.domain'), mark: 'fill', sym: 'domain' } as const] : []),
   ]);
   fig.path([[lo - padW, 0], [hi + padW, 0]], 'tp-axis');
   fig.path([[lo - padW, 1], [hi + padW, 1]], 'tp-grid');
@@ -96,25 +102,27 @@ export function drawBernstein(fig: Sketch, k: number): void {
 
 export const basisPanel: Panel = {
   id: 'basis',
-  title: 'Basis functions',
+  get title() {
+    return t('theory.basis.title');
+  },
   mount(root, ctx) {
     let { knots, k, bern } = basisState(ctx.params);
     let selected = 0;
 
-    const main = block(root, 'B-spline basis functions $N_i^k$');
+    const main = block(root, t('theory.basis.heading'));
     const fig = new Figure(main.fig, { ...BASIS_FIGURE, onChange: () => redraw(), presentation: ctx.presentation });
     exportButtons(main.fig, 'ffd-basis', () => fig);
     const bwrap = htmlEl('div', {}, undefined, main.fig);
-    prose(main.side, String.raw`Cox–de Boor recursion (eq. 2.12): $N_i^0(t) = 1$ on $[t_i, t_{i+1})$, else 0, and $$\sym{N}{N_i^k(t)} = \frac{t - t_i}{t_{i+k} - t_i}\, N_i^{k-1}(t) + \frac{t_{i+k+1} - t}{t_{i+k+1} - t_{i+1}}\, N_{i+1}^{k-1}(t).$$`);
-    prose(main.side, String.raw`The dashed line is $\sym{sum}{\sum_i N_i^k(t)}$: it is 1 on the $\sym{domain}{\text{domain } [t_k, t_{m-k}]}$ (shaded) — the partition of unity. A knot of multiplicity $s$ lowers the $\sym{cont}{\text{continuity}}$ there to $C^{k-s}$ (fig. 2.8): drag a knot (or focus it and use ←/→) and change its multiplicity.`);
+    prose(main.side, t('theory.basis.recursion'));
+    prose(main.side, t('theory.basis.unity', { wDomain: t('theory.basis.onDomain'), wContinuity: t('theory.basis.continuity') }));
     const controls = htmlEl('div', { class: 'tp-controls' }, undefined, main.side);
-    const degL = htmlEl('label', {}, 'degree k ', controls);
-    const deg = htmlEl('select', { 'aria-label': 'degree k' }, undefined, degL);
+    const degL = htmlEl('label', {}, t('theory.basis.degree') + ' ', controls);
+    const deg = htmlEl('select', { 'aria-label': t('theory.basis.degree') }, undefined, degL);
     for (let d = 0; d <= 5; d++) htmlEl('option', { value: d }, String(d), deg);
     deg.value = String(k);
     deg.addEventListener('change', () => { k = Number(deg.value); redraw(); });
-    const kL = htmlEl('label', {}, 'knots ', controls);
-    const kin = htmlEl('input', { type: 'text', size: 30, 'aria-label': 'knot vector', 'data-role': 'knots' }, undefined, kL);
+    const kL = htmlEl('label', {}, t('theory.basis.knots') + ' ', controls);
+    const kin = htmlEl('input', { type: 'text', size: 30, 'aria-label': t('theory.basis.knotVector'), 'data-role': 'knots' }, undefined, kL);
     const err = htmlEl('span', { class: 'tp-error', role: 'alert' }, '', controls);
     kin.addEventListener('change', () => {
       try {
@@ -131,20 +139,20 @@ export const basisPanel: Panel = {
       const b = htmlEl('button', { type: 'button', 'data-action': data }, label, bar);
       b.addEventListener('click', () => { f(); rebuildHandles(); redraw(); });
     };
-    btn('uniform', () => (knots = knotPreset('uniform', Math.max(knots.length, k + 2), k)), 'uniform');
-    btn('clamped', () => (knots = knotPreset('clamped', Math.max(knots.length, 2 * k + 2), k)), 'clamped');
-    btn('non-uniform', () => (knots = knotPreset('nonuniform', Math.min(12, Math.max(knots.length, k + 2)), k)), 'nonuniform');
-    btn('multiplicity +1 (selected knot)', () => { knots.splice(selected, 0, knots[selected]); }, 'mult-up');
-    btn('multiplicity −1 (selected knot)', () => {
+    btn(t('theory.basis.uniform'), () => (knots = knotPreset('uniform', Math.max(knots.length, k + 2), k)), 'uniform');
+    btn(t('theory.basis.clamped'), () => (knots = knotPreset('clamped', Math.max(knots.length, 2 * k + 2), k)), 'clamped');
+    btn(t('theory.basis.nonuniform'), () => (knots = knotPreset('nonuniform', Math.min(12, Math.max(knots.length, k + 2)), k)), 'nonuniform');
+    btn(t('theory.basis.multUp'), () => { knots.splice(selected, 0, knots[selected]); }, 'mult-up');
+    btn(t('theory.basis.multDown'), () => {
       const v = knots[selected];
       if (knots.filter((x) => x === v).length > 1 && knots.length > 2) knots.splice(selected, 1);
     }, 'mult-down');
-    btn('add knot', () => knots.push(knots[knots.length - 1] + 1), 'add');
-    btn('remove last knot', () => { if (knots.length > 2) knots.pop(); }, 'remove');
+    btn(t('theory.basis.add'), () => knots.push(knots[knots.length - 1] + 1), 'add');
+    btn(t('theory.basis.remove'), () => { if (knots.length > 2) knots.pop(); }, 'remove');
     const bl = htmlEl('label', {}, undefined, bar);
     const bcb = htmlEl('input', { type: 'checkbox', 'data-role': 'bernstein' }, undefined, bl);
     bcb.checked = bern;
-    bl.append(' Bernstein basis of degree k (on [0,1], for comparison)');
+    bl.append(' ' + t('theory.basis.bernsteinToggle'));
     bcb.addEventListener('change', () => { bern = bcb.checked; redraw(); });
     const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, main.side);
     let bfig: Figure | null = null;
@@ -155,7 +163,7 @@ export const basisPanel: Panel = {
       fig.clearHandles();
       knots.forEach((_, i) =>
         fig.addHandle({
-          label: `knot t${i}`,
+          label: t('theory.basis.knotHandle', { index: i }),
           axis: 'x',
           cls: 'tp-knot',
           get: () => [knots[i], -0.13],
@@ -184,7 +192,7 @@ export const basisPanel: Panel = {
           exportButtons(bbox, 'ffd-bernstein', () => shown);
         }
         const caption = bbox?.firstElementChild;
-        if (caption) caption.textContent = `Bernstein basis of degree ${k}: the clamped B-splines of ${k + 1} points on [0, 1].`;
+        if (caption) caption.textContent = t('theory.basis.bernsteinCaption', { k, count: k + 1 });
         bfig.draw((f) => drawBernstein(f, k));
       } else if (bfig) {
         bbox?.remove();
@@ -194,14 +202,19 @@ export const basisPanel: Panel = {
 
       readout.replaceChildren();
       const n = String.raw`$N_0^{${k}} … N_{${nFun - 1}}^{${k}}$`;
-      prose(readout, nFun > 0 && !(knots[k] < knots[m - k]) ? `${nFun} functions ${n}; the domain $[t_{${k}}, t_{${m - k}}]$ is empty, so $\\sum N = 1$ nowhere: add knots` : nFun > 0 ? `${nFun} functions ${n}, ${m + 1} knots, domain $[${exactText(knots[k])}, ${exactText(knots[m - k])}]$: $\\sum N = 1$ there` : `degree ${k} needs at least ${k + 2} knots (has ${m + 1})`, 'tp-status').dataset.value = 'functions';
+      const status = nFun > 0 && !(knots[k] < knots[m - k])
+        ? t('theory.basis.emptyDomain', { count: nFun, functions: n, first: k, last: m - k })
+        : nFun > 0
+          ? t('theory.basis.functions', { count: nFun, functions: n, knots: t('theory.basis.knotCount', { count: m + 1 }), domain: domainTex(knots[k], knots[m - k]) })
+          : t('theory.basis.tooFewKnots', { k, count: k + 2, has: m + 1 });
+      prose(readout, status, 'tp-status').dataset.value = 'functions';
       const tbl = htmlEl('table', { class: 'tp-table', 'data-table': 'continuity' }, undefined, htmlEl('div', { class: 'tp-scroll' }, undefined, readout));
       const hr = htmlEl('tr', {}, undefined, htmlEl('thead', {}, undefined, tbl));
-      ['knot', 's', 'continuity'].forEach((h) => htmlEl('th', {}, h, hr));
+      [t('theory.basis.colKnot'), 's', t('theory.basis.continuity')].forEach((h) => htmlEl('th', {}, h, hr));
       const tb = htmlEl('tbody', {}, undefined, tbl);
       for (const c of cont) {
         const r = htmlEl('tr', {}, undefined, tb);
-        htmlEl('td', {}, exactText(c.knot), r);
+        htmlEl('td', {}, local(exactText(c.knot)), r);
         htmlEl('td', {}, String(c.multiplicity), r);
         htmlEl('td', { 'data-label': c.label }, c.label, r);
       }

@@ -4,9 +4,10 @@
  * polygon before it, the curve stays the same, and after p − s insertions C(ū) is a control point.
  */
 import { createBSplineCurve, curvePoint, insertKnot, knotMultiplicity, type BSplineCurve } from '../../core';
+import { point, t } from '../../i18n';
 import { exportButtons, Figure, htmlEl } from './figure';
 import { prose } from './formula';
-import { exactText, fmt, type Pt } from './math';
+import { exactText, fmt, fmtText, listSeparator, local, type Pt } from './math';
 import { block, num, type PanelContext } from './panel';
 import type { Sketch, SketchOptions } from './sketch';
 import { Stepper } from './stepper';
@@ -14,7 +15,7 @@ import { Stepper } from './stepper';
 const P = 3;
 /** The knot vector of the de Boor panel's cubic (and of the curve this block inserts into). */
 export const KNOTS = [0, 0, 0, 0, 1, 2, 3, 3, 3, 3];
-export const BOEHM_FIGURE: SketchOptions = { world: [-0.5, 7, -0.6, 3.2], width: 640, height: 400, label: 'Boehm knot insertion', equal: true };
+export const BOEHM_FIGURE: SketchOptions = { world: [-0.5, 7, -0.6, 3.2], width: 640, height: 400, get label() { return t('theory.boehm.figure'); }, equal: true };
 
 /** One insertion of ū into a curve: the knots before it, the indices of the new points and their α_i. */
 export interface Insertion {
@@ -52,9 +53,9 @@ export function drawBoehm(fig: Sketch, pts: readonly Pt[], ubar: number, step: n
   const curves = boehmCurves(pts, ubar);
   const j = Math.min(step, curves.length - 1);
   fig.legend([
-    { cls: 'tp-c0', text: 'C(u), unchanged', mark: 'line', sym: 'curve' },
-    { cls: 'tp-poly', text: 'control polygon P_i', mark: 'line', sym: 'P' },
-    ...(j > 0 ? [{ cls: 'tp-c1', text: 'before this insertion', mark: 'line' } as const, { cls: 'tp-c2', text: `after ${j} insertion${j > 1 ? 's' : ''}: Q_i`, mark: 'line', sym: 'Q' } as const] : []),
+    { cls: 'tp-c0', text: t('theory.boehm.unchanged'), mark: 'line', sym: 'curve' },
+    { cls: 'tp-poly', text: t('theory.deboor.polygon'), mark: 'line', sym: 'P' },
+    ...(j > 0 ? [{ cls: 'tp-c1', text: t('theory.boehm.before'), mark: 'line' } as const, { cls: 'tp-c2', text: t('theory.boehm.after', { count: j }), mark: 'line', sym: 'Q' } as const] : []),
     { cls: 'tp-c4', text: 'C(ū)', mark: 'dot', sym: 'C' },
   ]);
   const q = new Float64Array(2);
@@ -87,20 +88,21 @@ export function drawBoehm(fig: Sketch, pts: readonly Pt[], ubar: number, step: n
 export function boehmBlock(root: HTMLElement, ctx: PanelContext, pts: Pt[]): { figure: Figure; redraw(): void; automation(): Record<string, unknown>; params(): Record<string, string>; stop(): void } {
   let ubar = Math.min(2.95, Math.max(0.05, Number(ctx.params.get('bu') ?? 1.4) || 1.4));
   const steps = (): number => P - knotMultiplicity(KNOTS, ubar);
-  const b = block(root, 'Knot insertion (Boehm), one insertion at a time');
+  const b = block(root, t('theory.boehm.heading'));
   const figure = new Figure(b.fig, { ...BOEHM_FIGURE, presentation: ctx.presentation });
   const stepper = new Stepper(b.fig, {
-    label: 'Boehm insertions',
+    label: t('theory.boehm.insertions'),
+    group: t('theory.boehm.stepGroup'),
     role: 'boehm-',
     last: steps,
-    describe: (j) => (j === 0 ? `Step 0 of ${steps()}: the curve and its control polygon` : `Step ${j} of ${steps()}: ū = ${fmt(ubar, 2)} inserted ${j} time${j > 1 ? 's' : ''}${j === steps() ? ': C(ū) is a control point' : ''}`),
+    describe: (j) => t(j === 0 ? 'theory.boehm.step0' : j === steps() ? 'theory.boehm.stepLast' : 'theory.boehm.step', { count: j, n: steps(), u: fmtText(ubar, 2) }),
     show: () => redraw(),
   }, Math.max(0, Number(ctx.params.get('bs') ?? 1) | 0));
   exportButtons(b.fig, 'ffd-boehm', () => figure);
-  prose(b.side, String.raw`Inserting a knot $\bar u$ once (Boehm) replaces the control points of its span by $$\sym{Q}{Q_i} = (1 - \alpha_i)\,\sym{P}{P_{i-1}} + \alpha_i\,\sym{P}{P_i},\qquad \alpha_i = \frac{\bar u - t_i}{t_{i+p} - t_i},\quad i = k-p+1 … k-s:$$ it cuts the corners of the polygon and leaves the $\sym{curve}{\text{curve}}$ as it was. After $p - s$ insertions $\sym{C}{C(\bar u)}$ is a control point: the last level of de Boor's scheme.`);
+  prose(b.side, t('theory.boehm.insert'));
   const c = htmlEl('div', { class: 'tp-controls' }, undefined, b.side);
   const ul = htmlEl('label', {}, 'ū = ', c);
-  const us = htmlEl('input', { type: 'range', min: 0.05, max: 2.95, step: 0.05, 'aria-label': 'inserted knot ū', 'data-role': 'boehm-u' }, undefined, ul);
+  const us = htmlEl('input', { type: 'range', min: 0.05, max: 2.95, step: 0.05, 'aria-label': t('theory.boehm.u'), 'data-role': 'boehm-u' }, undefined, ul);
   const uo = htmlEl('output', {}, '', ul);
   us.value = String(ubar);
   us.addEventListener('input', () => { ubar = Number(us.value); stepper.sync(); redraw(); ctx.save({ ...params() }); });
@@ -111,7 +113,7 @@ export function boehmBlock(root: HTMLElement, ctx: PanelContext, pts: Pt[]): { f
     return { bu: num(ubar), bs: String(stepper.value) };
   }
   function redraw(): void {
-    uo.textContent = fmt(ubar, 2);
+    uo.textContent = fmtText(ubar, 2);
     const { curve, last } = figure.draw((f) => drawBoehm(f, pts, ubar, stepper.value));
     const c0 = boehmCurves(pts, ubar)[0];
     let gap = 0;
@@ -125,26 +127,27 @@ export function boehmBlock(root: HTMLElement, ctx: PanelContext, pts: Pt[]): { f
     const kv = htmlEl('p', { 'data-value': 'boehm-knots' }, 't = (', readout);
     const before = knotMultiplicity(KNOTS, ubar);
     let seen = 0;
-    Array.from(curve.knots).forEach((t, i) => {
-      if (i) kv.append(', ');
-      if (t === ubar && seen++ >= before) htmlEl('strong', {}, exactText(t), kv);
-      else kv.append(exactText(t));
+    const sep = listSeparator();
+    Array.from(curve.knots).forEach((knot, i) => {
+      if (i) kv.append(sep);
+      if (knot === ubar && seen++ >= before) htmlEl('strong', {}, local(exactText(knot)), kv);
+      else kv.append(local(exactText(knot)));
     });
     kv.append(')');
     if (last) {
       const tbl = htmlEl('table', { class: 'tp-table', 'data-table': 'boehm' }, undefined, htmlEl('div', { class: 'tp-scroll' }, undefined, readout));
       const hr = htmlEl('tr', {}, undefined, htmlEl('thead', {}, undefined, tbl));
-      ['new point', 'α_i', 'Q_i'].forEach((h) => htmlEl('th', {}, h, hr));
+      [t('theory.boehm.colNew'), 'α_i', 'Q_i'].forEach((h) => htmlEl('th', {}, h, hr));
       const tb = htmlEl('tbody', {}, undefined, tbl);
       last.alphas.forEach((al, k) => {
         const i = last.first + k;
         const tr = htmlEl('tr', {}, undefined, tb);
         htmlEl('td', {}, `Q${i}`, tr);
-        htmlEl('td', { class: 'tp-num' }, fmt(al, 4), tr);
-        htmlEl('td', {}, `(${fmt(curve.points[2 * i], 4)}, ${fmt(curve.points[2 * i + 1], 4)})`, tr);
+        htmlEl('td', { class: 'tp-num' }, fmtText(al, 4), tr);
+        htmlEl('td', {}, point([fmt(curve.points[2 * i], 4), fmt(curve.points[2 * i + 1], 4)]), tr);
       });
     }
-    htmlEl('p', { 'data-value': 'boehm-gap' }, `the curve is unchanged: largest distance to the original ${gap.toExponential(1)}`, readout);
+    htmlEl('p', { 'data-value': 'boehm-gap' }, t('theory.boehm.gap', { gap: local(gap.toExponential(1)) }), readout);
     auto = { u: ubar, step: stepper.value, steps: steps(), knots: Array.from(curve.knots), points: pointsOf(curve), alphas: last?.alphas ?? [], gap };
   }
   return { figure, redraw, automation: () => ({ ...auto, playing: stepper.playing }), params, stop: () => stepper.pause() };

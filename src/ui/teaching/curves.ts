@@ -1,16 +1,17 @@
 /** Panel 1: one 4-point polygon read as Ferguson, Bézier, Coons and uniform B-spline (figs. 2.1–2.3), and the
  * straight-segment paradox of figs. 2.12/2.13. */
+import { point, t, type MessageKey } from '../../i18n';
 import { exportButtons, Figure, htmlEl } from './figure';
 import { linkSymbols, prose } from './formula';
 import { antiCentroid, collinearTriples, fmt, sampleCubic, straightSpans, type CubicKind, type Pt } from './math';
 import { block, num, readList, type Panel } from './panel';
 import type { LegendEntry, Sketch, SketchOptions } from './sketch';
 
-const KINDS: { kind: CubicKind; name: string; cls: string; tikz: string }[] = [
-  { kind: 'ferguson', name: 'Ferguson', cls: 'tp-c0', tikz: 'draw,thick,blue' },
-  { kind: 'bezier', name: 'Bézier', cls: 'tp-c1', tikz: 'draw,thick,red' },
-  { kind: 'coons', name: 'Coons', cls: 'tp-c2', tikz: 'draw,thick,green!50!black' },
-  { kind: 'bspline', name: 'uniform B-spline', cls: 'tp-c3', tikz: 'draw,thick,violet,dashed' },
+const KINDS: { kind: CubicKind; name: MessageKey; cls: string; tikz: string }[] = [
+  { kind: 'ferguson', name: 'theory.curves.ferguson', cls: 'tp-c0', tikz: 'draw,thick,blue' },
+  { kind: 'bezier', name: 'theory.curves.bezier', cls: 'tp-c1', tikz: 'draw,thick,red' },
+  { kind: 'coons', name: 'theory.curves.coons', cls: 'tp-c2', tikz: 'draw,thick,green!50!black' },
+  { kind: 'bspline', name: 'theory.curves.bspline', cls: 'tp-c3', tikz: 'draw,thick,violet,dashed' },
 ];
 
 const DEFAULT = [0, 0, 1, 2.5, 3, 2.5, 4, 0];
@@ -21,9 +22,10 @@ const PARADOX_13 = [0, 0, 1, 2, 2, 2.2, 3, 1, 4, 1, 5, 1, 6, 1];
 
 const toPts = (v: number[]): Pt[] => Array.from({ length: v.length / 2 }, (_, i) => [v[2 * i], v[2 * i + 1]] as Pt);
 
-export const CUBICS_FIGURE: SketchOptions = { world: [-0.6, 4.6, -0.9, 3.3], width: 600, height: 470, label: 'Four cubics of one control polygon', equal: true };
-export const PARADOX_FIGURE: SketchOptions = { world: [-0.5, 6.5, -0.6, 3], width: 640, height: 360, label: 'Straight-segment paradox', equal: true };
-const POLYGON: LegendEntry = { cls: 'tp-poly', text: 'control polygon', mark: 'line', sym: 'polygon' };
+export const CUBICS_FIGURE: SketchOptions = { world: [-0.6, 4.6, -0.9, 3.3], width: 600, height: 470, get label() { return t('theory.curves.figure'); }, equal: true };
+export const PARADOX_FIGURE: SketchOptions = { world: [-0.5, 6.5, -0.6, 3], width: 640, height: 360, get label() { return t('theory.curves.paradoxFigure'); }, equal: true };
+/** The legend entry of the control polygon (its text in the language in effect). */
+const polygonEntry = (): LegendEntry => ({ cls: 'tp-poly', text: t('theory.curves.polygon'), mark: 'line', sym: 'polygon' });
 
 /** The panel's state from its URL parameters (defaults where absent or malformed). */
 export function curvesState(params: URLSearchParams): { pts: Pt[]; pp: Pt[]; on: Set<CubicKind> } {
@@ -38,10 +40,10 @@ export function curvesState(params: URLSearchParams): { pts: Pt[]; pp: Pt[]; on:
 export function drawCubics(fig: Sketch, pts: readonly Pt[], on: ReadonlySet<CubicKind>): Record<string, Pt> {
   const aux = on.has('coons') || on.has('bspline');
   fig.legend([
-    ...KINDS.filter((k) => on.has(k.kind)).map((k): LegendEntry => ({ cls: k.cls, text: k.name, mark: 'line', sym: k.kind })),
-    ...(on.has('ferguson') ? [{ cls: 'tp-c7', text: 'Ferguson tangents', mark: 'arrow', sym: 'tangent' } as const] : []),
-    ...(aux ? [{ cls: 'tp-c4', text: 'anti-centroids', mark: 'dot', sym: 'anti' } as const] : []),
-    POLYGON,
+    ...KINDS.filter((k) => on.has(k.kind)).map((k): LegendEntry => ({ cls: k.cls, text: t(k.name), mark: 'line', sym: k.kind })),
+    ...(on.has('ferguson') ? [{ cls: 'tp-c7', text: t('theory.curves.tangents'), mark: 'arrow', sym: 'tangent' } as const] : []),
+    ...(aux ? [{ cls: 'tp-c4', text: t('theory.curves.antiCentroids'), mark: 'dot', sym: 'anti' } as const] : []),
+    polygonEntry(),
   ]);
   fig.symbol('polygon', () => fig.path(pts, 'tp-poly', 'draw,dashed'));
   const starts: Record<string, Pt> = {};
@@ -75,10 +77,10 @@ export function drawCubics(fig: Sketch, pts: readonly Pt[], on: ReadonlySet<Cubi
 /** The uniform cubic B-spline over pp span by span, straight spans and collinear triples marked. */
 export function drawParadox(fig: Sketch, pp: readonly Pt[]): { spans: number[]; triples: number[] } {
   fig.legend([
-    { cls: 'tp-c3', text: 'uniform cubic B-spline', mark: 'line', sym: 'spline' },
-    { cls: 'tp-hl', text: 'straight span', mark: 'line', sym: 'straight' },
-    { cls: 'tp-c4', text: 'collinear triple', mark: 'line', sym: 'triple' },
-    POLYGON,
+    { cls: 'tp-c3', text: t('theory.curves.uniformCubic'), mark: 'line', sym: 'spline' },
+    { cls: 'tp-hl', text: t('theory.curves.straightSpan'), mark: 'line', sym: 'straight' },
+    { cls: 'tp-c4', text: t('theory.curves.collinearTriple'), mark: 'line', sym: 'triple' },
+    polygonEntry(),
   ]);
   fig.symbol('polygon', () => fig.path(pp, 'tp-poly', 'draw,dashed'));
   const spans = straightSpans(pp, 1e-3);
@@ -95,19 +97,21 @@ export function drawParadox(fig: Sketch, pp: readonly Pt[]): { spans: number[]; 
 
 export const curvesPanel: Panel = {
   id: 'curves',
-  title: 'Curves',
+  get title() {
+    return t('theory.curves.title');
+  },
   mount(root, ctx) {
     const state = curvesState(ctx.params);
     const { pts, on } = state;
     let pp = state.pp;
 
-    const one = block(root, 'One polygon, four curves');
+    const one = block(root, t('theory.curves.heading'));
     const fig = new Figure(one.fig, { ...CUBICS_FIGURE, step: 0.05, onChange: () => redraw(), presentation: ctx.presentation });
     exportButtons(one.fig, 'ffd-curves', () => fig);
-    prose(one.side, String.raw`The same four points $P_0 … P_3$ read four ways. Ferguson: $\sym{ferguson}{F(t)} = F_0(t)\,\sym{P0}{P_0} + F_1(t)\,\sym{P2}{P_2} + F_2(t)\,\sym{tangent}{(P_1 - P_0)} + F_3(t)\,\sym{tangent}{(P_3 - P_2)}$: end points $P_0$, $P_2$ and the tangent vectors. Bézier: $\sym{bezier}{B(t)} = \sum_{i=0}^{3} \binom{3}{i} t^i (1-t)^{3-i} P_i$ interpolates $\sym{P0}{P_0}$ and $\sym{P3}{P_3}$.`);
-    prose(one.side, String.raw`Coons and the uniform cubic B-spline start at the anti-centroid $\sym{anti}{\tfrac{1}{6}(P_0 + 4P_1 + P_2)}$ and end at $\sym{anti}{\tfrac{1}{6}(P_1 + 4P_2 + P_3)}$. With four points and uniform knots the B-spline has a single span and is the $\sym{coons}{\text{Coons cubic}}$ ($\sym{bspline}{\text{dashed}}$ over it).`);
+    prose(one.side, t('theory.curves.fourWays'));
+    prose(one.side, t('theory.curves.antiCentroid', { wDashed: t('theory.curves.dashed') }));
     const toggles = htmlEl('fieldset', { class: 'tp-toggles' }, undefined, one.side);
-    htmlEl('legend', {}, 'Show', toggles);
+    htmlEl('legend', {}, t('theory.curves.show'), toggles);
     for (const k of KINDS) {
       const lab = htmlEl('label', {}, undefined, toggles);
       const cb = htmlEl('input', { type: 'checkbox', 'data-kind': k.kind }, undefined, lab);
@@ -117,17 +121,17 @@ export const curvesPanel: Panel = {
         else on.delete(k.kind);
         redraw();
       });
-      lab.append(' ' + k.name);
+      lab.append(' ' + t(k.name));
     }
     const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, one.side);
 
-    const two = block(root, 'The straight-segment paradox (figs. 2.12, 2.13)');
+    const two = block(root, t('theory.curves.paradoxHeading'));
     const fig2 = new Figure(two.fig, { ...PARADOX_FIGURE, step: 0.05, onChange: () => redraw(), presentation: ctx.presentation });
     exportButtons(two.fig, 'ffd-paradox', () => fig2);
-    prose(two.side, String.raw`A uniform cubic B-spline on seven points. Span $j$ is the image of $P_j … P_{j+3}$: it is $\sym{straight}{\text{straight}}$ exactly when those FOUR points are collinear. Three $\sym{triple}{\text{collinear points}}$ (fig. 2.12) give no straight piece; in fig. 2.13 $P_2, P_3, P_4$ are not on a line, yet the curve is straight between the anti-centroids of $P_3 … P_6$.`);
+    prose(two.side, t('theory.curves.paradox', { wStraight: t('theory.curves.straight') }));
     const presets = htmlEl('div', { class: 'tp-buttons' }, undefined, two.side);
-    const b12 = htmlEl('button', { type: 'button', 'data-preset': '2.12' }, 'Fig. 2.12: P2, P3, P4 collinear', presets);
-    const b13 = htmlEl('button', { type: 'button', 'data-preset': '2.13' }, 'Fig. 2.13: straight span, P2 P3 P4 not collinear', presets);
+    const b12 = htmlEl('button', { type: 'button', 'data-preset': '2.12' }, t('theory.curves.preset12'), presets);
+    const b13 = htmlEl('button', { type: 'button', 'data-preset': '2.13' }, t('theory.curves.preset13'), presets);
     const readout2 = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, two.side);
     b12.addEventListener('click', () => { pp = toPts(PARADOX_12); redraw(); });
     b13.addEventListener('click', () => { pp = toPts(PARADOX_13); redraw(); });
@@ -147,15 +151,15 @@ export const curvesPanel: Panel = {
         htmlEl('dt', {}, k, dl);
         htmlEl('dd', {}, v, dl);
       };
-      pts.forEach((p, i) => item(`P${i}`, `(${fmt(p[0])}, ${fmt(p[1])})`));
-      for (const k of KINDS) if (starts[k.kind]) item(`${k.name} starts at`, `(${fmt(starts[k.kind][0])}, ${fmt(starts[k.kind][1])})`);
-      if (on.has('ferguson')) item('Ferguson tangents', `Q′(0) = P1 − P0 = (${fmt(pts[1][0] - pts[0][0])}, ${fmt(pts[1][1] - pts[0][1])}), Q′(1) = P3 − P2`);
+      pts.forEach((p, i) => item(`P${i}`, point([fmt(p[0]), fmt(p[1])])));
+      for (const k of KINDS) if (starts[k.kind]) item(t('theory.curves.startsAt', { name: t(k.name) }), point([fmt(starts[k.kind][0]), fmt(starts[k.kind][1])]));
+      if (on.has('ferguson')) item(t('theory.curves.tangents'), `Q′(0) = P1 − P0 = ${point([fmt(pts[1][0] - pts[0][0]), fmt(pts[1][1] - pts[0][1])])}, Q′(1) = P3 − P2`);
       readout2.replaceChildren();
       const d2 = htmlEl('dl', {}, undefined, readout2);
-      htmlEl('dt', {}, 'collinear triples', d2);
-      htmlEl('dd', { 'data-value': 'triples' }, triples.length ? triples.map((j) => `P${j} P${j + 1} P${j + 2}`).join('; ') : 'none', d2);
-      htmlEl('dt', {}, 'straight spans', d2);
-      htmlEl('dd', { 'data-value': 'spans' }, spans.length ? spans.map((j) => `span ${j} (P${j}…P${j + 3})`).join('; ') : 'none', d2);
+      htmlEl('dt', {}, t('theory.curves.triples'), d2);
+      htmlEl('dd', { 'data-value': 'triples' }, triples.length ? triples.map((j) => `P${j} P${j + 1} P${j + 2}`).join('; ') : t('theory.curves.none'), d2);
+      htmlEl('dt', {}, t('theory.curves.spans'), d2);
+      htmlEl('dd', { 'data-value': 'spans' }, spans.length ? spans.map((j) => t('theory.curves.span', { j, from: `P${j}`, to: `P${j + 3}` })).join('; ') : t('theory.curves.none'), d2);
 
       auto = { points: pts.map((p) => [...p]), shown: [...on], starts, paradoxPoints: pp.map((p) => [...p]), straightSpans: spans, collinearTriples: triples };
       ctx.save({ pts: pts.flat().map(num).join(','), pp: pp.flat().map(num).join(','), show: [...on].join(',') });

@@ -1,9 +1,10 @@
 /** Panel 3: de Boor's algorithm step by step as repeated knot insertion (fig. 2.10, eqs. 2.25–2.29), curve and surface. */
 import { createBSplineCurve, curvePoint, deBoorLevels, insertKnot, type BSplineCurve, type DeBoorScheme } from '../../core';
+import { point, t } from '../../i18n';
 import { boehmBlock, KNOTS } from './boehm';
 import { exportButtons, Figure, htmlEl } from './figure';
 import { linkSymbols, prose } from './formula';
-import { fmt, type Pt } from './math';
+import { fmt, fmtText, local, type Pt } from './math';
 import { block, num, readList, type Panel } from './panel';
 import type { LegendEntry, Sketch, SketchOptions } from './sketch';
 import { Stepper } from './stepper';
@@ -15,8 +16,8 @@ const LEVEL_CLS = ['tp-c5', 'tp-c1', 'tp-c2', 'tp-c4'];
 /** 4×4 bicubic net (Bézier) for the surface part; point (i, j) at NET[j][i]. */
 const netPoint = (i: number, j: number): Pt => [i * 1.2 + j * 0.55 + (i === 1 && j === 2 ? 0.5 : 0), j * 0.75 + Math.sin(i * 1.3) * 0.35 + (i === 2 && j === 1 ? -0.4 : 0)];
 
-export const CURVE_FIGURE: SketchOptions = { world: [-0.5, 7, -0.6, 3.2], width: 640, height: 400, label: 'de Boor levels on a cubic B-spline', equal: true };
-export const SURFACE_FIGURE: SketchOptions = { world: [-0.3, 5.6, -0.8, 2.8], width: 640, height: 420, label: 'de Boor on a surface', equal: true };
+export const CURVE_FIGURE: SketchOptions = { world: [-0.5, 7, -0.6, 3.2], width: 640, height: 400, get label() { return t('theory.deboor.figure'); }, equal: true };
+export const SURFACE_FIGURE: SketchOptions = { world: [-0.3, 5.6, -0.8, 2.8], width: 640, height: 420, get label() { return t('theory.deboor.surfaceFigure'); }, equal: true };
 
 /** The panel's state from its URL parameters: the curve's control points, u, the level shown, and the surface's (u, v). */
 export function deboorState(params: URLSearchParams): { pts: Pt[]; u: number; step: number; su: number; v: number } {
@@ -46,7 +47,7 @@ function levelPts(s: DeBoorScheme): Pt[][] {
 
 /** The legend of a scheme's levels 1 … h (level 0 is the control points). */
 function levelLegend(h: number, upTo: number): LegendEntry[] {
-  return Array.from({ length: Math.min(h, upTo) }, (_, r) => ({ cls: LEVEL_CLS[(r + 1) % 4], text: `level ${r + 1}: P_i^${r + 1}`, mark: 'line', sym: `level${r + 1}` }));
+  return Array.from({ length: Math.min(h, upTo) }, (_, r) => ({ cls: LEVEL_CLS[(r + 1) % 4], text: t('theory.deboor.levelLegend', { r: r + 1 }), mark: 'line', sym: `level${r + 1}` }));
 }
 
 /**
@@ -59,7 +60,7 @@ export function drawDeBoorCurve(fig: Sketch, pts: readonly Pt[], u: number, upTo
   const L = levelPts(sch);
   fig.legend([
     { cls: 'tp-c0', text: 'C(u)', mark: 'line', sym: 'curve' },
-    { cls: 'tp-poly', text: 'control polygon P_i', mark: 'line', sym: 'P' },
+    { cls: 'tp-poly', text: t('theory.deboor.polygon'), mark: 'line', sym: 'P' },
     ...levelLegend(L.length - 1, upTo),
   ]);
   const q = new Float64Array(2);
@@ -90,9 +91,9 @@ export function drawDeBoorCurve(fig: Sketch, pts: readonly Pt[], u: number, upTo
 /** The bicubic patch of the net: iso-lines, rows evaluated at u (Q_j), then the column at v (S). */
 export function drawDeBoorSurface(fig: Sketch, net: readonly Pt[][], su: number, v: number): { rows: Pt[]; point: Pt } {
   fig.legend([
-    { cls: 'tp-poly', text: 'net P_ij', mark: 'line' },
-    { cls: 'tp-c1', text: 'row curves at u', mark: 'line', sym: 'row' },
-    { cls: 'tp-c4', text: 'Q_j = row_j(u)', mark: 'line', sym: 'Q' },
+    { cls: 'tp-poly', text: t('theory.deboor.net'), mark: 'line' },
+    { cls: 'tp-c1', text: t('theory.deboor.rowCurves'), mark: 'line', sym: 'row' },
+    { cls: 'tp-c4', text: t('theory.deboor.rowPoints'), mark: 'line', sym: 'Q' },
     { cls: 'tp-c2', text: 'S(u,v)', mark: 'dot', sym: 'S' },
   ]);
   const bk = [0, 0, 0, 0, 1, 1, 1, 1];
@@ -128,7 +129,9 @@ export function drawDeBoorSurface(fig: Sketch, net: readonly Pt[][], su: number,
 
 export const deboorPanel: Panel = {
   id: 'deboor',
-  title: 'de Boor step by step',
+  get title() {
+    return t('theory.deboor.title');
+  },
   mount(root, ctx) {
     const state = deboorState(ctx.params);
     const pts = state.pts;
@@ -136,19 +139,20 @@ export const deboorPanel: Panel = {
     const net = deboorNet();
     const levelCount = (): number => scheme(pts, u).levels.length - 1;
 
-    const one = block(root, "de Boor's triangular scheme");
+    const one = block(root, t('theory.deboor.heading'));
     const fig = new Figure(one.fig, { ...CURVE_FIGURE, step: 0.05, onChange: () => redraw(), presentation: ctx.presentation });
     const stepper = new Stepper(one.fig, {
-      label: 'de Boor levels',
+      label: t('theory.deboor.levels'),
+      group: t('theory.deboor.stepGroup'),
       last: levelCount,
-      describe: (r) => (r === 0 ? `Level 0 of ${levelCount()}: the control points P_i the scheme uses` : `Level ${r} of ${levelCount()}: ${r === levelCount() ? 'the curve point C(u)' : `the points P_i^${r}`}`),
+      describe: (r) => t(r === 0 ? 'theory.deboor.level0' : r === levelCount() ? 'theory.deboor.levelPoint' : 'theory.deboor.levelR', { r, n: levelCount() }),
       show: () => redraw(),
     }, state.step);
     exportButtons(one.fig, 'ffd-deboor', () => fig);
-    prose(one.side, String.raw`Cubic B-spline ($p = 3$), knots $0,0,0,0,1,2,3,3,3,3$. Level $r$ of the scheme holds $$\sym{level}{P_i^r} = (1 - \alpha_i^r)\,\sym{P}{P_{i-1}^{r-1}} + \alpha_i^r\,\sym{P}{P_i^{r-1}},\qquad \alpha_i^r = \frac{u - t_i}{t_{i+p-r+1} - t_i},$$ the control points that inserting $u$ $r$ times creates. Level $p - s$ is the curve point $\sym{C}{C(u)}$ on the $\sym{curve}{\text{curve}}$. Play, or step with ◀ ▶|.`);
+    prose(one.side, t('theory.deboor.scheme'));
     const c = htmlEl('div', { class: 'tp-controls' }, undefined, one.side);
     const ul = htmlEl('label', {}, 'u = ', c);
-    const us = htmlEl('input', { type: 'range', min: 0, max: 3, step: 0.01, 'aria-label': 'parameter u', 'data-role': 'u' }, undefined, ul);
+    const us = htmlEl('input', { type: 'range', min: 0, max: 3, step: 0.01, 'aria-label': t('theory.deboor.u'), 'data-role': 'u' }, undefined, ul);
     const uo = htmlEl('output', {}, '', ul);
     us.value = String(u);
     us.addEventListener('input', () => { u = Number(us.value); stepper.sync(); redraw(); });
@@ -157,15 +161,15 @@ export const deboorPanel: Panel = {
 
     const boehm = boehmBlock(root, ctx, pts);
 
-    const two = block(root, 'Surface: rows first, then the column');
+    const two = block(root, t('theory.deboor.surfaceHeading'));
     const fig2 = new Figure(two.fig, { ...SURFACE_FIGURE, step: 0.05, onChange: () => redraw(), presentation: ctx.presentation });
     exportButtons(two.fig, 'ffd-deboor-surface', () => fig2);
-    prose(two.side, String.raw`A bicubic patch on a $4 \times 4$ net: de Boor in $u$ along each $\sym{row}{\text{row } j}$ gives $\sym{Q}{Q_j} = \text{row}_j(u)$; then de Boor in $v$ over $Q_0 … Q_3$ gives $\sym{S}{S(u, v)}$.`);
+    prose(two.side, t('theory.deboor.surface'));
     const c2 = htmlEl('div', { class: 'tp-controls' }, undefined, two.side);
     const sul = htmlEl('label', {}, 'u = ', c2);
-    const sus = htmlEl('input', { type: 'range', min: 0, max: 1, step: 0.01, 'aria-label': 'surface parameter u', 'data-role': 'su' }, undefined, sul);
+    const sus = htmlEl('input', { type: 'range', min: 0, max: 1, step: 0.01, 'aria-label': t('theory.deboor.su'), 'data-role': 'su' }, undefined, sul);
     const vl = htmlEl('label', {}, ' v = ', c2);
-    const vs = htmlEl('input', { type: 'range', min: 0, max: 1, step: 0.01, 'aria-label': 'surface parameter v', 'data-role': 'v' }, undefined, vl);
+    const vs = htmlEl('input', { type: 'range', min: 0, max: 1, step: 0.01, 'aria-label': t('theory.deboor.sv'), 'data-role': 'v' }, undefined, vl);
     sus.value = String(su);
     vs.value = String(v);
     sus.addEventListener('input', () => { su = Number(sus.value); redraw(); });
@@ -176,11 +180,11 @@ export const deboorPanel: Panel = {
 
     let auto: Record<string, unknown> = {};
     function redraw(): void {
-      uo.textContent = fmt(u, 2);
+      uo.textContent = fmtText(u, 2);
       const step = stepper.value;
       const { curve, scheme: sch, levels: L } = fig.draw((f) => drawDeBoorCurve(f, pts, u, step));
       readout.replaceChildren();
-      htmlEl('p', {}, `span k = ${sch.span} (t_${sch.span} ≤ u < t_${sch.span + 1}), multiplicity s = ${sch.multiplicity}, levels 0…${L.length - 1}`, readout);
+      htmlEl('p', {}, t('theory.deboor.span', { k: sch.span, next: sch.span + 1, s: sch.multiplicity, last: L.length - 1 }), readout);
       // Knot insertion view: inserting u (p − s) times makes C(u) a control point of the refined curve.
       const h = L.length - 1;
       const C = L[h][0];
@@ -190,15 +194,15 @@ export const deboorPanel: Panel = {
         insertGap = Infinity;
         for (let i = 0; i < ins.points.length; i += 2) insertGap = Math.min(insertGap, Math.hypot(ins.points[i] - C[0], ins.points[i + 1] - C[1]));
       }
-      htmlEl('p', { 'data-value': 'insertion' }, h > 0 ? `insertKnot(u, ${h}×) has C(u) among its control points (distance ${insertGap.toExponential(1)})` : 'u is already a knot of multiplicity p: C(u) is a control point', readout);
+      htmlEl('p', { 'data-value': 'insertion' }, h > 0 ? t('theory.deboor.insertion', { h, gap: local(insertGap.toExponential(1)) }) : t('theory.deboor.atKnot'), readout);
       const tbl = htmlEl('table', { class: 'tp-table', 'data-table': 'deboor' }, undefined, htmlEl('div', { class: 'tp-scroll' }, undefined, readout));
       const hr = htmlEl('tr', {}, undefined, htmlEl('thead', {}, undefined, tbl));
-      ['level r', 'points P_i^r'].forEach((h) => htmlEl('th', {}, h, hr));
+      [t('theory.deboor.colLevel'), t('theory.deboor.colPoints')].forEach((h) => htmlEl('th', {}, h, hr));
       const tb = htmlEl('tbody', {}, undefined, tbl);
       L.forEach((lv, r) => {
         const tr = htmlEl('tr', { 'data-level': r, ...(r === step ? { class: 'tp-current' } : {}) }, undefined, tb);
         htmlEl('td', {}, String(r), tr);
-        htmlEl('td', {}, lv.map((p, i) => `P${sch.first + r + i}^${r} = (${fmt(p[0], 4)}, ${fmt(p[1], 4)})`).join('; '), tr);
+        htmlEl('td', {}, lv.map((p, i) => `P${sch.first + r + i}^${r} = ${point([fmt(p[0], 4), fmt(p[1], 4)])}`).join('; '), tr);
       });
       boehm.redraw();
 
@@ -206,12 +210,12 @@ export const deboorPanel: Panel = {
       readout2.replaceChildren();
       const t2 = htmlEl('table', { class: 'tp-table', 'data-table': 'surface' }, undefined, htmlEl('div', { class: 'tp-scroll' }, undefined, readout2));
       const h2 = htmlEl('tr', {}, undefined, htmlEl('thead', {}, undefined, t2));
-      ['step', 'result'].forEach((h) => htmlEl('th', {}, h, h2));
+      [t('theory.deboor.colStep'), t('theory.deboor.colResult')].forEach((h) => htmlEl('th', {}, h, h2));
       const b2 = htmlEl('tbody', {}, undefined, t2);
-      Q.forEach((p, j) => { const tr = htmlEl('tr', {}, undefined, b2); htmlEl('td', {}, `row ${j} at u = ${fmt(su, 2)}`, tr); htmlEl('td', {}, `Q${j} = (${fmt(p[0], 4)}, ${fmt(p[1], 4)})`, tr); });
+      Q.forEach((p, j) => { const tr = htmlEl('tr', {}, undefined, b2); htmlEl('td', {}, t('theory.deboor.rowAt', { j, u: fmtText(su, 2) }), tr); htmlEl('td', {}, `Q${j} = ${point([fmt(p[0], 4), fmt(p[1], 4)])}`, tr); });
       const tr = htmlEl('tr', {}, undefined, b2);
-      htmlEl('td', {}, `column at v = ${fmt(v, 2)}`, tr);
-      htmlEl('td', { 'data-value': 'surface-point' }, `S = (${fmt(S[0], 4)}, ${fmt(S[1], 4)})`, tr);
+      htmlEl('td', {}, t('theory.deboor.columnAt', { v: fmtText(v, 2) }), tr);
+      htmlEl('td', { 'data-value': 'surface-point' }, `S = ${point([fmt(S[0], 4), fmt(S[1], 4)])}`, tr);
 
       auto = {
         u, span: sch.span, multiplicity: sch.multiplicity, first: sch.first,

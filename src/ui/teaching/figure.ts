@@ -5,6 +5,8 @@
  * legibility floor on small screens and larger in presentation mode), and the figure redraws when that changes.
  */
 import { exportFileName, exportFormat, type ExportFormatId } from '../../core';
+import { point, t } from '../../i18n';
+import { errorMessage } from '../../i18n/errors';
 import { download } from '../dom';
 import { downloadPng, PNG_SCALES, svgToPng } from '../png';
 import { fmt } from './math';
@@ -158,7 +160,7 @@ export class Figure {
 
   /** Adds a draggable, focusable point. */
   addHandle(h: Handle): SVGCircleElement {
-    const node = svgEl('circle', { r: HANDLE_R, class: 'tp-handle ' + (h.cls ?? ''), tabindex: 0, role: 'button', 'aria-roledescription': 'draggable point' }, this.handleLayer);
+    const node = svgEl('circle', { r: HANDLE_R, class: 'tp-handle ' + (h.cls ?? ''), tabindex: 0, role: 'button', 'aria-roledescription': t('theory.figure.handleRole') }, this.handleLayer);
     const [x0, x1] = this.sketch.world;
     const step = this.opts.step ?? (x1 - x0) / 100;
     node.addEventListener('pointerdown', (e) => {
@@ -206,7 +208,7 @@ export class Figure {
       const [x, y] = h.get();
       node.setAttribute('cx', this.sketch.X(x).toFixed(2));
       node.setAttribute('cy', this.sketch.Y(y).toFixed(2));
-      node.setAttribute('aria-label', `${h.label} at (${fmt(x)}, ${h.axis === 'x' ? '' : fmt(y)}); arrow keys move it`.replace(', )', ')'));
+      node.setAttribute('aria-label', t('theory.figure.handle', { label: h.label, at: point(h.axis === 'x' ? [fmt(x)] : [fmt(x), fmt(y)]) }));
     }
   }
 
@@ -252,17 +254,17 @@ export function downloadAs(stem: string, format: ExportFormatId, text: string): 
 
 /** A row of export buttons for a figure: SVG, TikZ and PNG at each scale (PNG failures are said beside them). */
 export function exportButtons(parent: HTMLElement, name: string, fig: () => Figure): HTMLElement {
-  const bar = htmlEl('div', { class: 'tp-exports', role: 'group', 'aria-label': `Export the figure ${name}` }, undefined, parent);
-  const svgB = htmlEl('button', { type: 'button' }, `Export ${exportFormat('svg').label}`, bar);
+  const bar = htmlEl('div', { class: 'tp-exports', role: 'group', 'aria-label': t('theory.figure.exports', { name }) }, undefined, parent);
+  const svgB = htmlEl('button', { type: 'button' }, t('theory.figure.export', { format: exportFormat('svg').label }), bar);
   svgB.addEventListener('click', () => downloadAs(name, 'svg', fig().toSvg()));
-  const tB = htmlEl('button', { type: 'button' }, `Export ${exportFormat('tikz').label}`, bar);
+  const tB = htmlEl('button', { type: 'button' }, t('theory.figure.export', { format: exportFormat('tikz').label }), bar);
   tB.addEventListener('click', () => downloadAs(name, 'tikz', fig().toTikz()));
   const problem = htmlEl('span', { class: 'tp-error', role: 'status' }, '');
   for (const scale of PNG_SCALES) {
-    const b = htmlEl('button', { type: 'button', 'data-action': `png-${scale}`, title: `Export ${exportFormat('png').label} at ${scale} times the size on screen` }, `${exportFormat('png').label} ${scale}×`, bar);
+    const b = htmlEl('button', { type: 'button', 'data-action': `png-${scale}`, title: t('theory.figure.pngTitle', { format: exportFormat('png').label, scale }) }, t('theory.figure.png', { format: exportFormat('png').label, scale }), bar);
     b.addEventListener('click', () => {
       problem.textContent = '';
-      fig().toPng(scale).then((png) => downloadPng(name, png), (e: unknown) => { problem.textContent = `PNG failed: ${e instanceof Error ? e.message : String(e)}`; });
+      fig().toPng(scale).then((png) => downloadPng(name, png), (e: unknown) => { problem.textContent = t('theory.figure.pngFailed', { format: exportFormat('png').label, reason: errorMessage(e) }); });
     });
   }
   bar.appendChild(problem);

@@ -9,6 +9,7 @@ import {
   fergusonBasis,
   uniformKnots,
 } from '../../core';
+import { language, localiseNumberText, t } from '../../i18n';
 
 export type Pt = [number, number];
 
@@ -18,6 +19,26 @@ export function fmt(x: number, digits = 3): string {
   let s = x.toFixed(digits);
   if (s.includes('.')) s = s.replace(/\.?0+$/, '');
   return s === '-0' ? '0' : s;
+}
+
+/** A number already printed with a decimal point (fmt, toFixed, toExponential) in the language in effect's notation. */
+export function local(text: string): string {
+  return localiseNumberText(text, language());
+}
+
+/** fmt in the language in effect's notation (decimal comma in Czech): what readouts and figure labels show. */
+export function fmtText(x: number, digits = 3): string {
+  return local(fmt(x, digits));
+}
+
+/** The separator of a list of numbers: ", ", or "; " where the decimal mark is a comma (the thesis's [1; 1]). */
+export function listSeparator(): string {
+  return local('0.5') === '0.5' ? ', ' : '; ';
+}
+
+/** A number printed with a decimal point, for TeX in the language's notation: Czech's decimal comma as "{,}". */
+export function texNumber(text: string): string {
+  return local(text).replace(/,/g, '{,}');
 }
 
 /** Which cubic of thesis §2.1.1 a 4-point polygon is read as. */
@@ -126,10 +147,10 @@ function readNumber(text: string): number {
 export function parseKnots(text: string): number[] {
   const words = text.split(/[\s,;]+/).filter(Boolean);
   const parts = words.map(readNumber);
-  if (parts.length < 2) throw new RangeError(`knots must have at least 2 entries, got ${parts.length}`);
+  if (parts.length < 2) throw new RangeError(t('theory.knots.tooFew', { count: parts.length }));
   parts.forEach((x, i) => {
-    if (!Number.isFinite(x)) throw new RangeError(`knots[${i}] must be a finite number or a fraction p/q, got ${words[i]}`);
-    if (i && x < parts[i - 1]) throw new RangeError(`knots must be non-decreasing: ${parts[i - 1]} > ${x} at index ${i}`);
+    if (!Number.isFinite(x)) throw new RangeError(t('theory.knots.notNumber', { index: i, text: words[i] }));
+    if (i && x < parts[i - 1]) throw new RangeError(t('theory.knots.decreasing', { before: parts[i - 1], after: x, index: i }));
   });
   return parts;
 }

@@ -1,9 +1,10 @@
 /** Panel 6: one-to-one deformations — Theorem 17's 0.48 bound (sufficient) against the Jacobian (where a fold
  * really appears). */
 import { controlIndex, createLattice, deformedControlPoints, displacementBound, evaluateGrid, jacobianAt, LEE_2D_BOUND, sampleJacobian, type Lattice } from '../../core';
+import { t } from '../../i18n';
 import { exportButtons, Figure, htmlEl } from './figure';
 import { linkSymbols, prose } from './formula';
-import { fmt, type Pt } from './math';
+import { fmt, fmtText, listSeparator, local, texNumber, type Pt } from './math';
 import { block, readList, type Panel } from './panel';
 import type { Sketch, SketchOptions } from './sketch';
 
@@ -26,16 +27,16 @@ export function oneToOneLattice(params: URLSearchParams): { lat: Lattice; H: num
 /** The figure's world: the undeformed lattice with one spacing H around. */
 export function oneToOneFigure(lat: Lattice, H: number): SketchOptions {
   const xs = lat.base.filter((_, k) => k % 2 === 0), ys = lat.base.filter((_, k) => k % 2 === 1);
-  return { world: [Math.min(...xs) - H, Math.max(...xs) + H, Math.min(...ys) - H, Math.max(...ys) + H], width: 560, height: 540, label: 'Deformed lattice with det J map', equal: true };
+  return { world: [Math.min(...xs) - H, Math.max(...xs) + H, Math.min(...ys) - H, Math.max(...ys) + H], width: 560, height: 540, label: t('theory.onetoone.figure'), equal: true };
 }
 
 /** The deformed surface's cells coloured by det J (folds red, on top), its grid, the control net, the 0.48 h boxes. */
 export function drawOneToOne(fig: Sketch, lat: Lattice, H: number): void {
   fig.legend([
-    { cls: 'tp-jac', text: 'det J > 0 (darker: smaller)', mark: 'fill', sym: 'jac' },
-    { cls: 'tp-fold', text: 'fold: det J ≤ 0', mark: 'fill', sym: 'fold' },
-    { cls: 'tp-boundbox', text: '0.48 h box', mark: 'line', sym: 'bound' },
-    { cls: 'tp-poly', text: 'control net', mark: 'line', sym: 'P' },
+    { cls: 'tp-jac', text: t('theory.onetoone.jac'), mark: 'fill', sym: 'jac' },
+    { cls: 'tp-fold', text: t('theory.onetoone.foldKey'), mark: 'fill', sym: 'fold' },
+    { cls: 'tp-boundbox', text: t('theory.onetoone.box', { bound: LEE_2D_BOUND }), mark: 'line', sym: 'bound' },
+    { cls: 'tp-poly', text: t('theory.onetoone.net'), mark: 'line', sym: 'P' },
   ]);
   const pos = evaluateGrid(lat, [SAMPLES, SAMPLES]);
   const P = (i: number, j: number): Pt => [pos[2 * (i * SAMPLES + j)], pos[2 * (i * SAMPLES + j) + 1]];
@@ -75,21 +76,23 @@ export function drawOneToOne(fig: Sketch, lat: Lattice, H: number): void {
 
 export const oneToOnePanel: Panel = {
   id: 'onetoone',
-  title: 'One-to-one',
+  get title() {
+    return t('theory.onetoone.title');
+  },
   mount(root, ctx) {
     const { lat, H } = oneToOneLattice(ctx.params);
 
-    const main = block(root, 'When is FFD one-to-one?');
+    const main = block(root, t('theory.onetoone.heading'));
     const fig = new Figure(main.fig, { ...oneToOneFigure(lat, H), step: H / 20, onChange: () => redraw(), presentation: ctx.presentation });
     exportButtons(main.fig, 'ffd-onetoone', () => fig);
-    prose(main.side, String.raw`Uniform cubic B-spline lattice ${SIZE}×${SIZE}, spacing $h = ${fmt(H, 3)}$. Theorem 17: if every control point moves by $\sym{bound}{|\Delta P_{ij}|_\infty \le ${LEE_2D_BOUND}\,h}$, the map is one-to-one. Dragging further is allowed and flagged — the bound is sufficient, not necessary: the colour map of $\sym{jac}{\det J}$ shows whether a $\sym{fold}{\text{fold}}$ ($\det J \le 0$, red) really appears.`);
+    prose(main.side, t('theory.onetoone.bound', { size: SIZE, h: texNumber(fmt(H, 3)), limit: texNumber(String(LEE_2D_BOUND)), wFold: t('theory.onetoone.foldWord') }));
     const bar = htmlEl('div', { class: 'tp-buttons' }, undefined, main.side);
     const mk = (label: string, data: string, f: () => void): void => { const b = htmlEl('button', { type: 'button', 'data-preset': data }, label, bar); b.addEventListener('click', () => { f(); redraw(); }); };
     const set = (i: number, j: number, dx: number, dy: number): void => { const o = controlIndex(lat, i, j) * 2; lat.displacements[o] = dx * H; lat.displacements[o + 1] = dy * H; };
-    mk('Reset', 'reset', () => lat.displacements.fill(0));
-    mk('0.45 h (within the bound)', 'within', () => { lat.displacements.fill(0); set(2, 2, 0.45, 0.45); });
-    mk('1.0 h: flagged, still one-to-one', 'flagged', () => { lat.displacements.fill(0); set(2, 2, 1.0, 0); });
-    mk('Fold: neighbours crossed', 'fold', () => { lat.displacements.fill(0); set(2, 2, 2.2, 0); set(3, 2, -1.2, 0); });
+    mk(t('theory.onetoone.reset'), 'reset', () => lat.displacements.fill(0));
+    mk(t('theory.onetoone.within'), 'within', () => { lat.displacements.fill(0); set(2, 2, 0.45, 0.45); });
+    mk(t('theory.onetoone.flagged'), 'flagged', () => { lat.displacements.fill(0); set(2, 2, 1.0, 0); });
+    mk(t('theory.onetoone.fold'), 'fold', () => { lat.displacements.fill(0); set(2, 2, 2.2, 0); set(3, 2, -1.2, 0); });
 
     const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, main.side);
     linkSymbols(root, () => [fig]);
@@ -113,11 +116,12 @@ export const oneToOnePanel: Panel = {
       readout.replaceChildren();
       const dl = htmlEl('dl', {}, undefined, readout);
       const item = (k: string, v: string, key: string, cls = ''): void => { htmlEl('dt', {}, k, dl); htmlEl('dd', { 'data-value': key, class: cls }, v, dl); };
-      item('max |ΔP|∞ / h', fmt(bound.maxDisplacement.value, 4), 'max');
-      item(`Theorem 17 (≤ ${LEE_2D_BOUND} h)`, flagged ? `exceeded — one-to-one no longer guaranteed` : 'holds — one-to-one proven', 'flag', flagged ? 'tp-warn' : 'tp-ok');
-      item('det J, sampled (density 8)', `min ${sj.min.toExponential(2)}, max ${sj.max.toExponential(2)}`, 'det');
-      item('fold', folded ? `yes: ${sj.foldedSamples} of ${sj.samples} samples have det J ≤ 0 (first at u,v = ${sj.locations[0]?.params.map((x) => fmt(x, 2)).join(', ')})` : 'no fold found at the samples', 'fold', folded ? 'tp-bad' : 'tp-ok');
-      item('verdict', flagged && !folded ? 'sufficient condition fails, map still one-to-one here: the bound is not necessary' : folded ? 'a real fold' : 'within the bound', 'verdict');
+      item('max |ΔP|∞ / h', fmtText(bound.maxDisplacement.value, 4), 'max');
+      item(t('theory.onetoone.theorem', { bound: LEE_2D_BOUND }), t(flagged ? 'theory.onetoone.exceeded' : 'theory.onetoone.holds'), 'flag', flagged ? 'tp-warn' : 'tp-ok');
+      item(t('theory.onetoone.det'), t('theory.onetoone.range', { min: local(sj.min.toExponential(2)), max: local(sj.max.toExponential(2)) }), 'det');
+      const first = sj.locations[0]?.params.map((x) => fmtText(x, 2)).join(listSeparator()) ?? '';
+      item(t('theory.onetoone.foldItem'), folded ? t('theory.onetoone.folded', { count: sj.foldedSamples, samples: sj.samples, at: first }) : t('theory.onetoone.noFold'), 'fold', folded ? 'tp-bad' : 'tp-ok');
+      item(t('theory.onetoone.verdict'), t(flagged && !folded ? 'theory.onetoone.notNecessary' : folded ? 'theory.onetoone.realFold' : 'theory.onetoone.inBound'), 'verdict');
       const moved: number[] = [];
       for (let k = 0; k < SIZE * SIZE; k++) if (lat.displacements[2 * k] || lat.displacements[2 * k + 1]) moved.push(k, +(lat.displacements[2 * k] / H).toFixed(4), +(lat.displacements[2 * k + 1] / H).toFixed(4));
       auto = { maxDisplacement: bound.maxDisplacement.value, bound: LEE_2D_BOUND, flagged, boundHolds: bound.holds, folded, foldedSamples: sj.foldedSamples, detMin: sj.min, detMax: sj.max, moved };

@@ -1,9 +1,11 @@
 /** Panel 5: the pseudoinverse — the worked example of §2.2.4 step by step, Penrose conditions, and the
  * min-norm direct-manipulation solution on the editor's lattice. */
 import { basisRow, deformedControlPoints, linalg, penroseResiduals, pinv, skeleton, THESIS_SKELETON_EXAMPLE, type Lattice, type Matrix } from '../../core';
+import { point, t } from '../../i18n';
+import { errorMessage } from '../../i18n/errors';
 import { exportButtons, Figure, htmlEl } from './figure';
 import { linkSymbols, prose } from './formula';
-import { commonDenominator, fmt, fractionText, minNormSingle, type Pt } from './math';
+import { commonDenominator, fmt, fmtText, fractionText, listSeparator, local, minNormSingle, type Pt } from './math';
 import { block, num, readNumbers, type Panel } from './panel';
 import type { Sketch, SketchOptions } from './sketch';
 
@@ -17,7 +19,7 @@ function matrixTable(parent: HTMLElement, name: string, m: Matrix, key: string, 
     const tr = htmlEl('tr', {}, undefined, t);
     for (let j = 0; j < m.cols; j++) {
       const x = m.data[i * m.cols + j];
-      htmlEl('td', { 'data-value': String(x) }, d && d > 1 ? fractionText(x * d) : fractionText(x), tr);
+      htmlEl('td', { 'data-value': String(x) }, local(d && d > 1 ? fractionText(x * d) : fractionText(x)), tr);
     }
   }
 }
@@ -40,7 +42,7 @@ export function minNormFigure(base: Float64Array): SketchOptions & { step: numbe
   let xs = [Infinity, -Infinity], ys = [Infinity, -Infinity];
   for (let i = 0; i < base.length; i += 2) { xs = [Math.min(xs[0], base[i]), Math.max(xs[1], base[i])]; ys = [Math.min(ys[0], base[i + 1]), Math.max(ys[1], base[i + 1])]; }
   const pad = Math.max(xs[1] - xs[0], ys[1] - ys[0]) * 0.25 || 1;
-  return { world: [xs[0] - pad, xs[1] + pad, ys[0] - pad, ys[1] + pad], width: 580, height: 520, label: 'Min-norm direct manipulation', equal: true, step: 0.01 * pad * 4 };
+  return { world: [xs[0] - pad, xs[1] + pad, ys[0] - pad, ys[1] + pad], width: 580, height: 520, label: t('theory.pinv.figure'), equal: true, step: 0.01 * pad * 4 };
 }
 
 /** F(u, v) = Σ b_i P_i over the control points base (x y pairs). */
@@ -70,11 +72,11 @@ export function drawMinNorm(fig: Sketch, lattice: Lattice, base: Float64Array, p
   const n = b.length;
   const [nu, nv] = lattice.size;
   fig.legend([
-    { cls: 'tp-c2', text: 'min-norm ΔP = B⁺ΔQ', mark: 'arrow', sym: 'dP' },
+    { cls: 'tp-c2', text: t('theory.pinv.minNorm'), mark: 'arrow', sym: 'dP' },
     { cls: 'tp-c4', text: 'ΔP + z', mark: 'arrow', sym: 'z' },
     { cls: 'tp-c1', text: 'ΔQ', mark: 'arrow', sym: 'dQ' },
     { cls: 'tp-dot', text: 'F(u,v)', mark: 'dot', sym: 'F' },
-    { cls: 'tp-poly', text: 'lattice', mark: 'line' },
+    { cls: 'tp-poly', text: t('theory.pinv.lattice'), mark: 'line' },
   ]);
   for (let i = 0; i < nu; i++) fig.path(Array.from({ length: nv }, (_, j) => [base[2 * (i * nv + j)], base[2 * (i * nv + j) + 1]] as Pt), 'tp-poly', 'draw,dashed');
   for (let j = 0; j < nv; j++) fig.path(Array.from({ length: nu }, (_, i) => [base[2 * (i * nv + j)], base[2 * (i * nv + j) + 1]] as Pt), 'tp-poly', 'draw,dashed');
@@ -92,7 +94,9 @@ export function drawMinNorm(fig: Sketch, lattice: Lattice, base: Float64Array, p
 
 export const pinvPanel: Panel = {
   id: 'pinv',
-  title: 'Pseudoinverse',
+  get title() {
+    return t('theory.pinv.title');
+  },
   mount(root, ctx) {
     const A0 = THESIS_SKELETON_EXAMPLE.A.flat();
     const state = pinvState(ctx.params);
@@ -101,39 +105,39 @@ export const pinvPanel: Panel = {
     /** Control point the comparison direction z starts from; −1: the one with the largest basis value. */
     let zj = state.zj;
 
-    htmlEl('h2', {}, 'A⁺ by skeleton decomposition (§2.2.4, Examples 1–2)', root);
-    prose(root, String.raw`$A = BC$ with $B$ the independent columns $s_1, s_3$ of $A$ and $C$ the non-zero rows of its reduced row form; then $C^+ = C^T (C C^T)^{-1}$, $B^+ = (B^T B)^{-1} B^T$ and $A^+ = C^+ B^+$ (Theorem 16). Edit $A$: the steps and the four Penrose conditions update (residuals against the SVD pseudoinverse too).`);
+    htmlEl('h2', {}, t('theory.pinv.heading'), root);
+    prose(root, t('theory.pinv.skeleton'));
     const inputs = htmlEl('div', { class: 'tp-ainput' }, undefined, root);
     htmlEl('span', {}, 'A = ', inputs);
-    const grid = htmlEl('div', { class: 'tp-agrid', role: 'group', 'aria-label': 'matrix A' }, undefined, inputs);
+    const grid = htmlEl('div', { class: 'tp-agrid', role: 'group', 'aria-label': t('theory.pinv.matrix') }, undefined, inputs);
     const cells = a.map((x, k) => {
-      const inp = htmlEl('input', { type: 'number', step: 1, value: x, 'aria-label': `A row ${(k / 3 | 0) + 1} column ${(k % 3) + 1}`, 'data-cell': k }, undefined, grid);
+      const inp = htmlEl('input', { type: 'number', step: 1, value: x, 'aria-label': t('theory.pinv.cell', { row: (k / 3 | 0) + 1, col: (k % 3) + 1 }), 'data-cell': k }, undefined, grid);
       inp.addEventListener('change', () => { const v = Number(inp.value); if (Number.isFinite(v)) { a[k] = v; redraw(); } });
       return inp;
     });
-    const reset = htmlEl('button', { type: 'button', 'data-action': 'thesis' }, 'Thesis example', inputs);
+    const reset = htmlEl('button', { type: 'button', 'data-action': 'thesis' }, t('theory.pinv.thesis'), inputs);
     reset.addEventListener('click', () => { A0.forEach((x, k) => { a[k] = x; cells[k].value = String(x); }); redraw(); });
     const steps = htmlEl('div', { class: 'tp-steps' }, undefined, root);
     const pen = htmlEl('div', { class: 'tp-readout tp-scroll' }, undefined, root);
 
-    const dm = block(root, 'Direct manipulation: the min-norm ΔP (eq. 2.67)');
+    const dm = block(root, t('theory.pinv.dmHeading'));
     const lattice: Lattice = ctx.host.editorLattice();
     const base = deformedControlPoints(lattice);
     const fig = new Figure(dm.fig, { ...minNormFigure(base), onChange: () => redraw(), presentation: ctx.presentation });
     exportButtons(dm.fig, 'ffd-minnorm', () => fig);
-    prose(dm.side, String.raw`On the editor's lattice: the point $\sym{F}{F(u, v)}$ should move by $\sym{dQ}{\Delta Q}$. $B$ is the row of basis products $b_i(u, v)$; every $\Delta P$ with $B\,\Delta P = \Delta Q$ moves it there. $\sym{dP}{\Delta P = B^+ \Delta Q}$ is the one of least norm: it is orthogonal to the null space of $B$, so adding any $\sym{z}{z}$ with $Bz = 0$ keeps the target and only adds: $|\Delta P + z|^2 = |\Delta P|^2 + |z|^2$. Drag the target (green) or the point's $(u, v)$.`);
+    prose(dm.side, t('theory.pinv.direct'));
     const dmc = htmlEl('div', { class: 'tp-controls' }, undefined, dm.side);
-    const zl = htmlEl('label', {}, 'null-space direction z from control point ', dmc);
-    const zs = htmlEl('input', { type: 'number', min: 0, step: 1, value: Math.max(0, zj), class: 'tp-index', 'aria-label': 'null space direction index', 'data-role': 'z' }, undefined, zl);
+    const zl = htmlEl('label', {}, t('theory.pinv.zFrom') + ' ', dmc);
+    const zs = htmlEl('input', { type: 'number', min: 0, step: 1, value: Math.max(0, zj), class: 'tp-index', 'aria-label': t('theory.pinv.zIndex'), 'data-role': 'z' }, undefined, zl);
     zs.addEventListener('change', () => { zj = Math.max(0, Number(zs.value) | 0); redraw(); });
     const readout = htmlEl('div', { class: 'tp-readout', 'aria-live': 'polite' }, undefined, dm.side);
     linkSymbols(root, () => [fig]);
     const pointAt = (): Pt => pointOf(basisRow(lattice, uv), base);
-    fig.addHandle({ label: 'target F(u,v) + ΔQ', cls: 'tp-target', get: () => { const p = pointAt(); return [p[0] + dQ[0], p[1] + dQ[1]]; }, set: (x, y) => { const p = pointAt(); dQ = [x - p[0], y - p[1]]; } });
+    fig.addHandle({ label: t('theory.pinv.target'), cls: 'tp-target', get: () => { const p = pointAt(); return [p[0] + dQ[0], p[1] + dQ[1]]; }, set: (x, y) => { const p = pointAt(); dQ = [x - p[0], y - p[1]]; } });
     const ul = htmlEl('label', {}, ' u ', dmc);
-    const us = htmlEl('input', { type: 'range', min: 0, max: 1, step: 0.01, value: uv[0], 'aria-label': 'u of the manipulated point', 'data-role': 'u' }, undefined, ul);
+    const us = htmlEl('input', { type: 'range', min: 0, max: 1, step: 0.01, value: uv[0], 'aria-label': t('theory.pinv.u'), 'data-role': 'u' }, undefined, ul);
     const vl = htmlEl('label', {}, ' v ', dmc);
-    const vs = htmlEl('input', { type: 'range', min: 0, max: 1, step: 0.01, value: uv[1], 'aria-label': 'v of the manipulated point', 'data-role': 'v' }, undefined, vl);
+    const vs = htmlEl('input', { type: 'range', min: 0, max: 1, step: 0.01, value: uv[1], 'aria-label': t('theory.pinv.v'), 'data-role': 'v' }, undefined, vl);
     us.addEventListener('input', () => { uv = [Number(us.value), uv[1]]; redraw(); });
     vs.addEventListener('input', () => { uv = [uv[0], Number(vs.value)]; redraw(); });
 
@@ -147,10 +151,10 @@ export const pinvPanel: Panel = {
       try {
         const isThesis = a.every((x, k) => x === A0[k]);
         sk = skeleton(A, isThesis ? { columns: [0, 2] } : {});
-        if (isThesis) note = 'pivot columns s₁, s₃ as in the thesis';
-        else note = `pivot columns ${sk.pivots.map((p) => 's' + (p + 1)).join(', ')} (leftmost independent), rank ${sk.rank}`;
+        if (isThesis) note = t('theory.pinv.pivotsThesis');
+        else note = t('theory.pinv.pivots', { columns: sk.pivots.map((p) => 's' + (p + 1)).join(', '), rank: sk.rank });
       } catch (e) {
-        note = (e as Error).message;
+        note = errorMessage(e);
       }
       htmlEl('p', {}, note, steps);
       const grid2 = htmlEl('div', { class: 'tp-matrices' }, undefined, steps);
@@ -173,13 +177,13 @@ export const pinvPanel: Panel = {
       const diff = linalg.maxAbsDiff(svdP, aplus);
       const tbl = htmlEl('table', { class: 'tp-table', 'data-table': 'penrose' }, undefined, pen);
       const hr = htmlEl('tr', {}, undefined, htmlEl('thead', {}, undefined, tbl));
-      ['Penrose condition', 'max residual', ''].forEach((h) => htmlEl('th', {}, h, hr));
+      [t('theory.pinv.colCondition'), t('theory.pinv.colResidual'), ''].forEach((h) => htmlEl('th', {}, h, hr));
       const tb = htmlEl('tbody', {}, undefined, tbl);
       const conds: [string, number][] = [['A A⁺ A = A', r.axa], ['A⁺ A A⁺ = A⁺', r.xax], ['(A A⁺)ᵀ = A A⁺', r.axSymmetric], ['(A⁺ A)ᵀ = A⁺ A', r.xaSymmetric], ['C⁺B⁺ = SVD pinv(A)', diff]];
       for (const [name, v] of conds) {
         const tr = htmlEl('tr', {}, undefined, tb);
         htmlEl('td', {}, name, tr);
-        htmlEl('td', {}, v.toExponential(1), tr);
+        htmlEl('td', {}, local(v.toExponential(1)), tr);
         htmlEl('td', { class: v < 1e-9 ? 'tp-ok' : 'tp-bad' }, v < 1e-9 ? '✓' : '✗', tr);
       }
 
@@ -194,13 +198,14 @@ export const pinvPanel: Panel = {
       const support = Array.from(b, (x, i) => [i, x] as [number, number]).filter(([, x]) => x > 1e-12);
       const dl = htmlEl('dl', {}, undefined, readout);
       const item = (k: string, v: string, key: string): void => { htmlEl('dt', {}, k, dl); htmlEl('dd', { 'data-value': key }, v, dl); };
-      item('(u, v), ΔQ', `(${fmt(uv[0], 2)}, ${fmt(uv[1], 2)}), (${fmt(dQ[0])}, ${fmt(dQ[1])})`, 'dq');
-      item(`B (1×${n}), non-zero entries`, support.map(([i, x]) => `b${i} = ${fmt(x, 4)}`).join(', '), 'B');
-      item('B⁺ = Bᵀ/(B Bᵀ), same entries', support.map(([i]) => `${fmt(mn.bplus[i], 4)}`).join(', '), 'Bplus');
-      item('min-norm ΔP = B⁺ΔQ (green)', support.map(([i]) => `ΔP${i} = (${fmt(mn.dP[i][0], 4)}, ${fmt(mn.dP[i][1], 4)})`).join('; '), 'dP');
-      item('|ΔP| (min-norm)', mn.normMin.toFixed(6), 'norm-min');
-      item(`ΔP + z, z ⊥ row space, from P${zj} (orange)`, `|ΔP + z| = ${mn.normOther.toFixed(6)}, B(ΔP + z) − ΔQ = (${mn.residualOther[0].toExponential(1)}, ${mn.residualOther[1].toExponential(1)})`, 'norm-other');
-      item('why minimal', `|ΔP + z|² = |ΔP|² + |z|² because ΔP = Bᵀ(ΔQ/BBᵀ) lies in the row space of B and Bz = 0`, 'why');
+      const sep = listSeparator();
+      item('(u, v), ΔQ', `${point([fmt(uv[0], 2), fmt(uv[1], 2)])}, ${point([fmt(dQ[0]), fmt(dQ[1])])}`, 'dq');
+      item(t('theory.pinv.row', { n }), support.map(([i, x]) => `b${i} = ${fmtText(x, 4)}`).join(sep), 'B');
+      item(t('theory.pinv.rowPlus'), support.map(([i]) => fmtText(mn.bplus[i], 4)).join(sep), 'Bplus');
+      item(t('theory.pinv.minNormItem'), support.map(([i]) => `ΔP${i} = ${point([fmt(mn.dP[i][0], 4), fmt(mn.dP[i][1], 4)])}`).join('; '), 'dP');
+      item(t('theory.pinv.normMin'), local(mn.normMin.toFixed(6)), 'norm-min');
+      item(t('theory.pinv.other', { zj }), t('theory.pinv.otherValue', { norm: local(mn.normOther.toFixed(6)), residual: point([mn.residualOther[0].toExponential(1), mn.residualOther[1].toExponential(1)]) }), 'norm-other');
+      item(t('theory.pinv.why'), t('theory.pinv.because'), 'why');
       auto = {
         pinv: sk ? linalg.toRows(sk.Aplus) : linalg.toRows(svdP),
         pinvTimes231: linalg.toRows(aplus).map((r) => r.map((x) => Math.round(x * 231 * 1e9) / 1e9)),

@@ -4,11 +4,14 @@
  * buttons and the slider's arrow keys; Space on the slider plays or pauses. Playing advances one step per
  * `intervalMs` and stops at the last step; play at the last step starts again from the first.
  */
+import { t } from '../../i18n';
 import { htmlEl } from './figure';
 
 export interface StepperOptions {
-  /** What is stepped through, for the controls' names ("de Boor levels"). */
+  /** What is stepped through, for the slider's name ("de Boor levels"). */
   readonly label: string;
+  /** The name of the whole group of controls ("Step through the de Boor levels"). */
+  readonly group: string;
   /** The last step (steps are 0 … last). */
   last(): number;
   /** The sentence for step i (shown and announced). */
@@ -32,11 +35,11 @@ export class Stepper {
 
   constructor(parent: HTMLElement, private readonly opts: StepperOptions, initial: number) {
     const role = opts.role ?? '';
-    this.root = htmlEl('div', { class: 'tp-stepper', role: 'group', 'aria-label': `Step through the ${opts.label}` }, undefined, parent);
-    const back = htmlEl('button', { type: 'button', 'data-role': `${role}back`, 'aria-label': 'Previous step' }, '◀', this.root);
-    this.play = htmlEl('button', { type: 'button', 'data-role': `${role}play`, 'aria-pressed': 'false' }, '▶ Play', this.root);
-    const forward = htmlEl('button', { type: 'button', 'data-role': `${role}forward`, 'aria-label': 'Next step' }, '▶|', this.root);
-    this.slider = htmlEl('input', { type: 'range', min: 0, step: 1, 'aria-label': `${opts.label}: step`, 'data-role': `${role}step` }, undefined, this.root);
+    this.root = htmlEl('div', { class: 'tp-stepper', role: 'group', 'aria-label': opts.group }, undefined, parent);
+    const back = htmlEl('button', { type: 'button', 'data-role': `${role}back`, 'aria-label': t('theory.stepper.back') }, '◀', this.root);
+    this.play = htmlEl('button', { type: 'button', 'data-role': `${role}play`, 'aria-pressed': 'false' }, t('theory.stepper.play'), this.root);
+    const forward = htmlEl('button', { type: 'button', 'data-role': `${role}forward`, 'aria-label': t('theory.stepper.forward') }, '▶|', this.root);
+    this.slider = htmlEl('input', { type: 'range', min: 0, step: 1, 'aria-label': t('theory.stepper.slider', { label: opts.label }), 'data-role': `${role}step` }, undefined, this.root);
     this.line = htmlEl('output', { 'aria-live': 'polite', 'data-role': `${role}step-text` }, '', this.root);
     this.step = initial;
     this.atEnd = initial >= opts.last();
@@ -83,7 +86,7 @@ export class Stepper {
 
   private start(): void {
     if (this.step >= this.opts.last()) this.go(0);
-    this.play.textContent = '❚❚ Pause';
+    this.play.textContent = t('theory.stepper.pause');
     this.play.setAttribute('aria-pressed', 'true');
     const tick = (): void => {
       if (this.step >= this.opts.last()) { this.pause(); return; }
@@ -97,7 +100,7 @@ export class Stepper {
   pause(): void {
     if (this.timer !== null) window.clearTimeout(this.timer);
     this.timer = null;
-    this.play.textContent = '▶ Play';
+    this.play.textContent = t('theory.stepper.play');
     this.play.setAttribute('aria-pressed', 'false');
   }
 }

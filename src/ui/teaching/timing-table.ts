@@ -3,6 +3,8 @@
  * exports, written by the core's CSV and LaTeX writers. Pure (no DOM).
  */
 import { escapeLatex, exportCsv, formatSignificant, latexTabularLines, median } from '../../core';
+import { t, type MessageKey } from '../../i18n';
+import { local } from './math';
 
 /** Median, min and max of the runs of one cell, in ms. */
 export interface TimingSpread {
@@ -18,6 +20,15 @@ export interface TimingRow {
   thesisBernsteinMs: number | null;
   /** method → median ms, min, max (null until measured). */
   ours: Record<string, TimingSpread | null>;
+}
+
+/** The methods' names as the page and the LaTeX table show them (the CSV keeps the method ids). */
+const METHOD_NAME: Record<string, MessageKey> = { deboor: 'theory.timing.method.deboor', bernstein: 'theory.timing.method.bernstein', fast: 'theory.timing.method.fast', gpu: 'theory.timing.method.gpu' };
+
+/** A method's name in the language in effect (an unknown id as it is). */
+export function methodName(method: string): string {
+  const key = METHOD_NAME[method];
+  return key ? t(key) : method;
 }
 
 /** Milliseconds as the page's table and the LaTeX export print them: 3 significant digits (one format for every cell). */
@@ -40,13 +51,16 @@ export function timingCsv(rows: readonly TimingRow[], methods: readonly string[]
   );
 }
 
-/** The timing table as a LaTeX booktabs tabular (medians in ms, 3 significant digits; thesis columns beside ours). */
+/**
+ * The timing table as a LaTeX booktabs tabular (medians in ms, 3 significant digits; thesis columns beside ours), its
+ * headings and decimal separator in the language in effect.
+ */
 export function timingLatex(rows: readonly TimingRow[], methods: readonly string[]): string {
-  const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '--' : msText(x));
+  const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '--' : local(msText(x)));
   const lines = latexTabularLines({
     columns: `rr${'r'.repeat(2 + methods.length)}`,
     rules: 'booktabs',
-    header: ['H', 'points', '2017 de Boor', '2017 Bernstein', ...methods.map(escapeLatex)],
+    header: ['H', t('theory.timing.points'), t('theory.timing.thesisDeboor'), t('theory.timing.thesisBernstein'), ...methods.map((m) => escapeLatex(methodName(m)))],
     rows: rows.map((r) => [String(r.density), String(r.points), cell(r.thesisDeboorMs), cell(r.thesisBernsteinMs), ...methods.map((m) => cell(r.ours[m]?.median))]),
   });
   return lines.join('\n') + '\n';

@@ -1,17 +1,20 @@
 /** Panel 7: tables 3.3–3.5 re-run live with performance.now(): de Boor vs Bernstein vs fast vs GPU. */
 import { gridCounts, THESIS_TIMING, thesisTimingLattice, timeEvaluation, type Method } from '../../core';
+import { t, type MessageKey } from '../../i18n';
+import { errorMessage } from '../../i18n/errors';
 import { downloadAs, exportButtons, Figure, htmlEl } from './figure';
 import { prose } from './formula';
 import type { Panel } from './panel';
 import type { Sketch, SketchOptions } from './sketch';
-import { msText, timingCsv, timingLatex, timingSpread, type TimingRow } from './timing-table';
+import { local } from './math';
+import { methodName, msText, timingCsv, timingLatex, timingSpread, type TimingRow } from './timing-table';
 
 const CPU_METHODS: Method[] = ['deboor', 'bernstein', 'fast'];
 const LARGE_DENSITY = 64;
 const COLORS: Record<string, string> = { thesis_deboor: 'tp-bar-t0', thesis_bernstein: 'tp-bar-t1', deboor: 'tp-bar0', bernstein: 'tp-bar1', fast: 'tp-bar2', gpu: 'tp-bar3' };
 
-export const TIMING_FIGURE: SketchOptions = { world: [0, 5, -3, 3], width: 760, height: 380, label: 'Timing bar chart, log scale' };
-const SERIES_NAME: Record<string, string> = { thesis_deboor: '2017 de Boor', thesis_bernstein: '2017 Bernstein' };
+export const TIMING_FIGURE: SketchOptions = { world: [0, 5, -3, 3], width: 760, height: 380, get label() { return t('theory.timing.figure'); } };
+const SERIES_NAME: Record<string, MessageKey> = { thesis_deboor: 'theory.timing.thesisDeboor', thesis_bernstein: 'theory.timing.thesisBernstein' };
 
 
 /** The rows before any run: the thesis's densities with its 2017 numbers, and the large grid. */
@@ -29,9 +32,9 @@ export function drawTiming(fig: Sketch, rows: readonly TimingRow[], methods: rea
   const vals = rows.flatMap((r) => [r.thesisDeboorMs, r.thesisBernsteinMs, ...methods.map((m) => r.ours[m]?.median ?? null)]).filter((x): x is number => x !== null && x > 0);
   const lo = Math.floor(Math.log10(Math.min(...vals, 1))), hi = Math.ceil(Math.log10(Math.max(...vals, 1)));
   fig.world = [0, rows.length, lo - 0.1, hi + 0.2];
-  fig.yAxis = { title: 'ms (log scale)', ticks: Array.from({ length: hi - lo + 1 }, (_, i) => lo + i), format: (e) => `10^${e}` };
-  fig.xAxis = { title: 'density H', ticks: rows.map((_, i) => i + 0.5), format: (v) => `H = ${rows[Math.floor(v)].density}` };
-  fig.legend(series.map((s) => ({ cls: COLORS[s], text: SERIES_NAME[s] ?? s, mark: 'fill' })));
+  fig.yAxis = { title: t('theory.timing.yAxis'), ticks: Array.from({ length: hi - lo + 1 }, (_, i) => lo + i), format: (e) => `10^${e}` };
+  fig.xAxis = { title: t('theory.timing.xAxis'), ticks: rows.map((_, i) => i + 0.5), format: (v) => `H = ${rows[Math.floor(v)].density}` };
+  fig.legend(series.map((s) => ({ cls: COLORS[s], text: s in SERIES_NAME ? t(SERIES_NAME[s]) : methodName(s), mark: 'fill' })));
   const w = 0.8 / series.length;
   rows.forEach((r, gi) => {
     series.forEach((s, si) => {
@@ -47,19 +50,21 @@ export function drawTiming(fig: Sketch, rows: readonly TimingRow[], methods: rea
 
 export const timingPanel: Panel = {
   id: 'timing',
-  title: 'Timing',
+  get title() {
+    return t('theory.timing.title');
+  },
   mount(root, ctx) {
     let runs = Math.min(101, Math.max(3, Number(ctx.params.get('runs') ?? 15) | 0));
     const lat = thesisTimingLattice();
     const rows = timingRows();
-    let status = 'not run';
+    let status = t('theory.timing.notRun');
     let cancelled = false;
     let ev = ctx.host.evaluator();
     let gpuOn = false;
     let methods: string[] = [...CPU_METHODS];
 
-    htmlEl('h2', {}, 'Evaluation time: the thesis (2017) and this browser', root);
-    prose(root, String.raw`The thesis's $4 \times 4$ cubic lattice ($[1;1]$ moved by $(0.9, 0.6)$), one surface at density $H$ (points $(3H+1)^2$), and a large grid ($H = ${LARGE_DENSITY}$). Each cell: the median of the timed runs after one warm-up (small grids are repeated inside a run and divided), with min–max spread, in ms to 3 significant digits. 2017: Athlon II P360, Delphi 7, GetTickCount. Ours: performance.now() in this tab (the browser coarsens it to ~0.1 ms or more, hence the repetitions).`);
+    htmlEl('h2', {}, t('theory.timing.heading'), root);
+    prose(root, t('theory.timing.setup', { large: LARGE_DENSITY }));
     const gpuNote = htmlEl('p', { class: 'tp-note tp-warn', 'data-role': 'gpu-note' }, '', root);
     function noteBackend(): void {
     ev = ctx.host.evaluator();
@@ -68,19 +73,20 @@ export const timingPanel: Panel = {
     if (gpuOn) {
       const a = ev!.adapter;
       const sw = !!a && (a.software || /swiftshader|llvmpipe/i.test(`${a.vendor} ${a.architecture} ${a.description}`));
-      gpuNote.textContent = `GPU column: WebGPU kernel time (timeGrid) on ${a ? [a.vendor, a.architecture, a.device, a.description].filter(Boolean).join(' ') : 'this adapter'}.` + (sw ? ' This is SwiftShader, a CPU emulation of a GPU: its numbers mean nothing about GPUs.' : ' Kernel time only (no upload or read-back).');
-    } else gpuNote.textContent = `No GPU column: the page's evaluator is ${ev ? ev.backend : 'not ready yet'}${ev?.reason ? ` (${ev.reason})` : ''}.`;
+      const adapter = a ? [a.vendor, a.architecture, a.device, a.description].filter(Boolean).join(' ') : t('theory.timing.thisAdapter');
+      gpuNote.textContent = t('theory.timing.gpuOn', { adapter }) + ' ' + t(sw ? 'theory.timing.swiftshader' : 'theory.timing.kernelOnly');
+    } else gpuNote.textContent = t('theory.timing.noGpu', { backend: ev ? ev.backend : t('theory.timing.notReady'), reason: ev?.reason ? ` (${ev.reason})` : '' });
     }
     noteBackend();
     const c = htmlEl('div', { class: 'tp-controls' }, undefined, root);
-    const rl = htmlEl('label', {}, 'runs ', c);
-    const ri = htmlEl('input', { type: 'number', min: 3, max: 101, value: runs, 'aria-label': 'timed runs per cell', 'data-role': 'runs' }, undefined, rl);
+    const rl = htmlEl('label', {}, t('theory.timing.runs') + ' ', c);
+    const ri = htmlEl('input', { type: 'number', min: 3, max: 101, value: runs, 'aria-label': t('theory.timing.runsLabel'), 'data-role': 'runs' }, undefined, rl);
     ri.addEventListener('change', () => { runs = Math.min(101, Math.max(3, Number(ri.value) | 0)); ctx.save({ runs: String(runs) }); });
-    const go = htmlEl('button', { type: 'button', 'data-action': 'run' }, 'Run the comparison', c);
+    const go = htmlEl('button', { type: 'button', 'data-action': 'run' }, t('theory.timing.run'), c);
     const st = htmlEl('output', { 'data-role': 'status', 'aria-live': 'polite' }, status, c);
     const ex = htmlEl('div', { class: 'tp-buttons' }, undefined, root);
-    const csvB = htmlEl('button', { type: 'button', 'data-action': 'csv' }, 'Export CSV', ex);
-    const texB = htmlEl('button', { type: 'button', 'data-action': 'latex' }, 'Export LaTeX', ex);
+    const csvB = htmlEl('button', { type: 'button', 'data-action': 'csv' }, t('theory.figure.export', { format: 'CSV' }), ex);
+    const texB = htmlEl('button', { type: 'button', 'data-action': 'latex' }, t('theory.figure.export', { format: 'LaTeX' }), ex);
     csvB.addEventListener('click', () => downloadAs('ffd-timing', 'csv', timingCsv(rows, methods)));
     texB.addEventListener('click', () => downloadAs('ffd-timing', 'latex-booktabs', timingLatex(rows, methods)));
     const tableBox = htmlEl('div', { class: 'tp-scroll' }, undefined, root);
@@ -88,14 +94,14 @@ export const timingPanel: Panel = {
     const fig = new Figure(figBox, { ...TIMING_FIGURE, presentation: ctx.presentation });
     exportButtons(figBox, 'ffd-timing-chart', () => fig);
 
-    const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '—' : msText(x));
+    const cell = (x: number | null | undefined): string => (x === null || x === undefined ? '—' : local(msText(x)));
     function render(): void {
       st.textContent = status;
       tableBox.replaceChildren();
-      const t = htmlEl('table', { class: 'tp-table', 'data-table': 'timing' }, undefined, tableBox);
-      const hr = htmlEl('tr', {}, undefined, htmlEl('thead', {}, undefined, t));
-      ['H', 'points', '2017 de Boor ms', '2017 Bernstein ms', ...methods.map((m) => `${m} ms (min–max)`)].forEach((h) => htmlEl('th', {}, h, hr));
-      const tb = htmlEl('tbody', {}, undefined, t);
+      const table = htmlEl('table', { class: 'tp-table', 'data-table': 'timing' }, undefined, tableBox);
+      const hr = htmlEl('tr', {}, undefined, htmlEl('thead', {}, undefined, table));
+      ['H', t('theory.timing.points'), t('theory.timing.colThesisDeboor'), t('theory.timing.colThesisBernstein'), ...methods.map((m) => t('theory.timing.colMethod', { method: methodName(m) }))].forEach((h) => htmlEl('th', {}, h, hr));
+      const tb = htmlEl('tbody', {}, undefined, table);
       for (const r of rows) {
         const tr = htmlEl('tr', { 'data-density': r.density }, undefined, tb);
         htmlEl('td', { class: 'tp-num' }, String(r.density), tr);
@@ -120,28 +126,28 @@ export const timingPanel: Panel = {
         const repeat = Math.max(1, Math.round(20000 / r.points));
         for (const m of CPU_METHODS) {
           if (cancelled) return;
-          status = `H = ${r.density}: ${m}…`;
+          status = `H = ${r.density}: ${methodName(m)}…`;
           render();
           await tick();
           const tm = timeEvaluation(lat, m, counts, r.density >= LARGE_DENSITY ? Math.min(runs, 7) : runs, now, { repeat });
           r.ours[m] = timingSpread(tm.times);
         }
         if (gpuOn && ev?.gpu) {
-          status = `H = ${r.density}: gpu…`;
+          status = `H = ${r.density}: ${methodName('gpu')}…`;
           render();
           try {
             const times: number[] = [];
             for (let k = 0; k < Math.min(runs, 7); k++) times.push((await ev.gpu.timeGrid(lat, counts, { repeats: 10 })).kernelMs);
             r.ours.gpu = timingSpread(times);
           } catch (e) {
-            status = `GPU timing failed: ${(e as Error).message}`;
+            status = t('theory.timing.gpuFailed', { reason: errorMessage(e) });
           }
         }
       }
-      status = `done: ${runs} runs per cell`;
+      status = t('theory.timing.done', { count: runs });
       go.disabled = false;
       render();
-      ctx.host.announce('Timing comparison finished');
+      ctx.host.announce(t('theory.timing.finished'));
     }
     go.addEventListener('click', () => void runAll());
     render();
