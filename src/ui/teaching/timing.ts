@@ -1,6 +1,6 @@
 /** Panel 7: tables 3.3–3.5 re-run live with performance.now(): de Boor vs Bernstein vs fast vs GPU. */
 import { gridCounts, THESIS_TIMING, thesisTimingLattice, timeEvaluation, type Method } from '../../core';
-import { t, type MessageKey } from '../../i18n';
+import { num, t, type MessageKey } from '../../i18n';
 import { errorMessage } from '../../i18n/errors';
 import { downloadAs, exportButtons, Figure, htmlEl } from './figure';
 import { prose } from './formula';
@@ -105,7 +105,7 @@ export const timingPanel: Panel = {
       for (const r of rows) {
         const tr = htmlEl('tr', { 'data-density': r.density }, undefined, tb);
         htmlEl('td', { class: 'tp-num' }, String(r.density), tr);
-        htmlEl('td', { class: 'tp-num' }, String(r.points), tr);
+        htmlEl('td', { class: 'tp-num' }, num(r.points), tr);
         htmlEl('td', { 'data-col': 'thesis-deboor', class: 'tp-num' }, cell(r.thesisDeboorMs), tr);
         htmlEl('td', { 'data-col': 'thesis-bernstein', class: 'tp-num' }, cell(r.thesisBernsteinMs), tr);
         for (const m of methods) {
