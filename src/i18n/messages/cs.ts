@@ -100,7 +100,7 @@ export const cs: Record<MessageKey, Message> = {
   'theory.deboor.level0': 'Úroveň 0 z {n}: řídicí body P_i, se kterými schéma počítá',
   'theory.deboor.levelPoint': 'Úroveň {r} z {n}: bod křivky C(u)',
   'theory.deboor.levelR': 'Úroveň {r} z {n}: body P_i^{r}',
-  'theory.deboor.scheme': 'Kubický B-spline ($p = 3$), uzlový vektor $(0; 0; 0; 0; 1; 2; 3; 3; 3; 3)$. Úroveň $r$ schématu tvoří body $$\\sym{level}{P_i^r} = (1 - \\alpha_i^r)\\,\\sym{P}{P_{i-1}^{r-1}} + \\alpha_i^r\\,\\sym{P}{P_i^{r-1}},\\qquad \\alpha_i^r = \\frac{u - t_i}{t_{i+p-r+1} - t_i},$$ tedy řídicí body, které vzniknou $r$násobným vložením uzlu $u$. Úroveň $p - s$ je bod $\\sym{C}{C(u)}$ na $\\sym{curve}{\\text{křivce}}$. Přehrajte, nebo krokujte tlačítky ◀ ▶|.',
+  'theory.deboor.scheme': 'Kubický B-spline ($p = 3$), uzlový vektor $(0; 0; 0; 0; 1; 2; 3; 3; 3; 3)$. Úroveň $r$ schématu tvoří body $$\\sym{level}{P_i^r} = (1 - \\alpha_i^r)\\,\\sym{P}{P_{i-1}^{r-1}} + \\alpha_i^r\\,\\sym{P}{P_i^{r-1}},\\qquad \\alpha_i^r = \\frac{u - t_i}{t_{i+p-r+1} - t_i},$$ tedy řídicí body, které vzniknou $r$-násobným vložením uzlu $u$. Úroveň $p - s$ je bod $\\sym{C}{C(u)}$ na $\\sym{curve}{\\text{křivce}}$. Přehrajte, nebo krokujte tlačítky ◀ ▶|.',
   'theory.deboor.u': 'parametr u',
   'theory.deboor.surfaceHeading': 'Plocha: nejprve řádky, pak sloupec',
   'theory.deboor.surface': 'Bikubický plát na síti $4 \\times 4$: de Boorův algoritmus v $u$ podél každého $\\sym{row}{\\text{řádku } j}$ dává $\\sym{Q}{Q_j} = \\text{řádek}_j(u)$; de Boorův algoritmus ve $v$ nad body $Q_0 … Q_3$ pak dává $\\sym{S}{S(u, v)}$.',
