@@ -195,6 +195,7 @@ export const cs: Record<MessageKey, Message> = {
   'theory.pinv.otherValue': '|ΔP + z| = {norm}; B(ΔP + z) − ΔQ = {residual}',
   'theory.pinv.why': 'proč minimální',
   'theory.pinv.because': '|ΔP + z|² = |ΔP|² + |z|², protože ΔP = Bᵀ(ΔQ/BBᵀ) leží v řádkovém prostoru B a Bz = 0',
+  'theory.pinv.svd': 'C⁺B⁺ = pinv(A) ze SVD',
   'theory.timing.title': 'Časy',
   'theory.timing.figure': 'Sloupcový graf časů, logaritmická škála',
   'theory.timing.thesisDeboor': '2017 de Boor',

@@ -194,6 +194,7 @@ export const en = {
   'theory.pinv.otherValue': '|ΔP + z| = {norm}, B(ΔP + z) − ΔQ = {residual}',
   'theory.pinv.why': 'why minimal',
   'theory.pinv.because': '|ΔP + z|² = |ΔP|² + |z|² because ΔP = Bᵀ(ΔQ/BBᵀ) lies in the row space of B and Bz = 0',
+  'theory.pinv.svd': 'C⁺B⁺ = SVD pinv(A)',
   'theory.timing.title': 'Timing',
   'theory.timing.figure': 'Timing bar chart, log scale',
   'theory.timing.thesisDeboor': '2017 de Boor',

@@ -9,8 +9,11 @@ import { commonDenominator, fmt, fmtText, fractionText, listSeparator, local, mi
 import { block, num, readNumbers, type Panel } from './panel';
 import type { Sketch, SketchOptions } from './sketch';
 
-/** A matrix as an HTML table of fractions, optionally with a common factor 1/d in front. */
-function matrixTable(parent: HTMLElement, name: string, m: Matrix, key: string, factor = false): void {
+/**
+ * A matrix as an HTML table of fractions, optionally with a common factor 1/d in front: `name` is what the page calls
+ * it (a formula), `key` its data-matrix attribute.
+ */
+function matrixTable(parent: HTMLElement, m: Matrix, { name, key, factor = false }: { name: string; key: string; factor?: boolean }): void {
   const box = htmlEl('div', { class: 'tp-matrix', 'data-matrix': key }, undefined, parent);
   const d = factor ? commonDenominator(m.data) : null;
   htmlEl('span', { class: 'tp-mname' }, d && d > 1 ? `${name} = (1/${d}) ·` : `${name} =`, box);
@@ -158,18 +161,18 @@ export const pinvPanel: Panel = {
       }
       htmlEl('p', {}, note, steps);
       const grid2 = htmlEl('div', { class: 'tp-matrices' }, undefined, steps);
-      matrixTable(grid2, 'A', A, 'A');
+      matrixTable(grid2, A, { name: 'A', key: 'A' });
       let aplus: Matrix = pinv(A);
       if (sk && sk.rank > 0) {
-        matrixTable(grid2, 'B', sk.B, 'B');
-        matrixTable(grid2, 'C', sk.C, 'C');
-        matrixTable(grid2, 'CCᵀ', sk.CCt, 'CCt');
-        matrixTable(grid2, '(CCᵀ)⁻¹', sk.CCtInv, 'CCtInv', true);
-        matrixTable(grid2, 'BᵀB', sk.BtB, 'BtB');
-        matrixTable(grid2, '(BᵀB)⁻¹', sk.BtBInv, 'BtBInv', true);
-        matrixTable(grid2, 'C⁺', sk.Cplus, 'Cplus', true);
-        matrixTable(grid2, 'B⁺', sk.Bplus, 'Bplus', true);
-        matrixTable(grid2, 'A⁺ = C⁺B⁺', sk.Aplus, 'Aplus', true);
+        matrixTable(grid2, sk.B, { name: 'B', key: 'B' });
+        matrixTable(grid2, sk.C, { name: 'C', key: 'C' });
+        matrixTable(grid2, sk.CCt, { name: 'CCᵀ', key: 'CCt' });
+        matrixTable(grid2, sk.CCtInv, { name: '(CCᵀ)⁻¹', key: 'CCtInv', factor: true });
+        matrixTable(grid2, sk.BtB, { name: 'BᵀB', key: 'BtB' });
+        matrixTable(grid2, sk.BtBInv, { name: '(BᵀB)⁻¹', key: 'BtBInv', factor: true });
+        matrixTable(grid2, sk.Cplus, { name: 'C⁺', key: 'Cplus', factor: true });
+        matrixTable(grid2, sk.Bplus, { name: 'B⁺', key: 'Bplus', factor: true });
+        matrixTable(grid2, sk.Aplus, { name: 'A⁺ = C⁺B⁺', key: 'Aplus', factor: true });
         aplus = sk.Aplus;
       }
       const r = penroseResiduals(A, aplus);
@@ -179,7 +182,7 @@ export const pinvPanel: Panel = {
       const hr = htmlEl('tr', {}, undefined, htmlEl('thead', {}, undefined, tbl));
       [t('theory.pinv.colCondition'), t('theory.pinv.colResidual'), ''].forEach((h) => htmlEl('th', {}, h, hr));
       const tb = htmlEl('tbody', {}, undefined, tbl);
-      const conds: [string, number][] = [['A A⁺ A = A', r.axa], ['A⁺ A A⁺ = A⁺', r.xax], ['(A A⁺)ᵀ = A A⁺', r.axSymmetric], ['(A⁺ A)ᵀ = A⁺ A', r.xaSymmetric], ['C⁺B⁺ = SVD pinv(A)', diff]];
+      const conds: [string, number][] = [['A A⁺ A = A', r.axa], ['A⁺ A A⁺ = A⁺', r.xax], ['(A A⁺)ᵀ = A A⁺', r.axSymmetric], ['(A⁺ A)ᵀ = A⁺ A', r.xaSymmetric], [t('theory.pinv.svd'), diff]];
       for (const [name, v] of conds) {
         const tr = htmlEl('tr', {}, undefined, tb);
         htmlEl('td', {}, name, tr);
@@ -197,15 +200,15 @@ export const pinvPanel: Panel = {
       readout.replaceChildren();
       const support = Array.from(b, (x, i) => [i, x] as [number, number]).filter(([, x]) => x > 1e-12);
       const dl = htmlEl('dl', {}, undefined, readout);
-      const item = (k: string, v: string, key: string): void => { htmlEl('dt', {}, k, dl); htmlEl('dd', { 'data-value': key }, v, dl); };
+      const item = (k: string, v: string, { key }: { key: string }): void => { htmlEl('dt', {}, k, dl); htmlEl('dd', { 'data-value': key }, v, dl); };
       const sep = listSeparator();
-      item('(u, v), ΔQ', `${point([fmt(uv[0], 2), fmt(uv[1], 2)])}, ${point([fmt(dQ[0]), fmt(dQ[1])])}`, 'dq');
-      item(t('theory.pinv.row', { n }), support.map(([i, x]) => `b${i} = ${fmtText(x, 4)}`).join(sep), 'B');
-      item(t('theory.pinv.rowPlus'), support.map(([i]) => fmtText(mn.bplus[i], 4)).join(sep), 'Bplus');
-      item(t('theory.pinv.minNormItem'), support.map(([i]) => `ΔP${i} = ${point([fmt(mn.dP[i][0], 4), fmt(mn.dP[i][1], 4)])}`).join('; '), 'dP');
-      item(t('theory.pinv.normMin'), local(mn.normMin.toFixed(6)), 'norm-min');
-      item(t('theory.pinv.other', { zj }), t('theory.pinv.otherValue', { norm: local(mn.normOther.toFixed(6)), residual: point([mn.residualOther[0].toExponential(1), mn.residualOther[1].toExponential(1)]) }), 'norm-other');
-      item(t('theory.pinv.why'), t('theory.pinv.because'), 'why');
+      item('(u, v), ΔQ', `${point([fmt(uv[0], 2), fmt(uv[1], 2)])}, ${point([fmt(dQ[0]), fmt(dQ[1])])}`, { key: 'dq' });
+      item(t('theory.pinv.row', { n }), support.map(([i, x]) => `b${i} = ${fmtText(x, 4)}`).join(sep), { key: 'B' });
+      item(t('theory.pinv.rowPlus'), support.map(([i]) => fmtText(mn.bplus[i], 4)).join(sep), { key: 'Bplus' });
+      item(t('theory.pinv.minNormItem'), support.map(([i]) => `ΔP${i} = ${point([fmt(mn.dP[i][0], 4), fmt(mn.dP[i][1], 4)])}`).join('; '), { key: 'dP' });
+      item(t('theory.pinv.normMin'), local(mn.normMin.toFixed(6)), { key: 'norm-min' });
+      item(t('theory.pinv.other', { zj }), t('theory.pinv.otherValue', { norm: local(mn.normOther.toFixed(6)), residual: point([mn.residualOther[0].toExponential(1), mn.residualOther[1].toExponential(1)]) }), { key: 'norm-other' });
+      item(t('theory.pinv.why'), t('theory.pinv.because'), { key: 'why' });
       auto = {
         pinv: sk ? linalg.toRows(sk.Aplus) : linalg.toRows(svdP),
         pinvTimes231: linalg.toRows(aplus).map((r) => r.map((x) => Math.round(x * 231 * 1e9) / 1e9)),
