@@ -4,6 +4,8 @@
  * only on the lattice's structure and are cached per lattice object.
  */
 import { evaluateGrid, FfdError, gridCounts, isBezierLattice, type Lattice, type Method } from '../../../core';
+import { errorMessage } from '../../../i18n/errors';
+import { language, num, t, type MessageKey } from '../../../i18n';
 import type { Store } from '../../state/store';
 import { MAX_GRID_AXIS, MAX_GRID_TOTAL } from '../../state/view';
 import { foldField, type FoldField } from './folds';
@@ -99,12 +101,18 @@ function evaluateSide(key: string, label: string, detail: string, method: Method
     }
     return { key, label, detail, method, lattice, surface, ghost, displacement, error: null, evalMs };
   } catch (e) {
-    const error = e instanceof Error ? e.message : String(e);
+    const error = errorMessage(e);
     return { key, label, detail, method, lattice, surface: null, ghost: null, displacement: null, error, evalMs: 0 };
   }
 }
 
-const METHOD_LABEL: Record<Method, string> = { deboor: 'de Boor', bernstein: 'Bernstein', fast: 'separable', pointwise: 'pointwise' };
+/** Each evaluator's short name (the pane title of Lattice and Direct mode); the same words as its Compare scheme. */
+const METHOD_LABEL: Record<Method, MessageKey> = { deboor: 'editor.scheme.deboor', bernstein: 'editor.scheme.bernstein', fast: 'editor.scheme.fast', pointwise: 'editor.scheme.pointwise' };
+
+/** A sample count as the notes print it: "16,384" in English, "16 384" (thin space) in Czech. */
+function countText(n: number): string {
+  return language() === 'en' ? n.toLocaleString('en') : num(n);
+}
 
 /** A grid evaluated elsewhere (the GPU) for the primary side of Lattice/Direct mode. */
 export interface GridOverride {
@@ -131,7 +139,7 @@ export function computeFrame(store: Store, counts: number[], wantFolds: boolean,
     }
     const [a, b] = sides;
     if (a.surface && b.surface) difference = differenceStats(a.surface, b.surface);
-    else differenceNote = 'one side has no surface';
+    else differenceNote = t('editor.frame.oneSideNoSurface');
   } else {
     if (override)
       sides.push({
@@ -146,11 +154,11 @@ export function computeFrame(store: Store, counts: number[], wantFolds: boolean,
         error: null,
         evalMs: override.evalMs,
       });
-    else sides.push(evaluateSide(v.method, METHOD_LABEL[v.method], '', v.method, () => scene, counts));
+    else sides.push(evaluateSide(v.method, t(METHOD_LABEL[v.method]), '', v.method, () => scene, counts));
     if (v.layers.heat === 'difference' && sides[0].surface) {
-      if (v.method === 'deboor') differenceNote = 'the evaluator is de Boor itself: pick another one to compare';
+      if (v.method === 'deboor') differenceNote = t('editor.frame.deBoorItself');
       else if (counts[0] * counts[1] > MAX_REFERENCE_POINTS)
-        differenceNote = `the de Boor reference is computed up to ${MAX_REFERENCE_POINTS.toLocaleString('en')} samples (this grid has ${(counts[0] * counts[1]).toLocaleString('en')})`;
+        differenceNote = t('editor.frame.referenceLimit', { max: countText(MAX_REFERENCE_POINTS), samples: countText(counts[0] * counts[1]) });
       else difference = differenceStats(sides[0].surface, evaluateGrid(scene, counts, { method: 'deboor' }));
     }
   }

@@ -6,6 +6,7 @@
 import type { Lattice } from '../../../core';
 import type { AutoEvaluator } from '../../../gpu';
 import type { GridOverride } from './frame-model';
+import { t } from '../../../i18n';
 
 export interface GpuGridResult extends GridOverride {
   /** structure | values | counts of the lattice it shows. */
@@ -54,8 +55,8 @@ export class GpuGrid {
       this.ghost = { key: ghostKey, ghost };
       const displacement = new Float32Array(surface.length);
       for (let i = 0; i < surface.length; i++) displacement[i] = surface[i] - ghost[i];
-      const label = ev.backend === 'webgpu' ? 'WebGPU (f32)' : 'CPU fallback (f32)';
-      this.result = { key, countsKey: counts.join('x'), surface, ghost, displacement, evalMs: performance.now() - t0, label, detail: 'grid evaluated by src/gpu', stamp, drawn: false };
+      const label = ev.backend === 'webgpu' ? 'WebGPU (f32)' : t('editor.gpu.cpuFallback');
+      this.result = { key, countsKey: counts.join('x'), surface, ghost, displacement, evalMs: performance.now() - t0, label, detail: t('editor.gpu.detail'), stamp, drawn: false };
     } finally {
       if (generation === this.generation) this.inFlight = false;
     }

@@ -5,14 +5,15 @@
  * control lattice.
  */
 import { createLattice, FfdError, isBezierLattice, MAX_DEGREE, type Lattice, type Method } from '../../../core';
+import { t } from '../../../i18n';
 
 export type SchemeId = 'deboor' | 'bernstein' | 'fast' | 'pointwise' | 'bezier' | 'uniform-cubic';
 
 export interface Scheme {
   readonly id: SchemeId;
-  /** Short name for the pane title and the selector. */
+  /** Short name for the pane title and the selector, in the page's language. */
   readonly label: string;
-  /** One line for the pane caption. */
+  /** One line for the pane caption, in the page's language. */
   readonly detail: string;
   readonly method: Method;
   /** The lattice this scheme evaluates (the scene's own, or the same control points with another basis). */
@@ -69,51 +70,75 @@ function asBezier(scene: Lattice): Lattice {
 
 /** "as a Bézier lattice of degree 9×11" when asBezier rereads the scene; null when it is a Bézier lattice. */
 function bezierReading(scene: Lattice): string | null {
-  return isBezierLattice(scene) || scene.size.some((n) => n - 1 > MAX_DEGREE) ? null : `as a Bézier lattice of degree ${scene.size.map((n) => n - 1).join('×')}`;
+  return isBezierLattice(scene) || scene.size.some((n) => n - 1 > MAX_DEGREE) ? null : t('editor.scheme.bezierReading', { degree: scene.size.map((n) => n - 1).join('×') });
 }
 
+/** The schemes; each `label` and `detail` is read in the page's language when it is shown (never at load). */
 export const SCHEMES: readonly Scheme[] = [
   {
     id: 'deboor',
-    label: 'de Boor',
-    detail: "de Boor's algorithm on every row, then on the column (thesis §2.1.2)",
+    get label() {
+      return t('editor.scheme.deboor');
+    },
+    get detail() {
+      return t('editor.scheme.deboor.detail');
+    },
     method: 'deboor',
     lattice: sameLattice,
   },
   {
     id: 'bernstein',
-    label: 'Bernstein',
-    detail:
-      'precomputed Bernstein polynomials, every control point summed (thesis FFD1); a lattice that is not one Bézier patch is read as one, of degree size − 1 per axis',
+    get label() {
+      return t('editor.scheme.bernstein');
+    },
+    get detail() {
+      return t('editor.scheme.bernstein.detail');
+    },
     method: 'bernstein',
     lattice: asBezier,
     reading: bezierReading,
   },
   {
     id: 'fast',
-    label: 'separable',
-    detail: 'basis values once per grid row and column, control rows collapsed once per sample row',
+    get label() {
+      return t('editor.scheme.fast');
+    },
+    get detail() {
+      return t('editor.scheme.fast.detail');
+    },
     method: 'fast',
     lattice: sameLattice,
   },
   {
     id: 'pointwise',
-    label: 'pointwise',
-    detail: 'spans and basis values per point (NURBS Book A2.1 + A2.2)',
+    get label() {
+      return t('editor.scheme.pointwise');
+    },
+    get detail() {
+      return t('editor.scheme.pointwise.detail');
+    },
     method: 'pointwise',
     lattice: sameLattice,
   },
   {
     id: 'bezier',
-    label: 'Bézier basis',
-    detail: 'the same control points as one Bézier patch of degree size − 1',
+    get label() {
+      return t('editor.scheme.bezier');
+    },
+    get detail() {
+      return t('editor.scheme.bezier.detail');
+    },
     method: 'bernstein',
     lattice: asBezier,
   },
   {
     id: 'uniform-cubic',
-    label: 'uniform cubic B-spline',
-    detail: 'the same control points, uniform (unclamped) cubic knots as in Lee et al. (thesis §2.3.2)',
+    get label() {
+      return t('editor.scheme.uniformCubic');
+    },
+    get detail() {
+      return t('editor.scheme.uniformCubic.detail');
+    },
     method: 'fast',
     lattice: (l) => reread(l, { basis: 'bspline', degree: [3, 3], knots: 'uniform' }),
   },

@@ -1,4 +1,5 @@
 /** Pointwise comparison of two evaluated grids (Compare mode): |A − B| per point and its max, mean and RMS. */
+import { language, localiseNumberText } from '../../../i18n';
 
 export interface DifferenceStats {
   /** Euclidean distance per grid point, flat (a * n_v + b). */
@@ -41,6 +42,6 @@ export function magnitudes(v: ArrayLike<number>, out = new Float64Array(v.length
 export function formatSmall(x: number): string {
   if (x === 0) return '0';
   const a = Math.abs(x);
-  if (a < 1e-3 || a >= 1e4) return x.toExponential(1);
-  return x.toPrecision(3);
+  // In the page's language: "1,1e-16" and "0,0123" in Czech.
+  return localiseNumberText(a < 1e-3 || a >= 1e4 ? x.toExponential(1) : x.toPrecision(3), language());
 }

@@ -3,6 +3,7 @@
  * of point [i;j] of the old one where that point exists, and the note says which displaced points were dropped.
  */
 import { controlIndex, type Lattice } from '../../../core';
+import { t } from '../../../i18n';
 
 /** How many dropped points the note names before it says "…". */
 const NAMED_DROPS = 6;
@@ -46,9 +47,9 @@ export function resizeSummary(from: Lattice, size: readonly number[]): { kept: n
 export function resizeNote(from: Lattice, size: readonly number[]): string | null {
   const { kept, dropped } = resizeSummary(from, size);
   if (kept === 0 && dropped.length === 0) return null;
-  const head = `Size ${size.join('×')}: kept ${kept} displacement${kept === 1 ? '' : 's'}`;
-  if (dropped.length === 0) return `${head}, dropped none`;
+  const head = t('editor.resize.kept', { size: size.join('×'), count: kept });
+  if (dropped.length === 0) return t('editor.resize.droppedNone', { head });
   const named = dropped.slice(0, NAMED_DROPS).map(([i, j]) => `[${i};${j}]`);
   if (dropped.length > NAMED_DROPS) named.push('…');
-  return `${head}, dropped ${dropped.length} (point${dropped.length === 1 ? '' : 's'} ${named.join(', ')}); Undo brings them back`;
+  return t('editor.resize.dropped', { head, count: dropped.length, points: named.join(', ') });
 }

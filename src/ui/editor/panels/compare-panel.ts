@@ -3,6 +3,7 @@
  * max / mean / RMS of |S_left − S_right| over the surface samples — with each side's evaluation time.
  */
 import { h } from '../../dom';
+import { num, t } from '../../../i18n';
 import { SCHEMES, type SchemeId } from '../compute/schemes';
 import { formatSmall } from '../compute/stats';
 import { COMPARE_DENSITY_MAX } from '../../state/view';
@@ -21,20 +22,20 @@ export class ComparePanel implements Panel {
 
   constructor(private readonly store: Store) {
     const options = SCHEMES.map((sc) => [sc.id, sc.label] as const);
-    this.left = selectField('Left', options, (v) => store.setView((s) => (s.compare.left = v as SchemeId)), 'scheme-left');
-    this.right = selectField('Right', options, (v) => store.setView((s) => (s.compare.right = v as SchemeId)), 'scheme-right');
-    this.density = numberField('Density h', { min: 1, max: COMPARE_DENSITY_MAX, integer: true, step: 1, testid: 'density', keepsShown: true }, (v) =>
+    this.left = selectField(t('editor.compare.left'), options, (v) => store.setView((s) => (s.compare.left = v as SchemeId)), 'scheme-left');
+    this.right = selectField(t('editor.compare.right'), options, (v) => store.setView((s) => (s.compare.right = v as SchemeId)), 'scheme-right');
+    this.density = numberField(t('editor.density'), { min: 1, max: COMPARE_DENSITY_MAX, integer: true, step: 1, testid: 'density', keepsShown: true }, (v) =>
       store.setView((s) => (s.density = v)),
     );
-    this.densityRange = h('input', { type: 'range', min: 1, max: COMPARE_DENSITY_MAX, step: 1, 'aria-label': 'density h' });
+    this.densityRange = h('input', { type: 'range', min: 1, max: COMPARE_DENSITY_MAX, step: 1, 'aria-label': t('editor.compare.densityRange') });
     this.densityRange.addEventListener('input', () => store.setView((s) => (s.density = this.densityRange.valueAsNumber)));
     this.stats.dataset.testid = 'difference-stats';
     this.root = section(
-      'Compare two methods',
+      t('editor.compare.title'),
       h('div', { class: 'row2' }, this.left.row, this.right.row),
       h('div', { class: 'row2' }, this.density.row, this.densityRange),
       h('p', { class: 'hint' }, this.counts),
-      h('h3', {}, 'Difference |left − right|'),
+      h('h3', {}, t('editor.compare.difference')),
       this.stats,
     );
   }
@@ -52,12 +53,13 @@ export class ComparePanel implements Panel {
       this.stats.replaceChildren();
       return;
     }
-    this.counts.textContent = `${f.counts[0]}×${f.counts[1]} surface points ((size − 1)·h + 1 per axis)`;
-    const rows: [string, string][] = [];
+    this.counts.textContent = t('editor.compare.counts', { nu: f.counts[0], nv: f.counts[1] });
+    // [the stat's id (data-stat, code), its name, its value]
+    const rows: [string, string, string][] = [];
     if (f.difference) {
-      rows.push(['max', formatSmall(f.difference.max)], ['mean', formatSmall(f.difference.mean)], ['RMS', formatSmall(f.difference.rms)]);
-    } else rows.push(['—', f.differenceNote ?? 'not available']);
-    for (const side of f.sides) rows.push([`${side.label} time`, side.error ? 'no surface' : `${side.evalMs.toFixed(2)} ms`]);
-    this.stats.replaceChildren(...rows.flatMap(([k, val]) => [h('dt', {}, k), h('dd', { 'data-stat': k }, val)]));
+      rows.push(['max', t('editor.compare.max'), formatSmall(f.difference.max)], ['mean', t('editor.compare.mean'), formatSmall(f.difference.mean)], ['RMS', t('editor.compare.rms'), formatSmall(f.difference.rms)]);
+    } else rows.push(['—', '—', f.differenceNote ?? t('editor.notAvailable')]);
+    for (const side of f.sides) rows.push([`time-${side.key}`, t('editor.compare.time', { side: side.label }), side.error ? t('editor.noSurface') : t('editor.ms', { ms: num(side.evalMs, 2) })]);
+    this.stats.replaceChildren(...rows.flatMap(([id, k, val]) => [h('dt', {}, k), h('dd', { 'data-stat': id }, val)]));
   }
 }

@@ -5,6 +5,7 @@
  */
 import { displacementBound } from '../../../core';
 import { h } from '../../dom';
+import { language, localiseNumberText, point, t } from '../../../i18n';
 import { coord } from '../../a11y/labels';
 import { formatSmall } from '../compute/stats';
 import { GUARD } from '../edit/direct-ops';
@@ -16,6 +17,11 @@ import { DirectOptionsFields } from '../../forms/direct-options-fields';
 import { controlBoundText } from './bound-text';
 import { foldGuardText } from './fold-guard-text';
 
+/** A coordinate as the panel prints it: two decimals, in the page's notation ("1,50" in Czech). */
+function shownCoord(x: number): string {
+  return localiseNumberText(coord(x), language());
+}
+
 export class DirectPanel implements Panel {
   readonly root: HTMLElement;
   private readonly guard;
@@ -24,7 +30,7 @@ export class DirectPanel implements Panel {
   private readonly boundState = h('p', { class: 'state' });
   private readonly foldState = h('p', { class: 'state' });
   private readonly list = h('tbody');
-  private readonly empty = h('p', { class: 'hint' }, 'No surface point held yet: click or tap the surface, or drag it.');
+  private readonly empty = h('p', { class: 'hint' });
   private listTable!: HTMLTableElement;
   private lastLimit = '';
   /** The guard's verdict on the last drag shown (kept in the idle text after the drag ends). */
@@ -45,15 +51,15 @@ export class DirectPanel implements Panel {
     apply: (x: number, y: number, dx: number, dy: number) => string | null,
   ) {
     // The thesis's FFD3 input: typed values wait for "Move the point" (each field checks itself as it is left).
-    this.qx = numberField('point x', { ...COORD, testid: 'direct-x' }, () => {});
-    this.qy = numberField('point y', { ...COORD, testid: 'direct-y' }, () => {});
+    this.qx = numberField(t('editor.direct.pointX'), { ...COORD, testid: 'direct-x' }, () => {});
+    this.qy = numberField(t('editor.direct.pointY'), { ...COORD, testid: 'direct-y' }, () => {});
     this.qdx = numberField('ΔQ x', { step: 0.01, min: -5, max: 5, testid: 'direct-dx' }, () => {});
     this.qdy = numberField('ΔQ y', { step: 0.01, min: -5, max: 5, testid: 'direct-dy' }, () => {});
     showValue(this.qx.input, '1.5');
     showValue(this.qy.input, '1.5');
     showValue(this.qdx.input, '0');
     showValue(this.qdy.input, '0');
-    const applyBtn = button('Move the point', () => {
+    const applyBtn = button(t('editor.direct.apply'), () => {
       const vals = [this.qx, this.qy, this.qdx, this.qdy].map((f) => f.read());
       if (vals.some((v) => v === null)) {
         showMessage(this.formMessage, null);
@@ -61,27 +67,23 @@ export class DirectPanel implements Panel {
       }
       const [x, y, dx, dy] = vals as number[];
       showMessage(this.formMessage, apply(x, y, dx, dy));
-    }, { testid: 'direct-apply', title: 'the thesis FFD3 input: a point of the surface and its displacement vector' });
-    this.guard = checkField('Stop each drag before it folds (a proven step: the 0.48 bound or the certified det J test)', (on) =>
+    }, { testid: 'direct-apply', title: t('editor.direct.apply.title') });
+    this.guard = checkField(t('editor.direct.guard', { bound: GUARD }), (on) =>
       store.setView((v) => (v.direct.guard = on)),
       'guard',
     );
     this.solve = new DirectOptionsFields(2, 'direct-', (patch) => store.setView((v) => Object.assign(v.direct.solve, patch)));
+    this.empty.textContent = t('editor.direct.empty');
     this.guardState.dataset.testid = 'guard-state';
     this.foldState.dataset.testid = 'fold-state';
     this.boundState.dataset.testid = 'bound-state';
-    this.pinBtn = button('Pin / unpin', () => togglePins(store, store.selectedHandles), { testid: 'pin-handles' });
-    this.removeBtn = button('Remove', () => removeHandles(store, store.selectedHandles), { testid: 'remove-handles' });
-    const showBtn = button('Show det J', showFolds, { title: 'heat map of det J, folds in red' });
+    this.pinBtn = button(t('editor.direct.pin'), () => togglePins(store, store.selectedHandles), { testid: 'pin-handles' });
+    this.removeBtn = button(t('editor.direct.remove'), () => removeHandles(store, store.selectedHandles), { testid: 'remove-handles' });
+    const showBtn = button(t('editor.direct.showDetJ'), showFolds, { title: t('editor.direct.showDetJ.title') });
     this.root = section(
-      'Direct manipulation',
-      h(
-        'p',
-        { class: 'hint' },
-        'Drag any point of the surface: the lattice follows by the minimum-norm solution ΔP = B⁺ΔQ. ',
-        'Shift+click adds points that move together; pinned points (P) stay where they are.',
-      ),
-      h('p', { class: 'hint' }, 'Or type it, as in the thesis: a point of the surface and its displacement ΔQ.'),
+      t('editor.direct.title'),
+      h('p', { class: 'hint' }, t('editor.direct.hint')),
+      h('p', { class: 'hint' }, t('editor.direct.typeHint')),
       h('div', { class: 'row2' }, this.qx.row, this.qy.row),
       h('div', { class: 'row2' }, this.qdx.row, this.qdy.row),
       h('div', { class: 'buttons' }, applyBtn),
@@ -95,11 +97,11 @@ export class DirectPanel implements Panel {
       (this.listTable = h(
         'table',
         { class: 'handles', 'data-testid': 'handle-list' },
-        h('thead', {}, h('tr', {}, ...['#', 'u', 'v', 'x', 'y', 'pinned'].map((t) => h('th', { scope: 'col' }, t)))),
+        h('thead', {}, h('tr', {}, ...['#', 'u', 'v', 'x', 'y', t('editor.direct.col.pinned')].map((c) => h('th', { scope: 'col' }, c)))),
         this.list,
       )),
       h('div', { class: 'buttons' }, this.pinBtn, this.removeBtn),
-      h('h3', {}, 'Solve'),
+      h('h3', {}, t('editor.direct.solve')),
       this.solve.root,
     );
   }
@@ -127,17 +129,20 @@ export class DirectPanel implements Panel {
       const fold = r?.fold ?? null;
       // A step scaled by the guard meets the targets scaled alike when the whole solve had no conflict.
       const met = r && (r.exact || (fold !== null && fold.fraction < 1 && r.conflicts.length === 0));
-      const solve = r
-        ? ` · B is ${r.constraints}×${r.unknowns}, rank ${r.rank}; ${met ? `targets met${fold && fold.fraction < 1 ? ' for the applied fraction' : ''} (residual ${formatSmall(r.residual)})` : `least squares only (residual ${formatSmall(r.residual)})`}`
-        : '';
-      const verdict = d.error ? null : fold ? foldGuardText(fold) : 'guard off: the whole drag, fold or not';
+      const residual = formatSmall(r?.residual ?? 0);
+      const fit = met ? t(fold && fold.fraction < 1 ? 'editor.direct.metFraction' : 'editor.direct.met', { residual }) : t('editor.direct.leastSquares', { residual });
+      const solve = r ? ` · ${t('editor.direct.solveInfo', { rows: r.constraints, cols: r.unknowns, rank: r.rank, fit })}` : '';
+      const verdict = d.error ? null : fold ? foldGuardText(fold) : t('editor.direct.guardOff');
       this.lastGuard = verdict ?? this.lastGuard;
-      this.guardState.textContent = d.error ? `Refused: ${d.error}` : `ΔQ = (${coord(dx)}, ${coord(dy)}) — ${verdict}${solve}`;
+      this.guardState.textContent = d.error ? t('editor.direct.refused', { error: d.error }) : t('editor.direct.dragState', { delta: point([coord(dx), coord(dy)]), verdict: verdict ?? '', solve });
       // ok: the whole drag proven; clipped: stopped short (or held still); beyond: unguarded, nothing proven.
       this.guardState.dataset.state = d.error ? 'refused' : !fold ? 'beyond' : fold.status === 'full' ? 'ok' : 'clipped';
-      if (r?.limit) this.lastLimit = `Control displacements after this drag: max |ΔP|∞ = ${coord(r.limit.max)} lattice steps (${r.limit.status === 'within' ? `within ${GUARD}` : `${r.limit.violatingCount} point${r.limit.violatingCount === 1 ? '' : 's'} beyond ${GUARD}`}).`;
+      if (r?.limit) {
+        const status = r.limit.status === 'within' ? t('editor.direct.within', { bound: GUARD }) : t('editor.direct.beyond', { count: r.limit.violatingCount, bound: GUARD });
+        this.lastLimit = t('editor.direct.limit', { max: shownCoord(r.limit.max), status });
+      }
     } else {
-      const last = this.lastGuard ? ` Last drag: ${this.lastGuard}.` : '';
+      const last = this.lastGuard ? ` ${t('editor.direct.lastDrag', { verdict: this.lastGuard })}` : '';
       this.guardState.textContent = guardText(st.view.direct.guard, displacementBound(l).applicable) + last;
       this.guardState.dataset.state = 'idle';
     }
@@ -145,8 +150,8 @@ export class DirectPanel implements Panel {
     const f = ctx.frame?.folds;
     if (f) {
       this.foldState.textContent = f.folded === 0
-        ? `No fold: det J > 0 at all ${f.samples} samples of the drawn grid.`
-        : `Fold: det J ≤ 0 at ${f.folded} of ${f.samples} samples — the map is not one-to-one there.`;
+        ? t('editor.direct.noFold', { samples: f.samples })
+        : t('editor.direct.fold', { folded: f.folded, samples: f.samples });
       this.foldState.dataset.state = f.folded === 0 ? 'ok' : 'fold';
     } else this.foldState.textContent = '';
 
@@ -157,7 +162,7 @@ export class DirectPanel implements Panel {
     while (this.list.children.length > handles.length) this.list.lastElementChild!.remove();
     while (this.list.children.length < handles.length) {
       const k = this.list.children.length;
-      const pin = h('input', { type: 'checkbox', 'aria-label': `pin surface point ${k + 1}` });
+      const pin = h('input', { type: 'checkbox', 'aria-label': t('editor.direct.pinPoint', { n: k + 1 }) });
       pin.addEventListener('change', () => togglePins(st, [k]));
       this.list.append(h('tr', {}, h('td'), h('td'), h('td'), h('td'), h('td'), h('td', {}, pin)));
     }
@@ -166,10 +171,10 @@ export class DirectPanel implements Panel {
       tr.classList.toggle('selected', st.selectedHandles.includes(k));
       const cells = tr.children;
       cells[0].textContent = String(k + 1);
-      cells[1].textContent = coord(hd.u);
-      cells[2].textContent = coord(hd.v);
-      cells[3].textContent = coord(pos[2 * k]);
-      cells[4].textContent = coord(pos[2 * k + 1]);
+      cells[1].textContent = shownCoord(hd.u);
+      cells[2].textContent = shownCoord(hd.v);
+      cells[3].textContent = shownCoord(pos[2 * k]);
+      cells[4].textContent = shownCoord(pos[2 * k + 1]);
       (cells[5].firstChild as HTMLInputElement).checked = hd.pinned;
     });
     this.pinBtn.disabled = st.selectedHandles.length === 0;
@@ -183,10 +188,6 @@ export class DirectPanel implements Panel {
  * certified Bernstein-form det J test.
  */
 export function guardText(on: boolean, boundApplies: boolean): string {
-  const proof = boundApplies
-    ? `proven by the ${GUARD} bound on the control displacements ΔP below where it holds, else by the certified Bernstein-form det J test`
-    : `proven by the certified Bernstein-form det J test (the ${GUARD} bound on ΔP applies to uniform cubic B-spline lattices only, not to this one)`;
-  return on
-    ? `Each drag stops before the map folds, at the largest step ${proof}; the step is shortened as a whole so it keeps the cursor's direction.`
-    : `Guard off: a drag moves the surface as far as asked, fold or not; det J (the fold check below) says whether the map stays one-to-one.`;
+  const proof = t(boundApplies ? 'editor.direct.proofBound' : 'editor.direct.proofTest', { bound: GUARD });
+  return on ? t('editor.direct.guardOn', { proof }) : t('editor.direct.guardOffText');
 }

@@ -4,7 +4,8 @@
  * message names the field, the value and the rule), placement grid / Greville, evaluator and density.
  */
 import { EDITOR_MAX_DEGREE, EDITOR_MAX_SIZE_PER_AXIS, FfdError, isBezierLattice, METHODS, type Lattice, type Method } from '../../../core';
-import { h } from '../../dom';
+import { errorText, h } from '../../dom';
+import { t, type MessageKey } from '../../../i18n';
 import { rebuildLattice } from '../edit/control-ops';
 import { resizeNote } from '../edit/resize';
 import { DENSITY_MAX } from '../../state/view';
@@ -15,11 +16,11 @@ import type { Panel, PanelContext } from './panel';
 
 const AXES = ['u', 'v'] as const;
 
-const METHOD_TEXT: Record<Method, string> = {
-  deboor: 'de Boor (thesis)',
-  bernstein: 'Bernstein (Bézier only)',
-  fast: 'separable (fast)',
-  pointwise: 'pointwise',
+const METHOD_TEXT: Record<Method, MessageKey> = {
+  deboor: 'editor.lattice.method.deboor',
+  bernstein: 'editor.lattice.method.bernstein',
+  fast: 'editor.lattice.method.fast',
+  pointwise: 'editor.lattice.method.pointwise',
 };
 
 export class LatticePanel implements Panel {
@@ -52,13 +53,13 @@ export class LatticePanel implements Panel {
       try {
         store.replaceLattice(make(store.lattice));
       } catch (e) {
-        error = e instanceof Error ? e.message : String(e);
+        error = errorText(e);
       }
       showMessage(this.message, fromField ? null : error);
       return error;
     };
     const sizeField = (a: 0 | 1) =>
-      numberField(`Size ${AXES[a]}`, { min: 2, max: EDITOR_MAX_SIZE_PER_AXIS, integer: true, step: 1, testid: `size-${AXES[a]}` }, (v) =>
+      numberField(t('editor.lattice.size', { axis: AXES[a] }), { min: 2, max: EDITOR_MAX_SIZE_PER_AXIS, integer: true, step: 1, testid: `size-${AXES[a]}` }, (v) =>
       {
         const before = store.lattice;
         let note: string | null = null;
@@ -76,7 +77,7 @@ export class LatticePanel implements Panel {
         return error;
       });
     const degreeField = (a: 0 | 1) =>
-      numberField(`Degree ${AXES[a]}`, { min: 1, max: EDITOR_MAX_DEGREE, integer: true, step: 1, testid: `degree-${AXES[a]}` }, (v) =>
+      numberField(t('editor.lattice.degree', { axis: AXES[a] }), { min: 1, max: EDITOR_MAX_DEGREE, integer: true, step: 1, testid: `degree-${AXES[a]}` }, (v) =>
         apply((l) => {
           const degree = [...l.degree];
           degree[a] = v;
@@ -87,14 +88,14 @@ export class LatticePanel implements Panel {
     this.size = [sizeField(0), sizeField(1)];
     this.degree = [degreeField(0), degreeField(1)];
     this.basis = selectField(
-      'Basis',
-      [['bspline', 'B-spline'], ['nurbs', 'NURBS (weights)'], ['bernstein', 'Bernstein (Bézier)']],
+      t('editor.lattice.basis'),
+      [['bspline', 'B-spline'], ['nurbs', t('editor.lattice.basis.nurbs')], ['bernstein', t('editor.lattice.basis.bernstein')]],
       (v) => apply((l) => rebuildLattice(l, { basis: v as Lattice['basis'], degree: v === 'bernstein' ? undefined : [...l.degree] })),
       'basis',
     );
     this.knots = selectField(
-      'Knots',
-      [['clamped', 'clamped uniform'], ['uniform', 'uniform (unclamped)'], ['explicit', 'custom vector']],
+      t('editor.lattice.knots'),
+      [['clamped', t('editor.lattice.knots.clamped')], ['uniform', t('editor.lattice.knots.uniform')], ['explicit', t('editor.lattice.knots.explicit')]],
       (v) => {
         if (v === 'explicit') {
           this.knotDraft = true;
@@ -109,7 +110,7 @@ export class LatticePanel implements Panel {
       'knots',
     );
     this.knotText = AXES.map((ax) => {
-      const input = h('input', { type: 'text', spellcheck: 'false', autocomplete: 'off', 'aria-label': `knot vector ${ax}` });
+      const input = h('input', { type: 'text', spellcheck: 'false', autocomplete: 'off', 'aria-label': t('editor.lattice.knotVector', { axis: ax }) });
       input.dataset.testid = `knots-${ax}`;
       input.addEventListener('input', () => this.validateKnots(false));
       input.addEventListener('change', () => this.validateKnots(true));
@@ -118,24 +119,24 @@ export class LatticePanel implements Panel {
     this.knotRows = h(
       'div',
       { class: 'knot-rows' },
-      ...AXES.map((ax, a) => h('label', { class: 'field wide' }, h('span', { class: 'field-label' }, `knots ${ax}`), this.knotText[a])),
+      ...AXES.map((ax, a) => h('label', { class: 'field wide' }, h('span', { class: 'field-label' }, t('editor.lattice.knotsOf', { axis: ax })), this.knotText[a])),
       this.knotMessage,
     );
     this.placement = selectField(
-      'Placement',
-      [['grid', 'grid (thesis)'], ['greville', 'Greville (identity)']],
+      t('editor.lattice.placement'),
+      [['grid', t('editor.lattice.placement.grid')], ['greville', t('editor.lattice.placement.greville')]],
       (v) => apply((l) => rebuildLattice(l, { placement: v as Lattice['placement'] })),
       'placement',
     );
-    this.method = selectField('Evaluator', METHODS.map((m) => [m, METHOD_TEXT[m]] as const), (v) =>
+    this.method = selectField(t('editor.lattice.evaluator'), METHODS.map((m) => [m, t(METHOD_TEXT[m])] as const), (v) =>
       store.setView((s) => (s.method = v as Method)),
       'method',
     );
-    this.density = numberField('Density h', { min: 1, max: DENSITY_MAX, integer: true, step: 1, testid: 'lattice-density' }, (v) =>
+    this.density = numberField(t('editor.density'), { min: 1, max: DENSITY_MAX, integer: true, step: 1, testid: 'lattice-density' }, (v) =>
       store.setView((s) => (s.density = v)),
     );
     this.root = section(
-      'Lattice',
+      t('editor.lattice.title'),
       h('div', { class: 'row2' }, this.size[0].row, this.size[1].row),
       h('div', { class: 'row2' }, this.degree[0].row, this.degree[1].row),
       h('div', { class: 'row2' }, this.basis.row, this.knots.row),
@@ -168,7 +169,7 @@ export class LatticePanel implements Panel {
         this.store.replaceLattice(next);
       }
     } catch (e) {
-      const msg = e instanceof Error ? e.message : String(e);
+      const msg = errorText(e);
       showMessage(this.knotMessage, msg);
       const axis = e instanceof FfdError ? AXES.findIndex((ax) => e.field.includes(`[${ax}]`)) : -1;
       this.knotText.forEach((input, a) => input.setAttribute('aria-invalid', String(axis === a || axis < 0)));
@@ -207,7 +208,7 @@ export class LatticePanel implements Panel {
     const f = ctx.frame;
     const onGpu = f?.sides[0]?.key === 'webgpu';
     this.counts.textContent = f
-      ? `${f.counts[0]}×${f.counts[1]} surface points${onGpu ? ' — evaluated by WebGPU (f32); the evaluator above applies to smaller grids' : ''}`
+      ? t(onGpu ? 'editor.lattice.countsGpu' : 'editor.lattice.counts', { nu: f.counts[0], nv: f.counts[1] })
       : ctx.gridError ?? '';
   }
 }
