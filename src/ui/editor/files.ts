@@ -6,6 +6,8 @@
  */
 import { EDITOR_SCENE_LIMITS, latticeFileFormat, MAX_INPUT_BYTES, parseScene, serializeScene, type Lattice, type LatticeFileId } from '../../core';
 import { download, errorText, h } from '../dom';
+import { t } from '../../i18n';
+import { latticeFormatName } from './export/format-names';
 import { fileStem } from './export/page-exports';
 import { latticeFileAccept, LatticeFileOpener } from './lattice-file-open';
 import { messageLine, showMessage } from '../forms/form';
@@ -64,7 +66,7 @@ export class Files {
   save(): void {
     const st = this.store;
     download(`${fileStem(st.name)}.json`, serializeScene(st.lattice, st.name), 'application/json');
-    this.host.say('Scene saved as JSON (the scene format of the ffd command).');
+    this.host.say(t('editor.files.saved'));
   }
 
   /** Downloads the lattice in another FFD tool's format (refusals, e.g. a lattice the format cannot hold, shown). */
@@ -75,9 +77,9 @@ export class Files {
       const text = format.write(st.lattice, { deformed, name: st.name });
       download(`${fileStem(st.name)}${format.extensions[0]}`, text, 'text/plain');
       showMessage(this.message, null);
-      this.host.say(`Lattice saved as ${format.label}${deformed ? ', deformed' : ''}.`);
+      this.host.say(t(deformed ? 'editor.files.latticeSavedDeformed' : 'editor.files.latticeSaved', { format: latticeFormatName(format) }));
     } catch (e) {
-      const text = `The lattice was not saved as ${format.label}: ${errorText(e)}.`;
+      const text = t('editor.files.latticeNotSaved', { format: latticeFormatName(format), error: errorText(e) });
       showMessage(this.message, text);
       this.host.say(text, 'error');
     }
@@ -97,13 +99,13 @@ export class Files {
     const format = this.lattice.formatOf(file);
     if (format) return this.lattice.open(file, format);
     try {
-      if (file.size > MAX_INPUT_BYTES) throw new Error(`${file.name} is ${file.size} bytes; scene files are at most ${MAX_INPUT_BYTES / 2 ** 20} MiB`);
+      if (file.size > MAX_INPUT_BYTES) throw new Error(t('editor.files.sceneTooLarge', { name: file.name, bytes: file.size, mib: MAX_INPUT_BYTES / 2 ** 20 }));
       this.setSceneText(await file.text());
       showMessage(this.message, null);
-      this.host.say(`Opened ${file.name}.`);
-      this.host.announce(`opened ${file.name}`);
+      this.host.say(t('editor.files.opened', { name: file.name }));
+      this.host.announce(t('editor.files.openedSaid', { name: file.name }));
     } catch (e) {
-      const text = `${file.name} was not opened: ${errorText(e)}. The current scene is kept.`;
+      const text = t('editor.files.notOpened', { what: file.name, error: errorText(e) });
       showMessage(this.message, text);
       this.host.say(text, 'error');
     }
@@ -112,11 +114,11 @@ export class Files {
   async openImage(file: File): Promise<void> {
     try {
       const bmp = await createImageBitmap(file);
-      this.host.picture({ texture: { image: bmp, width: bmp.width, height: bmp.height }, name: `${file.name} (${bmp.width}×${bmp.height}, stretched onto the lattice frame)` });
+      this.host.picture({ texture: { image: bmp, width: bmp.width, height: bmp.height }, name: t('editor.files.pictureName', { name: file.name, width: bmp.width, height: bmp.height }) });
       this.store.setView((v) => (v.layers.picture = true));
-      this.host.say(`Picture: ${file.name}. It stays on this computer.`);
+      this.host.say(t('editor.files.picture', { name: file.name }));
     } catch (e) {
-      const text = `${file.name} is not an image this browser can read (${errorText(e)}).`;
+      const text = t('editor.files.notImage', { name: file.name, error: errorText(e) });
       showMessage(this.message, text);
       this.host.say(text, 'error');
     }

@@ -17,6 +17,7 @@ import {
   type LatticeFileFormat,
 } from '../../core';
 import { errorText, h } from '../dom';
+import { t } from '../../i18n';
 import { selectField } from '../forms/form';
 
 export interface LatticeFileHost {
@@ -42,7 +43,7 @@ export class LatticeFileOpener {
   private fileName = '';
 
   constructor(private readonly host: LatticeFileHost) {
-    this.chooser = selectField('Block', [], (v) => this.openBlock(Number(v)), 'lattice-block');
+    this.chooser = selectField(t('editor.latticeFile.block'), [], (v) => this.openBlock(Number(v)), 'lattice-block');
     this.root = h('div', { class: 'lattice-blocks', hidden: true }, this.chooser.row);
     this.root.dataset.testid = 'lattice-blocks';
   }
@@ -54,7 +55,7 @@ export class LatticeFileOpener {
 
   async open(file: File, format: LatticeFileFormat): Promise<void> {
     try {
-      if (file.size > MAX_INPUT_BYTES) throw new Error(`${file.name} is ${file.size} bytes; lattice files are at most ${MAX_INPUT_BYTES / 2 ** 20} MiB`);
+      if (file.size > MAX_INPUT_BYTES) throw new Error(t('editor.latticeFile.tooLarge', { name: file.name, bytes: file.size, mib: MAX_INPUT_BYTES / 2 ** 20 }));
       const blocks = format.read!(await file.text(), file.name);
       this.blocks = blocks;
       this.fileName = file.name;
@@ -63,28 +64,29 @@ export class LatticeFileOpener {
       this.root.hidden = blocks.length < 2;
       this.openBlock(0);
     } catch (e) {
-      this.host.refused(`${file.name} was not opened: ${errorText(e)}. The current scene is kept.`);
+      this.host.refused(t('editor.files.notOpened', { what: file.name, error: errorText(e) }));
     }
   }
 
   private openBlock(index: number): void {
     const block = this.blocks[index];
     if (!block) return;
-    const what = this.blocks.length > 1 ? `${this.fileName}, block ${index + 1} of ${this.blocks.length}${block.name ? ` (${block.name})` : ''}` : this.fileName;
+    const blockOf = { file: this.fileName, n: index + 1, count: this.blocks.length, name: block.name };
+    const what = this.blocks.length > 1 ? t(block.name ? 'editor.latticeFile.blockOfNamed' : 'editor.latticeFile.blockOf', blockOf) : this.fileName;
     try {
       const name = block.name || this.fileName;
       const text = serializeScene(block.lattice, name);
       if (block.lattice.dim === 2) this.host.open2d(text);
       else this.host.open3d(parseScene(text, PAGE_3D_SCENE_LIMITS).lattice, name);
       this.chooser.input.value = String(index);
-      this.host.opened(`Opened ${what}${block.lattice.dim === 3 ? ' in the 3D tab' : ''}.`);
+      this.host.opened(t(block.lattice.dim === 3 ? 'editor.latticeFile.opened3d' : 'editor.files.opened', { name: what }));
     } catch (e) {
-      this.host.refused(`${what} was not opened: ${errorText(e)}. The current scene is kept.`);
+      this.host.refused(t('editor.files.notOpened', { what, error: errorText(e) }));
     }
   }
 }
 
 function describe(b: LatticeBlock, i: number): string {
   const l = b.lattice;
-  return `${i + 1}: ${b.name || '(unnamed)'} — ${l.dim}D ${l.size.join('×')} ${l.basis}`;
+  return `${i + 1}: ${b.name || t('editor.latticeFile.unnamed')} — ${l.dim}D ${l.size.join('×')} ${l.basis}`;
 }

@@ -8,6 +8,8 @@
  */
 import { EXPORT_FORMATS, LATTICE_FILE_FORMATS, type FigureFormat, type LatticeFileId, type ValueFormat } from '../../../core';
 import { h } from '../../dom';
+import { t } from '../../../i18n';
+import { formatName, latticeFormatName, quickDescription, type QuickTableFormat } from '../export/format-names';
 import { pngExportControl, type PngExportSource } from '../../png-export-control';
 import { button, checkField, section, selectField } from '../../forms/form';
 import { sampleLinks } from '../../sample-links';
@@ -27,7 +29,7 @@ export interface FileActions {
 }
 
 /** The table exports with a button of their own (the thesis's FFD1 offers these two). */
-const QUICK: readonly ValueFormat[] = ['latex', 'csv'];
+const QUICK: readonly QuickTableFormat[] = ['latex', 'csv'];
 
 export class FilePanel implements Panel {
   readonly root: HTMLElement;
@@ -41,7 +43,7 @@ export class FilePanel implements Panel {
     /** The block chooser of a lattice file with several blocks (editor/lattice-file-open.ts). */
     blocks: HTMLElement,
   ) {
-    this.decimal = selectField('Decimal separator', [['.', 'point (0.11)'], [',', 'comma (0,11, as the thesis)']], (v) =>
+    this.decimal = selectField(t('editor.file.decimal'), [['.', t('editor.file.decimal.point')], [',', t('editor.file.decimal.comma')]], (v) =>
       store.setView((s) => (s.decimal = v as '.' | ',')),
       'decimal',
     );
@@ -49,22 +51,22 @@ export class FilePanel implements Panel {
     const figures = EXPORT_FORMATS.filter((f) => f.kind === 'figure');
     const quick = QUICK.map((id) => {
       const f = values.find((x) => x.id === id)!;
-      return button(`Table → ${f.label}`, () => actions.table(id), { testid: `export-${id}`, title: f.description });
+      return button(t('editor.file.quickTable', { format: formatName(f) }), () => actions.table(id), { testid: `export-${id}`, title: quickDescription(id) });
     });
-    const tableFormat = selectField('Table as', values.map((f) => [f.id, `${f.label} (${f.extension})`] as const), () => undefined, 'table-format');
-    const figureFormat = selectField('Figure as', figures.map((f) => [f.id, `${f.label} (${f.extension})`] as const), () => undefined, 'figure-format');
+    const tableFormat = selectField(t('editor.file.tableAs'), values.map((f) => [f.id, `${formatName(f)} (${f.extension})`] as const), () => undefined, 'table-format');
+    const figureFormat = selectField(t('editor.file.figureAs'), figures.map((f) => [f.id, `${formatName(f)} (${f.extension})`] as const), () => undefined, 'figure-format');
     const latticeFormats = LATTICE_FILE_FORMATS.filter((f) => f.dims.includes(2));
-    const latticeFormat = selectField('Lattice as', latticeFormats.map((f) => [f.id, f.label] as const), () => undefined, 'lattice-format');
-    const deformed = checkField('deformed control points', () => undefined, 'lattice-deformed');
+    const latticeFormat = selectField(t('editor.file.latticeAs'), latticeFormats.map((f) => [f.id, latticeFormatName(f)] as const), () => undefined, 'lattice-format');
+    const deformed = checkField(t('editor.file.deformed'), () => undefined, 'lattice-deformed');
     this.root = section(
-      'Files',
+      t('editor.file.title'),
       h(
         'div',
         { class: 'buttons' },
-        button('Save scene (JSON)', actions.save, { testid: 'save-scene' }),
-        button('Open scene…', actions.open, {
+        button(t('editor.file.save'), actions.save, { testid: 'save-scene' }),
+        button(t('editor.file.open'), actions.open, {
           testid: 'open-scene',
-          title: `or drop a .json file on the page; also ${LATTICE_FILE_FORMATS.filter((f) => f.read).map((f) => f.label).join(', ')}`,
+          title: t('editor.file.open.title', { formats: LATTICE_FILE_FORMATS.filter((f) => f.read).map(latticeFormatName).join(', ') }),
         }),
       ),
       blocks,
@@ -73,17 +75,17 @@ export class FilePanel implements Panel {
         'div',
         { class: 'row2' },
         tableFormat.row,
-        button('Export table', () => actions.table(tableFormat.input.value as ValueFormat), { testid: 'export-table' }),
+        button(t('editor.file.exportTable'), () => actions.table(tableFormat.input.value as ValueFormat), { testid: 'export-table' }),
         figureFormat.row,
-        button('Export figure', () => actions.figure(figureFormat.input.value as FigureFormat), { testid: 'export-figure' }),
+        button(t('editor.file.exportFigure'), () => actions.figure(figureFormat.input.value as FigureFormat), { testid: 'export-figure' }),
         latticeFormat.row,
-        button('Export lattice', () => actions.lattice(latticeFormat.input.value as LatticeFileId, deformed.input.checked), { testid: 'export-lattice' }),
+        button(t('editor.file.exportLattice'), () => actions.lattice(latticeFormat.input.value as LatticeFileId, deformed.input.checked), { testid: 'export-lattice' }),
       ),
       deformed.row,
-      pngExportControl('export-png', 'the plot panes', actions.png),
+      pngExportControl('export-png', t('editor.file.plotPanes'), actions.png),
       this.decimal.row,
       message,
-      sampleLinks('Samples: the thesis figures as scene files', SCENE_SAMPLES, 'samples-scenes'),
+      sampleLinks(t('editor.file.samples'), SCENE_SAMPLES, 'samples-scenes'),
     );
   }
 

@@ -1,5 +1,6 @@
 /** Which layers the plot shows: surface as lines/points, ghost grid, arrows, vectors, heat maps, the picture. */
 import { h } from '../../dom';
+import { t } from '../../../i18n';
 import type { Store } from '../../state/store';
 import type { HeatKind, SurfaceStyle } from '../../state/view';
 import { button, checkField, section, selectField } from '../../forms/form';
@@ -21,22 +22,22 @@ export class LayersPanel implements Panel {
     chooseImage: () => void,
     useSample: () => void,
   ) {
-    this.surface = selectField('Surface', [['both', 'lines and points'], ['lines', 'lines'], ['points', 'points (thesis plots)']], (v) =>
+    this.surface = selectField(t('editor.layers.surface'), [['both', t('editor.layers.surface.both')], ['lines', t('editor.layers.surface.lines')], ['points', t('editor.layers.surface.points')]], (v) =>
       store.setView((s) => (s.layers.surface = v as SurfaceStyle)),
       'surface-style',
     );
     this.heat = selectField(
-      'Heat map',
-      [['none', 'none'], ['displacement', '|displacement|'], ['difference', 'difference of methods'], ['jacobian', 'det J (folds red)']],
+      t('editor.layers.heat'),
+      [['none', t('editor.layers.heat.none')], ['displacement', t('editor.heat.displacement')], ['difference', t('editor.heat.difference')], ['jacobian', t('editor.layers.heat.jacobian')]],
       (v) => store.setView((s) => (s.layers.heat = v as HeatKind)),
       'heat',
     );
-    this.ghost = checkField('undeformed grid (ghost)', (on) => store.setView((s) => (s.layers.ghost = on)));
-    this.arrows = checkField('control displacement arrows', (on) => store.setView((s) => (s.layers.arrows = on)));
-    this.vectors = checkField('surface displacement vectors', (on) => store.setView((s) => (s.layers.vectors = on)));
-    this.picture = checkField('deformable picture', (on) => store.setView((s) => (s.layers.picture = on)), 'picture');
+    this.ghost = checkField(t('editor.layers.ghost'), (on) => store.setView((s) => (s.layers.ghost = on)));
+    this.arrows = checkField(t('editor.layers.arrows'), (on) => store.setView((s) => (s.layers.arrows = on)));
+    this.vectors = checkField(t('editor.layers.vectors'), (on) => store.setView((s) => (s.layers.vectors = on)));
+    this.picture = checkField(t('editor.layers.picture'), (on) => store.setView((s) => (s.layers.picture = on)), 'picture');
     this.root = section(
-      'Layers',
+      t('editor.layers.title'),
       h('div', { class: 'row2' }, this.surface.row, this.heat.row),
       this.ghost.row,
       this.arrows.row,
@@ -45,8 +46,8 @@ export class LayersPanel implements Panel {
       h(
         'div',
         { class: 'buttons' },
-        button('Your image…', chooseImage, { testid: 'choose-image', title: 'warp a picture of your own (PNG, JPEG, …); it stays on this computer' }),
-        button('Built-in picture', useSample),
+        button(t('editor.layers.yourImage'), chooseImage, { testid: 'choose-image', title: t('editor.layers.yourImage.title') }),
+        button(t('editor.layers.builtIn'), useSample),
       ),
       h('p', { class: 'hint' }, this.pictureName),
     );

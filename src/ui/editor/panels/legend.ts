@@ -1,5 +1,6 @@
 /** The legend under the plot: what each line is, and the scale of the heat map shown. */
 import { h } from '../../dom';
+import { t } from '../../../i18n';
 import { sequentialCss } from '../render/colormap';
 import { formatSmall } from '../compute/stats';
 
@@ -21,10 +22,10 @@ export class Legend {
 
   update(compare: boolean, labels: readonly string[], ghost: boolean, heat: HeatLegend | null, picture: boolean): void {
     const li = (cls: string, text: string) => h('li', { class: cls }, text);
-    const items = [li('control', 'control lattice'), li('surface', compare ? `surface: ${labels[0] ?? ''} (left)` : 'deformed surface')];
-    if (compare) items.push(li('surface-b', `surface: ${labels[1] ?? ''} (right)`));
-    if (ghost) items.push(li('ghost', 'undeformed surface'));
-    if (picture) items.push(li('picture', 'picture warped by the lattice'));
+    const items = [li('control', t('editor.legend.control')), li('surface', compare ? t('editor.legend.left', { side: labels[0] ?? '' }) : t('editor.legend.deformed'))];
+    if (compare) items.push(li('surface-b', t('editor.legend.right', { side: labels[1] ?? '' })));
+    if (ghost) items.push(li('ghost', t('editor.legend.ghost')));
+    if (picture) items.push(li('picture', t('editor.legend.picture')));
     this.items.replaceChildren(...items);
     this.heat.hidden = heat === null;
     if (!heat) return;
@@ -35,7 +36,7 @@ export class Legend {
         : `linear-gradient(90deg, ${sequentialCss()})`;
     this.heat.replaceChildren(
       h('span', { class: 'heat-title' }, heat.title),
-      h('span', { class: 'heat-min' }, heat.kind === 'folds' ? '≤ 0 (fold)' : '0'),
+      h('span', { class: 'heat-min' }, heat.kind === 'folds' ? t('editor.legend.fold') : '0'),
       bar,
       h('span', { class: 'heat-max' }, formatSmall(heat.max)),
       heat.note ? h('span', { class: 'heat-note' }, heat.note) : '',

@@ -3,6 +3,7 @@
  * or a Direct-mode surface point's position. Each committed value is one undo step; Escape returns to the point.
  */
 import { h } from '../../dom';
+import { t } from '../../../i18n';
 import { coord } from '../../a11y/labels';
 import { clean, controlPosition, resetLattice, resetPoint, setControlDisplacement, setControlPosition } from '../edit/control-ops';
 import { nudgeHandles } from '../edit/direct-ops';
@@ -45,7 +46,7 @@ export class PointPanel implements Panel {
     this.dy = numberField('Δy', { ...COORD, testid: 'entry-dy' }, commit((k, v) => setControlDisplacement(l(), k, l().displacements[2 * k], v)));
     this.x = numberField('x', { ...COORD, testid: 'entry-x' }, commit((k, v) => setControlPosition(l(), k, v, controlPosition(l(), k)[1])));
     this.y = numberField('y', { ...COORD, testid: 'entry-y' }, commit((k, v) => setControlPosition(l(), k, controlPosition(l(), k)[0], v)));
-    this.w = numberField('weight w', { min: 0.01, max: 100, step: 0.1, testid: 'entry-weight' }, (v) => {
+    this.w = numberField(t('editor.point.weight'), { min: 0.01, max: 100, step: 0.1, testid: 'entry-weight' }, (v) => {
       const k = store.selected;
       const wts = l().weights;
       if (k === null || !wts) return;
@@ -71,7 +72,7 @@ export class PointPanel implements Panel {
           this.refocus();
         }
       });
-    this.resetPointBtn = button('Reset point', withSel((k) => resetPoint(store, k)), { testid: 'reset-point' });
+    this.resetPointBtn = button(t('editor.point.reset'), withSel((k) => resetPoint(store, k)), { testid: 'reset-point' });
     this.control = h(
       'div',
       {},
@@ -81,11 +82,11 @@ export class PointPanel implements Panel {
     );
     this.surface = h('div', {}, h('div', { class: 'row2' }, this.hx.row, this.hy.row));
     this.root = section(
-      'Selected point',
+      t('editor.point.title'),
       this.title,
       this.control,
       this.surface,
-      h('div', { class: 'buttons' }, this.resetPointBtn, button('Reset lattice', () => resetLattice(store), { testid: 'reset-lattice' })),
+      h('div', { class: 'buttons' }, this.resetPointBtn, button(t('editor.point.resetLattice'), () => resetLattice(store), { testid: 'reset-lattice' })),
     );
   }
 
@@ -110,8 +111,10 @@ export class PointPanel implements Panel {
       const k = st.selectedHandles[0];
       const has = k !== undefined && k < st.view.direct.handles.length;
       this.title.textContent = has
-        ? `Surface point ${k + 1}${st.selectedHandles.length > 1 ? ` (+${st.selectedHandles.length - 1} moving together)` : ''}`
-        : 'No surface point selected: click the surface.';
+        ? st.selectedHandles.length > 1
+          ? t('editor.point.surfaceTogether', { n: k + 1, others: st.selectedHandles.length - 1 })
+          : t('editor.point.surface', { n: k + 1 })
+        : t('editor.point.noSurface');
       for (const f of [this.hx, this.hy]) f.input.disabled = !has;
       // The owner (the selected points) keeps text typed for one point from being applied to another.
       const owner = st.selectedHandles.join(',');
@@ -123,7 +126,7 @@ export class PointPanel implements Panel {
     const k = st.selected;
     const has = k !== null;
     const nj = l.size[1];
-    this.title.textContent = has ? `Control point [${Math.floor(k / nj)};${k % nj}]` : 'No point selected: click one, or Tab to it.';
+    this.title.textContent = has ? t('editor.point.control', { i: Math.floor(k / nj), j: k % nj }) : t('editor.point.none');
     for (const f of [this.dx, this.dy, this.x, this.y, this.w]) f.input.disabled = !has;
     this.resetPointBtn.disabled = !has;
     if (!has) {

@@ -3,6 +3,7 @@
  * value of the store: the lattice does not change; Direct mode draws t = 1 and hides it) and the control points'
  * labels [i;j] (on by default in Compare, as the thesis's figures).
  */
+import { t } from '../../../i18n';
 import { checkField, section } from '../../forms/form';
 import { MorphControl } from '../../morph-control';
 import type { Store } from '../../state/store';
@@ -15,9 +16,9 @@ export class ShowPanel implements Panel {
   private readonly labels;
 
   constructor(private readonly store: Store) {
-    this.morph = new MorphControl({ get: () => store.morph, set: (t) => store.setMorph(t) }, '', 'the surface');
-    this.labels = checkField('Point labels [i;j]', (on) => store.setView((v) => (v.layers.labels = on)), 'labels');
-    this.root = section('Show', this.morph.root, this.labels.row);
+    this.morph = new MorphControl({ get: () => store.morph, set: (t) => store.setMorph(t) }, '', t('editor.show.surface'));
+    this.labels = checkField(t('editor.show.labels'), (on) => store.setView((v) => (v.layers.labels = on)), 'labels');
+    this.root = section(t('editor.show.title'), this.morph.root, this.labels.row);
   }
 
   update(_ctx: PanelContext): void {

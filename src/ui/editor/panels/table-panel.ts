@@ -4,6 +4,7 @@
  * rounded text differs between the two methods are marked.
  */
 import { h } from '../../dom';
+import { t } from '../../../i18n';
 import { tableCell, type TableData } from '../export/table-text';
 import type { FrameModel } from '../compute/frame-model';
 import type { Store } from '../../state/store';
@@ -44,16 +45,16 @@ export class TablePanel implements Panel {
 
   constructor(private readonly store: Store) {
     this.table.dataset.testid = 'displacement-table';
-    this.side = selectField('Table of', [['left', 'left method'], ['right', 'right method']], (v) =>
+    this.side = selectField(t('editor.table.of'), [['left', t('editor.table.left')], ['right', t('editor.table.right')]], (v) =>
       store.setView((s) => (s.compare.table = v as 'left' | 'right')),
       'table-side',
     );
     this.root = h(
       'details',
       { class: 'table-section', open: true },
-      h('summary', {}, h('h2', { class: 'panel-title' }, 'Displacement table')),
+      h('summary', {}, h('h2', { class: 'panel-title' }, t('editor.table.title'))),
       h('div', { class: 'table-tools' }, this.side.row, this.note),
-      h('div', { class: 'table-scroll', tabindex: '0', 'aria-label': 'displacement table, scrollable' }, this.table),
+      h('div', { class: 'table-scroll', tabindex: '0', 'aria-label': t('editor.table.scroll') }, this.table),
     );
   }
 
@@ -64,14 +65,14 @@ export class TablePanel implements Panel {
     const d = shownTable(this.store, ctx.frame);
     const f = ctx.frame;
     if (!d || !f) {
-      this.note.textContent = ctx.gridError ?? 'no surface to tabulate';
+      this.note.textContent = ctx.gridError ?? t('editor.table.noSurface');
       this.table.replaceChildren();
       this.shape = '';
       return;
     }
     const [nu, nv] = d.counts;
     if (nu > MAX_TABLE_AXIS || nv > MAX_TABLE_AXIS) {
-      this.note.textContent = `${nu}×${nv} cells: too many to show here; the LaTeX and CSV exports have them all.`;
+      this.note.textContent = t('editor.table.tooMany', { nu, nv });
       this.table.replaceChildren();
       this.shape = '';
       return;
@@ -80,7 +81,7 @@ export class TablePanel implements Panel {
     const shape = `${nu}x${nv}`;
     if (shape !== this.shape) this.build(nu, nv);
     this.shape = shape;
-    this.caption.textContent = `Displacements dx;dy of the ${nu}×${nv} surface points (${d.label}); row a: u = a/${nu - 1}, column b: v = b/${nv - 1}`;
+    this.caption.textContent = t('editor.table.caption', { nu, nv, side: d.label, lastRow: nu - 1, lastColumn: nv - 1 });
     const other = compare ? f.sides[this.store.view.compare.table === 'right' ? 0 : 1] : null;
     const od: TableData | null = other?.surface && other.displacement ? { counts: d.counts, deformed: other.surface, displacement: other.displacement } : null;
     let differ = 0;
@@ -95,9 +96,9 @@ export class TablePanel implements Panel {
       }
     this.note.textContent = od
       ? differ === 0
-        ? `Both methods print the same ${nu * nv} cells.`
-        : `${differ} cell${differ === 1 ? '' : 's'} print differently in the other method (marked).`
-      : 'Rounded half away from zero after snapping, so exact ties print alike for every method.';
+        ? t('editor.table.same', { cells: nu * nv })
+        : t('editor.table.differ', { count: differ })
+      : t('editor.table.rounding');
   }
 
   private build(nu: number, nv: number): void {

@@ -1,0 +1,40 @@
+/**
+ * The names the page shows for the core's export and lattice file formats, in the page's language. The core's format
+ * tables (src/core/io/formats.ts, the lattice file registry) keep their English labels: the CLI lists them and they
+ * name the formats in the files; names that are words rather than format names are translated here.
+ */
+import type { ExportFormat, LatticeFileFormat, LatticeFileId, ValueFormat } from '../../../core';
+import { t, type MessageKey } from '../../../i18n';
+
+/** The export formats whose label is a word ("Text", "Table"); the others are names (CSV, LaTeX, TikZ …). */
+const FORMAT_NAME: Partial<Record<ExportFormat['id'], MessageKey>> = { text: 'editor.format.text', table: 'editor.format.table' };
+
+/** The table formats with a button of their own in the Files panel (the thesis's FFD1 offers these two). */
+export type QuickTableFormat = Extract<ValueFormat, 'latex' | 'csv'>;
+
+/** What the quick table buttons' titles say (the core's descriptions, in the page's language). */
+const QUICK_DESCRIPTION: Record<QuickTableFormat, MessageKey> = { latex: 'editor.format.latex.description', csv: 'editor.format.csv.description' };
+
+const LATTICE_NAME: Record<LatticeFileId, MessageKey> = {
+  vts: 'editor.latticeFormat.vts',
+  vtk: 'editor.latticeFormat.vtk',
+  plot3d: 'editor.latticeFormat.plot3d',
+  su2: 'editor.latticeFormat.su2',
+  prm: 'editor.latticeFormat.prm',
+};
+
+/** An export format's name as the page shows it. */
+export function formatName(f: ExportFormat): string {
+  const key = FORMAT_NAME[f.id];
+  return key ? t(key) : f.label;
+}
+
+/** A quick table format's one-line description (its button's title). */
+export function quickDescription(id: QuickTableFormat): string {
+  return t(QUICK_DESCRIPTION[id]);
+}
+
+/** A lattice file format's name as the page shows it. */
+export function latticeFormatName(f: LatticeFileFormat): string {
+  return t(LATTICE_NAME[f.id]);
+}
