@@ -29,6 +29,10 @@ import { EditorInteraction } from './interaction';
 import { PaneLayout } from './pane-layout';
 import { PANELS, shownIn, type PanelEntry } from './panel-registry';
 import { SceneOrigin } from './scene-origin';
+import { language, localiseNumberText, num, point, t, type MessageKey } from '../../i18n';
+
+/** What a screen reader hears when the mode changes. */
+const MODE_SAID: Record<Mode, MessageKey> = { compare: 'editor.mode.compare', lattice: 'editor.mode.lattice', direct: 'editor.mode.direct' };
 
 /** How long rendererSettled waits for a renderer still starting (a stuck driver), ms. */
 const RENDERER_SETTLE_MS = 20_000;
@@ -81,15 +85,15 @@ export class Editor {
         for (const { panel } of this.panels) panel.focusEntry?.();
       },
     });
-    const sample = { texture: { image: drawSampleImage(), width: SAMPLE_SIZE, height: SAMPLE_SIZE }, name: 'built-in picture' };
+    const sample = { texture: { image: drawSampleImage(), width: SAMPLE_SIZE, height: SAMPLE_SIZE }, name: t('editor.picture.builtIn') };
     this.layout = new PaneLayout(byId('plots'), store, this.interaction.pointer, this.loop, new SceneBuilder(sample));
     this.grid = new GridSource(store, {
       evaluator: () => ctx.backend.evaluator,
       takeInput: () => this.loop.takeInput(),
       invalidate: () => this.loop.invalidate(),
       gpuFailed: (error) => {
-        ctx.status.say(`GPU evaluation failed (${error}); drawing on the CPU.`, 'error');
-        ctx.backend.fallBack(`GPU evaluation failed: ${error}`);
+        ctx.status.say(t('editor.gpu.failedStatus', { error }), 'error');
+        ctx.backend.fallBack(t('editor.gpu.failed', { error }));
       },
     });
     this.interaction.attach(this.layout, this.grid);
@@ -153,15 +157,15 @@ export class Editor {
       this.store.select(null);
       this.store.selectHandles([]);
     });
-    this.ctx.announcer.say(`${m} mode`);
+    this.ctx.announcer.say(t(MODE_SAID[m]));
   }
 
   loadPreset(id: string): void {
     const p = this.origin.load(id);
     if (!p) return;
-    this.originSaid = `Loaded ${p.label}.`;
+    this.originSaid = t('editor.origin.loaded', { label: p.label });
     this.ctx.status.say(this.originSaid);
-    this.ctx.announcer.say(`loaded ${p.label}`);
+    this.ctx.announcer.say(t('editor.origin.loadedSaid', { label: p.label }));
   }
 
   /**
@@ -178,7 +182,7 @@ export class Editor {
       const hit = this.interaction.pointer.pickParameters(x, y, 1e-9);
       if (!hit) {
         st.cancel();
-        return `point (${x}, ${y}) is not on the deformed surface (no parameters (u, v) map to it)`;
+        return t('editor.direct.notOnSurface', { point: point([localiseNumberText(String(x), language()), localiseNumberText(String(y), language())]) });
       }
       k = addHandle(st, hit.u, hit.v);
     }
@@ -217,7 +221,7 @@ export class Editor {
   private sayOrigin(): void {
     const label = this.origin.label();
     if (label === null || this.originSaid === null || this.ctx.status.said !== this.originSaid) return;
-    this.originSaid = this.origin.state?.edited ? `${label}.` : `Loaded ${label}.`;
+    this.originSaid = this.origin.state?.edited ? `${label}.` : t('editor.origin.loaded', { label });
     this.ctx.status.say(this.originSaid);
   }
 
@@ -294,7 +298,7 @@ export class Editor {
   private showFrame(info: FrameInfo): void {
     const model = this.grid.model;
     const side = model?.sides[0];
-    const where = side?.key === 'webgpu' ? `on the GPU (f32, ${side.evalMs.toFixed(1)} ms round trip)` : 'on the CPU (f64)';
+    const where = side?.key === 'webgpu' ? t('editor.frame.onGpu', { ms: num(side.evalMs, 1) }) : t('editor.frame.onCpu');
     this.ctx.status.setFrame(info.totalMs, info.computeMs, info.drawMs, model?.counts ?? null, where);
   }
 

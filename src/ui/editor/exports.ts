@@ -9,6 +9,7 @@ import type { PngExportSource } from '../png-export-control';
 import type { Store } from '../state/store';
 import type { FrameModel } from './compute/frame-model';
 import { figureFile, tableFile, type ExportFile } from './export/page-exports';
+import { t } from '../../i18n';
 
 export interface ExportsHost {
   model(): FrameModel | null;
@@ -44,13 +45,13 @@ export class EditorExports {
     try {
       const f = make();
       if (!f) {
-        this.host.say(`Nothing to export: ${this.host.gridError() ?? 'no surface'}.`, 'error');
+        this.host.say(t('editor.export.nothing', { why: this.host.gridError() ?? t('editor.noSurface') }), 'error');
         return;
       }
       download(f.filename, f.text, f.mime);
       this.host.say(f.message);
     } catch (e) {
-      this.host.say(`The ${id} export failed: ${errorText(e)}`, 'error');
+      this.host.say(t('editor.export.failed', { format: id, error: errorText(e) }), 'error');
     }
   }
 }

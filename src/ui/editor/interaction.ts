@@ -15,6 +15,7 @@ import type { Store } from '../state/store';
 import type { Pane } from './view/pane';
 import type { GridSource } from './grid-source';
 import type { PaneLayout } from './pane-layout';
+import { t } from '../../i18n';
 
 /** Hit areas are at least this radius (a 24 px target), CSS px, and this much larger than the drawn point. */
 const MIN_HIT_RADIUS = 12;
@@ -112,7 +113,7 @@ export class EditorInteraction implements InteractionHost {
   }
   describeHandle(k: number): string {
     const hd = this.store.view.direct.handles[k];
-    if (!hd) return 'no surface point';
+    if (!hd) return t('editor.key.noSuchSurfacePoint');
     const p = handlePosition(this.store.lattice, hd);
     return surfaceHandleLabel(k + 1, hd.u, hd.v, p[0], p[1], hd.pinned);
   }

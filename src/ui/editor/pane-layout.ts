@@ -18,6 +18,7 @@ import type { Store } from '../state/store';
 import { pointLabelsShown } from '../state/view';
 import { Pane } from './view/pane';
 import { boundsOf, padBox, unionBox, type Box, type Margins } from './view/viewport';
+import { num, t } from '../../i18n';
 
 /** Drawn radius of a control point, CSS px (presentation mode: larger). */
 const POINT_RADIUS = { normal: 6, presentation: 9 } as const;
@@ -31,8 +32,8 @@ const MARGINS_EM: Margins = { left: 3.8, right: 1.2, top: 2.2, bottom: 2.8 };
 
 /** The figure text size of a pane of width × height CSS px. */
 export function figureTextPx(width: number, height: number, presentation: boolean): number {
-  const t = presentation ? FIGURE_TEXT.presentation : FIGURE_TEXT.normal;
-  return Math.round(Math.min(t.max, Math.max(t.min, t.fraction * Math.min(width, height))));
+  const text = presentation ? FIGURE_TEXT.presentation : FIGURE_TEXT.normal;
+  return Math.round(Math.min(text.max, Math.max(text.min, text.fraction * Math.min(width, height))));
 }
 /** Room around the undeformed lattice (fraction of its size) and around the drawn content. */
 const LATTICE_PAD = 0.1;
@@ -116,9 +117,9 @@ export class PaneLayout {
     const l = st.lattice;
     const v = st.view;
     const control = deformedControlPoints(l);
-    const t = v.mode === 'direct' ? 1 : f.morph;
-    const shownControl = t === 1 ? control : this.morph.controlPoints(l.base, l.displacements, t);
-    const model = (this.shown = this.morph.frame(f.model, t));
+    const at = v.mode === 'direct' ? 1 : f.morph;
+    const shownControl = at === 1 ? control : this.morph.controlPoints(l.base, l.displacements, at);
+    const model = (this.shown = this.morph.frame(f.model, at));
     const panes = this.panes();
     for (const p of panes) p.measure();
     // One text size for every pane of the frame (the smallest pane's), so that both sides of Compare read alike.
@@ -143,7 +144,7 @@ export class PaneLayout {
       pane.fittedOnce = true;
       const side = sides[idx] ?? null;
       pane.setMessage(side?.error ?? (idx === 0 ? f.gridError : null));
-      pane.title.textContent = side ? (v.mode === 'compare' ? `${side.label}${side.error ? '' : ` · ${side.evalMs.toFixed(2)} ms`}` : `${side.label} evaluator`) : '';
+      pane.title.textContent = side ? (v.mode === 'compare' ? `${side.label}${side.error ? '' : ` · ${t('editor.ms', { ms: num(side.evalMs, 2) })}`}` : t('editor.pane.evaluator', { side: side.label })) : '';
       pane.title.title = side?.detail ?? '';
       pane.renderer.draw(this.scenes.paneScene(pane.viewport, idx, model, v, f.palette));
       pane.overlay.update({

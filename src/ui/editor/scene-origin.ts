@@ -6,6 +6,15 @@ import { sceneToObject, type Lattice } from '../../core';
 import type { FrameModel } from './compute/frame-model';
 import { presetById, PRESETS, type Preset } from '../state/presets';
 import type { Change, Store } from '../state/store';
+import { language, point, t, type MessageKey } from '../../i18n';
+
+/** The caption's words for the lattice's knots and placement. */
+const CAPTION_KNOTS: Record<Lattice['knotKind'], MessageKey> = {
+  clamped: 'editor.caption.knots.clamped',
+  uniform: 'editor.caption.knots.uniform',
+  explicit: 'editor.caption.knots.explicit',
+};
+const CAPTION_PLACEMENT: Record<Lattice['placement'], MessageKey> = { grid: 'editor.caption.placement.grid', greville: 'editor.caption.placement.greville' };
 
 /** The preset the scene came from and whether it differs from it now. */
 export interface PresetState {
@@ -36,7 +45,7 @@ export class SceneOrigin {
 
   /** "Fig. 3.4 — … (edited)" once the loaded preset was edited, its label while it is as loaded; null: no preset. */
   label(): string | null {
-    return this.preset ? `${this.preset.label}${this.edited ? ' (edited)' : ''}` : null;
+    return this.preset ? (this.edited ? t('editor.origin.edited', { label: this.preset.label }) : this.preset.label) : null;
   }
 
   /** Loads preset `id` as one undo step (the picture layer and the decimal separator stay as they are). */
@@ -87,16 +96,17 @@ export class SceneOrigin {
   /** The caption under the plot: the preset or the scene's name, the grid, and the lattice in words. */
   caption(model: FrameModel | null, density: number): string {
     const l = this.store.lattice;
-    const basis = l.basis === 'bernstein' ? 'Bernstein (Bézier)' : l.basis === 'nurbs' ? 'NURBS' : 'B-spline';
-    const knots = l.knotKind === 'explicit' ? 'custom' : l.knotKind;
-    const what = `${l.size.join('×')} ${basis} lattice, degree ${l.degree.join(',')}, ${knots} knots, ${l.placement} placement`;
-    const grid = model ? `Density ${density} gives ${model.counts.join('×')} surface points; ` : '';
+    const basis = l.basis === 'bernstein' ? t('editor.lattice.basis.bernstein') : l.basis === 'nurbs' ? 'NURBS' : 'B-spline';
+    // The degrees per axis: "3,3" in English; in Czech, whose comma is the decimal one, the thesis's "[3; 3]".
+    const degree = language() === 'en' ? l.degree.join(',') : point(l.degree.map(String));
+    const what = t('editor.caption.lattice', { size: l.size.join('×'), basis, degree, knots: t(CAPTION_KNOTS[l.knotKind]), placement: t(CAPTION_PLACEMENT[l.placement]) });
+    const grid = model ? `${t('editor.caption.grid', { density, counts: model.counts.join('×') })} ` : '';
     const name = this.preset
       ? this.edited
-        ? `${this.preset.label} (edited). `
+        ? `${t('editor.origin.edited', { label: this.preset.label })}. `
         : `${this.preset.caption} `
       : this.store.name
-        ? `Edited from “${this.store.name}”. `
+        ? `${t('editor.caption.editedFrom', { name: this.store.name })} `
         : '';
     return `${name}${grid}${what}.`;
   }

@@ -3,6 +3,7 @@
  * options (sync) and send each change as an intent; they hold no state of their own (docs/architecture.md).
  */
 import { h } from '../dom';
+import { t } from '../../i18n';
 import { directChoiceLabels, describeDirectOptions, type DirectSolveOptions } from '../state/direct-options';
 import { selectField } from './form';
 
@@ -17,10 +18,10 @@ export class DirectOptionsFields {
   /** `prefix` keeps the test ids of the 2D and 3D panels apart ('direct-' / '3d-direct-'). */
   constructor(dim: 2 | 3, prefix: string, change: (patch: Partial<DirectSolveOptions>) => void) {
     const l = directChoiceLabels(dim);
-    this.energy = selectField('Energy', l.energy, (v) => change({ energy: v as DirectSolveOptions['energy'] }), `${prefix}energy`);
-    this.symmetry = selectField('Symmetry', l.symmetry, (v) => change({ symmetry: v as DirectSolveOptions['symmetry'] }), `${prefix}symmetry`);
-    this.continuity = selectField('Continuity', l.continuity, (v) => change({ continuity: v as DirectSolveOptions['continuity'] }), `${prefix}continuity`);
-    this.lock = selectField('Axis lock', l.lock, (v) => change({ lock: v as DirectSolveOptions['lock'] }), `${prefix}lock`);
+    this.energy = selectField(t('forms.direct.energy'), l.energy, (v) => change({ energy: v as DirectSolveOptions['energy'] }), `${prefix}energy`);
+    this.symmetry = selectField(t('forms.direct.symmetry'), l.symmetry, (v) => change({ symmetry: v as DirectSolveOptions['symmetry'] }), `${prefix}symmetry`);
+    this.continuity = selectField(t('forms.direct.continuity'), l.continuity, (v) => change({ continuity: v as DirectSolveOptions['continuity'] }), `${prefix}continuity`);
+    this.lock = selectField(t('forms.direct.lock'), l.lock, (v) => change({ lock: v as DirectSolveOptions['lock'] }), `${prefix}lock`);
     this.summary.dataset.testid = `${prefix}solve-summary`;
     this.root = h('div', { class: 'direct-options' }, this.energy.row, this.symmetry.row, this.continuity.row, this.lock.row, this.summary);
   }

@@ -6,6 +6,7 @@
  * Accepted: optional sign (also the typographic minus U+2212 the page prints), digits with one decimal point or
  * comma, an optional exponent — "0.25", "-1,5", "−0.8", "2e-3", ".5". Surrounding spaces are ignored.
  */
+import { num, t } from '../../i18n';
 
 const NUMBER = /^[+-]?(\d+([.,]\d*)?|[.,]\d+)([eE][+-]?\d+)?$/;
 
@@ -23,33 +24,41 @@ export interface NumberRule {
  * number such as 4" for an integer field (4 kept within its range), no negative example where negatives are out.
  */
 export function readNumberText(field: string, text: string, rule: NumberRule = {}): NumberRead {
-  const t = text.trim().replace(/\u2212/g, '-');
-  const what = rule.integer ? 'a whole number' : 'a number';
-  if (t === '') return { ok: false, message: `${field} must be ${what} (got an empty field)` };
-  if (!NUMBER.test(t)) return { ok: false, message: `${field} must be ${what} such as ${examples(rule)} (got "${text.trim()}")` };
-  const value = Number(t.replace(',', '.'));
-  if (!Number.isFinite(value)) return { ok: false, message: `${field} must be a finite number, within ±1.8e308 (got "${text.trim()}")` };
+  // The Czech page prints numbers of five digits and more with thin spaces between the thousands ("16 384").
+  const typed = text.trim().replace(/\u2212/g, '-').replace(/\u202f/g, '');
+  const what = t(rule.integer ? 'forms.number.whole' : 'forms.number.any');
+  if (typed === '') return { ok: false, message: t('forms.number.empty', { field, what }) };
+  if (!NUMBER.test(typed)) return { ok: false, message: t('forms.number.notNumber', { field, what, examples: examples(rule), text: text.trim() }) };
+  const value = Number(typed.replace(',', '.'));
+  if (!Number.isFinite(value)) return { ok: false, message: t('forms.number.notFinite', { field, text: text.trim() }) };
   return { ok: true, value: Object.is(value, -0) ? 0 : value };
 }
 
 /** Example values that the rule accepts, in words. */
 function examples(rule: NumberRule): string {
   const within = (x: number) => Math.min(rule.max ?? x, Math.max(rule.min ?? x, x));
-  if (rule.integer) return String(within(4));
+  if (rule.integer) return num(within(4));
   const list = (rule.min !== undefined && rule.min >= 0 ? [0.25, 1.5, 2e-3] : [0.25, -1.5, 2e-3]).filter((x) => within(x) === x);
-  if (list.length === 0) return String(within(0.25));
-  const text = list.map((x) => (x === 2e-3 ? '2e-3' : String(x)));
-  return text.length === 1 ? text[0] : `${text.slice(0, -1).join(', ')} or ${text[text.length - 1]}`;
+  if (list.length === 0) return num(within(0.25));
+  const [a, b, c] = list.map((x) => (x === 2e-3 ? '2e-3' : num(x)));
+  return c !== undefined ? t('forms.number.examples3', { a, b, c }) : b !== undefined ? t('forms.number.examples2', { a, b }) : a;
 }
 
 /** The range rule of a field: a message naming the field, the value and the rule, or null when it holds. */
 export function checkRange(field: string, value: number, rule: { min?: number; max?: number; integer?: boolean }): string | null {
   const { min, max, integer } = rule;
   const range =
-    min !== undefined && max !== undefined ? `from ${min} to ${max}` : min !== undefined ? `of at least ${min}` : max !== undefined ? `of at most ${max}` : '';
-  const what = `${integer ? 'a whole number' : 'a number'}${range ? ` ${range}` : ''}`;
+    min !== undefined && max !== undefined
+      ? t('forms.number.fromTo', { min, max })
+      : min !== undefined
+        ? t('forms.number.atLeast', { min })
+        : max !== undefined
+          ? t('forms.number.atMost', { max })
+          : '';
+  const kind = t(integer ? 'forms.number.whole' : 'forms.number.any');
+  const what = range ? `${kind} ${range}` : kind;
   if ((integer && !Number.isInteger(value)) || (min !== undefined && value < min) || (max !== undefined && value > max))
-    return `${field} must be ${what} (got ${value})`;
+    return t('forms.number.outOfRange', { field, what, value });
   return null;
 }
 
@@ -69,5 +78,5 @@ export function steppedValue(text: string, step: number, dir: 1 | -1, shift: boo
 
 /** The message of a refusal whose field shows the value in effect again (a field paired with a slider). */
 export function stayingMessage(message: string, shown: string): string {
-  return `${message}; it stays ${shown}`;
+  return t('forms.number.stays', { message, shown });
 }

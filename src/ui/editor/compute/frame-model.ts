@@ -5,7 +5,7 @@
  */
 import { evaluateGrid, FfdError, gridCounts, isBezierLattice, type Lattice, type Method } from '../../../core';
 import { errorMessage } from '../../../i18n/errors';
-import { language, num, t, type MessageKey } from '../../../i18n';
+import { CATALOGUES, language, num, render, t, type MessageKey } from '../../../i18n';
 import type { Store } from '../../state/store';
 import { MAX_GRID_AXIS, MAX_GRID_TOTAL } from '../../state/view';
 import { foldField, type FoldField } from './folds';
@@ -14,7 +14,10 @@ import { differenceStats, magnitudes, type DifferenceStats } from './stats';
 
 export interface SideResult {
   readonly key: string;
+  /** The side's name in the page's language (pane titles, the legend, the table caption). */
   readonly label: string;
+  /** The same in English: the titles of machine files (Matlab) are language-neutral. */
+  readonly fileLabel: string;
   readonly detail: string;
   readonly method: Method;
   /** The lattice this side evaluates (Compare mode may re-read the scene's control points with another basis). */
@@ -75,7 +78,7 @@ export function viewCounts(lattice: Lattice, density: number): number[] {
   return counts;
 }
 
-function evaluateSide(key: string, label: string, detail: string, method: Method, make: () => Lattice, counts: number[]): SideResult {
+function evaluateSide(key: string, label: string, fileLabel: string, detail: string, method: Method, make: () => Lattice, counts: number[]): SideResult {
   let lattice: Lattice | null = null;
   try {
     lattice = make();
@@ -99,10 +102,10 @@ function evaluateSide(key: string, label: string, detail: string, method: Method
       displacement = new Float64Array(surface.length);
       for (let i = 0; i < surface.length; i++) displacement[i] = surface[i] - ghost[i];
     }
-    return { key, label, detail, method, lattice, surface, ghost, displacement, error: null, evalMs };
+    return { key, label, fileLabel, detail, method, lattice, surface, ghost, displacement, error: null, evalMs };
   } catch (e) {
     const error = errorMessage(e);
-    return { key, label, detail, method, lattice, surface: null, ghost: null, displacement: null, error, evalMs: 0 };
+    return { key, label, fileLabel, detail, method, lattice, surface: null, ghost: null, displacement: null, error, evalMs: 0 };
   }
 }
 
@@ -135,7 +138,8 @@ export function computeFrame(store: Store, counts: number[], wantFolds: boolean,
     for (const id of [v.compare.left, v.compare.right]) {
       const sc: Scheme = schemeById(id);
       const reading = sc.reading?.(scene);
-      sides.push(evaluateSide(id, reading ? `${sc.label} ${reading}` : sc.label, sc.detail, sc.method, () => sc.lattice(scene), counts));
+      const fileReading = reading ? sc.reading?.(scene, 'en') : null;
+      sides.push(evaluateSide(id, reading ? `${sc.label} ${reading}` : sc.label, fileReading ? `${sc.name('en')} ${fileReading}` : sc.name('en'), sc.detail, sc.method, () => sc.lattice(scene), counts));
     }
     const [a, b] = sides;
     if (a.surface && b.surface) difference = differenceStats(a.surface, b.surface);
@@ -145,6 +149,7 @@ export function computeFrame(store: Store, counts: number[], wantFolds: boolean,
       sides.push({
         key: 'webgpu',
         label: override.label,
+        fileLabel: override.label,
         detail: override.detail,
         method: v.method,
         lattice: scene,
@@ -154,7 +159,7 @@ export function computeFrame(store: Store, counts: number[], wantFolds: boolean,
         error: null,
         evalMs: override.evalMs,
       });
-    else sides.push(evaluateSide(v.method, t(METHOD_LABEL[v.method]), '', v.method, () => scene, counts));
+    else sides.push(evaluateSide(v.method, t(METHOD_LABEL[v.method]), render('en', CATALOGUES.en[METHOD_LABEL[v.method]]), '', v.method, () => scene, counts));
     if (v.layers.heat === 'difference' && sides[0].surface) {
       if (v.method === 'deboor') differenceNote = t('editor.frame.deBoorItself');
       else if (counts[0] * counts[1] > MAX_REFERENCE_POINTS)

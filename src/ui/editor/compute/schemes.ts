@@ -5,7 +5,7 @@
  * control lattice.
  */
 import { createLattice, FfdError, isBezierLattice, MAX_DEGREE, type Lattice, type Method } from '../../../core';
-import { t } from '../../../i18n';
+import { CATALOGUES, language, render, t, type Language, type MessageKey } from '../../../i18n';
 
 export type SchemeId = 'deboor' | 'bernstein' | 'fast' | 'pointwise' | 'bezier' | 'uniform-cubic';
 
@@ -18,8 +18,27 @@ export interface Scheme {
   readonly method: Method;
   /** The lattice this scheme evaluates (the scene's own, or the same control points with another basis). */
   lattice(scene: Lattice): Lattice;
+  /** The short name in `lang` (English for the titles of machine files). */
+  name(lang: Language): string;
   /** How the scheme reads this scene when not as it is ("as a Bézier lattice of degree 9×11"), for the pane title. */
-  reading?(scene: Lattice): string | null;
+  reading?(scene: Lattice, lang?: Language): string | null;
+}
+
+/** A scheme whose name and caption are catalogue messages, read in the page's language when shown (never at load). */
+function scheme(id: SchemeId, labelKey: MessageKey, detailKey: MessageKey, method: Method, lattice: (scene: Lattice) => Lattice, reading?: Scheme['reading']): Scheme {
+  return {
+    id,
+    get label() {
+      return t(labelKey);
+    },
+    get detail() {
+      return t(detailKey);
+    },
+    name: (lang) => render(lang, CATALOGUES[lang][labelKey]),
+    method,
+    lattice,
+    reading,
+  };
 }
 
 function sameLattice(scene: Lattice): Lattice {
@@ -69,79 +88,18 @@ function asBezier(scene: Lattice): Lattice {
 }
 
 /** "as a Bézier lattice of degree 9×11" when asBezier rereads the scene; null when it is a Bézier lattice. */
-function bezierReading(scene: Lattice): string | null {
-  return isBezierLattice(scene) || scene.size.some((n) => n - 1 > MAX_DEGREE) ? null : t('editor.scheme.bezierReading', { degree: scene.size.map((n) => n - 1).join('×') });
+function bezierReading(scene: Lattice, lang: Language = language()): string | null {
+  if (isBezierLattice(scene) || scene.size.some((n) => n - 1 > MAX_DEGREE)) return null;
+  return render(lang, CATALOGUES[lang]['editor.scheme.bezierReading'], { degree: scene.size.map((n) => n - 1).join('×') });
 }
 
-/** The schemes; each `label` and `detail` is read in the page's language when it is shown (never at load). */
 export const SCHEMES: readonly Scheme[] = [
-  {
-    id: 'deboor',
-    get label() {
-      return t('editor.scheme.deboor');
-    },
-    get detail() {
-      return t('editor.scheme.deboor.detail');
-    },
-    method: 'deboor',
-    lattice: sameLattice,
-  },
-  {
-    id: 'bernstein',
-    get label() {
-      return t('editor.scheme.bernstein');
-    },
-    get detail() {
-      return t('editor.scheme.bernstein.detail');
-    },
-    method: 'bernstein',
-    lattice: asBezier,
-    reading: bezierReading,
-  },
-  {
-    id: 'fast',
-    get label() {
-      return t('editor.scheme.fast');
-    },
-    get detail() {
-      return t('editor.scheme.fast.detail');
-    },
-    method: 'fast',
-    lattice: sameLattice,
-  },
-  {
-    id: 'pointwise',
-    get label() {
-      return t('editor.scheme.pointwise');
-    },
-    get detail() {
-      return t('editor.scheme.pointwise.detail');
-    },
-    method: 'pointwise',
-    lattice: sameLattice,
-  },
-  {
-    id: 'bezier',
-    get label() {
-      return t('editor.scheme.bezier');
-    },
-    get detail() {
-      return t('editor.scheme.bezier.detail');
-    },
-    method: 'bernstein',
-    lattice: asBezier,
-  },
-  {
-    id: 'uniform-cubic',
-    get label() {
-      return t('editor.scheme.uniformCubic');
-    },
-    get detail() {
-      return t('editor.scheme.uniformCubic.detail');
-    },
-    method: 'fast',
-    lattice: (l) => reread(l, { basis: 'bspline', degree: [3, 3], knots: 'uniform' }),
-  },
+  scheme('deboor', 'editor.scheme.deboor', 'editor.scheme.deboor.detail', 'deboor', sameLattice),
+  scheme('bernstein', 'editor.scheme.bernstein', 'editor.scheme.bernstein.detail', 'bernstein', asBezier, bezierReading),
+  scheme('fast', 'editor.scheme.fast', 'editor.scheme.fast.detail', 'fast', sameLattice),
+  scheme('pointwise', 'editor.scheme.pointwise', 'editor.scheme.pointwise.detail', 'pointwise', sameLattice),
+  scheme('bezier', 'editor.scheme.bezier', 'editor.scheme.bezier.detail', 'bernstein', asBezier),
+  scheme('uniform-cubic', 'editor.scheme.uniformCubic', 'editor.scheme.uniformCubic.detail', 'fast', (l) => reread(l, { basis: 'bspline', degree: [3, 3], knots: 'uniform' })),
 ];
 
 export const SCHEME_IDS: readonly SchemeId[] = SCHEMES.map((s) => s.id);

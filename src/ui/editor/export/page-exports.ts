@@ -17,6 +17,8 @@ import {
   type ValueFormat,
 } from '../../../core';
 import type { FrameModel } from '../compute/frame-model';
+import { CATALOGUES, language, render, t, type MessageKey, type Params } from '../../../i18n';
+import { formatName } from './format-names';
 
 export interface ExportFile {
   readonly filename: string;
@@ -46,7 +48,7 @@ export function figureFile(id: FigureFormat, model: FrameModel | null, name: str
   const fig = { size: [...l.size], base: l.base, control: deformedControlPoints(l), counts: model.counts, surface: side.surface, displacements: l.displacements };
   const f = exportFormat(id);
   const text = exportFigure(fig, { format: id, title: name ?? 'FFD Lab', terminal: 'pngcairo', output: 'ffd-figure.png' });
-  return { filename: exportFileName(`${fileStem(name)}-figure`, id), text, mime: f.mime, message: `Figure exported (${f.label}).` };
+  return { filename: exportFileName(`${fileStem(name)}-figure`, id), text, mime: f.mime, message: t('editor.export.figure', { format: formatName(f) }) };
 }
 
 /**
@@ -57,15 +59,19 @@ export function tableFile(id: ValueFormat, model: FrameModel | null, sideIndex: 
   const side = model?.sides[sideIndex];
   if (!model || !side?.lattice || !side.surface) return null;
   const gpu = side.key === 'webgpu';
-  const label = gpu ? 'separable, CPU f64' : side.label;
+  // Formats written for people (those that take a decimal comma: text, tables, LaTeX) follow the page's language;
+  // the others (CSV, Matlab) are machine formats, in English whatever the page's language.
+  const lang = DECIMAL_COMMA_FORMATS.includes(id) ? language() : 'en';
+  const say = (key: MessageKey, params?: Params) => render(lang, CATALOGUES[lang][key], params);
+  const label = gpu ? say('editor.export.gpuSide') : lang === 'en' ? side.fileLabel : side.label;
   const f = exportFormat(id);
   const grid = surfaceValues(side.lattice, model.counts, gpu ? 'fast' : side.method);
   const text = exportValues(grid, {
     format: id,
     output: 'displacements',
     decimal: DECIMAL_COMMA_FORMATS.includes(id) ? decimal : '.',
-    title: f.options.includes('title') ? `${name ?? 'FFD Lab scene'} — ${label}, ${model.counts.join('x')} surface points` : undefined,
+    title: f.options.includes('title') ? say('editor.export.tableTitle', { name: name ?? say('editor.export.untitled'), side: label, counts: model.counts.join('x') }) : undefined,
     name: f.options.includes('name') ? MATRIX_NAME : undefined,
   });
-  return { filename: exportFileName(`${fileStem(name)}-displacements`, id), text, mime: f.mime, message: `Displacement table exported as ${f.label} (${label}).` };
+  return { filename: exportFileName(`${fileStem(name)}-displacements`, id), text, mime: f.mime, message: t('editor.export.table', { format: formatName(f), side: gpu ? t('editor.export.gpuSide') : side.label }) };
 }

@@ -8,6 +8,7 @@ import { nudgeControl, NUDGE_STEP, NUDGE_STEP_LARGE, resetPoint } from '../edit/
 import { nudgeHandles, removeHandles, togglePins } from '../edit/direct-ops';
 import type { InteractionHost } from './host';
 import type { PointerInput } from './pointer';
+import { t } from '../../../i18n';
 
 const ARROWS: Record<string, [number, number]> = {
   ArrowLeft: [-1, 0],
@@ -45,13 +46,13 @@ export class KeyboardInput {
       e.preventDefault();
       if (store.view.mode === 'direct') return;
       resetPoint(store, k);
-      this.host.announcer.say(`reset: ${this.host.describeControl(k)}`);
+      this.host.announcer.say(t('editor.key.reset', { point: this.host.describeControl(k) }));
     } else if (e.key === 'Escape') {
       if (this.pointer.dragging) return;
       e.preventDefault();
       store.select(null);
       this.host.focusPlot();
-      this.host.announcer.say('no point selected');
+      this.host.announcer.say(t('editor.key.noPoint'));
     }
   }
 
@@ -79,14 +80,14 @@ export class KeyboardInput {
       // becomes the selection; with none left, to the plot.
       const left = store.view.direct.handles.length;
       const next = Math.min(Math.min(...sel), left - 1);
-      const removed = `removed ${sel.length === 1 ? 'surface point' : `${sel.length} surface points`}`;
+      const removed = t('editor.key.removed', { count: sel.length });
       if (next >= 0) {
         store.selectHandles([next]);
         this.host.focusHandle(next);
-        this.host.announcer.say(`${removed}; ${this.host.describeHandle(next)}`);
+        this.host.announcer.say(t('editor.key.removedNext', { removed, next: this.host.describeHandle(next) }));
       } else {
         this.host.focusPlot();
-        this.host.announcer.say(`${removed}; no surface points left`);
+        this.host.announcer.say(t('editor.key.removedLast', { removed }));
       }
     } else if (e.key === 'Enter' || e.key === ' ') {
       e.preventDefault();
@@ -97,16 +98,16 @@ export class KeyboardInput {
       e.preventDefault();
       store.selectHandles([]);
       this.host.focusPlot();
-      this.host.announcer.say('no surface point selected');
+      this.host.announcer.say(t('editor.key.noSurfacePoint'));
     }
   }
 
   private global(e: KeyboardEvent): void {
-    const t = e.target as HTMLElement | null;
+    const target = e.target as HTMLElement | null;
     // Ctrl+Z in a text field undoes the typing; a numeric field counts as text only while it holds typed,
     // uncommitted text (forms/form.ts), so after Enter the same keys undo the model and the field follows.
-    const numeric = !!t && t.tagName === 'INPUT' && !!t.dataset.number;
-    const texty = !!t && (t.tagName === 'TEXTAREA' || (t.tagName === 'INPUT' && (t as HTMLInputElement).type === 'text' && (!numeric || !!t.dataset.editing)));
+    const numeric = !!target && target.tagName === 'INPUT' && !!target.dataset.number;
+    const texty = !!target && (target.tagName === 'TEXTAREA' || (target.tagName === 'INPUT' && (target as HTMLInputElement).type === 'text' && (!numeric || !!target.dataset.editing)));
     const mod = e.ctrlKey || e.metaKey;
     const store = this.host.store;
     // A section (theory, 3D) has its own keys; the editor's undo must not change the hidden lattice.
@@ -119,14 +120,14 @@ export class KeyboardInput {
     const key = e.key.toLowerCase();
     if (key === 'z' && !e.shiftKey) {
       e.preventDefault();
-      if (!store.canUndo) return this.host.announcer.say('nothing to undo');
+      if (!store.canUndo) return this.host.announcer.say(t('editor.key.nothingToUndo'));
       store.undo();
-      this.host.announcer.say(store.canUndo ? 'undone' : 'undone; nothing more to undo');
+      this.host.announcer.say(t(store.canUndo ? 'editor.key.undone' : 'editor.key.undoneLast'));
     } else if ((key === 'z' && e.shiftKey) || key === 'y') {
       e.preventDefault();
-      if (!store.canRedo) return this.host.announcer.say('nothing to redo');
+      if (!store.canRedo) return this.host.announcer.say(t('editor.key.nothingToRedo'));
       store.redo();
-      this.host.announcer.say(store.canRedo ? 'redone' : 'redone; nothing more to redo');
+      this.host.announcer.say(t(store.canRedo ? 'editor.key.redone' : 'editor.key.redoneLast'));
     }
   }
 }

@@ -9,6 +9,7 @@ import { clean, controlPosition, setControlPosition } from '../edit/control-ops'
 import { invertPoint } from '../../../core';
 import type { Pane } from '../view/pane';
 import type { InteractionHost } from './host';
+import { t } from '../../../i18n';
 
 /** Drag positions snap to the thesis's step of 0.01 lattice units (hold Alt for free positions). */
 export const DRAG_SNAP = 0.01;
@@ -55,7 +56,7 @@ export class PointerInput {
       /* capture already gone */
     }
     this.host.store.cancel();
-    this.host.announcer.say('drag cancelled');
+    this.host.announcer.say(t('editor.key.dragCancelled'));
     return true;
   }
 

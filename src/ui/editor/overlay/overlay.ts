@@ -8,6 +8,7 @@ import { controlPointLabel, surfaceHandleLabel } from '../../a11y/labels';
 import { PointLabels } from './point-labels';
 import { niceTicks, type Margins, type Viewport } from '../view/viewport';
 import { s, setAttr } from '../../dom';
+import { num, t } from '../../../i18n';
 
 export interface OverlayHandle {
   x: number;
@@ -69,7 +70,7 @@ export class Overlay {
   ) {
     lines.append(this.axes, this.polygon, this.arrows, this.pointLabels.group);
     svg.append(this.points, this.ring, this.surfaceHandles);
-    if (primary) this.points.setAttribute('aria-label', 'control lattice');
+    if (primary) this.points.setAttribute('aria-label', t('editor.legend.control'));
   }
 
   /** Control point circles (primary pane: the focusable handles). */
@@ -155,7 +156,7 @@ export class Overlay {
         setAttr(el, 'tabindex', st.editable ? '0' : '-1');
         setAttr(el, 'aria-disabled', st.editable ? 'false' : 'true');
         if (st.labels || st.selected === k)
-          setAttr(el, 'aria-label', controlPointLabel(Math.floor(k / nj), k % nj, x, y) + (wts ? `, weight ${+wts[k].toPrecision(4)}` : ''));
+          setAttr(el, 'aria-label', controlPointLabel(Math.floor(k / nj), k % nj, x, y) + (wts ? t('editor.overlay.weight', { w: +wts[k].toPrecision(4) }) : ''));
       }
     }
     this.points.classList.toggle('passive', !st.editable);
@@ -253,17 +254,17 @@ export class Overlay {
       const sx = vp.sx(x).toFixed(2);
       grid += `M${sx} ${m.top}V${(vp.height - m.bottom).toFixed(2)}`;
       ticks += `M${sx} ${bottom - 6}v6`;
-      const t = s('text', { x: sx, y: (bottom + 0.6 * textPx).toFixed(2), 'text-anchor': 'middle', 'dominant-baseline': 'hanging' });
-      t.textContent = x.toFixed(decimals(xs.step));
-      parts.push(t);
+      const label = s('text', { x: sx, y: (bottom + 0.6 * textPx).toFixed(2), 'text-anchor': 'middle', 'dominant-baseline': 'hanging' });
+      label.textContent = num(x, decimals(xs.step));
+      parts.push(label);
     }
     for (const y of ys.values) {
       const sy = vp.sy(y).toFixed(2);
       grid += `M${m.left} ${sy}H${(vp.width - m.right).toFixed(2)}`;
       ticks += `M${left + 6} ${sy}h-6`;
-      const t = s('text', { x: (left - 0.35 * textPx).toFixed(2), y: sy, 'text-anchor': 'end', 'dominant-baseline': 'middle' });
-      t.textContent = y.toFixed(decimals(ys.step));
-      parts.push(t);
+      const label = s('text', { x: (left - 0.35 * textPx).toFixed(2), y: sy, 'text-anchor': 'end', 'dominant-baseline': 'middle' });
+      label.textContent = num(y, decimals(ys.step));
+      parts.push(label);
     }
     const frame = s('rect', {
       class: 'plot-frame',

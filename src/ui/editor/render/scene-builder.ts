@@ -12,6 +12,7 @@ import { heatTexture } from './heat-texture';
 import type { Palette } from './palette';
 import type { PaneScene } from './pane-scene';
 import type { MeshTexture } from './textured-mesh';
+import { t } from '../../../i18n';
 
 /** Mesh of the deformable picture: vertices per axis. */
 const PICTURE_MESH = 33;
@@ -44,9 +45,9 @@ export class SceneBuilder {
     const heat = view.layers.heat;
     if (heat === 'none') return null;
     const hv = this.heatValues(0, model, view);
-    if (heat === 'difference' && !hv) return { kind: 'sequential', title: 'difference of methods', max: 0, note: model.differenceNote ?? 'not available' };
+    if (heat === 'difference' && !hv) return { kind: 'sequential', title: t('editor.heat.difference'), max: 0, note: model.differenceNote ?? t('editor.notAvailable') };
     if (!hv) return null;
-    const title = heat === 'displacement' ? '|displacement|' : heat === 'difference' ? (view.mode === 'compare' ? '|left − right|' : `|${model.sides[0].label} − de Boor|`) : 'σ·det J (analytic, sampled)';
+    const title = heat === 'displacement' ? t('editor.heat.displacement') : heat === 'difference' ? (view.mode === 'compare' ? t('editor.heat.leftRight') : t('editor.heat.fromDeBoor', { side: model.sides[0].label })) : t('editor.heat.jacobian');
     return { kind: hv.kind, title, max: hv.max };
   }
 

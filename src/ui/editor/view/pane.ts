@@ -8,6 +8,7 @@ import { Overlay } from '../overlay/overlay';
 import { Canvas2DRenderer } from '../render/canvas2d';
 import type { Renderer } from '../render/pane-scene';
 import { Viewport } from './viewport';
+import { t } from '../../../i18n';
 
 export class Pane {
   readonly root: HTMLDivElement;
@@ -46,7 +47,7 @@ export class Pane {
       this.svg.setAttribute('tabindex', '-1');
     }
     this.svg.setAttribute('role', 'group');
-    this.svg.setAttribute('aria-label', primary ? 'plot: control lattice and deformed surface' : 'second plot (same lattice)');
+    this.svg.setAttribute('aria-label', t(primary ? 'editor.pane.primary' : 'editor.pane.second'));
     this.title = h('div', { class: 'pane-title' });
     this.message = h('div', { class: 'pane-message', role: 'note', hidden: true });
     this.root = h('div', { class: 'pane', 'data-pane': id }, this.canvas, this.lines, this.svg, this.title, this.message);
