@@ -274,4 +274,6 @@ export const cs: Record<MessageKey, Message> = {
   'forms.direct.symmetry': 'Symetrie',
   'forms.direct.continuity': 'Spojitost',
   'forms.direct.lock': 'Zámek osy',
+  'editor.overlay.draggablePoint': 'posuvný bod',
+  'editor.overlay.draggableSurfacePoint': 'posuvný bod plochy',
 };

@@ -273,6 +273,8 @@ export const en = {
   'forms.direct.symmetry': 'Symmetry',
   'forms.direct.continuity': 'Continuity',
   'forms.direct.lock': 'Axis lock',
+  'editor.overlay.draggablePoint': 'draggable point',
+  'editor.overlay.draggableSurfacePoint': 'draggable surface point',
 } satisfies Catalogue;
 
 export type MessageKey = keyof typeof en;

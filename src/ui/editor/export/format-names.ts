@@ -6,8 +6,12 @@
 import type { ExportFormat, LatticeFileFormat, LatticeFileId, ValueFormat } from '../../../core';
 import { t, type MessageKey } from '../../../i18n';
 
-/** The export formats whose label is a word ("Text", "Table"); the others are names (CSV, LaTeX, TikZ …). */
-const FORMAT_NAME: Partial<Record<ExportFormat['id'], MessageKey>> = { text: 'editor.format.text', table: 'editor.format.table' };
+/** The message of an export format whose label is a word ("Text", "Table"); null for names (CSV, LaTeX, TikZ …). */
+function formatNameKey(id: ExportFormat['id']): MessageKey | null {
+  if (id === 'text') return 'editor.format.text';
+  if (id === 'table') return 'editor.format.table';
+  return null;
+}
 
 /** The table formats with a button of their own in the Files panel (the thesis's FFD1 offers these two). */
 export type QuickTableFormat = Extract<ValueFormat, 'latex' | 'csv'>;
@@ -25,7 +29,7 @@ const LATTICE_NAME: Record<LatticeFileId, MessageKey> = {
 
 /** An export format's name as the page shows it. */
 export function formatName(f: ExportFormat): string {
-  const key = FORMAT_NAME[f.id];
+  const key = formatNameKey(f.id);
   return key ? t(key) : f.label;
 }
 

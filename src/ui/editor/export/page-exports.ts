@@ -62,15 +62,15 @@ export function tableFile(id: ValueFormat, model: FrameModel | null, sideIndex: 
   // Formats written for people (those that take a decimal comma: text, tables, LaTeX) follow the page's language;
   // the others (CSV, Matlab) are machine formats, in English whatever the page's language.
   const lang = DECIMAL_COMMA_FORMATS.includes(id) ? language() : 'en';
-  const say = (key: MessageKey, params?: Params) => render(lang, CATALOGUES[lang][key], params);
-  const label = gpu ? say('editor.export.gpuSide') : lang === 'en' ? side.fileLabel : side.label;
+  const inLang = (key: MessageKey, params?: Params) => render(lang, CATALOGUES[lang][key], params);
+  const label = gpu ? inLang('editor.export.gpuSide') : lang === 'en' ? side.fileLabel : side.label;
   const f = exportFormat(id);
   const grid = surfaceValues(side.lattice, model.counts, gpu ? 'fast' : side.method);
   const text = exportValues(grid, {
     format: id,
     output: 'displacements',
     decimal: DECIMAL_COMMA_FORMATS.includes(id) ? decimal : '.',
-    title: f.options.includes('title') ? say('editor.export.tableTitle', { name: name ?? say('editor.export.untitled'), side: label, counts: model.counts.join('x') }) : undefined,
+    title: f.options.includes('title') ? inLang('editor.export.tableTitle', { name: name ?? inLang('editor.export.untitled'), side: label, counts: model.counts.join('x') }) : undefined,
     name: f.options.includes('name') ? MATRIX_NAME : undefined,
   });
   return { filename: exportFileName(`${fileStem(name)}-displacements`, id), text, mime: f.mime, message: t('editor.export.table', { format: formatName(f), side: gpu ? t('editor.export.gpuSide') : side.label }) };

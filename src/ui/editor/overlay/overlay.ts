@@ -187,7 +187,7 @@ export class Overlay {
           el.dataset.i = String(i);
           el.dataset.j = String(j);
           el.setAttribute('role', 'button');
-          el.setAttribute('aria-roledescription', 'draggable point');
+          el.setAttribute('aria-roledescription', t('editor.overlay.draggablePoint'));
           el.setAttribute('tabindex', '0');
         } else el.setAttribute('aria-hidden', 'true');
         this.circles.push(el);
@@ -207,7 +207,7 @@ export class Overlay {
     const n = this.primary ? st.handles.length : 0;
     while (this.handleEls.length > n) this.handleEls.pop()!.remove();
     while (this.handleEls.length < n) {
-      const g = s('g', { class: 'surface-handle', role: 'button', 'aria-roledescription': 'draggable surface point', tabindex: '0' });
+      const g = s('g', { class: 'surface-handle', role: 'button', 'aria-roledescription': t('editor.overlay.draggableSurfacePoint'), tabindex: '0' });
       g.dataset.testid = 'surface-handle';
       g.dataset.index = String(this.handleEls.length);
       g.append(s('circle', { class: 'surface-handle-ring' }), s('path', { class: 'surface-handle-cross' }));

@@ -101,11 +101,11 @@ export class WebGpu2DRenderer implements Renderer {
     this.folds = new SourcedBuffer(device, 'ffd-2d-folds', 'vertex');
     this.shafts = new SourcedBuffer(device, 'ffd-2d-arrow-shafts', 'vertex');
     this.heads = new SourcedBuffer(device, 'ffd-2d-arrow-heads', 'vertex');
-    this.surfaceSegments = new SourcedBuffer(device, 'ffd-2d-indices surface segments', 'storage');
-    this.ghostSegments = new SourcedBuffer(device, 'ffd-2d-indices ghost segments', 'storage');
-    this.dots = new SourcedBuffer(device, 'ffd-2d-indices dots', 'storage');
-    this.identity = new CountingIndices(device, 'ffd-2d-indices identity');
-    this.pairs = new CountingIndices(device, 'ffd-2d-indices pairs');
+    this.surfaceSegments = new SourcedBuffer(device, 'ffd-2d-indices-surface-segments', 'storage');
+    this.ghostSegments = new SourcedBuffer(device, 'ffd-2d-indices-ghost-segments', 'storage');
+    this.dots = new SourcedBuffer(device, 'ffd-2d-indices-dots', 'storage');
+    this.identity = new CountingIndices(device, 'ffd-2d-indices-identity');
+    this.pairs = new CountingIndices(device, 'ffd-2d-indices-pairs');
     this.heatMesh = new TexturedMeshBuffers(device, 'ffd-2d-heat-mesh');
     this.pictureMesh = new TexturedMeshBuffers(device, 'ffd-2d-picture-mesh');
     this.textures = new PaneTextures(device, p.texture);
