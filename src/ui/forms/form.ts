@@ -1,6 +1,12 @@
 /** Form controls of the side panel: labelled fields that keep their value while the user types. */
 import { h } from '../dom';
+import { language, localiseNumberText } from '../../i18n';
 import { checkRange, readNumberText, stayingMessage, steppedValue } from './number-text';
+
+/** A value as a numeric field shows it: in the page's notation ("0,25" in Czech), which the field reads back. */
+function fieldText(value: string): string {
+  return localiseNumberText(value, language());
+}
 
 let uid = 0;
 /** Each numeric field's way to drop refused or typed text (showValue, when the field's owner changes). */
@@ -100,7 +106,7 @@ export function numberField(
     delete input.dataset.editing;
     // The value in effect until the model's next frame shows it: a refusal typed before that frame is made
     // against this value (and says so), not the one before it.
-    input.dataset.shown = String(v);
+    input.dataset.shown = fieldText(String(v));
   };
   resets.set(input, () => {
     delete input.dataset.editing;
@@ -113,7 +119,7 @@ export function numberField(
       const v = steppedValue(input.value, attrs.step, e.key === 'ArrowUp' ? 1 : -1, e.shiftKey, attrs);
       if (v === null) return;
       e.preventDefault();
-      input.value = String(v);
+      input.value = fieldText(String(v));
       commit();
     } else if (e.key === 'Escape' && (input.dataset.editing || input.dataset.refused)) {
       // Escape gives the typed text up: the field shows the model's value again.
@@ -129,12 +135,14 @@ export function numberField(
 
 /**
  * Writes the model's value into a numeric field, unless the user is typing in it or it holds refused text (that
- * text is the user's until they fix it or press Escape). A committed field follows the model, e.g. on undo.
+ * text is the user's until they fix it or press Escape). A committed field follows the model, e.g. on undo. The value
+ * (a number as String() prints it) is shown in the page's notation ("0,25" in Czech).
  * `owner` names what the value belongs to (the selected point): when it changes, or the field is disabled, typed
  * and refused text is dropped, so it can never be applied to another point. A refusal also goes when the model's
  * value changes (Undo, a slider, another panel): the value it was refused against is gone.
  */
-export function showValue(input: HTMLInputElement, value: string, owner = ''): void {
+export function showValue(input: HTMLInputElement, model: string, owner = ''): void {
+  const value = fieldText(model);
   const moved = input.dataset.refused !== undefined && input.dataset.shown !== undefined && input.dataset.shown !== value;
   input.dataset.shown = value;
   if (input.disabled || (input.dataset.owner ?? '') !== owner || moved) {

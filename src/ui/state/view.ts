@@ -5,6 +5,7 @@
 import { defaultDirectOptions, directOptionsFromObject, directOptionsToObject, type DirectSolveOptions } from './direct-options';
 import { COMPARE_MAX_DENSITY, EDITOR_MAX_DENSITY, EDITOR_MAX_GRID_AXIS, EDITOR_MAX_GRID_POINTS, FfdError, METHODS, type Method } from '../../core';
 import { SCHEME_IDS, type SchemeId } from '../editor/compute/schemes';
+import { num } from '../../i18n';
 
 export type Mode = 'compare' | 'lattice' | 'direct';
 export const MODES: readonly Mode[] = ['compare', 'lattice', 'direct'];
@@ -58,7 +59,10 @@ export interface ViewState {
   method: Method;
   compare: { left: SchemeId; right: SchemeId; table: 'left' | 'right' };
   layers: Layers;
-  /** Decimal separator of the displacement table and the LaTeX export (the thesis prints commas). */
+  /**
+   * Decimal separator of the displacement table and the LaTeX export (the thesis prints commas): by default the page
+   * language's own, the comma in Czech (the thesis's table 3.1 reads "0,11;0,07"), the point in English.
+   */
   decimal: '.' | ',';
   direct: { handles: DirectHandle[]; guard: boolean; solve: DirectSolveOptions };
 }
@@ -70,7 +74,7 @@ export function defaultView(): ViewState {
     method: 'fast',
     compare: { left: 'deboor', right: 'bernstein', table: 'left' },
     layers: { surface: 'both', ghost: true, vectors: false, arrows: true, heat: 'none', picture: false },
-    decimal: '.',
+    decimal: num(0.5) === '0,5' ? ',' : '.',
     direct: { handles: [], guard: true, solve: defaultDirectOptions() },
   };
 }
