@@ -171,6 +171,7 @@ export const en = {
   'editor.layers.yourImage': 'Your image…',
   'editor.layers.yourImage.title': 'warp a picture of your own (PNG, JPEG, …); it stays on this computer',
   'editor.layers.builtIn': 'Built-in picture',
+  'editor.layers.pictureInfo': 'picture: {name}',
   'editor.legend.control': 'control lattice',
   'editor.legend.left': 'surface: {side} (left)',
   'editor.legend.deformed': 'deformed surface',
@@ -275,6 +276,9 @@ export const en = {
   'forms.direct.lock': 'Axis lock',
   'editor.overlay.draggablePoint': 'draggable point',
   'editor.overlay.draggableSurfacePoint': 'draggable surface point',
+  'editor.render.no2d': 'this browser gives no 2D canvas context',
+  'editor.render.pipelines': 'the 2D render pipelines are invalid: {error}',
+  'editor.render.noWebgpu': 'the canvas gives no WebGPU context',
 } satisfies Catalogue;
 
 export type MessageKey = keyof typeof en;

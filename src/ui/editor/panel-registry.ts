@@ -16,6 +16,7 @@ import type { Store } from '../state/store';
 import type { EditorExports } from './exports';
 import type { Files } from './files';
 import type { EditorInteraction } from './interaction';
+import { t } from '../../i18n';
 
 /** What a panel is built with. */
 export interface PanelDeps {
@@ -73,7 +74,7 @@ export const PANELS: readonly PanelEntry[] = [
     create: (d) =>
       new LayersPanel(
         d.store,
-        () => `picture: ${d.picture.name()}`,
+        () => t('editor.layers.pictureInfo', { name: d.picture.name() }),
         () => d.files.chooseImage(),
         () => d.picture.useSample(),
       ),

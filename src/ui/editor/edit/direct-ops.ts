@@ -11,6 +11,7 @@ import { evaluateAtNormalised, FfdError, solveDirectManipulation, type Lattice, 
 import { manipOptionsOf } from '../../state/direct-options';
 import type { Store } from '../../state/store';
 import type { DirectHandle } from '../../state/view';
+import { errorText } from '../../dom';
 
 /** Theorem 17's bound (2D, lattice steps): the panel reports the control displacements of a drag against it. */
 export const GUARD = 0.48;
@@ -62,7 +63,7 @@ export function applyDirectDrag(store: Store, drag: DirectDrag, dx: number, dy: 
     );
   } catch (e) {
     if (!(e instanceof FfdError)) throw e;
-    drag.error = e.message;
+    drag.error = errorText(e);
     return;
   }
   drag.error = null;

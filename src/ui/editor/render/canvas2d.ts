@@ -7,6 +7,7 @@ import { ARROW_HEAD, displacementArrows, dotIndices, toScreen, dotRadius, dotSha
 import { MAX_GHOST_LINES_PER_AXIS, MAX_LINES_PER_AXIS, sizeBackingStore, strideIndices, type PaneScene, type Renderer } from './pane-scene';
 import { drawTexturedMesh } from './textured-mesh';
 import type { Viewport } from '../view/viewport';
+import { t } from '../../../i18n';
 
 export class Canvas2DRenderer implements Renderer {
   readonly kind = 'canvas2d' as const;
@@ -22,7 +23,7 @@ export class Canvas2DRenderer implements Renderer {
     // A CPU-backed canvas (willReadFrequently): thousands of polyline segments and clipped triangles rasterise
     // faster in Skia's CPU path than through a GPU command stream, and tests read pixels back without a stall.
     const ctx = canvas.getContext('2d', { alpha: false, willReadFrequently: true });
-    if (!ctx) throw new Error('this browser gives no 2D canvas context');
+    if (!ctx) throw new Error(t('editor.render.no2d'));
     this.ctx = ctx;
   }
 

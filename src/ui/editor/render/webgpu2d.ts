@@ -18,6 +18,7 @@ import { CountingIndices, SourcedBuffer, TexturedMeshBuffers } from './webgpu2d-
 import { buildPipelines, SAMPLES, type Pipelines } from './webgpu2d-pipelines';
 import { PaneTextures } from './webgpu2d-textures';
 import type { Viewport } from '../view/viewport';
+import { t } from '../../../i18n';
 
 /** Style slots per frame (each 256 bytes, the dynamic-offset alignment). */
 const STYLE_SLOTS = 12;
@@ -70,7 +71,7 @@ export class WebGpu2DRenderer implements Renderer {
     device.pushErrorScope('validation');
     const p = await buildPipelines(device, module, format);
     const err = await device.popErrorScope();
-    if (err) throw new Error(`the 2D render pipelines are invalid: ${err.message}`);
+    if (err) throw new Error(t('editor.render.pipelines', { error: err.message }));
     return new WebGpu2DRenderer(device, canvas, format, p);
   }
 
@@ -83,7 +84,7 @@ export class WebGpu2DRenderer implements Renderer {
     this.device = device;
     this.format = format;
     const ctx = canvas.getContext('webgpu');
-    if (!ctx) throw new Error('the canvas gives no WebGPU context');
+    if (!ctx) throw new Error(t('editor.render.noWebgpu'));
     this.context = ctx;
     ctx.configure({ device, format, alphaMode: 'opaque' });
     this.viewUniform = device.createBuffer({ label: 'ffd-2d-view', size: 32, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
