@@ -30,7 +30,7 @@ export class DirectPanel implements Panel {
   private readonly boundState = h('p', { class: 'state' });
   private readonly foldState = h('p', { class: 'state' });
   private readonly list = h('tbody');
-  private readonly empty = h('p', { class: 'hint' });
+  private readonly empty = h('p', { class: 'hint' }, t('editor.direct.empty'));
   private listTable!: HTMLTableElement;
   private lastLimit = '';
   /** The guard's verdict on the last drag shown (kept in the idle text after the drag ends). */
@@ -73,7 +73,6 @@ export class DirectPanel implements Panel {
       'guard',
     );
     this.solve = new DirectOptionsFields(2, 'direct-', (patch) => store.setView((v) => Object.assign(v.direct.solve, patch)));
-    this.empty.textContent = t('editor.direct.empty');
     this.guardState.dataset.testid = 'guard-state';
     this.foldState.dataset.testid = 'fold-state';
     this.boundState.dataset.testid = 'bound-state';
