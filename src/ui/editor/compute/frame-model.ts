@@ -4,6 +4,8 @@
  * only on the lattice's structure and are cached per lattice object.
  */
 import { evaluateGrid, FfdError, gridCounts, isBezierLattice, type Lattice, type Method } from '../../../core';
+import { errorMessage } from '../../../i18n/errors';
+import { CATALOGUES, language, num, render, t, type MessageKey } from '../../../i18n';
 import type { Store } from '../../state/store';
 import { MAX_GRID_AXIS, MAX_GRID_TOTAL } from '../../state/view';
 import { foldField, type FoldField } from './folds';
@@ -12,7 +14,10 @@ import { differenceStats, magnitudes, type DifferenceStats } from './stats';
 
 export interface SideResult {
   readonly key: string;
+  /** The side's name in the page's language (pane titles, the legend, the table caption). */
   readonly label: string;
+  /** The same in English: the titles of machine files (Matlab) are language-neutral. */
+  readonly fileLabel: string;
   readonly detail: string;
   readonly method: Method;
   /** The lattice this side evaluates (Compare mode may re-read the scene's control points with another basis). */
@@ -73,7 +78,7 @@ export function viewCounts(lattice: Lattice, density: number): number[] {
   return counts;
 }
 
-function evaluateSide(key: string, label: string, detail: string, method: Method, make: () => Lattice, counts: number[]): SideResult {
+function evaluateSide(key: string, label: string, fileLabel: string, detail: string, method: Method, make: () => Lattice, counts: number[]): SideResult {
   let lattice: Lattice | null = null;
   try {
     lattice = make();
@@ -97,14 +102,20 @@ function evaluateSide(key: string, label: string, detail: string, method: Method
       displacement = new Float64Array(surface.length);
       for (let i = 0; i < surface.length; i++) displacement[i] = surface[i] - ghost[i];
     }
-    return { key, label, detail, method, lattice, surface, ghost, displacement, error: null, evalMs };
+    return { key, label, fileLabel, detail, method, lattice, surface, ghost, displacement, error: null, evalMs };
   } catch (e) {
-    const error = e instanceof Error ? e.message : String(e);
-    return { key, label, detail, method, lattice, surface: null, ghost: null, displacement: null, error, evalMs: 0 };
+    const error = errorMessage(e);
+    return { key, label, fileLabel, detail, method, lattice, surface: null, ghost: null, displacement: null, error, evalMs: 0 };
   }
 }
 
-const METHOD_LABEL: Record<Method, string> = { deboor: 'de Boor', bernstein: 'Bernstein', fast: 'separable', pointwise: 'pointwise' };
+/** Each evaluator's short name (the pane title of Lattice and Direct mode); the same words as its Compare scheme. */
+const METHOD_LABEL: Record<Method, MessageKey> = { deboor: 'editor.scheme.deboor', bernstein: 'editor.scheme.bernstein', fast: 'editor.scheme.fast', pointwise: 'editor.scheme.pointwise' };
+
+/** A sample count as the notes print it: "16,384" in English, "16 384" (thin space) in Czech. */
+function countText(n: number): string {
+  return language() === 'en' ? n.toLocaleString('en') : num(n);
+}
 
 /** A grid evaluated elsewhere (the GPU) for the primary side of Lattice/Direct mode. */
 export interface GridOverride {
@@ -127,16 +138,18 @@ export function computeFrame(store: Store, counts: number[], wantFolds: boolean,
     for (const id of [v.compare.left, v.compare.right]) {
       const sc: Scheme = schemeById(id);
       const reading = sc.reading?.(scene);
-      sides.push(evaluateSide(id, reading ? `${sc.label} ${reading}` : sc.label, sc.detail, sc.method, () => sc.lattice(scene), counts));
+      const fileReading = reading ? sc.reading?.(scene, 'en') : null;
+      sides.push(evaluateSide(id, reading ? `${sc.label} ${reading}` : sc.label, fileReading ? `${sc.name('en')} ${fileReading}` : sc.name('en'), sc.detail, sc.method, () => sc.lattice(scene), counts));
     }
     const [a, b] = sides;
     if (a.surface && b.surface) difference = differenceStats(a.surface, b.surface);
-    else differenceNote = 'one side has no surface';
+    else differenceNote = t('editor.frame.oneSideNoSurface');
   } else {
     if (override)
       sides.push({
         key: 'webgpu',
         label: override.label,
+        fileLabel: override.label,
         detail: override.detail,
         method: v.method,
         lattice: scene,
@@ -146,11 +159,11 @@ export function computeFrame(store: Store, counts: number[], wantFolds: boolean,
         error: null,
         evalMs: override.evalMs,
       });
-    else sides.push(evaluateSide(v.method, METHOD_LABEL[v.method], '', v.method, () => scene, counts));
+    else sides.push(evaluateSide(v.method, t(METHOD_LABEL[v.method]), render('en', CATALOGUES.en[METHOD_LABEL[v.method]]), '', v.method, () => scene, counts));
     if (v.layers.heat === 'difference' && sides[0].surface) {
-      if (v.method === 'deboor') differenceNote = 'the evaluator is de Boor itself: pick another one to compare';
+      if (v.method === 'deboor') differenceNote = t('editor.frame.deBoorItself');
       else if (counts[0] * counts[1] > MAX_REFERENCE_POINTS)
-        differenceNote = `the de Boor reference is computed up to ${MAX_REFERENCE_POINTS.toLocaleString('en')} samples (this grid has ${(counts[0] * counts[1]).toLocaleString('en')})`;
+        differenceNote = t('editor.frame.referenceLimit', { max: countText(MAX_REFERENCE_POINTS), samples: countText(counts[0] * counts[1]) });
       else difference = differenceStats(sides[0].surface, evaluateGrid(scene, counts, { method: 'deboor' }));
     }
   }

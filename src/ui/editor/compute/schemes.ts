@@ -5,20 +5,40 @@
  * control lattice.
  */
 import { createLattice, FfdError, isBezierLattice, MAX_DEGREE, type Lattice, type Method } from '../../../core';
+import { CATALOGUES, language, render, t, type Language, type MessageKey } from '../../../i18n';
 
 export type SchemeId = 'deboor' | 'bernstein' | 'fast' | 'pointwise' | 'bezier' | 'uniform-cubic';
 
 export interface Scheme {
   readonly id: SchemeId;
-  /** Short name for the pane title and the selector. */
+  /** Short name for the pane title and the selector, in the page's language. */
   readonly label: string;
-  /** One line for the pane caption. */
+  /** One line for the pane caption, in the page's language. */
   readonly detail: string;
   readonly method: Method;
   /** The lattice this scheme evaluates (the scene's own, or the same control points with another basis). */
   lattice(scene: Lattice): Lattice;
+  /** The short name in `lang` (English for the titles of machine files). */
+  name(lang: Language): string;
   /** How the scheme reads this scene when not as it is ("as a Bézier lattice of degree 9×11"), for the pane title. */
-  reading?(scene: Lattice): string | null;
+  reading?(scene: Lattice, lang?: Language): string | null;
+}
+
+/** A scheme whose name and caption are catalogue messages, read in the page's language when shown (never at load). */
+function scheme(id: SchemeId, labelKey: MessageKey, detailKey: MessageKey, method: Method, lattice: (scene: Lattice) => Lattice, reading?: Scheme['reading']): Scheme {
+  return {
+    id,
+    get label() {
+      return t(labelKey);
+    },
+    get detail() {
+      return t(detailKey);
+    },
+    name: (lang) => render(lang, CATALOGUES[lang][labelKey]),
+    method,
+    lattice,
+    reading,
+  };
 }
 
 function sameLattice(scene: Lattice): Lattice {
@@ -68,55 +88,18 @@ function asBezier(scene: Lattice): Lattice {
 }
 
 /** "as a Bézier lattice of degree 9×11" when asBezier rereads the scene; null when it is a Bézier lattice. */
-function bezierReading(scene: Lattice): string | null {
-  return isBezierLattice(scene) || scene.size.some((n) => n - 1 > MAX_DEGREE) ? null : `as a Bézier lattice of degree ${scene.size.map((n) => n - 1).join('×')}`;
+function bezierReading(scene: Lattice, lang: Language = language()): string | null {
+  if (isBezierLattice(scene) || scene.size.some((n) => n - 1 > MAX_DEGREE)) return null;
+  return render(lang, CATALOGUES[lang]['editor.scheme.bezierReading'], { degree: scene.size.map((n) => n - 1).join('×') });
 }
 
 export const SCHEMES: readonly Scheme[] = [
-  {
-    id: 'deboor',
-    label: 'de Boor',
-    detail: "de Boor's algorithm on every row, then on the column (thesis §2.1.2)",
-    method: 'deboor',
-    lattice: sameLattice,
-  },
-  {
-    id: 'bernstein',
-    label: 'Bernstein',
-    detail:
-      'precomputed Bernstein polynomials, every control point summed (thesis FFD1); a lattice that is not one Bézier patch is read as one, of degree size − 1 per axis',
-    method: 'bernstein',
-    lattice: asBezier,
-    reading: bezierReading,
-  },
-  {
-    id: 'fast',
-    label: 'separable',
-    detail: 'basis values once per grid row and column, control rows collapsed once per sample row',
-    method: 'fast',
-    lattice: sameLattice,
-  },
-  {
-    id: 'pointwise',
-    label: 'pointwise',
-    detail: 'spans and basis values per point (NURBS Book A2.1 + A2.2)',
-    method: 'pointwise',
-    lattice: sameLattice,
-  },
-  {
-    id: 'bezier',
-    label: 'Bézier basis',
-    detail: 'the same control points as one Bézier patch of degree size − 1',
-    method: 'bernstein',
-    lattice: asBezier,
-  },
-  {
-    id: 'uniform-cubic',
-    label: 'uniform cubic B-spline',
-    detail: 'the same control points, uniform (unclamped) cubic knots as in Lee et al. (thesis §2.3.2)',
-    method: 'fast',
-    lattice: (l) => reread(l, { basis: 'bspline', degree: [3, 3], knots: 'uniform' }),
-  },
+  scheme('deboor', 'editor.scheme.deboor', 'editor.scheme.deboor.detail', 'deboor', sameLattice),
+  scheme('bernstein', 'editor.scheme.bernstein', 'editor.scheme.bernstein.detail', 'bernstein', asBezier, bezierReading),
+  scheme('fast', 'editor.scheme.fast', 'editor.scheme.fast.detail', 'fast', sameLattice),
+  scheme('pointwise', 'editor.scheme.pointwise', 'editor.scheme.pointwise.detail', 'pointwise', sameLattice),
+  scheme('bezier', 'editor.scheme.bezier', 'editor.scheme.bezier.detail', 'bernstein', asBezier),
+  scheme('uniform-cubic', 'editor.scheme.uniformCubic', 'editor.scheme.uniformCubic.detail', 'fast', (l) => reread(l, { basis: 'bspline', degree: [3, 3], knots: 'uniform' })),
 ];
 
 export const SCHEME_IDS: readonly SchemeId[] = SCHEMES.map((s) => s.id);
