@@ -19,6 +19,13 @@ const ALLOWED: Record<string, string> = {
   Aplus: "a key of the pseudoinverse panel's matrix tables (data-matrix), not shown",
   Bplus: "a key of the pseudoinverse panel's matrix tables (data-matrix), not shown",
   Cplus: "a key of the pseudoinverse panel's matrix tables (data-matrix), not shown",
+  // renderer-choice.ts: the renderer's fixed reasons are identifiers the page compares; FIXED_REASON shows each in the
+  // page's language.
+  'starting the WebGPU renderer…': 'an identifier of the renderer choice (shown through the catalogue)',
+  'detecting WebGPU…': 'an identifier of the renderer choice (shown through the catalogue)',
+  'the GPU device was lost; rebuilding it…': 'an identifier of the renderer choice (shown through the catalogue)',
+  'printing (a browser prints a WebGPU canvas blank)': 'an identifier of the renderer choice (shown through the catalogue)',
+  'Canvas2D chosen (ffdLab.setRenderer)': 'an identifier of the renderer choice (shown through the catalogue)',
   'C⁺B⁺ = SVD pinv(A)': 'a formula: the Penrose check of the skeleton product against the SVD pseudoinverse',
 };
 /** Code that reads like words: CSS class lists, XML/SVG markup, TeX and TikZ (commands, key=value options). */
