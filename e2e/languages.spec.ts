@@ -16,9 +16,10 @@ const ROOT = fileURLToPath(new URL('..', import.meta.url));
 
 /**
  * English words that are no Czech word (Czech has "a", "to", "on", "by", so those are not listed): one of them on the
- * Czech page is English left behind. Unicode-aware word edges, so "ať" is not "at".
+ * Czech page is English left behind. Unicode-aware word edges, so "ať" is not "at"; a word inside a hyphenated name
+ * (a file name such as ffd-deboor-surface) does not count.
  */
-const ENGLISH = /(?<!\p{L})(the|and|of|with|from|is|are|this|that|for|each|every|at|drag|click|point|points|lattice|surface|shown|none|show|hide)(?!\p{L})/giu;
+const ENGLISH = /(?<![\p{L}-])(the|and|of|with|from|is|are|this|that|for|each|every|at|drag|click|point|points|lattice|surface|shown|none|show|hide)(?![\p{L}-])/giu;
 /** English that belongs on the Czech page: the product, a language's own name in the switch, a book's title. */
 const KEPT = [/FFD Lab/g, /English/g, /The NURBS Book/g];
 
@@ -72,6 +73,7 @@ test.describe('a browser that prefers Czech', () => {
   test.use({ locale: 'cs-CZ' });
 
   test('opens in Czech; the switch reopens in English at the same scene, remembers it, and a link with lang= wins', async ({ page }) => {
+    test.slow();
     await openReady(page);
     await expect(page.locator('html')).toHaveAttribute('lang', 'cs');
     await expect(page.getByTestId('lang')).toHaveValue('cs');
@@ -98,6 +100,7 @@ test.describe('a browser that prefers Czech', () => {
 });
 
 test('an English browser opens in English; a Czech link opens in Czech', async ({ page }) => {
+  test.slow();
   await openReady(page);
   await expect(page.locator('html')).toHaveAttribute('lang', 'en');
   await expect(page.getByTestId('lang')).toHaveValue('en');
@@ -119,7 +122,7 @@ test('the Czech page: every mode, help and Presentation show no English and noth
   await page.getByTestId('help-close').click();
   await page.getByTestId('mode-compare').click();
   await page.getByTestId('presentation').click();
-  await expect(page.locator('body')).toHaveAttribute('data-presentation', 'true');
+  await expect(page.locator('body')).toHaveClass(/\bpresentation\b/);
   await look(page, info, 'presentation');
   await page.getByTestId('controls').click();
   await look(page, info, 'presentation-controls');

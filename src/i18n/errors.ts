@@ -99,5 +99,5 @@ function isRuleError(e: unknown): e is RuleError {
 export function errorMessage(e: unknown): string {
   if (!(e instanceof Error)) return String(e);
   if (language() === 'en' || !isRuleError(e)) return e.message;
-  return t('error.withValue', { field: e.field, rule: translateRule(e.rule), value: typeof e.value === 'number' ? localiseNumberText(formatValue(e.value), language()) : formatValue(e.value) });
+  return t('error.withValue', { field: e.field, rule: translateRule(e.rule), value: e.value === undefined ? t('error.nothing') : typeof e.value === 'number' ? localiseNumberText(formatValue(e.value), language()) : formatValue(e.value) });
 }

@@ -10,6 +10,7 @@ export const cs: Record<MessageKey, Message> = {
   'lang.label': 'jazyk',
   'lang.title': 'jazyk stránky (zapamatuje se; zkopírovaný odkaz se otevře v něm)',
   'error.withValue': '{field} {rule} (zadáno {value})',
+  'error.nothing': 'nic',
   // ── FfdError rules (patterns of the English rules; errorMessage in src/i18n/errors.ts) ──
   'rule.json.commaOrBracket': 'čeká se „,“ nebo „]“',
   'rule.json.commaOrBrace': 'čeká se „,“ nebo „}“',

@@ -9,6 +9,7 @@ export const en = {
   'lang.label': 'language',
   'lang.title': 'the language of the page (remembered; a copied link opens in it)',
   'error.withValue': '{field} {rule} (got {value})',
+  'error.nothing': 'nothing',
   // ── FfdError rules (patterns of the English rules; errorMessage in src/i18n/errors.ts) ──
   'rule.json.commaOrBracket': '"," or "]" expected',
   'rule.json.commaOrBrace': '"," or "}" expected',
