@@ -242,7 +242,7 @@ export { exportDeformedMeshVtk } from './mesh/export-vtk-mesh';
 // Lattice files of other FFD tools (src/core/io/lattice-file.ts).
 export { PLOT3D_FORMAT, readPlot3d, writePlot3d } from './io/lattice-files/plot3d';
 export { VTK_FORMAT, VTS_FORMAT, writeLatticeVtk } from './io/lattice-files/vtk';
-export { figureFromLattice, niceStep, FIGURE_COLOURS, type FigureData } from './io/export-figure';
+export { figureFromLattice, niceStep, FIGURE_COLOURS, FIGURE_LABELS, type FigureData, type FigureLabels, type FigureTextOptions } from './io/export-figure';
 export { type DecimalSeparator } from './io/export-text';
 export { exportCsv, csvCell, parseCsv, exportGridCsv, parseGridCsv, type CsvCell, type GridCsv, type GridCsvOptions } from './io/export-csv';
 export {

@@ -5,7 +5,7 @@
 import type { Lattice } from '../lattice/lattice';
 import type { Method } from '../lattice/evaluate';
 import { exportGridCsv } from './export-csv';
-import { figureFromLattice, type FigureData } from './export-figure';
+import { figureFromLattice, type FigureData, type FigureTextOptions } from './export-figure';
 import { exportGnuplot, type GnuplotExport, type GnuplotTerminal } from './export-gnuplot';
 import { exportMatlab } from './export-matlab';
 import { exportSvgFigure } from './export-svg';
@@ -27,6 +27,8 @@ export interface BundleOptions {
   readonly label?: string;
   /** Terminal of figure.gp. Default pngcairo (writes figure.png). */
   readonly terminal?: GnuplotTerminal;
+  /** The words and the decimal separator of the figures (figure.gp, figure.tex, figure.svg); default English, '.'. */
+  readonly figure?: FigureTextOptions;
 }
 
 /** One file of a bundle. */
@@ -76,8 +78,8 @@ const BUNDLE: readonly { readonly stem: string; readonly format: GridExportForma
   { stem: 'control', format: 'pmatrix', write: (c) => exportValues(c.control, { digits: c.options.digits, decimal: c.options.decimal, format: 'pmatrix' }) },
   { stem: 'figure', format: 'gnuplot', write: (c) => c.gnuplot.script },
   { stem: 'figure', format: 'gnuplot-data', write: (c) => c.gnuplot.data ?? '' },
-  { stem: 'figure', format: 'tikz', only2d: true, write: (c) => exportTikz(c.fig, { title: c.options.title }) },
-  { stem: 'figure', format: 'svg', only2d: true, write: (c) => exportSvgFigure(c.fig, { title: c.options.title }) },
+  { stem: 'figure', format: 'tikz', only2d: true, write: (c) => exportTikz(c.fig, { title: c.options.title, decimal: c.options.figure?.decimal }) },
+  { stem: 'figure', format: 'svg', only2d: true, write: (c) => exportSvgFigure(c.fig, { ...c.options.figure, title: c.options.title }) },
 ];
 
 /** The memory estimate of exportBundle on a grid of `counts` (every file is built whole, all held at once). */
@@ -105,7 +107,7 @@ export function exportBundle(lattice: Lattice, counts: readonly number[], option
     surface: surfaceValues(lattice, counts, options.method),
     control: controlValues(lattice),
     fig,
-    gnuplot: exportGnuplot(fig, { inline: false, terminal: options.terminal ?? 'pngcairo', title: options.title, dataFile }),
+    gnuplot: exportGnuplot(fig, { ...options.figure, inline: false, terminal: options.terminal ?? 'pngcairo', title: options.title, dataFile }),
     options,
   };
   return BUNDLE.filter((f) => lattice.dim === 2 || !f.only2d).map((f) => ({ name: exportFileName(f.stem, f.format), content: f.write(c) }));

@@ -9,12 +9,63 @@
 import { FfdError } from '../errors';
 import { evaluateGrid, type Method } from '../lattice/evaluate';
 import { deformedControlPoints, type Lattice } from '../lattice/lattice';
+import { validateDecimal, type DecimalSeparator } from './export-text';
 
 /**
  * The figure exports' palette (SVG, TikZ, gnuplot), the page's light-theme colours: the undeformed lattice, the
  * deformed surface, the control net and points, and axis text.
  */
 export const FIGURE_COLOURS = { reference: '#c9ced6', surface: '#1f6fb2', control: '#c0392b', muted: '#5c6675' } as const;
+
+/**
+ * The words the figure exports write into a figure: the gnuplot legend (and the data blocks' comments) and the SVG
+ * control points' tooltips. The defaults are English (FIGURE_LABELS); a caller showing another language passes its
+ * own words (the CLI and the page take them from their message catalogue, docs/architecture.md#languages).
+ */
+export interface FigureLabels {
+  /** The undeformed control lattice. */
+  readonly undeformed: string;
+  /** The deformed surface grid. */
+  readonly surface: string;
+  /** The control polygon (the deformed control points joined along each axis). */
+  readonly control: string;
+  /** The control points. */
+  readonly points: string;
+  /** The control displacements (the dashed segments). */
+  readonly moves: string;
+  /** SVG: a control point's tooltip, with `{index}` (its "[i;j]"), `{x}` and `{y}` (its coordinates) filled in. */
+  readonly pointAt: string;
+}
+
+export const FIGURE_LABELS: FigureLabels = {
+  undeformed: 'undeformed lattice',
+  surface: 'surface',
+  control: 'control polygon',
+  points: 'control points',
+  moves: 'control displacements',
+  pointAt: '{index} at ({x}, {y})',
+};
+
+/**
+ * What a figure export writes in the reader's language: `labels`, its words (any omitted keep FIGURE_LABELS'), and
+ * `decimal`, the separator of the numbers it prints as text (tick labels, tooltips; default '.'). The coordinates a
+ * program reads (TikZ paths, SVG geometry, gnuplot data) always keep '.'.
+ */
+export interface FigureTextOptions {
+  readonly labels?: Partial<FigureLabels>;
+  readonly decimal?: DecimalSeparator;
+}
+
+/** The labels and the decimal separator of `options`, the defaults filled in. Throws FfdError for a bad separator. */
+export function figureText(options: FigureTextOptions): { labels: FigureLabels; decimal: DecimalSeparator } {
+  validateDecimal(options.decimal);
+  const labels: Record<keyof FigureLabels, string> = { ...FIGURE_LABELS };
+  for (const key of Object.keys(FIGURE_LABELS) as (keyof FigureLabels)[]) {
+    const word = options.labels?.[key];
+    if (word !== undefined) labels[key] = word;
+  }
+  return { labels, decimal: options.decimal ?? '.' };
+}
 
 export interface FigureData {
   /** Control points per axis (2 or 3 entries; the figure's dimension is size.length). */

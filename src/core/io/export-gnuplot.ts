@@ -11,16 +11,19 @@
  * self-contained; otherwise it reads `dataFile` (relative to gnuplot's working directory). Without `terminal` it
  * sets none, so `gnuplot -e "set terminal pngcairo; set output 'f.png'" figure.gp` works; `pngcairo` and `svg`
  * write `output`, `wxt` opens a window (thesis: `wxt size 600,400 persist`).
+ *
+ * FigureTextOptions: `labels` are the legend's words (and the data blocks' comments); `decimal: ','` sets gnuplot's
+ * `decimalsign`, so the tick labels print "0,5" — the data keep '.', which gnuplot reads.
  */
 import { FfdError } from '../errors';
 import { formatExact, formatSignificant } from './number-format';
-import { controlDisplacement, FIGURE_COLOURS, figureBounds, gridLines, movedControlPoints, validateFigure, type FigureData } from './export-figure';
+import { controlDisplacement, FIGURE_COLOURS, figureBounds, figureText, gridLines, movedControlPoints, validateFigure, type FigureData, type FigureLabels, type FigureTextOptions } from './export-figure';
 import { singleLine } from './export-text';
 
 export type GnuplotTerminal = 'pngcairo' | 'svg' | 'wxt';
 const GNUPLOT_TERMINALS: readonly GnuplotTerminal[] = ['pngcairo', 'svg', 'wxt'];
 
-export interface GnuplotOptions {
+export interface GnuplotOptions extends FigureTextOptions {
   /** Data as datablocks inside the script (default true); false: the script reads `dataFile`. */
   readonly inline?: boolean;
   /** Terminal the script sets; omitted: none (the caller's or gnuplot's default). */
@@ -55,7 +58,7 @@ interface Block {
   readonly lines: string[];
 }
 
-function blocks(fig: FigureData): Block[] {
+function blocks(fig: FigureData, labels: FigureLabels): Block[] {
   const dim = fig.size.length;
   const row = (p: ArrayLike<number>, i: number) => {
     let s = formatExact(p[i * dim]);
@@ -74,16 +77,16 @@ function blocks(fig: FigureData): Block[] {
   };
   const count = fig.base.length / dim;
   const result: Block[] = [
-    { name: 'undeformed', title: 'undeformed lattice', lines: grid(fig.base, fig.size) },
-    { name: 'surface', title: 'surface', lines: grid(fig.surface, fig.counts) },
-    { name: 'control', title: 'control polygon', lines: grid(fig.control, fig.size) },
-    { name: 'points', title: 'control points', lines: Array.from({ length: count }, (_, i) => row(fig.control, i)) },
+    { name: 'undeformed', title: labels.undeformed, lines: grid(fig.base, fig.size) },
+    { name: 'surface', title: labels.surface, lines: grid(fig.surface, fig.counts) },
+    { name: 'control', title: labels.control, lines: grid(fig.control, fig.size) },
+    { name: 'points', title: labels.points, lines: Array.from({ length: count }, (_, i) => row(fig.control, i)) },
   ];
   const moved = movedControlPoints(fig);
   if (moved.length > 0)
     result.push({
       name: 'moves',
-      title: 'control displacements',
+      title: labels.moves,
       lines: moved.map((i) => {
         let s = row(fig.base, i);
         for (let c = 0; c < dim; c++) s += '\t' + formatExact(controlDisplacement(fig, i, c));
@@ -95,13 +98,13 @@ function blocks(fig: FigureData): Block[] {
 
 function blockComment(b: Block, index: number, dim: number): string {
   const cols = dim === 2 ? 'x y' : 'x y z';
-  return `# index ${index}: ${b.title} (${b.name === 'moves' ? `${cols} d${cols.split(' ').join(' d')}` : cols})`;
+  return `# index ${index}: ${singleLine(b.title)} (${b.name === 'moves' ? `${cols} d${cols.split(' ').join(' d')}` : cols})`;
 }
 
-/** The data file: the figure's blocks, see the module comment. Allocates the string. */
-export function gnuplotData(fig: FigureData): string {
+/** The data file: the figure's blocks, see the module comment (`options.labels` name them). Allocates the string. */
+export function gnuplotData(fig: FigureData, options: FigureTextOptions = {}): string {
   const dim = validateFigure(fig);
-  const parts = blocks(fig).map((b, k) => [blockComment(b, k, dim), ...b.lines].join('\n'));
+  const parts = blocks(fig, figureText(options).labels).map((b, k) => [blockComment(b, k, dim), ...b.lines].join('\n'));
   return parts.join('\n\n\n') + '\n';
 }
 
@@ -121,7 +124,8 @@ export function exportGnuplot(fig: FigureData, options: GnuplotOptions = {}): Gn
   for (const [name, v] of [['width', width], ['height', height]] as const)
     if (!Number.isInteger(v) || v < 16 || v > 16384) throw new FfdError(name, v, 'must be an integer from 16 to 16384 (pixels)');
   const dataFile = options.dataFile ?? 'figure.dat';
-  const bs = blocks(fig);
+  const { labels, decimal } = figureText(options);
+  const bs = blocks(fig, labels);
 
   const out: string[] = [];
   out.push(`# FFD Lab figure (gnuplot 5): control lattice ${fig.size.join(' x ')}, surface grid ${fig.counts.join(' x ')}`);
@@ -156,6 +160,7 @@ export function exportGnuplot(fig: FigureData, options: GnuplotOptions = {}): Gn
   // laying out the plot and warns about an unmatched "}". The terminal option turns it off for the whole plot (the
   // script's own labels use no markup); it follows `set terminal`, which would reset it.
   if (options.title !== undefined) out.push('set termoption noenhanced', `set title ${gnuplotString(options.title)} noenhanced`);
+  if (decimal === ',') out.push(`set decimalsign ','`);
   out.push(dim === 2 ? 'set size ratio -1' : 'set view equal xyz', 'set grid', dim === 2 ? 'set key below' : 'set key outside right top');
   if (dim === 3) out.push('set xyplane 0');
   axes.forEach((a, c) => {
@@ -174,9 +179,9 @@ export function exportGnuplot(fig: FigureData, options: GnuplotOptions = {}): Gn
   const clauses = order
     .map((name) => bs.findIndex((b) => b.name === name))
     .filter((k) => k >= 0)
-    .map((k) => `${source(bs[k], k)} ${style[bs[k].name]} ${bs[k].name === 'moves' ? 'notitle' : `title '${bs[k].title}'`}`);
+    .map((k) => `${source(bs[k], k)} ${style[bs[k].name]} ${bs[k].name === 'moves' ? 'notitle' : `title ${gnuplotString(bs[k].title)}`}`);
   out.push(`${dim === 2 ? 'plot' : 'splot'} ${clauses.join(', \\\n     ')}`);
   if (terminal === 'pngcairo' || terminal === 'svg') out.push('unset output');
   const script = out.join('\n') + '\n';
-  return inline ? { script } : { script, data: gnuplotData(fig) };
+  return inline ? { script } : { script, data: gnuplotData(fig, options) };
 }

@@ -2,14 +2,15 @@
  * The lattice figure as a standalone SVG document (pure string building): the page's figure — undeformed
  * lattice, surface grid, control polygon, dashed control displacements, control points, tick labels — with the
  * styles written as attributes (no stylesheet), so any viewer, Inkscape or a browser shows it the same.
- * Equal axis scale, y up, the page's margins. 2D figures only.
+ * Equal axis scale, y up, the page's margins. 2D figures only. FigureTextOptions: `labels.pointAt` is the control
+ * points' tooltip, `decimal` the separator of the tick labels and tooltips (the geometry keeps '.').
  */
 import { FfdError } from '../errors';
-import { FIGURE_COLOURS, figureBounds, gridLines, movedControlPoints, niceTicks, validateFigure, type FigureData } from './export-figure';
+import { FIGURE_COLOURS, figureBounds, figureText, gridLines, movedControlPoints, niceTicks, validateFigure, type FigureData, type FigureTextOptions } from './export-figure';
 import { formatFixed } from './number-format';
 import { singleLine } from './export-text';
 
-export interface SvgFigureOptions {
+export interface SvgFigureOptions extends FigureTextOptions {
   /** Pixels. Default 800 × 600. */
   readonly width?: number;
   readonly height?: number;
@@ -37,6 +38,7 @@ export function exportSvgFigure(fig: FigureData, options: SvgFigureOptions = {})
   const background = options.background ?? '#ffffff';
   if (!/^(none|#[0-9a-fA-F]{3}|#[0-9a-fA-F]{6}|[a-z]{3,20})$/.test(background))
     throw new FfdError('background', background, 'must be a #rgb/#rrggbb colour, a colour name or none');
+  const { labels, decimal } = figureText(options);
 
   const top = MARGIN.top + (options.title !== undefined ? 18 : 0);
   const box = figureBounds(fig);
@@ -71,9 +73,9 @@ export function exportSvgFigure(fig: FigureData, options: SvgFigureOptions = {})
   const ticks: string[] = [];
   const bottom = formatFixed(Number(py(box.min[1])) + 18, 2);
   const left = formatFixed(Number(px(box.min[0])) - 12, 2);
-  for (const x of niceTicks(box.min[0], box.max[0])) ticks.push(`<text x="${px(x)}" y="${bottom}" text-anchor="middle">${formatFixed(x, 6, true)}</text>`);
+  for (const x of niceTicks(box.min[0], box.max[0])) ticks.push(`<text x="${px(x)}" y="${bottom}" text-anchor="middle">${formatFixed(x, 6, true, decimal)}</text>`);
   for (const y of niceTicks(box.min[1], box.max[1]))
-    ticks.push(`<text x="${left}" y="${py(y)}" text-anchor="end" dominant-baseline="middle">${formatFixed(y, 6, true)}</text>`);
+    ticks.push(`<text x="${left}" y="${py(y)}" text-anchor="end" dominant-baseline="middle">${formatFixed(y, 6, true, decimal)}</text>`);
   out.push(`<g class="axes" fill="${FIGURE_COLOURS.muted}" font-family="sans-serif" font-size="12">`, ...ticks, '</g>');
 
   out.push(
@@ -90,8 +92,11 @@ export function exportSvgFigure(fig: FigureData, options: SvgFigureOptions = {})
   for (let i = 0; i < fig.control.length / 2; i++) {
     const cx = fig.control[i * 2];
     const cy = fig.control[i * 2 + 1];
-    const label = `[${Math.floor(i / nj)};${i % nj}] at (${formatFixed(cx, 3, true)}, ${formatFixed(cy, 3, true)})`;
-    out.push(`<circle cx="${px(cx)}" cy="${py(cy)}" r="${POINT_RADIUS}"><title>${label}</title></circle>`);
+    const label = labels.pointAt
+      .replace('{index}', `[${Math.floor(i / nj)};${i % nj}]`)
+      .replace('{x}', formatFixed(cx, 3, true, decimal))
+      .replace('{y}', formatFixed(cy, 3, true, decimal));
+    out.push(`<circle cx="${px(cx)}" cy="${py(cy)}" r="${POINT_RADIUS}"><title>${escapeXml(label)}</title></circle>`);
   }
   out.push('</g>', '</svg>');
   return out.join('\n') + '\n';

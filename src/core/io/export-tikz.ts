@@ -3,10 +3,11 @@
  * texlive-pictures): the undeformed lattice, the surface grid, the control polygon, dashed control displacements
  * and the control points, in the page's colours, equal axis scale, tick labels along the bottom and left.
  * Coordinates are the model's own (rounded to `digits`), scaled by the picture's x/y unit so the figure fits
- * `width` × `height` centimetres. 2D figures only.
+ * `width` × `height` centimetres. 2D figures only. The picture writes no words but the caller's title; `decimal`
+ * (FigureTextOptions) is the separator of the tick labels ("0,5" in a Czech text), the coordinates keep '.'.
  */
 import { FfdError } from '../errors';
-import { FIGURE_COLOURS, figureBounds, gridLines, movedControlPoints, niceTicks, validateFigure, type FigureData } from './export-figure';
+import { FIGURE_COLOURS, figureBounds, figureText, gridLines, movedControlPoints, niceTicks, validateFigure, type FigureData, type FigureTextOptions } from './export-figure';
 import { formatFixed } from './number-format';
 import { escapeLatex } from './export-latex';
 import { joinLines, validateDigits } from './export-text';
@@ -21,6 +22,8 @@ export interface TikzOptions {
   readonly title?: string;
   /** Tick labels. Default true. */
   readonly axes?: boolean;
+  /** The tick labels' decimal separator (FigureTextOptions). Default '.'. */
+  readonly decimal?: FigureTextOptions['decimal'];
 }
 
 /** TeX dimensions must stay below 16384 pt (about 575 cm); keep every coordinate well inside. */
@@ -35,6 +38,7 @@ export function exportTikz(fig: FigureData, options: TikzOptions = {}): string {
     if (!(Number.isFinite(v) && v >= 1 && v <= 100)) throw new FfdError(name, v, 'must be from 1 to 100 (cm)');
   const digits = options.digits ?? 4;
   validateDigits(digits);
+  const { decimal } = figureText({ decimal: options.decimal });
   const box = figureBounds(fig);
   const w = box.max[0] - box.min[0];
   const h = box.max[1] - box.min[1];
@@ -63,7 +67,7 @@ export function exportTikz(fig: FigureData, options: TikzOptions = {}): string {
   for (let i = 0; i < count; i++) dots.push(`${pt(fig.control, i)} circle[radius=1.6pt]`);
   out.push(`\\filldraw[fill=white, draw=ffdcontrol, line width=0.6pt] ${dots.join(' ')};`);
   if (options.axes ?? true) {
-    const label = (x: number) => formatFixed(x, 6, true).replace(/^-/, '$-$');
+    const label = (x: number) => formatFixed(x, 6, true, decimal).replace(/^-/, '$-$');
     for (const x of niceTicks(box.min[0], box.max[0]))
       out.push(`\\node[below, yshift=-4pt, text=ffdmuted, font=\\footnotesize] at (${n(x)},${n(box.min[1])}) {${label(x)}};`);
     for (const y of niceTicks(box.min[1], box.max[1]))

@@ -11,7 +11,7 @@ import { evaluateGrid, type Method, type RowRange } from '../lattice/evaluate';
 import { gridSlabs } from '../lattice/grid-slabs';
 import { deformedControlPoints, type Lattice } from '../lattice/lattice';
 import { gridCsvLines } from './export-csv';
-import type { FigureData } from './export-figure';
+import type { FigureData, FigureTextOptions } from './export-figure';
 import { exportGnuplot, type GnuplotTerminal } from './export-gnuplot';
 import { exportDisplacementTableLatex, exportMatrixLatex, type LatexTableStyle } from './export-latex';
 import { matlabLines } from './export-matlab';
@@ -237,7 +237,8 @@ export function exportGridJson(lattice: Lattice, counts: readonly number[], opti
   return text;
 }
 
-export interface FigureExportOptions {
+/** `labels` and `decimal` (FigureTextOptions): the figure's words and the separator of the numbers it prints as text. */
+export interface FigureExportOptions extends FigureTextOptions {
   readonly format: FigureFormat;
   readonly title?: string;
   /** gnuplot: the terminal the script sets (default none). */
@@ -252,11 +253,11 @@ export interface FigureExportOptions {
 export function exportFigure(fig: FigureData, options: FigureExportOptions): string {
   switch (options.format) {
     case 'gnuplot':
-      return exportGnuplot(fig, { inline: true, terminal: options.terminal, output: options.output, title: options.title }).script;
+      return exportGnuplot(fig, { inline: true, terminal: options.terminal, output: options.output, title: options.title, labels: options.labels, decimal: options.decimal }).script;
     case 'tikz':
-      return exportTikz(fig, { title: options.title, digits: options.digits });
+      return exportTikz(fig, { title: options.title, digits: options.digits, decimal: options.decimal });
     case 'svg':
-      return exportSvgFigure(fig, { title: options.title });
+      return exportSvgFigure(fig, { title: options.title, labels: options.labels, decimal: options.decimal });
     default:
       throw new FfdError('format', options.format, `must be one of ${FIGURE_FORMATS.join(', ')}`);
   }
