@@ -3,6 +3,8 @@
  * Unknown flags, missing values and repeated single-valued flags are errors that name the flag.
  */
 import { decimalProblem, parseDecimal } from '../core';
+import { t } from '../i18n';
+import { translateRule } from '../i18n/errors';
 
 export class CliError extends Error {
   constructor(message: string) {
@@ -38,19 +40,19 @@ export function parseArgs(argv: readonly string[], specs: Record<string, FlagSpe
     const spec = specs[name];
     if (!spec) {
       const known = Object.keys(specs).map((k) => `--${k}`).join(', ');
-      throw new CliError(`unknown option --${name}${command ? ` for "ffd ${command}"` : ''} (known: ${known})`);
+      throw new CliError(command ? t('cli.args.unknownFor', { flag: `--${name}`, command, known }) : t('cli.args.unknown', { flag: `--${name}`, known }));
     }
     let value = '';
     if (spec.value) {
       if (eq > 0) value = arg.slice(eq + 1);
       else {
         if (i + 1 >= argv.length || (argv[i + 1].startsWith('--') && argv[i + 1].length > 2))
-          throw new CliError(`option --${name} needs a value`);
+          throw new CliError(t('cli.args.needsValue', { flag: `--${name}` }));
         value = argv[++i];
       }
-    } else if (eq > 0) throw new CliError(`option --${name} takes no value (got "${arg.slice(eq + 1)}")`);
+    } else if (eq > 0) throw new CliError(t('cli.args.noValue', { flag: `--${name}`, value: arg.slice(eq + 1) }));
     const list = flags.get(name) ?? [];
-    if (list.length > 0 && !spec.repeat) throw new CliError(`option --${name} given more than once`);
+    if (list.length > 0 && !spec.repeat) throw new CliError(t('cli.args.repeated', { flag: `--${name}` }));
     list.push(value);
     flags.set(name, list);
   }
@@ -67,7 +69,7 @@ export function choice<T extends string>(args: ParsedArgs, name: string, allowed
   const v = flag(args, name);
   if (v === undefined) return fallback;
   if (!(allowed as readonly string[]).includes(v))
-    throw new CliError(`--${name} must be one of ${allowed.join(', ')} (got "${v}")`);
+    throw new CliError(t('cli.args.choice', { flag: `--${name}`, allowed: allowed.join(', '), value: v }));
   return v as T;
 }
 
@@ -76,27 +78,28 @@ export function intFlag(args: ParsedArgs, name: string, fallback: number, min: n
   const v = flag(args, name);
   if (v === undefined) return fallback;
   if (!/^[+]?\d+$/.test(v.trim()) || Number(v) < min || Number(v) > max)
-    throw new CliError(`--${name} must be an integer from ${min} to ${max} (got "${v}")`);
+    throw new CliError(t('cli.args.integer', { flag: `--${name}`, min, max, value: v }));
   return Number(v);
 }
 
 /** "4x4" / "4x4x4" / "2048" → list of positive integers with 1..maxParts parts. */
 export function sizeList(text: string, name: string, minParts: number, maxParts: number): number[] {
   const parts = text.toLowerCase().split(/[x×,]/);
-  if (parts.length < minParts || parts.length > maxParts || parts.some((p) => !/^\d+$/.test(p.trim())))
-    throw new CliError(
-      `--${name} must look like ${minParts === 1 ? 'N or ' : ''}NxM${maxParts === 3 ? ' or NxMxK' : ''} with whole numbers (got "${text}")`,
-    );
+  if (parts.length < minParts || parts.length > maxParts || parts.some((p) => !/^\d+$/.test(p.trim()))) {
+    const shapes = [...(minParts === 1 ? ['N'] : []), 'NxM', ...(maxParts === 3 ? ['NxMxK'] : [])];
+    const either = shapes.reduce((a, b) => t('cli.args.either', { first: a, second: b }));
+    throw new CliError(t('cli.args.size', { flag: `--${name}`, shapes: either, value: text }));
+  }
   return parts.map(Number);
 }
 
 /** A comma-separated list of finite decimal numbers (the core's strict reader) with an exact count range. */
 export function numberTuple(text: string, what: string, min: number, max: number): number[] {
   const parts = text.split(',');
-  const rule = `${what} must be ${min === max ? min : `${min} to ${max}`} comma-separated numbers (got "${text}")`;
+  const rule = min === max ? t('cli.args.tuple', { what, count: min, value: text }) : t('cli.args.tupleRange', { what, min, max, value: text });
   if (parts.length < min || parts.length > max) throw new CliError(rule);
   const bad = parts.find((p) => decimalProblem(p) !== null);
-  if (bad !== undefined) throw new CliError(`${rule}: "${bad.trim()}" ${decimalProblem(bad)}`);
+  if (bad !== undefined) throw new CliError(t('cli.args.tupleBad', { rule, bad: bad.trim(), problem: translateRule(decimalProblem(bad)!) }));
   return parts.map(parseDecimal);
 }
 

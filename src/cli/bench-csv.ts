@@ -10,6 +10,7 @@
  */
 import { closeSync, openSync, writeSync } from 'node:fs';
 import { benchmarkLattice, evaluateGrid, median, sampleAt, surfaceExportLines, type Lattice } from '../core';
+import { language, localiseNumberText, t } from '../i18n';
 import { LineWriter } from './output';
 
 const PIECE = 1 << 20;
@@ -110,9 +111,8 @@ export function runCsvBench(n: number, runs: number, now: () => number = () => p
 
 export function formatCsvBench(b: CsvBench): string {
   const lines = [
-    `CSV writing — ${b.grid.join('×')} surface of a 25×25 cubic lattice, ${(b.bytes / 1e6).toFixed(1)} MB to /dev/null; ` +
-      `median of ${b.runs} interleaved runs after a warm-up; Node ${process.version}`,
-    'way               median ms   (min–max)              MB/s   × plain loop',
+    t('cli.bench.csvTitle', { grid: b.grid.join('×'), mb: localiseNumberText((b.bytes / 1e6).toFixed(1), language()), runs: b.runs, node: process.version }),
+    t('cli.bench.csvHeader'),
   ];
   for (const r of b.rows)
     lines.push(

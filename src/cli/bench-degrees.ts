@@ -6,6 +6,7 @@
  * shared by a whole row). Cubic is the reference: the common lattice, and the one the evaluator was first tuned for.
  */
 import { benchmarkLattice, evaluateGrid, median } from '../core';
+import { t } from '../i18n';
 
 export interface DegreeBenchRow {
   dim: 2 | 3;
@@ -48,8 +49,8 @@ export function runDegreeBench(runs: number, now: () => number = () => performan
 
 export function formatDegreeBench(rows: readonly DegreeBenchRow[], runs: number): string {
   const lines = [
-    `fast evaluator by degree — median of ${runs} interleaved runs after a warm-up; Node ${process.version}`,
-    'dim  degree  grid          median ms     Mpts/s   × cubic   per tap × cubic',
+    t('cli.bench.degreesTitle', { runs, node: process.version }),
+    t('cli.bench.degreesHeader'),
   ];
   for (const r of rows)
     lines.push(

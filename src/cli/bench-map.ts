@@ -7,6 +7,7 @@
  * Rounds interleave the two ways; medians, the ratio, and the largest difference between their results.
  */
 import { basisFuns, createLattice, deformedControlPoints, findSpan, mapPoints, median, worldToLocal, type Lattice } from '../core';
+import { t } from '../i18n';
 
 export interface MapBenchRow {
   lattice: string;
@@ -126,8 +127,8 @@ export function runMapBench(m: number, runs: number, now: () => number = () => p
 
 export function formatMapBench(rows: readonly MapBenchRow[], runs: number): string {
   const lines = [
-    `point mapping — ${rows[0].points} points, median of ${runs} interleaved runs after a warm-up; Node ${process.version}`,
-    'lattice                 plain loop ms   mapPoints ms   × plain   M vertices/s   max |difference|',
+    t('cli.bench.mapTitle', { points: rows[0].points, runs, node: process.version }),
+    t('cli.bench.mapHeader'),
   ];
   for (const r of rows)
     lines.push(

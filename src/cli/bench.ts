@@ -19,6 +19,7 @@ import {
   type Method,
   type Timing,
 } from '../core';
+import { language, localiseNumberText, t } from '../i18n';
 import { CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } from './args';
 import { formatCsvBench, runCsvBench } from './bench-csv';
 import { formatDegreeBench, runDegreeBench } from './bench-degrees';
@@ -83,7 +84,7 @@ export function runBenchmark(size: number[], gridPerAxis: number[], runs: number
 /** `--thesis`: tables 3.3–3.5 re-run on the thesis's lattice, the 2017 numbers beside ours. */
 function runThesisBench(args: ParsedArgs): void {
   for (const f of ['lattice', 'grid', 'degree'])
-    if (flag(args, f) !== undefined) throw new CliError(`--${f} cannot be combined with --thesis (the thesis's 4×4 lattice at densities 1, 2, 4, 8)`);
+    if (flag(args, f) !== undefined) throw new CliError(t('cli.bench.notWithThesis', { flag: `--${f}` }));
   const runs = intFlag(args, 'runs', 15, 1, 1000);
   const table = thesisTimingComparison(() => performance.now(), runs);
   if (args.flags.has('json')) {
@@ -91,8 +92,8 @@ function runThesisBench(args: ParsedArgs): void {
     return;
   }
   const lines = [
-    `Thesis tables 3.3–3.5 re-run: 4×4 cubic lattice, [1;1] moved by (0.9, 0.6); median of ${runs} runs, ms per surface`,
-    'density  points | thesis 2017: de Boor  Bernstein  ratio | FFD Lab now: deboor  bernstein  pointwise     fast  ratio deboor/bernstein',
+    t('cli.bench.thesisTitle', { runs }),
+    t('cli.bench.thesisHeader'),
   ];
   THESIS_TIMING.forEach((t, i) => {
     const [d, b, p, f] = table[i];
@@ -101,16 +102,16 @@ function runThesisBench(args: ParsedArgs): void {
         `${d.medianMs.toFixed(4).padStart(19)} ${b.medianMs.toFixed(4).padStart(10)} ${p.medianMs.toFixed(4).padStart(10)} ${f.medianMs.toFixed(4).padStart(8)} ${(d.medianMs / b.medianMs).toFixed(1).padStart(6)}`,
     );
   });
-  lines.push('The thesis timed with GetTickCount (16 ms resolution) on an Athlon II P360 in Delphi 7; FFD Lab uses performance.now().');
+  lines.push(t('cli.bench.thesisNote'));
   process.stdout.write(lines.join('\n') + '\n');
 }
 
 /** `--csv`: the CSV writer against a plain loop (bench-csv.ts), on a 2D grid (default 1024²). */
 function runCsvBenchCommand(args: ParsedArgs): void {
   for (const f of ['lattice', 'degree', 'thesis'])
-    if (args.flags.has(f)) throw new CliError(`--${f} cannot be combined with --csv (a 25×25 cubic lattice's surface)`);
+    if (args.flags.has(f)) throw new CliError(t('cli.bench.notWithCsv', { flag: `--${f}` }));
   const grid = sizeList(flag(args, 'grid') ?? '1024', 'grid', 1, 1);
-  if (grid[0] < 2 || grid[0] > MAX_BENCH_GRID_COUNT) throw new CliError(`--grid must be from 2 to ${MAX_BENCH_GRID_COUNT} with --csv (got ${grid[0]})`);
+  if (grid[0] < 2 || grid[0] > MAX_BENCH_GRID_COUNT) throw new CliError(t('cli.bench.csvGrid', { max: MAX_BENCH_GRID_COUNT, value: String(grid[0]) }));
   const bench = runCsvBench(grid[0], intFlag(args, 'runs', 5, 1, 1000));
   process.stdout.write(args.flags.has('json') ? JSON.stringify(bench, null, 2) + '\n' : formatCsvBench(bench));
 }
@@ -118,9 +119,9 @@ function runCsvBenchCommand(args: ParsedArgs): void {
 /** `--manip`: median time per direct-manipulation solve, per option variant and drag. */
 function runManipBench(args: ParsedArgs): void {
   for (const f of ['grid', 'degree', 'thesis'])
-    if (args.flags.has(f)) throw new CliError(`--${f} cannot be combined with --manip (a uniform cubic lattice, one point dragged)`);
+    if (args.flags.has(f)) throw new CliError(t('cli.bench.notWithManip', { flag: `--${f}` }));
   const size = sizeList(flag(args, 'lattice') ?? '16x16', 'lattice', 2, 3);
-  if (size.some((n) => n < 4)) throw new CliError(`--lattice must have at least 4 control points per axis for --manip (got ${size.join('x')})`);
+  if (size.some((n) => n < 4)) throw new CliError(t('cli.bench.manipLattice', { value: size.join('x') }));
   const runs = intFlag(args, 'runs', 15, 1, 1000);
   const rows = runManipBenchmark(size, runs);
   const load = loadavg().map((x) => x.toFixed(2)).join(' ');
@@ -129,8 +130,8 @@ function runManipBench(args: ParsedArgs): void {
     return;
   }
   const lines = [
-    `FFD Lab direct-manipulation benchmark — uniform cubic ${size.join('×')} lattice, the centre point dragged along x; ${runs} runs after a warm-up, median (min–max); Node ${process.version}, load average ${load}`,
-    'variant             drag                      median ms   (min–max)             fraction  certificates',
+    t('cli.bench.manipTitle', { size: size.join('×'), runs, node: process.version, load: localiseNumberText(load, language()) }),
+    t('cli.bench.manipHeader'),
   ];
   for (const r of rows)
     lines.push(
@@ -152,7 +153,7 @@ export function runBench(args: ParsedArgs): void {
   if (args.flags.has('csv')) return runCsvBenchCommand(args);
   if (args.flags.has('map')) {
     for (const f of ['lattice', 'degree', 'grid', 'thesis'])
-      if (args.flags.has(f)) throw new CliError(`--${f} cannot be combined with --map (its lattices are fixed: 6×6×6 cubic, 4×4×4 Bernstein, 5×5×5 NURBS; 1 M points)`);
+      if (args.flags.has(f)) throw new CliError(t('cli.bench.notWithMap', { flag: `--${f}` }));
     const runs = intFlag(args, 'runs', 7, 1, 1000);
     const rows = runMapBench(1_000_000, runs);
     process.stdout.write(args.flags.has('json') ? JSON.stringify({ runs, rows }, null, 2) + '\n' : formatMapBench(rows, runs));
@@ -160,7 +161,7 @@ export function runBench(args: ParsedArgs): void {
   }
   if (args.flags.has('degrees')) {
     for (const f of ['lattice', 'degree', 'grid', 'thesis'])
-      if (args.flags.has(f)) throw new CliError(`--${f} cannot be combined with --degrees (its lattices and grids are fixed: 25×25 at 1024², 12×12×12 at 128³)`);
+      if (args.flags.has(f)) throw new CliError(t('cli.bench.notWithDegrees', { flag: `--${f}` }));
     const runs = intFlag(args, 'runs', 15, 1, 1000);
     const rows = runDegreeBench(runs);
     process.stdout.write(args.flags.has('json') ? JSON.stringify({ runs, rows }, null, 2) + '\n' : formatDegreeBench(rows, runs));
@@ -169,14 +170,14 @@ export function runBench(args: ParsedArgs): void {
   const size = sizeList(flag(args, 'lattice') ?? '25x25', 'lattice', 2, 3);
   const grid = sizeList(flag(args, 'grid') ?? (size.length === 2 ? '2048' : '256'), 'grid', 1, 3);
   if (grid.length !== 1 && grid.length !== size.length)
-    throw new CliError(`--grid must give 1 or ${size.length} counts (got ${grid.length})`);
-  if (grid.some((g) => g < 2 || g > MAX_BENCH_GRID_COUNT)) throw new CliError(`--grid counts must be from 2 to ${MAX_BENCH_GRID_COUNT} (got ${grid.join('x')})`);
+    throw new CliError(t('cli.bench.gridCounts', { dim: size.length, value: String(grid.length) }));
+  if (grid.some((g) => g < 2 || g > MAX_BENCH_GRID_COUNT)) throw new CliError(t('cli.bench.gridRange', { max: MAX_BENCH_GRID_COUNT, value: grid.join('x') }));
   const total = (grid.length === 1 ? grid[0] ** size.length : grid.reduce((a, b) => a * b, 1));
-  if (total > MAX_BENCH_POINTS) throw new CliError(`--grid gives ${total} points; the benchmark allows at most ${MAX_BENCH_POINTS}`);
+  if (total > MAX_BENCH_POINTS) throw new CliError(t('cli.bench.tooMany', { total, max: MAX_BENCH_POINTS }));
   const runs = intFlag(args, 'runs', 7, 1, 1000);
   const degreeText = flag(args, 'degree');
   const degree = degreeText === undefined ? undefined : degreeText.split(',').map(parseDecimalInteger);
-  if (degree && degree.some((d) => !Number.isInteger(d))) throw new CliError(`--degree must be integers like 3 or 3,2 (got "${degreeText}")`);
+  if (degree && degree.some((d) => !Number.isInteger(d))) throw new CliError(t('cli.bench.degree', { value: degreeText! }));
   const rows = runBenchmark(size, grid, runs, degree && degree.length === 1 ? degree[0] : degree);
   if (args.flags.has('json')) {
     process.stdout.write(JSON.stringify({ lattice: size, rows }, null, 2) + '\n');
@@ -184,8 +185,8 @@ export function runBench(args: ParsedArgs): void {
   }
   const fast = rows.find((r) => r.method === 'fast')!;
   const lines = [
-    `FFD Lab benchmark — lattice ${size.join('×')}, ${runs} runs after a warm-up, median (min–max); Node ${process.version}`,
-    'method              grid          median ms   (min–max)           Mpts/s    × deboor   fast ×',
+    t('cli.bench.title', { size: size.join('×'), runs, node: process.version }),
+    t('cli.bench.header'),
   ];
   for (const r of rows) {
     lines.push(

@@ -17,6 +17,7 @@ import {
   type Lattice,
   type ValueFormat,
 } from '../core';
+import { t } from '../i18n';
 import { choice, CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } from './args';
 import { EXPORT_FORMAT_FLAGS, runFigure, valueOptions } from './export';
 import { stdoutWriter } from './output';
@@ -33,19 +34,20 @@ export const EVAL_FLAGS: Record<string, FlagSpec> = {
 };
 
 /** What `ffd eval --format` writes: the value formats, the grids written whole (JSON, VTK) and the figure formats, in table order. */
-export const EVAL_FORMATS = formatIds(['values', 'grid', 'figure']) as GridExportFormat[];
+export type EvalFormat = Exclude<GridExportFormat, 'gnuplot-data'>;
+export const EVAL_FORMATS = formatIds(['values', 'grid', 'figure']) as EvalFormat[];
 const OUTPUTS = ['positions', 'displacements'] as const;
 
 export function gridFromArgs(lattice: Lattice, args: ParsedArgs): number[] {
   const gridText = flag(args, 'grid');
   if (gridText !== undefined) {
-    if (flag(args, 'density') !== undefined) throw new CliError('give either --density or --grid, not both');
+    if (flag(args, 'density') !== undefined) throw new CliError(t('cli.eval.densityOrGrid'));
     const g = sizeList(gridText, 'grid', 1, 3);
     if (g.length !== 1 && g.length !== lattice.dim)
-      throw new CliError(`--grid must give 1 or ${lattice.dim} counts for a ${lattice.dim}D lattice (got "${gridText}")`);
+      throw new CliError(t('cli.eval.gridCounts', { dim: lattice.dim, value: gridText }));
     const counts = g.length === 1 ? new Array<number>(lattice.dim).fill(g[0]) : g;
     counts.forEach((c) => {
-      if (c < 1 || c > MAX_GRID_COUNT) throw new CliError(`--grid counts must be from 1 to ${MAX_GRID_COUNT} (got ${c})`);
+      if (c < 1 || c > MAX_GRID_COUNT) throw new CliError(t('cli.eval.gridRange', { max: MAX_GRID_COUNT, value: String(c) }));
     });
     return counts;
   }
@@ -62,9 +64,9 @@ export function runEval(lattice: Lattice, args: ParsedArgs): void {
   if (kind === 'figure') return runFigure(lattice, counts, method, format as FigureFormat, args);
   const w = stdoutWriter();
   if (kind === 'grid') {
-    if (flag(args, 'decimal') === 'comma') throw new CliError(`--decimal comma applies to the text and LaTeX formats only (${format} always uses '.')`);
+    if (flag(args, 'decimal') === 'comma') throw new CliError(t('cli.eval.gridDecimal', { format }));
     for (const name of ['title', 'label', 'name', 'terminal', 'out', 'force', 'digits', ...(format === 'json' ? [] : ['output'])])
-      if (flag(args, name) !== undefined) throw new CliError(`--${name} does not apply to --format ${format}`);
+      if (flag(args, name) !== undefined) throw new CliError(t('cli.eval.notFor', { flag: `--${name}`, format }));
     if (format === 'vts' || format === 'vtk') w.text(exportVtkSurface(lattice, counts, format, method));
     else for (const piece of gridJsonChunks(lattice, counts, { method, output: choice(args, 'output', OUTPUTS, 'positions') })) w.text(piece);
   } else {

@@ -22,6 +22,7 @@ import {
   valueExportLines,
   VALUE_FORMATS,
   type FigureFormat,
+  type FigureTextOptions,
   type GnuplotTerminal,
   type Lattice,
   type Method,
@@ -29,8 +30,10 @@ import {
   type ValueFormat,
   type ValueGrid,
 } from '../core';
+import { t } from '../i18n';
 import { choice, CliError, flag, intFlag, type FlagSpec, type ParsedArgs } from './args';
 import { writeOutputFiles } from './files';
+import { decimalSeparator } from './lang';
 import { runLatticeExport } from './lattice-files';
 import { stdoutWriter, type LineWriter } from './output';
 
@@ -69,14 +72,34 @@ export const EXPORT_FLAGS: Record<string, FlagSpec> = {
 
 /** Throws unless every flag in `names` is absent: "--x applies to … only". */
 function rejectFlags(args: ParsedArgs, names: readonly string[], appliesTo: string): void {
-  for (const n of names) if (flag(args, n) !== undefined) throw new CliError(`--${n} applies to ${appliesTo} only`);
+  for (const n of names) if (flag(args, n) !== undefined) throw new CliError(t('cli.export.appliesTo', { flag: `--${n}`, to: appliesTo }));
 }
 
+/**
+ * The separator of `--decimal point|comma`; without the flag, the language's (a decimal comma in Czech) for the
+ * formats that take one, '.' for the others.
+ */
 function decimalFlag(args: ParsedArgs, format: string, commaFormats: readonly string[]): '.' | ',' {
-  const decimal = choice(args, 'decimal', ['point', 'comma'] as const, 'point');
+  const fallback = commaFormats.includes(format) && decimalSeparator() === ',' ? 'comma' : 'point';
+  const decimal = choice(args, 'decimal', ['point', 'comma'] as const, fallback);
   if (decimal === 'comma' && !commaFormats.includes(format))
-    throw new CliError(`--decimal comma applies to --format ${commaFormats.join(', ')} (${format} always uses '.')`);
+    throw new CliError(t('cli.export.decimalFor', { formats: commaFormats.join(', '), format }));
   return decimal === 'comma' ? ',' : '.';
+}
+
+/** The figures' words and decimal separator in the language in effect (the English words are the core's own). */
+function figureWords(): FigureTextOptions {
+  return {
+    labels: {
+      undeformed: t('figure.undeformed'),
+      surface: t('figure.surface'),
+      control: t('figure.control'),
+      points: t('figure.points'),
+      moves: t('figure.moves'),
+      pointAt: t('figure.pointAt'),
+    },
+    decimal: decimalSeparator(),
+  };
 }
 
 function terminalFlag(args: ParsedArgs): GnuplotTerminal | undefined {
@@ -88,7 +111,7 @@ export function valueOptions(args: ParsedArgs, format: ValueFormat): ValueExport
   rejectFlags(args, ['terminal', 'out', 'force'], `--format ${TERMINAL.join('|')}`);
   if (!TABLES.includes(format)) rejectFlags(args, ['label'], `--format ${TABLES.join('|')}`);
   if (!NAMED.includes(format)) rejectFlags(args, ['name'], `--format ${NAMED.join('|')}`);
-  if (!TITLED.includes(format)) rejectFlags(args, ['title'], `--format ${TITLED.join('|')} and the figure formats`);
+  if (!TITLED.includes(format)) rejectFlags(args, ['title'], t('cli.export.andFigures', { formats: `--format ${TITLED.join('|')}` }));
   const digits = intFlag(args, 'digits', -1, 0, 17);
   return {
     format,
@@ -110,23 +133,23 @@ export function writeValues(w: LineWriter, grid: ValueGrid, options: ValueExport
 export function runFigure(lattice: Lattice, counts: readonly number[], method: Method, format: FigureFormat, args: ParsedArgs): void {
   rejectFlags(args, ['output', 'decimal', 'label', 'name'], `--format ${VALUE_FORMATS.join('|')}`);
   if (!TERMINAL.includes(format)) rejectFlags(args, ['terminal', 'out', 'force'], `--format ${TERMINAL.join('|')}`);
-  if (!FIGURE_DIGITS.includes(format)) rejectFlags(args, ['digits'], `--format ${FIGURE_DIGITS.join('|')} and the value formats`);
+  if (!FIGURE_DIGITS.includes(format)) rejectFlags(args, ['digits'], t('cli.export.andValues', { formats: `--format ${FIGURE_DIGITS.join('|')}` }));
   if (format !== 'gnuplot' && lattice.dim !== 2)
-    throw new CliError(`--format ${format} draws 2D lattices only (--format gnuplot draws 3D lattices with splot)`);
+    throw new CliError(t('cli.export.figure2d', { format }));
   const fig = figureFromLattice(lattice, counts, method);
   const title = flag(args, 'title');
   const terminal = terminalFlag(args);
   const out = flag(args, 'out');
-  if (out === undefined && args.flags.has('force')) throw new CliError('--force applies with --out only');
+  if (out === undefined && args.flags.has('force')) throw new CliError(t('cli.forceWithOut'));
   const w = stdoutWriter();
   if (out !== undefined) {
     const dataFile = exportFileName('figure', 'gnuplot-data');
-    const g = exportGnuplot(fig, { inline: false, terminal, title, dataFile });
+    const g = exportGnuplot(fig, { ...figureWords(), inline: false, terminal, title, dataFile });
     const files = [{ name: exportFileName('figure', 'gnuplot'), content: g.script }, { name: dataFile, content: g.data ?? '' }];
     for (const p of writeOutputFiles(out, files, args.flags.has('force'))) w.line(p);
   } else {
     const digits = intFlag(args, 'digits', -1, 0, 17);
-    w.line(exportFigure(fig, { format, title, terminal, digits: digits >= 0 ? digits : undefined }).replace(/\n$/, ''));
+    w.line(exportFigure(fig, { ...figureWords(), format, title, terminal, digits: digits >= 0 ? digits : undefined }).replace(/\n$/, ''));
   }
   w.flush();
 }
@@ -139,25 +162,24 @@ const EXPORT_WHAT = ['control', 'all', 'lattice'] as const;
  */
 export function runExport(lattice: Lattice, args: ParsedArgs, countsOf: (lattice: Lattice, args: ParsedArgs) => number[], name?: string): void {
   const what = args.positional[0];
-  if (what === undefined) throw new CliError(`"ffd export" needs what to export: control or all, or lattice (another FFD tool's file; see "ffd help")`);
-  if (!(EXPORT_WHAT as readonly string[]).includes(what))
-    throw new CliError(`"ffd export ${what}": what must be control or all (the surface is "ffd eval --format …"), or lattice`);
-  if (args.positional.length > 1) throw new CliError(`unexpected argument "${args.positional[1]}" for "ffd export ${what}"`);
+  if (what === undefined) throw new CliError(t('cli.export.needsWhat'));
+  if (!(EXPORT_WHAT as readonly string[]).includes(what)) throw new CliError(t('cli.export.badWhat', { what }));
+  if (args.positional.length > 1) throw new CliError(t('cli.main.unexpected', { argument: args.positional[1], command: `export ${what}` }));
   if (what === 'lattice') {
-    rejectFlags(args, ['density', 'grid', 'method', 'output', 'digits', 'decimal', 'title', 'label', 'terminal'], '"ffd eval", "ffd export control" and "ffd export all"');
+    rejectFlags(args, ['density', 'grid', 'method', 'output', 'digits', 'decimal', 'title', 'label', 'terminal'], t('cli.export.notLattice'));
     runLatticeExport(lattice, args, name);
     return;
   }
   rejectFlags(args, ['deformed', 'into'], '"ffd export lattice"');
   const w = stdoutWriter();
   if (what === 'control') {
-    rejectFlags(args, ['density', 'grid', 'method'], '"ffd eval" and "ffd export all"');
+    rejectFlags(args, ['density', 'grid', 'method'], t('cli.export.evalAndAll'));
     const format = choice(args, 'format', VALUE_FORMATS, 'csv');
     writeValues(w, controlValues(lattice), valueOptions(args, format));
   } else {
-    rejectFlags(args, ['format', 'output', 'name'], '"ffd eval" and "ffd export control"');
+    rejectFlags(args, ['format', 'output', 'name'], t('cli.export.evalAndControl'));
     const dir = flag(args, 'out');
-    if (dir === undefined) throw new CliError('"ffd export all" needs --out DIR');
+    if (dir === undefined) throw new CliError(t('cli.export.allNeedsOut'));
     const method = choice(args, 'method', METHODS, 'fast');
     if (method === 'bernstein') assertBezierLattice(lattice);
     const digits = intFlag(args, 'digits', -1, 0, 17);
@@ -170,6 +192,7 @@ export function runExport(lattice: Lattice, args: ParsedArgs, countsOf: (lattice
       title: flag(args, 'title'),
       label: flag(args, 'label'),
       terminal: terminalFlag(args),
+      figure: figureWords(),
     });
     for (const p of writeOutputFiles(dir, files, args.flags.has('force'))) w.line(p);
   }

@@ -8,6 +8,7 @@
  */
 import { closeSync, constants, linkSync, lstatSync, mkdirSync, openSync, realpathSync, renameSync, unlinkSync, writeSync } from 'node:fs';
 import { basename, dirname, join, relative, resolve, sep } from 'node:path';
+import { t } from '../i18n';
 import { CliError } from './args';
 
 export interface OutputFile {
@@ -20,7 +21,7 @@ const SPECIAL_TREES = ['/proc', '/sys', '/dev'];
 let temporaries = 0;
 
 function refuse(path: string, why: string): CliError {
-  return new CliError(`cannot write "${path}" (${why})`);
+  return new CliError(t('cli.files.cannotWrite', { path, why }));
 }
 
 function code(e: unknown): string {
@@ -34,7 +35,7 @@ function realTarget(path: string): string {
   try {
     return join(realpathSync(existing), relative(existing, resolve(path)));
   } catch (e) {
-    throw refuse(path, `${existing} cannot be resolved: ${code(e)}`);
+    throw refuse(path, t('cli.files.unresolved', { path: existing, code: code(e) }));
   }
 }
 
@@ -49,7 +50,7 @@ function exists(path: string): boolean {
 
 function refuseSpecial(shown: string, real: string): void {
   for (const tree of SPECIAL_TREES)
-    if (real === tree || real.startsWith(tree + sep)) throw refuse(shown, `it is under ${tree}, which holds no files of yours`);
+    if (real === tree || real.startsWith(tree + sep)) throw refuse(shown, t('cli.files.special', { tree }));
 }
 
 /** Throws unless `path` may receive a new file: absent, or (with force) an existing regular file. */
@@ -60,9 +61,9 @@ function checkTarget(path: string, shown: string, force: boolean): void {
   } catch {
     return;
   }
-  if (st.isSymbolicLink()) throw refuse(shown, 'it is a symbolic link; FFD Lab writes no file through or over a link');
-  if (!st.isFile()) throw refuse(shown, 'it exists and is not a regular file');
-  if (!force) throw refuse(shown, 'it exists; give --force to replace it');
+  if (st.isSymbolicLink()) throw refuse(shown, t('cli.files.link'));
+  if (!st.isFile()) throw refuse(shown, t('cli.files.notRegular'));
+  if (!force) throw refuse(shown, t('cli.files.exists'));
 }
 
 function writeOne(dir: string, file: OutputFile, shown: string, force: boolean): void {
@@ -83,7 +84,7 @@ function writeOne(dir: string, file: OutputFile, shown: string, force: boolean):
   } catch (e) {
     if (fd !== undefined) closeSync(fd);
     if (exists(temp)) unlinkSync(temp);
-    if (code(e) === 'EEXIST') throw refuse(shown, 'it exists; give --force to replace it');
+    if (code(e) === 'EEXIST') throw refuse(shown, t('cli.files.exists'));
     throw refuse(shown, code(e));
   }
 }
@@ -96,13 +97,13 @@ export function writeOutputFiles(dir: string, files: readonly OutputFile[], forc
   const real = realTarget(dir);
   refuseSpecial(dir, real);
   if (exists(real)) {
-    if (!lstatSync(real).isDirectory()) throw refuse(dir, 'it is not a directory');
+    if (!lstatSync(real).isDirectory()) throw refuse(dir, t('cli.files.notDirectory'));
     for (const f of files) checkTarget(join(real, f.name), join(dir, f.name), force);
   }
   try {
     mkdirSync(real, { recursive: true });
   } catch (e) {
-    throw new CliError(`cannot create the directory "${dir}" (${code(e)})`);
+    throw new CliError(t('cli.files.cannotCreate', { path: dir, code: code(e) }));
   }
   return files.map((f) => {
     const shown = join(dir, f.name);
@@ -114,7 +115,7 @@ export function writeOutputFiles(dir: string, files: readonly OutputFile[], forc
 /** Writes one file at `path` (its directory must exist), with the same rules. */
 export function writeOutputFile(path: string, content: string | Uint8Array, force: boolean): void {
   const dir = dirname(resolve(path));
-  if (!exists(dir)) throw refuse(path, 'its directory does not exist');
+  if (!exists(dir)) throw refuse(path, t('cli.files.noDirectory'));
   const real = realpathSync(dir);
   refuseSpecial(path, join(real, basename(path)));
   checkTarget(join(real, basename(path)), path, force);

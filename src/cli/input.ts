@@ -6,6 +6,7 @@
  */
 import { closeSync, fstatSync, openSync, readSync } from 'node:fs';
 import { isatty } from 'node:tty';
+import { t } from '../i18n';
 import { CliError } from './args';
 
 /** A read limit and the name the message gives it. */
@@ -17,12 +18,12 @@ export interface InputLimit {
 const CHUNK = 1 << 20;
 const pause = new Int32Array(new SharedArrayBuffer(4));
 
-function mib(bytes: number): string {
-  return `${+(bytes / 2 ** 20).toFixed(1)} MiB`;
+function mib(bytes: number): number {
+  return +(bytes / 2 ** 20).toFixed(1);
 }
 
 function cannotRead(what: string, path: string, why: string): CliError {
-  return new CliError(`cannot read ${what} "${path}" (${why})`);
+  return new CliError(t('cli.input.cannotRead', { what, path, why }));
 }
 
 /** Reads the bytes of a file or of standard input (`-`) under the limit. Throws CliError naming the limit. */
@@ -32,16 +33,15 @@ export function readInputBytes(path: string, what: string, limit: InputLimit): B
     fd = path === '-' ? 0 : openSync(path, 'r');
   } catch (e) {
     const code = (e as NodeJS.ErrnoException).code;
-    throw cannotRead(what, path, code === 'ENOENT' ? 'no such file' : (code ?? 'error'));
+    throw cannotRead(what, path, code === 'ENOENT' ? t('cli.input.noFile') : (code ?? 'error'));
   }
-  const tooLarge = (bytes: string) =>
-    new CliError(`${what} "${path}" is larger than ${mib(limit.bytes)} (${bytes}), the most FFD Lab reads (${limit.name})`);
+  const tooLarge = (bytes: string) => new CliError(t('cli.input.tooLarge', { what, path, mib: mib(limit.bytes), bytes, limit: limit.name }));
   try {
     const st = fstatSync(fd);
-    if (st.isDirectory()) throw cannotRead(what, path, 'it is a directory');
+    if (st.isDirectory()) throw cannotRead(what, path, t('cli.input.directory'));
     if ((st.isCharacterDevice() && !isatty(fd)) || st.isBlockDevice())
-      throw cannotRead(what, path, 'it is a device, not a file or a pipe');
-    if (st.isFile() && st.size > limit.bytes) throw tooLarge(`${st.size} bytes`);
+      throw cannotRead(what, path, t('cli.input.device'));
+    if (st.isFile() && st.size > limit.bytes) throw tooLarge(t('cli.input.bytes', { count: st.size }));
     // Chunks are filled before the next is allocated: a pipe delivers 64 KiB per read.
     const chunks: Buffer[] = [];
     let chunk = Buffer.allocUnsafe(CHUNK);
@@ -62,7 +62,7 @@ export function readInputBytes(path: string, what: string, limit: InputLimit): B
       }
       if (n === 0) break;
       total += n;
-      if (total > limit.bytes) throw tooLarge(`more than ${limit.bytes} bytes arrived`);
+      if (total > limit.bytes) throw tooLarge(t('cli.input.arrived', { count: limit.bytes }));
       at += n;
       if (at === CHUNK) {
         chunks.push(chunk);

@@ -19,6 +19,8 @@ import {
   type PointLock,
   type Side,
 } from '../core';
+import { language, localiseNumberText, point, t } from '../i18n';
+import { translateRule } from '../i18n/errors';
 import { CliError, flag, numberTuple, type FlagSpec, type ParsedArgs } from './args';
 import { readInputText } from './input';
 import { parsePointsCsv, readMesh } from './map';
@@ -35,18 +37,18 @@ export const SMOOTH_FLAGS: Record<string, FlagSpec> = {
 
 function decimal(text: string, what: string): number {
   const why = decimalProblem(text);
-  if (why !== null) throw new CliError(`${what} must be a finite number (got "${text}": it ${why})`);
+  if (why !== null) throw new CliError(t('cli.smooth.finite', { what, value: text, why: translateRule(why) }));
   return parseDecimal(text);
 }
 
 function parseEnergy(text: string): ManipOptions['energy'] {
   const [kind, lam, ...rest] = text.split(':');
   if (!ENERGY_KINDS.includes(kind as EnergyKind) || rest.length > 0)
-    throw new CliError(`--energy must be ${ENERGY_KINDS.join('|')}, with membrane and bending optionally :λ (e.g. bending:0.01; got "${text}")`);
+    throw new CliError(t('cli.smooth.energy', { kinds: ENERGY_KINDS.join('|'), value: text }));
   if (lam === undefined) return { kind: kind as EnergyKind };
-  if (kind === 'norm') throw new CliError(`--energy norm takes no λ (it is W = I; got "${text}")`);
+  if (kind === 'norm') throw new CliError(t('cli.smooth.energyNorm', { value: text }));
   const l = decimal(lam, `--energy ${kind}:λ`);
-  if (!(l >= 0)) throw new CliError(`--energy ${kind}:λ must be ≥ 0 (got "${lam}")`);
+  if (!(l >= 0)) throw new CliError(t('cli.smooth.lambda', { flag: `--energy ${kind}:λ`, value: lam }));
   return { kind: kind as EnergyKind, lambda: l };
 }
 
@@ -55,33 +57,31 @@ function parseSymmetry(lattice: Lattice, text: string): ManipOptions['symmetry']
   const slash = text.indexOf('/');
   if (slash >= 0) {
     // An oblique plane (2D: a line) by a point on it and its normal.
-    const point = numberTuple(text.slice(0, slash), '--symmetry POINT/NORMAL: the point', dim, dim);
-    const normal = numberTuple(text.slice(slash + 1), '--symmetry POINT/NORMAL: the normal', dim, dim);
-    if (normal.every((x) => x === 0)) throw new CliError(`--symmetry POINT/NORMAL: the normal must not be zero (got "${text}")`);
+    const point = numberTuple(text.slice(0, slash), t('cli.smooth.symmetryPoint'), dim, dim);
+    const normal = numberTuple(text.slice(slash + 1), t('cli.smooth.symmetryNormal'), dim, dim);
+    if (normal.every((x) => x === 0)) throw new CliError(t('cli.smooth.zeroNormal', { value: text }));
     return { point, normal };
   }
   const m = /^([xyz])(?:=(.+))?$/.exec(text.trim());
   const axes = 'xyz'.slice(0, dim);
   if (!m || !axes.includes(m[1]))
-    throw new CliError(
-      `--symmetry must be ${axes.split('').join('|')}[=C], the mirror plane axis = C (default: through the frame centre), or POINT/NORMAL (e.g. ${dim === 2 ? '2,2/1,1' : '2,2,2/1,1,0'}) (got "${text}")`,
-    );
+    throw new CliError(t('cli.smooth.symmetry', { axes: axes.split('').join('|'), example: dim === 2 ? '2,2/1,1' : '2,2,2/1,1,0', value: text }));
   return { axis: m[1] as 'x' | 'y' | 'z', ...(m[2] === undefined ? {} : { at: decimal(m[2], `--symmetry ${m[1]}=C`) }) };
 }
 
 function parseContinuity(lattice: Lattice, text: string): ContinuitySpec {
   const order = (v: string, what: string): 0 | 1 | 2 => {
-    if (v !== '0' && v !== '1' && v !== '2') throw new CliError(`${what} must be 0, 1 or 2 (C⁰, C¹ or C² continuity; got "${v}")`);
+    if (v !== '0' && v !== '1' && v !== '2') throw new CliError(t('cli.smooth.order', { what, value: v }));
     return Number(v) as 0 | 1 | 2;
   };
-  const t = text.trim();
-  if (!t.includes('=')) return order(t, '--continuity');
+  const trimmed = text.trim();
+  if (!trimmed.includes('=')) return order(trimmed, '--continuity');
   const sides = SIDES.slice(0, 2 * lattice.dim);
   const spec: Partial<Record<Side, 0 | 1 | 2>> = {};
-  for (const part of t.split(',')) {
+  for (const part of trimmed.split(',')) {
     const [side, v] = part.split('=').map((s) => s.trim());
     if (!sides.includes(side as Side) || v === undefined)
-      throw new CliError(`--continuity must be 0|1|2 or per side like ${sides[0]}=1,${sides[1]}=0 with sides ${sides.join(', ')} (got "${part}")`);
+      throw new CliError(t('cli.smooth.continuity', { example: `${sides[0]}=1,${sides[1]}=0`, sides: sides.join(', '), value: part }));
     spec[side as Side] = order(v, `--continuity ${side}`);
   }
   return spec;
@@ -89,33 +89,33 @@ function parseContinuity(lattice: Lattice, text: string): ContinuitySpec {
 
 function parseLocks(lattice: Lattice, texts: readonly string[]): LockSpec {
   const dim = lattice.dim;
-  const axes = (t: string, what: string) => {
-    const a = t.split(',').map((s) => s.trim()).join('');
+  const axes = (list: string, what: string) => {
+    const a = list.split(',').map((s) => s.trim()).join('');
     if (!/^[xyz]+$/.test(a) || new Set(a).size !== a.length || [...a].some((c) => 'xyz'.indexOf(c) >= dim))
-      throw new CliError(`${what} must list the axes a control point may move along, ${'xyz'.slice(0, dim).split('').join('|')}[,…] (got "${t}")`);
+      throw new CliError(t('cli.smooth.lockAxes', { what, axes: 'xyz'.slice(0, dim).split('').join('|'), value: list }));
     return a;
   };
   let global: string | undefined;
   const points: PointLock[] = [];
-  for (const t of texts) {
-    const eq = t.indexOf('=');
+  for (const entry of texts) {
+    const eq = entry.indexOf('=');
     if (eq < 0) {
-      if (global !== undefined) throw new CliError(`--lock: give the global axes once (got "${global}" and "${t}")`);
-      global = axes(t, '--lock');
+      if (global !== undefined) throw new CliError(t('cli.smooth.lockTwice', { first: global, second: entry }));
+      global = axes(entry, '--lock');
       continue;
     }
-    const idx = numberTuple(t.slice(0, eq), `--lock ${dim === 2 ? 'I,J' : 'I,J,K'}=AXES index`, dim, dim);
+    const idx = numberTuple(entry.slice(0, eq), t('cli.what.index', { flag: `--lock ${dim === 2 ? 'I,J' : 'I,J,K'}=AXES` }), dim, dim);
     idx.forEach((v, a) => {
       if (!Number.isInteger(v) || v < 0 || v >= lattice.size[a])
-        throw new CliError(`--lock ${t}: index ${a + 1} must be an integer from 0 to ${lattice.size[a] - 1} (got ${v})`);
+        throw new CliError(t('cli.index', { flag: `--lock ${entry}`, axis: a + 1, max: lattice.size[a] - 1, value: String(v) }));
     });
-    points.push({ point: idx, axes: axes(t.slice(eq + 1), `--lock ${t.slice(0, eq)}=AXES`) });
+    points.push({ point: idx, axes: axes(entry.slice(eq + 1), `--lock ${entry.slice(0, eq)}=AXES`) });
   }
   return points.length === 0 ? global! : { ...(global === undefined ? {} : { axes: global }), points };
 }
 
 function readPoints(lattice: Lattice, path: string, what: string): Float64Array {
-  return parsePointsCsv(readInputText(path, what, { bytes: MAX_POINTS_FILE_BYTES, name: 'MAX_POINTS_FILE_BYTES' }), lattice.dim, path === '-' ? 'standard input' : path);
+  return parsePointsCsv(readInputText(path, what, { bytes: MAX_POINTS_FILE_BYTES, name: 'MAX_POINTS_FILE_BYTES' }), lattice.dim, path === '-' ? t('cli.input.stdin') : path);
 }
 
 /** Adds the smooth-manipulation options given on the command line to `options`. */
@@ -129,32 +129,49 @@ export function smoothOptions(lattice: Lattice, args: ParsedArgs, options: Manip
   const locks = args.flags.get('lock');
   if (locks) options.lock = parseLocks(lattice, locks);
   const bary = flag(args, 'fix-barycentre');
-  if (bary !== undefined) options.fixBarycentre = readPoints(lattice, bary, 'barycentre points file');
+  if (bary !== undefined) options.fixBarycentre = readPoints(lattice, bary, t('cli.input.barycentre'));
   const area = flag(args, 'preserve-area');
   if (area !== undefined) {
-    if (lattice.dim !== 2) throw new CliError('--preserve-area needs a 2D lattice (in 3D: --preserve-volume FILE.obj|FILE.stl)');
-    options.preserveArea = readPoints(lattice, area, 'polygon file');
+    if (lattice.dim !== 2) throw new CliError(t('cli.smooth.area3d'));
+    options.preserveArea = readPoints(lattice, area, t('cli.input.polygon'));
   }
   const vol = flag(args, 'preserve-volume');
   if (vol !== undefined) {
-    if (lattice.dim !== 3) throw new CliError('--preserve-volume needs a 3D lattice (in 2D: --preserve-area FILE.csv)');
+    if (lattice.dim !== 3) throw new CliError(t('cli.smooth.volume2d'));
     options.preserveVolume = readMesh(vol, '--preserve-volume');
   }
+}
+
+/** A linear row's report label ('barycentre x', 'area', 'volume') in the language in effect. */
+function linearLabel(label: string): string {
+  if (label === 'area') return t('cli.smooth.area');
+  if (label === 'volume') return t('cli.smooth.volume');
+  const axis = /^barycentre ([xyz])$/.exec(label);
+  return axis ? t('cli.smooth.barycentre', { axis: axis[1] }) : label;
 }
 
 /** The report lines: which energy, symmetry, continuity and locks were used; the extra rows and the measure. */
 export function smoothReport(options: ManipOptions, r: ManipResult, fmt: (x: number) => string): string[] {
   const lines: string[] = [];
   const e = r.energy;
-  lines.push(`  energy ${e.kind}${e.kind === 'norm' ? ' (min ‖ΔP‖₂)' : ` (λ = ${fmt(e.lambda)})`}, ${r.reducedUnknowns} reduced unknowns`);
+  const reduced = t('cli.smooth.reduced', { count: r.reducedUnknowns });
+  lines.push(`  ${e.kind === 'norm' ? t('cli.smooth.energyNormLine', { reduced }) : t('cli.smooth.energyLine', { kind: e.kind, lambda: fmt(e.lambda), reduced })}`);
   const s = options.symmetry;
-  if (s) lines.push(`  symmetry: ${'axis' in s ? `mirror ${s.axis} = ${s.at ?? 'frame centre'}` : `mirror plane through (${Array.from(s.point).join(', ')}) with normal (${Array.from(s.normal).join(', ')})`}`);
+  if (s) {
+    const coords = (v: ArrayLike<number>) => point(Array.from(v, String));
+    const plane =
+      'axis' in s
+        ? t('cli.smooth.mirrorAxis', { axis: s.axis, at: s.at === undefined ? t('cli.smooth.frameCentre') : localiseNumberText(String(s.at), language()) })
+        : t('cli.smooth.mirrorPlane', { point: coords(s.point), normal: coords(s.normal) });
+    lines.push(`  ${t('cli.smooth.symmetryLine', { plane })}`);
+  }
   const c = options.continuity;
   if (c !== undefined)
-    lines.push(`  continuity: ${typeof c === 'number' ? `C${c} on every side` : Object.entries(c).map(([k, v]) => `${k} C${v}`).join(', ')}`);
-  if (options.lock !== undefined) lines.push(`  locks: ${describeLock(options.lock)}`);
-  for (const l of r.linear) lines.push(`  ${l.label} kept: residual ${fmt(l.residual)}`);
+    lines.push(`  ${t('cli.smooth.continuityLine', { sides: typeof c === 'number' ? t('cli.smooth.everySide', { order: `C${c}` }) : Object.entries(c).map(([k, v]) => `${k} C${v}`).join(', ') })}`);
+  if (options.lock !== undefined) lines.push(`  ${t('cli.smooth.locks', { locks: describeLock(options.lock) })}`);
+  for (const l of r.linear) lines.push(`  ${t('cli.smooth.kept', { label: linearLabel(l.label), residual: fmt(l.residual) })}`);
   const m = r.measure;
-  if (m) lines.push(`  ${m.kind} ${fmt(m.before)} → ${fmt(m.after)}: changed by ${fmt(m.change)} (${fmt(100 * m.relative)} %, exact after the step; the constraint is linearised)`);
+  if (m)
+    lines.push(`  ${t('cli.smooth.measure', { kind: t(m.kind === 'area' ? 'cli.smooth.area' : 'cli.smooth.volume'), before: fmt(m.before), after: fmt(m.after), change: fmt(m.change), percent: fmt(100 * m.relative) })}`);
   return lines;
 }

@@ -18,6 +18,7 @@ import {
   type ManipConstraint,
   type ManipOptions,
 } from '../core';
+import { language, localiseNumberText, point, t } from '../i18n';
 import { CliError, flag, numberTuple, type FlagSpec, type ParsedArgs } from './args';
 import { SMOOTH_FLAGS, smoothOptions, smoothReport } from './inverse-options';
 
@@ -34,24 +35,26 @@ export const INVERSE_FLAGS: Record<string, FlagSpec> = {
   ...SMOOTH_FLAGS,
 };
 
-const fmt = (x: number) => (x === 0 ? '0' : Math.abs(x) >= 1e-3 && Math.abs(x) < 1e6 ? formatSignificant(x, 6) : x.toExponential(3));
-const tuple = (v: ArrayLike<number>) => `(${Array.from(v, fmt).join(', ')})`;
+/** A number of the report, 6 significant digits (exponent form outside [1e-3, 1e6)), in the language's notation. */
+const plain = (x: number) => (x === 0 ? '0' : Math.abs(x) >= 1e-3 && Math.abs(x) < 1e6 ? formatSignificant(x, 6) : x.toExponential(3));
+const fmt = (x: number) => localiseNumberText(plain(x), language());
+const tuple = (v: ArrayLike<number>) => point(Array.from(v, plain));
 
 function parsePin(lattice: Lattice, text: string): ManipOptions['pin'] {
-  const t = text.trim();
-  if (t === 'border' || t === 'boundary') return t;
+  const trimmed = text.trim();
+  if (trimmed === 'border' || trimmed === 'boundary') return trimmed;
   const dim = lattice.dim;
   const list: number[][] = [];
-  for (const part of t.split(';')) {
+  for (const part of trimmed.split(';')) {
     if (part.trim() === '') continue;
-    const idx = numberTuple(part, `--pin index "${part}"`, dim, dim);
+    const idx = numberTuple(part, t('cli.inverse.pinIndex', { part }), dim, dim);
     idx.forEach((v, a) => {
       if (!Number.isInteger(v) || v < 0 || v >= lattice.size[a])
-        throw new CliError(`--pin ${part}: index ${a + 1} must be an integer from 0 to ${lattice.size[a] - 1} (got ${v})`);
+        throw new CliError(t('cli.index', { flag: `--pin ${part}`, axis: a + 1, max: lattice.size[a] - 1, value: String(v) }));
     });
     list.push(idx);
   }
-  if (list.length === 0) throw new CliError(`--pin must be border, boundary or a list like ${dim === 2 ? '0,0;3,3' : '0,0,0;3,3,3'} (got "${text}")`);
+  if (list.length === 0) throw new CliError(t('cli.inverse.pin', { example: dim === 2 ? '0,0;3,3' : '0,0,0;3,3,3', value: text }));
   return list;
 }
 
@@ -62,18 +65,18 @@ export function runInverse(lattice: Lattice, args: ParsedArgs, name?: string): v
   const points = args.flags.get('point') ?? [];
   const tos = args.flags.get('to') ?? [];
   if (ats.length !== bys.length)
-    throw new CliError(`give one --by for each --at, in order (got ${ats.length} --at and ${bys.length} --by)`);
+    throw new CliError(t('cli.inverse.pairs', { first: '--at', second: '--by', firstCount: String(ats.length), secondCount: String(bys.length) }));
   if (points.length !== tos.length)
-    throw new CliError(`give one --to for each --point, in order (got ${points.length} --point and ${tos.length} --to)`);
+    throw new CliError(t('cli.inverse.pairs', { first: '--point', second: '--to', firstCount: String(points.length), secondCount: String(tos.length) }));
   if (ats.length + points.length === 0)
-    throw new CliError('give at least one constraint: --at U,V --by DX,DY or --point X,Y --to X2,Y2');
+    throw new CliError(t('cli.inverse.none'));
   const coords = dim === 2 ? 'X,Y' : 'X,Y,Z';
   const constraints: ManipConstraint[] = [];
   const labels: string[] = [];
   ats.forEach((text, i) => {
     const at = numberTuple(text, `--at ${dim === 2 ? 'U,V' : 'U,V,W'}`, dim, dim);
     at.forEach((s) => {
-      if (!(s >= 0 && s <= 1)) throw new CliError(`--at ${text}: parameters must lie in [0, 1] (got ${s})`);
+      if (!(s >= 0 && s <= 1)) throw new CliError(t('cli.inverse.atRange', { flag: `--at ${text}`, value: String(s) }));
     });
     const by = numberTuple(bys[i], `--by ${dim === 2 ? 'DX,DY' : 'DX,DY,DZ'}`, dim, dim);
     constraints.push({ at, by });
@@ -85,10 +88,10 @@ export function runInverse(lattice: Lattice, args: ParsedArgs, name?: string): v
     const inv = invertPoint(lattice, x);
     if (!inv.converged)
       throw new CliError(
-        `--point ${text}: ${inv.status === 'outside' ? 'is not in the deformed domain' : 'point inversion did not converge'} (closest point ${tuple(inv.point)} at distance ${fmt(inv.distance)}, parameters ${tuple(inv.params)})`,
+        t(inv.status === 'outside' ? 'cli.inverse.outside' : 'cli.inverse.notConverged', { flag: `--point ${text}`, closest: tuple(inv.point), distance: fmt(inv.distance), params: tuple(inv.params) }),
       );
     constraints.push({ at: inv.params, to });
-    labels.push(`--point ${tuple(x)} (parameters ${tuple(inv.params)}) --to ${tuple(to)}`);
+    labels.push(t('cli.inverse.pointLabel', { point: tuple(x), params: tuple(inv.params), to: tuple(to) }));
   });
   const options: ManipOptions = {};
   const pinText = flag(args, 'pin');
@@ -96,11 +99,11 @@ export function runInverse(lattice: Lattice, args: ParsedArgs, name?: string): v
   const limitText = flag(args, 'limit');
   if (limitText !== undefined) {
     const L = parseDecimal(limitText);
-    if (!(L > 0)) throw new CliError(`--limit must be a positive number of lattice spacings, e.g. 0.48 (got "${limitText}")`);
+    if (!(L > 0)) throw new CliError(t('cli.inverse.limit', { value: limitText }));
     options.limit = L;
   }
   const scaleToLimit = args.flags.has('scale-to-limit');
-  if (scaleToLimit && options.limit === undefined) throw new CliError('--scale-to-limit needs --limit');
+  if (scaleToLimit && options.limit === undefined) throw new CliError(t('cli.inverse.scaleNeedsLimit'));
   if (scaleToLimit) options.onLimit = 'scale';
   if (args.flags.has('no-fold')) options.noFold = true;
   const strict = args.flags.has('strict');
@@ -108,52 +111,54 @@ export function runInverse(lattice: Lattice, args: ParsedArgs, name?: string): v
 
   const r = applyDirectManipulation(lattice, constraints, options);
   const lines: string[] = [];
-  lines.push(`ffd inverse: ${r.constraints} constraint${r.constraints === 1 ? '' : 's'}, ${r.unknowns} free control points in reach (${r.pinned} pinned), rank ${r.rank}`);
-  labels.forEach((l, c) => lines.push(`  [${c}] ${l}: residual ${fmt(r.residuals[c])}`));
-  lines.push(...smoothReport(options, r, fmt));
-  lines.push(`  residual ‖BΔP − ΔQ‖ = ${fmt(r.residual)}${r.exact ? ' (every constraint met)' : ''}`);
-  const m = r.maxDisplacement;
   lines.push(
-    `  max |ΔP| = ${fmt(m.value)} spacing${m.index >= 0 ? ` at control point [${m.multiIndex.join(',')}] (axis ${m.axis})` : ''}`,
+    t('cli.inverse.summary', { constraints: t('cli.inverse.constraints', { count: r.constraints }), free: t('cli.inverse.free', { count: r.unknowns }), pinned: r.pinned, rank: r.rank }),
   );
+  labels.forEach((l, c) => lines.push(`  ${t('cli.inverse.constraintResidual', { index: c, label: l, residual: fmt(r.residuals[c]) })}`));
+  lines.push(...smoothReport(options, r, fmt));
+  lines.push(`  ${t(r.exact ? 'cli.inverse.residualExact' : 'cli.inverse.residual', { residual: fmt(r.residual) })}`);
+  const m = r.maxDisplacement;
+  const max = fmt(m.value);
+  lines.push(`  ${m.index >= 0 ? t('cli.inverse.maxAt', { max, index: m.multiIndex.join(','), axis: m.axis }) : t('cli.inverse.max', { max })}`);
   const problems: string[] = [];
   if (r.limit) {
     const L = r.limit;
-    if (L.status === 'within') lines.push(`  limit ${fmt(L.bound)}: holds`);
-    else if (L.status === 'scaled')
-      lines.push(`  limit ${fmt(L.bound)}: the min-norm solution exceeded it at ${L.violatingCount} control points; scaled by ${fmt(L.scale)} (the points move by ${fmt(L.scale)}·ΔQ)`);
+    const bound = fmt(L.bound);
+    if (L.status === 'within') lines.push(`  ${t('cli.inverse.limitHolds', { bound })}`);
+    else if (L.status === 'scaled') lines.push(`  ${t('cli.inverse.limitScaled', { bound, count: L.violatingCount, scale: fmt(L.scale) })}`);
     else {
       const who = L.violating.slice(0, 8).map((v) => `[${v.multiIndex.join(',')}] ${fmt(v.value)}`).join(', ');
-      lines.push(`  limit ${fmt(L.bound)}: EXCEEDED at ${L.violatingCount} control points: ${who}${L.violatingCount > 8 ? ', …' : ''}`);
-      problems.push(`the min-norm solution exceeds --limit ${fmt(L.bound)} (max ${fmt(L.max)} spacing)`);
+      lines.push(`  ${t('cli.inverse.limitExceeded', { bound, count: L.violatingCount, points: `${who}${L.violatingCount > 8 ? ', …' : ''}` })}`);
+      problems.push(t('cli.inverse.problemLimit', { bound, max: fmt(L.max) }));
     }
     for (const f of L.infeasible) {
-      const msg = `constraint [${f.constraint}] needs ${fmt(f.needed)} spacing along ${f.axis}, but any displacement within the limit reaches only [${fmt(f.reachable[0])}, ${fmt(f.reachable[1])}]`;
-      lines.push(`  infeasible: ${msg}`);
+      const msg = t('cli.inverse.infeasible', { index: f.constraint, needed: fmt(f.needed), axis: f.axis, low: fmt(f.reachable[0]), high: fmt(f.reachable[1]) });
+      lines.push(`  ${t('cli.inverse.infeasibleLine', { message: msg })}`);
       problems.push(msg);
     }
   }
   const f = r.fold;
   if (f) {
-    const test = f.test === 'displacement-bound' ? 'the displacement bound' : 'the certified Bernstein-form det J test';
-    const pct = `${formatSignificant(100 * f.fraction, 4)} %`;
-    if (f.status === 'full') lines.push(`  no-fold: the whole step (${pct}) is proven fold-free by ${test}: ${f.claim}`);
+    const test = t(f.test === 'displacement-bound' ? 'cli.inverse.testBound' : 'cli.inverse.testCertified');
+    const pct = localiseNumberText(formatSignificant(100 * f.fraction, 4), language());
+    if (f.status === 'full') lines.push(`  ${t('cli.inverse.foldFull', { percent: pct, test, claim: f.claim })}`);
     else if (f.status === 'start-not-proven') {
-      lines.push(`  no-fold: 0 % applied: ${f.claim}`);
-      problems.push('the lattice before the step is not certified fold-free, so --no-fold applied nothing');
+      lines.push(`  ${t('cli.inverse.foldNone', { claim: f.claim })}`);
+      problems.push(t('cli.inverse.problemStart'));
     } else {
-      lines.push(`  no-fold: ${pct} of the step applied, proven fold-free by ${test} (${f.certifications} certificates)`);
-      lines.push(`  no-fold: ${f.undecided ? 'UNDECIDED' : 'folded'} at ${formatSignificant(100 * f.stop!.fraction, 4)} %: ${f.stop!.claim}`);
-      problems.push(`--no-fold stopped at ${pct} of the step (${f.undecided ? 'the certified test is undecided beyond it' : 'a larger step folds'})`);
+      const stop = localiseNumberText(formatSignificant(100 * f.stop!.fraction, 4), language());
+      lines.push(`  ${t('cli.inverse.foldPart', { percent: pct, test, count: f.certifications })}`);
+      lines.push(`  ${t(f.undecided ? 'cli.inverse.foldUndecided' : 'cli.inverse.foldFolded', { percent: stop, claim: f.stop!.claim })}`);
+      problems.push(t(f.undecided ? 'cli.inverse.problemUndecided' : 'cli.inverse.problemFolds', { percent: pct }));
     }
   }
   for (const c of r.conflicts) {
-    const msg = `constraint${c.constraints.length > 1 ? 's' : ''} ${c.constraints.map((i) => `[${i}]`).join(', ')}: ${c.reason}`;
-    lines.push(`  warning: ${msg}`);
+    const msg = t('cli.inverse.conflict', { count: c.constraints.length, indices: c.constraints.map((i) => `[${i}]`).join(', '), reason: c.reason });
+    lines.push(`  ${t('cli.inverse.warning', { message: msg })}`);
     problems.push(msg);
   }
   if (!r.exact && r.conflicts.length === 0 && !(r.limit && r.limit.status === 'scaled') && !(f && f.fraction < 1))
-    problems.push(`the constraints are not met (residual ${fmt(r.residual)})`);
+    problems.push(t('cli.inverse.problemUnmet', { residual: fmt(r.residual) }));
   process.stderr.write(lines.join('\n') + '\n');
   if (strict && problems.length > 0) throw new CliError(`--strict: ${problems[0]}`);
   process.stdout.write(serializeScene(lattice, name));

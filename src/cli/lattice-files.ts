@@ -8,6 +8,7 @@
  */
 import {
   LATTICE_FILE_FORMATS,
+  type LatticeFileId,
   latticeFileFormat,
   latticeFileIds,
   latticeFormatForFile,
@@ -17,51 +18,61 @@ import {
   type LatticeBlock,
   type Lattice,
 } from '../core';
+import { t, type MessageKey } from '../i18n';
 import { CliError, flag, type FlagSpec, type ParsedArgs } from './args';
 import { writeOutputFile } from './files';
 import { readInputText } from './input';
 
 export const IMPORT_FLAGS: Record<string, FlagSpec> = { from: { value: true }, block: { value: true } };
 
+/** Each lattice file format's name as the CLI shows it (the English names are the registry's labels). */
+export const LATTICE_FORMAT_LABELS: Record<LatticeFileId, MessageKey> = {
+  prm: 'cli.latticeFormat.prm',
+  su2: 'cli.latticeFormat.su2',
+  plot3d: 'cli.latticeFormat.plot3d',
+  vts: 'cli.latticeFormat.vts',
+  vtk: 'cli.latticeFormat.vtk',
+};
+
 const readable = () => LATTICE_FILE_FORMATS.filter((f) => f.read);
 
 function describeBlock(b: LatticeBlock, n: number): string {
   const l = b.lattice;
-  return `  ${n}: ${b.name || '(unnamed)'} — ${l.dim}D, ${l.size.join('×')} control points, ${l.basis} of degree ${l.degree.join(',')}`;
+  return `  ${t('cli.import.block', { number: n, name: b.name || t('cli.import.unnamed'), dim: l.dim, size: l.size.join('×'), basis: l.basis, degree: l.degree.join(',') })}`;
 }
 
 /** The block --block names: a 1-based number or a block's name; the first when absent. */
 function chooseBlock(blocks: LatticeBlock[], file: string, k: string | undefined): LatticeBlock {
   if (k === undefined) return blocks[0];
   const names = blocks.map((b) => b.name).filter((n) => n !== '');
-  const choices = `1 to ${blocks.length}${names.length ? `, or a name: ${names.join(', ')}` : ''}`;
+  const choices = names.length ? t('cli.import.choicesNamed', { count: blocks.length, names: names.join(', ') }) : t('cli.import.choices', { count: blocks.length });
   if (/^\d+$/.test(k.trim())) {
     const n = Number(k);
     if (n < 1 || n > blocks.length)
-      throw new CliError(`--block ${k} is out of range: "${file}" has ${blocks.length} block${blocks.length === 1 ? '' : 's'} (${choices})`);
+      throw new CliError(t('cli.import.outOfRange', { value: k, file, blocks: t('cli.import.blocks', { count: blocks.length }), choices }));
     return blocks[n - 1];
   }
   const b = blocks.find((x) => x.name === k);
-  if (!b) throw new CliError(`--block "${k}" names no block of "${file}" (${choices})`);
+  if (!b) throw new CliError(t('cli.import.noSuchBlock', { value: k, file, choices }));
   return b;
 }
 
 /** `ffd import FILE`: prints the scene JSON of the chosen block. */
 export function runImport(args: ParsedArgs): void {
   const [file, extra] = args.positional;
-  if (file === undefined) throw new CliError(`"ffd import" needs a FILE (${readable().map((f) => f.extensions.join('|')).join(', ')})`);
-  if (extra !== undefined) throw new CliError(`unexpected argument "${extra}" for "ffd import"`);
+  if (file === undefined) throw new CliError(t('cli.import.needsFile', { extensions: readable().map((f) => f.extensions.join('|')).join(', ') }));
+  if (extra !== undefined) throw new CliError(t('cli.main.unexpected', { argument: extra, command: 'import' }));
   const from = flag(args, 'from');
   const ids = readable().map((f) => f.id);
-  if (from !== undefined && !ids.includes(from as never)) throw new CliError(`--from must be one of ${ids.join(', ')} (got "${from}")`);
+  if (from !== undefined && !ids.includes(from as never)) throw new CliError(t('cli.args.choice', { flag: '--from', allowed: ids.join(', '), value: from }));
   const format = from !== undefined ? latticeFileFormat(from) : latticeFormatForFile(file);
   if (!format?.read)
-    throw new CliError(`"${file}": the format is not known from its name; give --from ${ids.join('|')}`);
-  const text = readInputText(file, format.label, { bytes: MAX_INPUT_BYTES, name: 'MAX_INPUT_BYTES' });
+    throw new CliError(t('cli.import.unknownFormat', { file, ids: ids.join('|') }));
+  const text = readInputText(file, t(LATTICE_FORMAT_LABELS[format.id]), { bytes: MAX_INPUT_BYTES, name: 'MAX_INPUT_BYTES' });
   const blocks = format.read(text, file);
   if (blocks.length > 1) {
-    process.stderr.write(`"${file}" holds ${blocks.length} blocks:\n${blocks.map((b, i) => describeBlock(b, i + 1)).join('\n')}\n`);
-    if (flag(args, 'block') === undefined) process.stderr.write('printing block 1; choose another with --block K (its number or name)\n');
+    process.stderr.write(`${t('cli.import.holds', { file, blocks: t('cli.import.blocks', { count: blocks.length }) })}\n${blocks.map((b, i) => describeBlock(b, i + 1)).join('\n')}\n`);
+    if (flag(args, 'block') === undefined) process.stderr.write(`${t('cli.import.printingFirst')}\n`);
   }
   const block = chooseBlock(blocks, file, flag(args, 'block'));
   process.stdout.write(serializeScene(block.lattice, block.name === '' ? undefined : block.name));
@@ -71,18 +82,18 @@ export function runImport(args: ParsedArgs): void {
 export function runLatticeExport(lattice: Lattice, args: ParsedArgs, name: string | undefined): void {
   const id = flag(args, 'format');
   const ids = latticeFileIds();
-  if (id === undefined) throw new CliError(`"ffd export lattice" needs --format ${ids.join('|')}`);
-  if (!ids.includes(id as never)) throw new CliError(`--format must be one of ${ids.join(', ')} for "ffd export lattice" (got "${id}")`);
+  if (id === undefined) throw new CliError(t('cli.lattice.needsFormat', { ids: ids.join('|') }));
+  if (!ids.includes(id as never)) throw new CliError(t('cli.lattice.badFormat', { ids: ids.join(', '), value: id }));
   const format = latticeFileFormat(id);
   if (!format.dims.includes(lattice.dim))
-    throw new CliError(`--format ${id} holds ${format.dims.join('D and ')}D lattices (the scene's lattice is ${lattice.dim}D)`);
+    throw new CliError(t('cli.lattice.dims', { format: id, dims: format.dims.map((d) => `${d}D`).reduce((a, b) => t('cli.lattice.and', { first: a, second: b })), dim: lattice.dim }));
   const intoPath = flag(args, 'into');
-  if (intoPath !== undefined && id !== 'su2') throw new CliError('--into applies to --format su2 only');
-  const into = intoPath === undefined ? undefined : readInputText(intoPath, 'SU2 mesh', { bytes: MAX_MESH_FILE_CHARS, name: 'MAX_MESH_FILE_CHARS' });
+  if (intoPath !== undefined && id !== 'su2') throw new CliError(t('cli.export.appliesTo', { flag: '--into', to: '--format su2' }));
+  const into = intoPath === undefined ? undefined : readInputText(intoPath, t('cli.input.su2Mesh'), { bytes: MAX_MESH_FILE_CHARS, name: 'MAX_MESH_FILE_CHARS' });
   const text = format.write(lattice, { deformed: args.flags.has('deformed'), name: flag(args, 'name') ?? name, into });
   const out = flag(args, 'out');
   if (out === undefined) {
-    if (args.flags.has('force')) throw new CliError('--force applies with --out only');
+    if (args.flags.has('force')) throw new CliError(t('cli.forceWithOut'));
     process.stdout.write(text);
   } else writeOutputFile(out, text, args.flags.has('force'));
 }

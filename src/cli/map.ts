@@ -29,6 +29,8 @@ import {
   type Mesh,
   type MeshFormat,
 } from '../core';
+import { t } from '../i18n';
+import { translateRule } from '../i18n/errors';
 import { choice, CliError, flag, type FlagSpec, type ParsedArgs } from './args';
 import { stdoutWriter } from './output';
 import { writeOutputFile } from './files';
@@ -63,13 +65,13 @@ export function parsePointsCsv(text: string, dim: number, source: string): Float
     }
     seenData = true;
     if (cells.length !== dim)
-      throw new CliError(`${source} line ${n + 1}: expected ${dim} comma-separated coordinates (${dim === 2 ? 'x,y' : 'x,y,z'}), got ${cells.length}: "${line.slice(0, 60)}"`);
+      throw new CliError(t('cli.map.cells', { source, line: n + 1, dim, names: dim === 2 ? 'x,y' : 'x,y,z', got: cells.length, text: line.slice(0, 60) }));
     for (let k = 0; k < cells.length; k++) {
       const why = decimalProblem(cells[k]);
-      if (why !== null) throw new CliError(`${source} line ${n + 1}: "${cells[k]}" is not a finite number (it ${why}; column ${k + 1})`);
+      if (why !== null) throw new CliError(t('cli.map.notNumber', { source, line: n + 1, value: cells[k], why: translateRule(why), column: k + 1 }));
       values.push(parseDecimal(cells[k]));
     }
-    if (values.length / dim > MAX_MAP_POINTS) throw new CliError(`${source}: more than ${MAX_MAP_POINTS} points`);
+    if (values.length / dim > MAX_MAP_POINTS) throw new CliError(t('cli.map.tooMany', { source, max: MAX_MAP_POINTS }));
   }
   return Float64Array.from(values);
 }
@@ -78,11 +80,11 @@ export function runMap(lattice: Lattice, args: ParsedArgs): void {
   const points = flag(args, 'points');
   const mesh = flag(args, 'mesh');
   if ((points === undefined) === (mesh === undefined))
-    throw new CliError('ffd map needs either --points FILE.csv (lines "x,y" or "x,y,z"; "-" reads standard input) or --mesh FILE.obj|FILE.stl');
+    throw new CliError(t('cli.map.needsInput'));
   if (mesh !== undefined) return runMapMesh(lattice, args, mesh);
   for (const f of ['out', 'mesh-format', 'fit', 'force'])
-    if (flag(args, f) !== undefined) throw new CliError(`--${f} applies to --mesh only`);
-  const pts = parsePointsCsv(readInputText(points!, 'points file', { bytes: MAX_POINTS_FILE_BYTES, name: 'MAX_POINTS_FILE_BYTES' }), lattice.dim, points === '-' ? 'standard input' : points!);
+    if (flag(args, f) !== undefined) throw new CliError(t('cli.export.appliesTo', { flag: `--${f}`, to: '--mesh' }));
+  const pts = parsePointsCsv(readInputText(points!, t('cli.input.points'), { bytes: MAX_POINTS_FILE_BYTES, name: 'MAX_POINTS_FILE_BYTES' }), lattice.dim, points === '-' ? t('cli.input.stdin') : points!);
   const mapped = mapPoints(lattice, pts).points;
   const dim = lattice.dim;
   const w = stdoutWriter();
@@ -99,19 +101,19 @@ export function runMap(lattice: Lattice, args: ParsedArgs): void {
 /** Reads an OBJ or STL mesh file (by its extension); `flagName` names the flag in the error. */
 export function readMesh(path: string, flagName = '--mesh'): Mesh {
   const ext = extname(path).toLowerCase();
-  if (ext === '.obj') return parseObj(readInputText(path, 'mesh file', MESH_LIMIT), path);
-  if (ext === '.stl') return parseStl(readInputBytes(path, 'mesh file', MESH_LIMIT), path);
-  throw new CliError(`${flagName} must name an .obj or .stl file (got "${path}")`);
+  if (ext === '.obj') return parseObj(readInputText(path, t('cli.input.mesh'), MESH_LIMIT), path);
+  if (ext === '.stl') return parseStl(readInputBytes(path, t('cli.input.mesh'), MESH_LIMIT), path);
+  throw new CliError(t('cli.map.meshExtension', { flag: flagName, value: path }));
 }
 
 function runMapMesh(lattice: Lattice, args: ParsedArgs, path: string): void {
-  if (lattice.dim !== 3) throw new CliError('--mesh needs a 3D lattice (--size NxMxK, or a scene with "dim": 3)');
+  if (lattice.dim !== 3) throw new CliError(t('cli.map.mesh3d'));
   const mesh = readMesh(path);
   const fitText = flag(args, 'fit');
   if (fitText !== undefined) {
     const margin = parseDecimal(fitText);
-    if (!(margin >= 0 && margin <= 10)) throw new CliError(`--fit must be a margin from 0 to 10 (a fraction of the model's size; got "${fitText}")`);
-    if (lattice.explicitPoints) throw new CliError('--fit cannot move a lattice with explicit "points"; give the scene a frame instead');
+    if (!(margin >= 0 && margin <= 10)) throw new CliError(t('cli.map.fit', { value: fitText }));
+    if (lattice.explicitPoints) throw new CliError(t('cli.map.fitPoints'));
     const doc = sceneToObject(lattice);
     doc.frame = frameAroundBounds(meshBounds(mesh.positions), margin);
     lattice = sceneFromObject(doc).lattice;
@@ -119,21 +121,21 @@ function runMapMesh(lattice: Lattice, args: ParsedArgs, path: string): void {
   const result = deformMesh(lattice, mesh);
   const { mesh: deformed, outside } = result;
   const out = flag(args, 'out');
-  if (out === undefined && args.flags.has('force')) throw new CliError('--force applies with --out only');
+  if (out === undefined && args.flags.has('force')) throw new CliError(t('cli.forceWithOut'));
   const ext = out === undefined ? '' : extname(out).toLowerCase();
   const vtk = VTK_MESH_FORMATS.find((f) => exportFormat(f).extension === ext);
   const byExt = MESH_FORMATS.find((f) => exportFormat(f).extension === ext);
   if (vtk !== undefined && flag(args, 'mesh-format') !== undefined)
-    throw new CliError(`--mesh-format applies to OBJ and STL files; --out ${out} writes VTK (${vtk}) by its extension`);
+    throw new CliError(t('cli.map.meshFormatVtk', { out: out!, format: vtk }));
   if (out !== undefined && byExt === undefined && vtk === undefined && flag(args, 'mesh-format') === undefined)
-    throw new CliError(`--out must end in .obj, .stl, .vtu, .vtp or .vtk, or give --mesh-format (got "${out}")`);
+    throw new CliError(t('cli.map.outExtension', { value: out }));
   const format = vtk ?? choice(args, 'mesh-format', MESH_FORMATS, byExt ?? 'obj');
-  if (out === undefined && exportFormat(format).binary) throw new CliError('binary STL is not written to standard output: give --out FILE.stl, or --mesh-format stl-ascii');
+  if (out === undefined && exportFormat(format).binary) throw new CliError(t('cli.map.binaryStdout'));
   const comment = `deformed by FFD Lab from ${path}`;
   const data = vtk !== undefined ? exportDeformedMeshVtk(lattice, mesh, result, vtk, comment) : exportMesh(deformed, format as MeshFormat, comment);
   if (out === undefined) process.stdout.write(data);
   else writeOutputFile(out, data, args.flags.has('force'));
-  process.stderr.write(
-    `ffd map: ${deformed.positions.length / 3} vertices, ${deformed.indices.length / 3} triangles${outside ? `, ${outside} outside the frame (unchanged)` : ''}${out ? ` → ${out}` : ''}\n`,
-  );
+  const counts = { vertices: t('cli.map.vertices', { count: deformed.positions.length / 3 }), triangles: t('cli.map.triangles', { count: deformed.indices.length / 3 }) };
+  const report = outside ? t('cli.map.reportOutside', { ...counts, outside: t('cli.map.outside', { count: outside }) }) : t('cli.map.report', counts);
+  process.stderr.write(`${report}${out ? ` → ${out}` : ''}\n`);
 }

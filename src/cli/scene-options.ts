@@ -15,6 +15,7 @@ import {
   type Scene,
   validateWeights,
 } from '../core';
+import { t } from '../i18n';
 import { choice, CliError, flag, numberTuple, sizeList, type FlagSpec, type ParsedArgs } from './args';
 import { readInputText } from './input';
 
@@ -39,8 +40,8 @@ export function sceneFromArgs(args: ParsedArgs): Scene {
   if (scenePath !== undefined) {
     for (const name of ['size', 'degree', 'basis', 'knots', 'placement'])
       if (flag(args, name) !== undefined)
-        throw new CliError(`--${name} cannot be combined with --scene (edit the scene file instead)`);
-    scene = parseScene(readInputText(scenePath, 'scene file', { bytes: MAX_INPUT_BYTES, name: 'MAX_INPUT_BYTES' }));
+        throw new CliError(t('cli.scene.withScene', { flag: `--${name}` }));
+    scene = parseScene(readInputText(scenePath, t('cli.input.scene'), { bytes: MAX_INPUT_BYTES, name: 'MAX_INPUT_BYTES' }));
   } else {
     const sizeText = flag(args, 'size') ?? '4x4';
     const size = sizeList(sizeText, 'size', 2, 3);
@@ -61,9 +62,9 @@ export function sceneFromArgs(args: ParsedArgs): Scene {
 
 function parseAssignment(text: string, flagName: string, dim: number, valueCount: number, example: string): { index: number[]; value: number[] } {
   const eq = text.indexOf('=');
-  if (eq < 0) throw new CliError(`--${flagName} must look like ${example} (got "${text}")`);
-  const index = numberTuple(text.slice(0, eq), `--${flagName} index`, dim, dim);
-  const value = numberTuple(text.slice(eq + 1), `--${flagName} value`, valueCount, valueCount);
+  if (eq < 0) throw new CliError(t('cli.scene.assignment', { flag: `--${flagName}`, example, value: text }));
+  const index = numberTuple(text.slice(0, eq), t('cli.what.index', { flag: `--${flagName}` }), dim, dim);
+  const value = numberTuple(text.slice(eq + 1), t('cli.what.value', { flag: `--${flagName}` }), valueCount, valueCount);
   return { index, value };
 }
 
@@ -72,7 +73,7 @@ function applyEdits(lattice: Lattice, args: ParsedArgs): void {
   const checkIndex = (index: number[], flagName: string, text: string) => {
     index.forEach((v, a) => {
       if (!Number.isInteger(v) || v < 0 || v >= lattice.size[a])
-        throw new CliError(`--${flagName} ${text}: index ${a + 1} must be an integer from 0 to ${lattice.size[a] - 1} (got ${v})`);
+        throw new CliError(t('cli.index', { flag: `--${flagName} ${text}`, axis: a + 1, max: lattice.size[a] - 1, value: String(v) }));
     });
   };
   for (const text of args.flags.get('move') ?? []) {
@@ -83,10 +84,10 @@ function applyEdits(lattice: Lattice, args: ParsedArgs): void {
     for (let c = 0; c < dim; c++) lattice.displacements[o + c] += value[c];
   }
   for (const text of args.flags.get('weight') ?? []) {
-    if (!lattice.weights) throw new CliError(`--weight needs --basis nurbs (the lattice's basis is ${lattice.basis})`);
+    if (!lattice.weights) throw new CliError(t('cli.scene.weightNurbs', { basis: lattice.basis }));
     const { index, value } = parseAssignment(text, 'weight', dim, 1, dim === 2 ? 'I,J=W' : 'I,J,K=W');
     checkIndex(index, 'weight', text);
-    if (!(value[0] > 0)) throw new CliError(`--weight ${text}: the weight must be greater than 0 (got ${value[0]})`);
+    if (!(value[0] > 0)) throw new CliError(t('cli.scene.weightPositive', { flag: `--weight ${text}`, value: String(value[0]) }));
     lattice.weights[controlIndex(lattice, index[0], index[1], index[2] ?? 0)] = value[0];
   }
   if (lattice.weights && args.flags.has('weight')) validateWeights(lattice.weights);

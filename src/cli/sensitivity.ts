@@ -16,6 +16,7 @@ import {
   type Lattice,
   type SensitivityFormat,
 } from '../core';
+import { t } from '../i18n';
 import { choice, CliError, flag, type FlagSpec, type ParsedArgs } from './args';
 import { gridFromArgs } from './eval';
 import { writeOutputFile } from './files';
@@ -37,7 +38,7 @@ export const SENSITIVITY_FLAGS: Record<string, FlagSpec> = {
 const POINTS_LIMIT = { bytes: MAX_POINTS_FILE_BYTES, name: 'MAX_POINTS_FILE_BYTES' };
 
 function shown(path: string): string {
-  return path === '-' ? 'standard input' : path;
+  return path === '-' ? t('cli.input.stdin') : path;
 }
 
 /** Checks the flags that exclude each other, before anything is read. */
@@ -45,16 +46,16 @@ function checkFlags(lattice: Lattice, args: ParsedArgs): void {
   const points = flag(args, 'points');
   const grid = flag(args, 'grid');
   if ((points === undefined) === (grid === undefined))
-    throw new CliError('ffd sensitivity needs either --points FILE.csv (lines "x,y" or "x,y,z"; "-" reads standard input) or --grid N[xM[xK]]');
-  if (grid !== undefined && args.flags.has('parameters')) throw new CliError('--parameters applies to --points only (--grid samples the parameters itself)');
+    throw new CliError(t('cli.sens.needsInput'));
+  if (grid !== undefined && args.flags.has('parameters')) throw new CliError(t('cli.sens.parameters'));
   const adjoint = flag(args, 'adjoint');
   if (adjoint !== undefined) {
-    if (flag(args, 'format') !== undefined) throw new CliError('--format applies to the matrix; --adjoint prints CSV');
-    if (args.flags.has('weights')) throw new CliError('--weights chooses the matrix written; --adjoint prints dI/dw for every NURBS lattice');
-    if (adjoint === '-' && points === '-') throw new CliError('--points and --adjoint cannot both read standard input');
+    if (flag(args, 'format') !== undefined) throw new CliError(t('cli.sens.formatAdjoint'));
+    if (args.flags.has('weights')) throw new CliError(t('cli.sens.weightsAdjoint'));
+    if (adjoint === '-' && points === '-') throw new CliError(t('cli.sens.bothStdin'));
   }
-  if (args.flags.has('weights') && !lattice.weights) throw new CliError('--weights needs a NURBS lattice (--basis nurbs, or a scene with "basis": "nurbs")');
-  if (flag(args, 'out') === undefined && args.flags.has('force')) throw new CliError('--force applies with --out only');
+  if (args.flags.has('weights') && !lattice.weights) throw new CliError(t('cli.sens.weightsNurbs'));
+  if (flag(args, 'out') === undefined && args.flags.has('force')) throw new CliError(t('cli.forceWithOut'));
 }
 
 /** The format: --format, else --out's extension when it is .mtx, .csv or .json, else mtx. */
@@ -72,7 +73,7 @@ export function runSensitivity(lattice: Lattice, args: ParsedArgs, name: string 
   const format = adjoint === undefined ? formatFromArgs(args) : 'csv';
   const pointsPath = flag(args, 'points');
   let points: Float64Array;
-  if (pointsPath !== undefined) points = parsePointsCsv(readInputText(pointsPath, 'points file', POINTS_LIMIT), dim, shown(pointsPath));
+  if (pointsPath !== undefined) points = parsePointsCsv(readInputText(pointsPath, t('cli.input.points'), POINTS_LIMIT), dim, shown(pointsPath));
   else {
     const counts = gridFromArgs(lattice, args);
     assertSensitivityFits(lattice, counts.reduce((a, b) => a * b, 1), weights);
@@ -83,9 +84,9 @@ export function runSensitivity(lattice: Lattice, args: ParsedArgs, name: string 
   const m = sens.dXdP.rows;
   let gradient: Float64Array | undefined;
   if (adjoint !== undefined) {
-    gradient = parsePointsCsv(readInputText(adjoint, 'dI/dX file', POINTS_LIMIT), dim, shown(adjoint));
+    gradient = parsePointsCsv(readInputText(adjoint, t('cli.input.gradient'), POINTS_LIMIT), dim, shown(adjoint));
     if (gradient.length !== m * dim)
-      throw new CliError(`${shown(adjoint)}: ${gradient.length / dim} gradient rows, but there are ${m} points (one row ${dim === 2 ? 'dI/dx,dI/dy' : 'dI/dx,dI/dy,dI/dz'} per point, in their order)`);
+      throw new CliError(t('cli.sens.rows', { source: shown(adjoint), rows: gradient.length / dim, points: m, row: dim === 2 ? 'dI/dx,dI/dy' : 'dI/dx,dI/dy,dI/dz' }));
   }
   const pieces =
     gradient !== undefined
@@ -98,8 +99,12 @@ export function runSensitivity(lattice: Lattice, args: ParsedArgs, name: string 
     w.flush();
   } else writeOutputFile(out, Buffer.concat(Array.from(pieces, (p) => Buffer.from(p, 'utf8'))), args.flags.has('force'));
   const outside = m - sens.inside.reduce((a, b) => a + b, 0);
-  const what = gradient !== undefined ? `dI/dP${weights ? ' and dI/dw' : ''} of ${sens.dXdP.cols} control points` : `${args.flags.has('weights') ? 'dX/dw' : 'dX/dP'} as ${format}`;
-  process.stderr.write(
-    `ffd sensitivity: ${m} point${m === 1 ? '' : 's'} × ${sens.dXdP.cols} control points, ${sens.dXdP.values.length} non-zeros in dX/dP${outside ? `, ${outside} outside the frame (zero rows)` : ''}; ${what}${out ? ` → ${out}` : ''}\n`,
-  );
+  const cols = sens.dXdP.cols;
+  const what =
+    gradient !== undefined
+      ? t(weights ? 'cli.sens.gradientWeights' : 'cli.sens.gradient', { count: cols })
+      : t('cli.sens.matrix', { matrix: args.flags.has('weights') ? 'dX/dw' : 'dX/dP', format });
+  const counts = { points: t('cli.sens.points', { count: m }), cols: t('cli.sens.controlPoints', { count: cols }), nonZeros: t('cli.sens.nonZeros', { count: sens.dXdP.values.length }) };
+  const report = outside ? t('cli.sens.reportOutside', { ...counts, outside: t('cli.sens.outside', { count: outside }), what }) : t('cli.sens.report', { ...counts, what });
+  process.stderr.write(`${report}${out ? ` → ${out}` : ''}\n`);
 }
