@@ -110,6 +110,25 @@ describeWithTool('gnuplot runs the exported scripts', 'gnuplot', ['--version'], 
       gnuplot(['figure.gp'], dir);
     }
   });
+  it('ffd --lang cs: the Czech legend and decimalsign run without a warning (stdout and --out DIR with the data file)', () => {
+    const args = ['--lang', 'cs', 'eval', '--size', '3x3', '--move', '1,1=0.3,0.4', '--density', '4', '--format', 'gnuplot'];
+    const r = ffd([...args, '--terminal', 'svg']);
+    expect(r.err).toBe('');
+    expect(r.out).toMatch(/^set decimalsign ','$/m);
+    expect(r.out).toContain("title 'nedeformovaná mřížka'");
+    const dir = mkdtempSync(join(tmp, 'cs-'));
+    writeFileSync(join(dir, 'f.gp'), r.out);
+    gnuplot(['f.gp'], dir);
+    expect(isSvg(join(dir, 'figure.svg'))).toBe(true);
+    const svg = readFileSync(join(dir, 'figure.svg'), 'utf8');
+    for (const word of ['nedeformovaná mřížka', 'plocha', 'řídicí polygon', 'řídicí body']) expect(svg).toContain(word);
+    expect(svg).toMatch(/>\s*0,5\s*</);
+    const out = join(tmp, 'cs-out');
+    expect(ffd([...args, '--terminal', 'png', '--out', out]).err).toBe('');
+    expect(readFileSync(join(out, 'figure.dat'), 'utf8')).toMatch(/^# index 0: nedeformovaná mřížka \(x y\)\n0\t0\n/);
+    gnuplot(['figure.gp'], out);
+    expect(isPng(join(out, 'figure.png'))).toBe(true);
+  });
   it('ffd eval --format gnuplot: stdout piped into gnuplot -e "set terminal pngcairo; set output …" -', () => {
     const r = ffd(['eval', '--move', '1,1=0.3,0.4', '--density', '4', '--format', 'gnuplot', '--title', TITLE]);
     expect(r.err).toBe('');

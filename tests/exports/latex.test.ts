@@ -92,6 +92,17 @@ describeWithTool('pdflatex compiles the exported LaTeX', 'pdflatex', ['--version
     compile(tex.map((f) => `\\input{${join(dir, f)}}`).join('\n'), ['amsmath', 'booktabs', 'tikz']);
   });
 
+  it('ffd --lang cs: the .tex files of export all (decimal comma by default) and the TikZ figure (comma tick labels) compile', () => {
+    const dir = join(tmp, 'all-cs');
+    const r = ffd(['--lang', 'cs', 'export', 'all', '--out', dir, '--move', '1,1=0.9,0.6', '--title', 'Tabulka 3.1: posunutí bodů plochy']);
+    expect(r.err).toBe('');
+    expect(r.code).toBe(0);
+    const tex = ['table.tex', 'table-tabular.tex', 'table-booktabs.tex', 'control.tex', 'figure.tex'];
+    compile(tex.map((f) => `\\input{${join(dir, f)}}`).join('\n'), ['amsmath', 'booktabs', 'tikz']);
+    const tikz = ffd(['--lang', 'cs', 'eval', '--size', '3x3', '--move', '1,1=0.3,0.4', '--density', '4', '--format', 'tikz']);
+    expect(tikz.out).toMatch(/\{0,5\};$/m);
+    compile(tikz.out, ['tikz']);
+  });
   it('ffd eval --format latex|latex-tabular|latex-booktabs|pmatrix|bmatrix and ffd export control', () => {
     const frags = [
       ['eval', '--move', '1,1=0.9,0.6', '--output', 'displacements', '--format', 'latex', '--decimal', 'comma'],
