@@ -62,7 +62,7 @@ function formatLines(): string {
   }).join('\n');
 }
 
-/** `ffd help`, in the language in effect. */
+/** `ffd help`, in the language in effect; each command's block is indented here (a message has no white space at its ends). */
 function helpText(): string {
   const only2d = bundleFileNames(2).filter((n) => !bundleFileNames(3).includes(n));
   const latticeIds = LATTICE_FILE_FORMATS.map((f) => f.id);
@@ -80,6 +80,7 @@ function helpText(): string {
   ];
   return sections.join('\n') + '\n';
 }
+
 const COMMANDS: Record<string, Record<string, FlagSpec>> = {
   eval: { ...SCENE_FLAGS, ...EVAL_FLAGS },
   map: { ...SCENE_FLAGS, ...MAP_FLAGS },
