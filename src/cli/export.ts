@@ -22,7 +22,6 @@ import {
   valueExportLines,
   VALUE_FORMATS,
   type FigureFormat,
-  type FigureTextOptions,
   type GnuplotTerminal,
   type Lattice,
   type Method,
@@ -33,7 +32,7 @@ import {
 import { t } from '../i18n';
 import { choice, CliError, flag, intFlag, type FlagSpec, type ParsedArgs } from './args';
 import { writeOutputFiles } from './files';
-import { decimalSeparator } from './lang';
+import { decimalSeparator, figureWords } from '../i18n/figure-words';
 import { runLatticeExport } from './lattice-files';
 import { stdoutWriter, type LineWriter } from './output';
 
@@ -85,21 +84,6 @@ function decimalFlag(args: ParsedArgs, format: string, commaFormats: readonly st
   if (decimal === 'comma' && !commaFormats.includes(format))
     throw new CliError(t('cli.export.decimalFor', { formats: commaFormats.join(', '), format }));
   return decimal === 'comma' ? ',' : '.';
-}
-
-/** The figures' words and decimal separator in the language in effect (the English words are the core's own). */
-function figureWords(): FigureTextOptions {
-  return {
-    labels: {
-      undeformed: t('figure.undeformed'),
-      surface: t('figure.surface'),
-      control: t('figure.control'),
-      points: t('figure.points'),
-      moves: t('figure.moves'),
-      pointAt: t('figure.pointAt'),
-    },
-    decimal: decimalSeparator(),
-  };
 }
 
 function terminalFlag(args: ParsedArgs): GnuplotTerminal | undefined {

@@ -4,7 +4,7 @@
  * first that is set and not empty decides ("C", "POSIX" and languages FFD Lab does not speak mean English). The
  * language is set before anything prints; the decimal separator of the tables and figures follows it.
  */
-import { DEFAULT_LANGUAGE, formatNumber, isLanguage, language, LANGUAGES, languageOfTag, setLanguage, t, type Language } from '../i18n';
+import { DEFAULT_LANGUAGE, isLanguage, LANGUAGES, languageOfTag, setLanguage, t, type Language } from '../i18n';
 import { CliError } from './args';
 
 /** The environment variables that name the locale of messages, the first set (and not empty) deciding. */
@@ -45,7 +45,5 @@ export function applyLanguage(argv: readonly string[], env: Readonly<Record<stri
   return rest;
 }
 
-/** The decimal separator of the language in effect ("0,5" in Czech), as its number notation (src/i18n/number.ts) writes it. */
-export function decimalSeparator(): '.' | ',' {
-  return formatNumber(0.5, language()).charAt(1) === ',' ? ',' : '.';
-}
+/** The decimal separator of the language in effect (one home: src/i18n/figure-words.ts). */
+export { decimalSeparator } from '../i18n/figure-words';

@@ -5,6 +5,7 @@
  * primary pane in any figure format. Tables are always f64: a grid the page drew from the GPU (f32) is evaluated
  * again on the CPU for the file.
  */
+import { figureWords } from '../../../i18n/figure-words';
 import {
   DECIMAL_COMMA_FORMATS,
   deformedControlPoints,
@@ -47,7 +48,7 @@ export function figureFile(id: FigureFormat, model: FrameModel | null, name: str
   const l = side.lattice;
   const fig = { size: [...l.size], base: l.base, control: deformedControlPoints(l), counts: model.counts, surface: side.surface, displacements: l.displacements };
   const f = exportFormat(id);
-  const text = exportFigure(fig, { format: id, title: name ?? 'FFD Lab', terminal: 'pngcairo', output: 'ffd-figure.png' });
+  const text = exportFigure(fig, { ...figureWords(), format: id, title: name ?? 'FFD Lab', terminal: 'pngcairo', output: 'ffd-figure.png' });
   return { filename: exportFileName(`${fileStem(name)}-figure`, id), text, mime: f.mime, message: t('editor.export.figure', { format: formatName(f) }) };
 }
 
