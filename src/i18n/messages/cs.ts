@@ -11,6 +11,7 @@ export const cs: Record<MessageKey, Message> = {
   'lang.title': 'jazyk stránky (zapamatuje se; zkopírovaný odkaz se otevře v něm)',
   'error.withValue': '{field} {rule} (zadáno {value})',
   'error.nothing': 'nic',
+  'three.export.sceneName': '3D mřížka pro model {model}',
   // ── FfdError rules (patterns of the English rules; errorMessage in src/i18n/errors.ts) ──
   'rule.json.commaOrBracket': 'čeká se „,“ nebo „]“',
   'rule.json.commaOrBrace': 'čeká se „,“ nebo „}“',

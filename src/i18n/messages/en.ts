@@ -10,6 +10,7 @@ export const en = {
   'lang.title': 'the language of the page (remembered; a copied link opens in it)',
   'error.withValue': '{field} {rule} (got {value})',
   'error.nothing': 'nothing',
+  'three.export.sceneName': '3D lattice for {model}',
   // ── FfdError rules (patterns of the English rules; errorMessage in src/i18n/errors.ts) ──
   'rule.json.commaOrBracket': '"," or "]" expected',
   'rule.json.commaOrBrace': '"," or "}" expected',

@@ -135,7 +135,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
   /** The file of a 3D export: the deformed mesh in a mesh format, or the lattice as a scene. */
   const exportFile = (id: ExportFormatId): [string, string | Uint8Array, string] => {
     const f = exportFormat(id);
-    if (f.kind === 'scene') return [exportFileName(`${base()}-lattice`, id), serializeScene(scene.lattice, `3D lattice for ${base()}`), f.mime];
+    if (f.kind === 'scene') return [exportFileName(`${base()}-lattice`, id), serializeScene(scene.lattice, t('three.export.sceneName', { model: base() })), f.mime];
     const mesh = { positions: deformation.positions, indices: scene.mesh.indices };
     const stem = `${base()}-deformed${id === 'stl-ascii' ? '-ascii' : ''}`;
     return [exportFileName(stem, id), exportMesh(mesh, id as MeshFormat), f.mime];
