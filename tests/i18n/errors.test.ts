@@ -135,7 +135,7 @@ describe('FfdError messages in Czech', () => {
     expectMessages(
       () => readPrm('[Box info]\nn control points x: 2\n', 'box.prm'),
       'box.prm [Box info] "box length x" must be set: PyGeM reads it (got nothing)',
-      'box.prm [Box info] "box length x" musí být zadán: PyGeM jej čte (zadáno nothing)',
+      'box.prm [Box info] "box length x" musí být zadán: PyGeM jej čte (zadáno nic)',
     );
   });
 

@@ -119,7 +119,7 @@ function sceneKey(lattice: Lattice, name: string | undefined): string {
 
 /** The preset this scene is, unchanged (null for any other scene). */
 function presetFor(name: string | undefined, lattice: Lattice): Preset | null {
-  const p = PRESETS.find((x) => x.label === name);
+  const p = PRESETS.find((x) => x.name === name);
   if (!p) return null;
   const built = p.build();
   return sceneKey(built.lattice, built.name) === sceneKey(lattice, name) ? p : null;

@@ -4,6 +4,7 @@
  * (panel.ts). This module composes them, owns the section's state (the model, the lattice's shape, the wireframe),
  * its URL state, exports and automation surface.
  */
+import { reasonText } from '../renderer-choice';
 import { exportFileName, exportFormat, exportMesh, latticeFileFormat, MAX_INPUT_BYTES, serializeScene, type ExportFormatId, type Mesh, type MeshFormat } from '../../core';
 import { t, type MessageKey } from '../../i18n';
 import { download, errorText, h } from '../dom';
@@ -212,7 +213,7 @@ export function mountThreeD(host: SectionHost): MountedSection {
     evaluatorChanged: () => deformation.request(),
     drawn: (render) => {
       const m = t(deformation.backend === 'pending' ? 'three.status.deforming' : deformation.backend === 'webgpu' ? 'three.status.gpu' : 'three.status.cpu');
-      const r = render.active === 'webgpu' ? t('three.status.webgpu') : render.reason ? t('three.status.canvasWhy', { reason: render.reason }) : t('three.status.canvas');
+      const r = render.active === 'webgpu' ? t('three.status.webgpu') : render.reason ? t('three.status.canvasWhy', { reason: reasonText(render.reason) }) : t('three.status.canvas');
       const counts = `${t('three.status.vertices', { count: scene.mesh.positions.length / 3 })}, ${t('three.status.triangles', { count: scene.mesh.indices.length / 3 })}`;
       const parts = [counts, m, r];
       if (!host.evaluator()) parts.push(t('three.status.detecting'));

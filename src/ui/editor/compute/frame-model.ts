@@ -3,6 +3,7 @@
  * displacement), the difference between Compare mode's two schemes, and the fold field. Undeformed grids depend
  * only on the lattice's structure and are cached per lattice object.
  */
+import { countText } from '../../chrome/count-text';
 import { evaluateGrid, FfdError, gridCounts, isBezierLattice, type Lattice, type Method } from '../../../core';
 import { errorMessage } from '../../../i18n/errors';
 import { CATALOGUES, language, num, render, t, type MessageKey } from '../../../i18n';
@@ -111,11 +112,6 @@ function evaluateSide(key: string, label: string, fileLabel: string, detail: str
 
 /** Each evaluator's short name (the pane title of Lattice and Direct mode); the same words as its Compare scheme. */
 const METHOD_LABEL: Record<Method, MessageKey> = { deboor: 'editor.scheme.deboor', bernstein: 'editor.scheme.bernstein', fast: 'editor.scheme.fast', pointwise: 'editor.scheme.pointwise' };
-
-/** A sample count as the notes print it: "16,384" in English, "16 384" (thin space) in Czech. */
-function countText(n: number): string {
-  return language() === 'en' ? n.toLocaleString('en') : num(n);
-}
 
 /** A grid evaluated elsewhere (the GPU) for the primary side of Lattice/Direct mode. */
 export interface GridOverride {
