@@ -19,7 +19,7 @@ const ROOT = fileURLToPath(new URL('..', import.meta.url));
  * Czech page is English left behind. Unicode-aware word edges, so "ať" is not "at"; a word inside a hyphenated name
  * (a file name such as ffd-deboor-surface) does not count.
  */
-const ENGLISH = /(?<![\p{L}-])(the|and|of|with|from|is|are|this|that|for|each|every|at|drag|click|point|points|lattice|surface|shown|none|show|hide)(?![\p{L}-])/giu;
+const ENGLISH = /(?<![\p{L}-])(the|and|of|with|from|is|are|this|that|for|each|every|at|drag|click|point|points|lattice|surface|shown|none|show|hide|play|scale|morph|energy|symmetry|continuity|lock|solve|size|grid|weight|weights|knots|degree)(?![\p{L}-])/giu;
 /** English that belongs on the Czech page: the product, a language's own name in the switch, a book's title. */
 const KEPT = [/FFD Lab/g, /English/g, /The NURBS Book/g];
 
