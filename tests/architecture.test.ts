@@ -47,7 +47,9 @@ describe('architecture', () => {
         expect(spec.startsWith('.'), `${relative(ROOT, f)} imports package "${spec}"`).toBe(true);
         expect(['core', 'i18n']).toContain(layer(f, spec));
       }
-      expect(readFileSync(f, 'utf8'), relative(ROOT, f)).not.toMatch(/\b(document|window|navigator|process)\./);
+      // A catalogue may quote an API in a message ("navigator.gpu is missing"): only the code is checked.
+      if (!relative(ROOT, f).startsWith(join('src', 'i18n', 'messages')))
+        expect(readFileSync(f, 'utf8'), relative(ROOT, f)).not.toMatch(/\b(document|window|navigator|process)\./);
     }
   });
   it('only src/gpu imports shaders (WGSL ?raw)', () => {

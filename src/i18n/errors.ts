@@ -26,7 +26,9 @@ interface Pattern {
   length: number;
 }
 
-let patterns: Pattern[] | null = null;
+/** The translatable texts read as patterns: FfdError rules (`rule.*`) and the GPU host's reasons (`gpu.*`). */
+export type PatternFamily = 'rule.' | 'gpu.';
+const patterns = new Map<PatternFamily, Pattern[]>();
 
 function escape(text: string): string {
   return text.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
@@ -36,10 +38,11 @@ function escape(text: string): string {
  * The English rule messages as whole-text patterns, the most fixed text first (the most specific wins: "must be 2 or
  * 3" before "must be {value}", though the latter's text is longer).
  */
-function rulePatterns(): Pattern[] {
-  if (patterns) return patterns;
-  patterns = (Object.keys(CATALOGUES.en) as MessageKey[])
-    .filter((k) => k.startsWith('rule.'))
+function rulePatterns(family: PatternFamily): Pattern[] {
+  const known = patterns.get(family);
+  if (known) return known;
+  const made = (Object.keys(CATALOGUES.en) as MessageKey[])
+    .filter((k) => k.startsWith(family))
     .map((key) => {
       const message = CATALOGUES.en[key];
       const text = typeof message === 'string' ? message : message.other;
@@ -56,12 +59,13 @@ function rulePatterns(): Pattern[] {
       return { key, regex: new RegExp(`^${source}$`), names, length: text.replace(/\{[A-Za-z][A-Za-z0-9]*\}/g, '').length };
     })
     .sort((a, b) => b.length - a.length);
-  return patterns;
+  patterns.set(family, made);
+  return made;
 }
 
-/** The `rule.*` key whose English pattern matches the rule, with the captured values, or null. */
-export function matchRule(rule: string): { key: MessageKey; values: Record<string, string> } | null {
-  for (const p of rulePatterns()) {
+/** The `rule.*` (or `gpu.*`) key whose English pattern matches the text, with the captured values, or null. */
+export function matchRule(rule: string, family: PatternFamily = 'rule.'): { key: MessageKey; values: Record<string, string> } | null {
+  for (const p of rulePatterns(family)) {
     const m = p.regex.exec(rule);
     if (!m) continue;
     const values: Record<string, string> = {};
@@ -72,14 +76,22 @@ export function matchRule(rule: string): { key: MessageKey; values: Record<strin
 }
 
 /** The rule in the language: its catalogue message with the captured values, or the rule itself if none matches. */
-export function translateRule(rule: string, lang: Language = language()): string {
+export function translateRule(rule: string, lang: Language = language(), family: PatternFamily = 'rule.'): string {
   if (lang === 'en') return rule;
-  const match = matchRule(rule);
+  const match = matchRule(rule, family);
   if (!match) return rule;
   const values: Record<string, string | number> = {};
   for (const [k, v] of Object.entries(match.values))
-    values[k] = k === 'rule' ? translateRule(v, lang) : k === 'count' && /^\d+$/.test(v) ? Number(v) : localiseNumberText(v, lang);
+    values[k] = k === 'rule' || k === 'reason' ? translateRule(v, lang, family) : k === 'count' && /^\d+$/.test(v) ? Number(v) : localiseNumberText(v, lang);
   return render(lang, CATALOGUES[lang][match.key], values);
+}
+
+/**
+ * Why WebGPU is not used, in the language in effect: src/gpu says it in English words (a reason names the API call that
+ * failed), matched against the catalogue's `gpu.*` patterns like a rule; the browser's own message inside stays as is.
+ */
+export function gpuReasonText(reason: string): string {
+  return translateRule(reason, language(), 'gpu.');
 }
 
 interface RuleError {

@@ -4,6 +4,7 @@
  * words, the renderer choice's reason. Shader compilation runs after the first frame, so that a slow (software)
  * adapter does not hold the page back; a failed compilation or a device lost for good falls back to the CPU.
  */
+import { gpuReasonText } from '../i18n/errors';
 import { adapterLabel, createEvaluator, type AutoEvaluator } from '../gpu';
 import { t } from '../i18n';
 import { countText } from './chrome/count-text';
@@ -59,7 +60,7 @@ export class Backend {
             adapter: e.adapter.software ? t('chrome.backend.softwareAdapter', { adapter: adapterLabel(e.adapter) }) : adapterLabel(e.adapter),
             detail: t('chrome.backend.gpuDetail', { points: countText(GPU_MIN_POINTS) }),
           }
-        : { active: 'cpu', reason: e.reason ?? t('chrome.backend.unavailable'), adapter: null, detail: t('chrome.backend.cpuDetail') };
+        : { active: 'cpu', reason: e.reason ? gpuReasonText(e.reason) : t('chrome.backend.unavailable'), adapter: null, detail: t('chrome.backend.cpuDetail') };
     this.publish();
   }
 

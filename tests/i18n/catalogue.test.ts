@@ -51,7 +51,7 @@ describe('message catalogues', () => {
     });
   }
 
-  it('every key is used: it appears as a string literal outside the catalogues (rule.* keys: each matches a rule)', () => {
+  it('every key is used: it appears as a string literal outside the catalogues (rule.* keys: each matches a rule; gpu.* keys: a reason of src/gpu)', () => {
     const used = new Set<string>();
     for (const f of sourceFiles(join(ROOT, 'src')).filter((f) => !f.startsWith(CATALOGUE_DIR)))
       for (const l of literals(f)) used.add(l.text);
@@ -61,7 +61,13 @@ describe('message catalogues', () => {
         const m = matchRule(text);
         if (m) matched.add(m.key);
       }
-    const unused = EN_KEYS.filter((k) => (k.startsWith('rule.') ? !matched.has(k) : !used.has(k)));
+    // gpu.* keys are the GPU host's reasons read as patterns: each matches a text written in src/gpu.
+    for (const f of sourceFiles(join(ROOT, 'src/gpu')))
+      for (const l of literals(f)) {
+        const m = matchRule(l.text.replace(/\{\}/g, '1'), 'gpu.');
+        if (m) matched.add(m.key);
+      }
+    const unused = EN_KEYS.filter((k) => (k.startsWith('rule.') || k.startsWith('gpu.') ? !matched.has(k) : !used.has(k)));
     expect(unused).toEqual([]);
   });
 

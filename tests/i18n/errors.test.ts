@@ -5,8 +5,8 @@
  */
 import { afterEach, describe, expect, it } from 'vitest';
 import { createLattice, FfdError, parseScene, readPlot3d, readPrm, readSu2, validateKnots, writePrm } from '../../src/core';
-import { setLanguage } from '../../src/i18n';
-import { errorMessage, translateRule } from '../../src/i18n/errors';
+import { setLanguage, THIN_SPACE } from '../../src/i18n';
+import { errorMessage, gpuReasonText, translateRule } from '../../src/i18n/errors';
 
 /** The error `f` throws. */
 function thrown(f: () => unknown): unknown {
@@ -158,5 +158,20 @@ describe('FfdError messages in Czech', () => {
     expect(translateRule(rule)).toBe(rule);
     expect(errorMessage(new FfdError('x', 1, rule))).toBe('x is a rule FFD Lab never writes (zadáno 1)');
     expect(errorMessage(new Error('not an FfdError'))).toBe('not an FfdError');
+  });
+});
+
+describe("the GPU host's reasons in Czech", () => {
+  it('the reasons of src/gpu read in Czech, the browser message inside kept, nested reasons translated too; English unchanged', () => {
+    const reason = 'requestDevice() failed: requestDevice() gave no answer in 10000 ms';
+    expect(gpuReasonText(reason)).toBe(reason);
+    setLanguage('cs');
+    try {
+      expect(gpuReasonText('navigator.gpu is missing: this browser has no WebGPU, or it is switched off')).toBe('navigator.gpu chybí: tento prohlížeč WebGPU nemá, nebo je vypnuté');
+      expect(gpuReasonText(reason)).toBe(`requestDevice() selhalo: requestDevice() neodpovědělo do 10${THIN_SPACE}000 ms`);
+      expect(gpuReasonText('requestAdapter() failed: OperationError: blocked')).toBe('requestAdapter() selhalo: OperationError: blocked');
+    } finally {
+      setLanguage('en');
+    }
   });
 });

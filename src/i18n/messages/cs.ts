@@ -12,6 +12,13 @@ export const cs: Record<MessageKey, Message> = {
   'error.withValue': '{field} {rule} (zadáno {value})',
   'error.nothing': 'nic',
   'three.export.sceneName': '3D mřížka pro model {model}',
+  'gpu.missing': 'navigator.gpu chybí: tento prohlížeč WebGPU nemá, nebo je vypnuté',
+  'gpu.adapterFailed': 'requestAdapter() selhalo: {reason}',
+  'gpu.noAdapter': 'requestAdapter() nevrátilo žádný adaptér (žádná použitelná GPU, nebo je WebGPU zablokované)',
+  'gpu.deviceFailed': 'requestDevice() selhalo: {reason}',
+  'gpu.rebuildFailed': 'obnova ztraceného zařízení GPU selhala: {reason}',
+  'gpu.noAnswer': '{what} neodpovědělo do {ms} ms',
+  'gpu.notAvailable': 'WebGPU není k dispozici: {reason}',
   // ── FfdError rules (patterns of the English rules; errorMessage in src/i18n/errors.ts) ──
   'rule.json.commaOrBracket': 'čeká se „,“ nebo „]“',
   'rule.json.commaOrBrace': 'čeká se „,“ nebo „}“',

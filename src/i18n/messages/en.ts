@@ -11,6 +11,13 @@ export const en = {
   'error.withValue': '{field} {rule} (got {value})',
   'error.nothing': 'nothing',
   'three.export.sceneName': '3D lattice for {model}',
+  'gpu.missing': 'navigator.gpu is missing: this browser has no WebGPU, or it is switched off',
+  'gpu.adapterFailed': 'requestAdapter() failed: {reason}',
+  'gpu.noAdapter': 'requestAdapter() returned no adapter (no usable GPU, or WebGPU is blocked)',
+  'gpu.deviceFailed': 'requestDevice() failed: {reason}',
+  'gpu.rebuildFailed': 'rebuilding the lost GPU device failed: {reason}',
+  'gpu.noAnswer': '{what} gave no answer in {ms} ms',
+  'gpu.notAvailable': 'WebGPU is not available: {reason}',
   // ── FfdError rules (patterns of the English rules; errorMessage in src/i18n/errors.ts) ──
   'rule.json.commaOrBracket': '"," or "]" expected',
   'rule.json.commaOrBrace': '"," or "}" expected',
