@@ -32,6 +32,20 @@ export function slabRowCount(counts: readonly number[], slabPoints: number = STR
 }
 
 /**
+ * The first-axis samples [0, count) split into at most `parts` contiguous ranges of sizes that differ by at most
+ * one, in order (fewer ranges when count < parts): how workers share one grid, each evaluating its own range of
+ * whole rows into its part of the output (docs/architecture.md#evaluating-a-grid-in-slabs).
+ */
+export function splitRows(count: number, parts: number): RowRange[] {
+  if (!Number.isInteger(count) || count < 1) throw new FfdError('count', count, 'must be an integer of at least 1');
+  if (!Number.isInteger(parts) || parts < 1) throw new FfdError('parts', parts, 'must be an integer of at least 1');
+  const n = Math.min(count, parts);
+  const ranges: RowRange[] = [];
+  for (let i = 0; i < n; i++) ranges.push({ start: Math.floor((i * count) / n), end: Math.floor(((i + 1) * count) / n) });
+  return ranges;
+}
+
+/**
  * The grid's slabs in order. Each slab's `values` is a view of one buffer that the next slab overwrites: use (or
  * copy) it before asking for the next. Allocates that buffer once.
  */

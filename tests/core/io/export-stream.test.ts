@@ -12,6 +12,7 @@ import {
   gridSlabs,
   METHODS,
   slabRowCount,
+  splitRows,
   MAX_STREAM_POINTS,
   STREAM_SLAB_POINTS,
   STREAMED_FORMATS,
@@ -74,6 +75,27 @@ describe('evaluateGrid rows', () => {
     expect(() => evaluateGrid(lattice, [5, 5], { rows: { start: 2, end: 2 } })).toThrow(/rows\.end must be an integer from 3 to 5/);
     expect(() => evaluateGrid(lattice, [5, 5], { rows: { start: 1.5, end: 3 } })).toThrow(/rows\.start/);
     expect(() => evaluateGrid(lattice, [5, 5], { rows: { start: 0, end: 2 }, out: new Float64Array(19) })).toThrow(/out must have room for 20 numbers/);
+  });
+});
+
+describe('splitRows', () => {
+  it('covers [0, count) with contiguous ranges whose sizes differ by at most one', () => {
+    for (const count of [1, 2, 3, 7, 100, 1025])
+      for (const parts of [1, 2, 3, 4, 16]) {
+        const r = splitRows(count, parts);
+        expect(r.length).toBe(Math.min(count, parts));
+        expect(r[0].start).toBe(0);
+        expect(r[r.length - 1].end).toBe(count);
+        for (let i = 1; i < r.length; i++) expect(r[i].start).toBe(r[i - 1].end);
+        const sizes = r.map((x) => x.end - x.start);
+        expect(Math.min(...sizes)).toBeGreaterThanOrEqual(1);
+        expect(Math.max(...sizes) - Math.min(...sizes)).toBeLessThanOrEqual(1);
+      }
+    expect(splitRows(10, 3)).toEqual([{ start: 0, end: 3 }, { start: 3, end: 6 }, { start: 6, end: 10 }]);
+  });
+  it('refuses a count or a number of parts that is not a positive integer, naming it', () => {
+    expect(() => splitRows(0, 2)).toThrow(/count.*at least 1/);
+    expect(() => splitRows(10, 1.5)).toThrow(/parts.*integer/);
   });
 });
 
