@@ -25,6 +25,8 @@ import { formatCsvBench, runCsvBench } from './bench-csv';
 import { formatDegreeBench, runDegreeBench } from './bench-degrees';
 import { formatMapBench, runMapBench } from './bench-map';
 import { runManipBenchmark } from './bench-manip';
+import { formatThreadBench, runThreadBench } from './bench-threads';
+import { MAX_THREADS } from './thread-pool';
 
 export const BENCH_FLAGS: Record<string, FlagSpec> = {
   lattice: { value: true },
@@ -37,6 +39,7 @@ export const BENCH_FLAGS: Record<string, FlagSpec> = {
   degrees: { value: false },
   map: { value: false },
   manip: { value: false },
+  threads: { value: true },
 };
 
 export interface BenchRow {
@@ -147,7 +150,18 @@ function runManipBench(args: ParsedArgs): void {
   process.stdout.write(lines.join('\n') + '\n');
 }
 
-export function runBench(args: ParsedArgs): void {
+/** `--threads N`: one thread against N workers (bench-threads.ts). */
+async function runThreadBenchCommand(args: ParsedArgs): Promise<void> {
+  for (const f of ['lattice', 'degree', 'grid', 'thesis', 'csv', 'map', 'degrees', 'manip'])
+    if (args.flags.has(f)) throw new CliError(t('cli.bench.notWithThreads', { flag: `--${f}` }));
+  const threads = intFlag(args, 'threads', 2, 2, MAX_THREADS);
+  const bench = await runThreadBench(threads, intFlag(args, 'runs', 7, 1, 1000));
+  process.stdout.write(args.flags.has('json') ? JSON.stringify(bench, null, 2) + '\n' : formatThreadBench(bench));
+}
+
+/** Runs `ffd bench`; a promise when it runs on worker threads (--threads). */
+export function runBench(args: ParsedArgs): void | Promise<void> {
+  if (args.flags.has('threads')) return runThreadBenchCommand(args);
   if (args.flags.has('manip')) return runManipBench(args);
   if (args.flags.has('thesis')) return runThesisBench(args);
   if (args.flags.has('csv')) return runCsvBenchCommand(args);

@@ -93,8 +93,11 @@ const COMMANDS: Record<string, Record<string, FlagSpec>> = {
   sensitivity: { ...SCENE_FLAGS, ...SENSITIVITY_FLAGS },
 };
 
-/** Runs one command line; `env` gives the locale (LC_ALL, LC_MESSAGES, LANG) when it has no --lang. */
-export function main(argv: readonly string[], env: Readonly<Record<string, string | undefined>> = process.env): number {
+/**
+ * Runs one command line; `env` gives the locale (LC_ALL, LC_MESSAGES, LANG) when it has no --lang. The exit status,
+ * or a promise of it when the command runs on worker threads (`eval --threads`, `bench --threads`).
+ */
+export function main(argv: readonly string[], env: Readonly<Record<string, string | undefined>> = process.env): number | Promise<number> {
   const [command, ...rest] = applyLanguage(argv, env);
   if (command === undefined || command === 'help' || command === '--help' || command === '-h') {
     process.stdout.write(helpText());
@@ -104,12 +107,16 @@ export function main(argv: readonly string[], env: Readonly<Record<string, strin
   if (!specs) throw new CliError(t('cli.main.unknownCommand', { command, commands: Object.keys(COMMANDS).join(', ') }));
   const args = parseArgs(rest, specs, command);
   if (args.positional.length > 0 && command !== 'export' && command !== 'import') throw new CliError(t('cli.main.unexpected', { argument: args.positional[0], command }));
-  if (command === 'bench') runBench(args);
-  else if (command === 'import') runImport(args);
+  if (command === 'bench') {
+    const running = runBench(args);
+    if (running) return running.then(() => 0);
+  } else if (command === 'import') runImport(args);
   else {
     const { lattice, name } = sceneFromArgs(args);
-    if (command === 'eval') runEval(lattice, args);
-    else if (command === 'map') runMap(lattice, args);
+    if (command === 'eval') {
+      const running = runEval(lattice, args);
+      if (running) return running.then(() => 0);
+    } else if (command === 'map') runMap(lattice, args);
     else if (command === 'export') runExport(lattice, args, gridFromArgs, name);
     else if (command === 'inverse') runInverse(lattice, args, name);
     else if (command === 'check') runCheck(lattice, args);
@@ -124,9 +131,7 @@ function run(): void {
     if (e.code === 'EPIPE') process.exit(0);
     throw e;
   });
-  try {
-    process.exitCode = main(process.argv.slice(2));
-  } catch (e) {
+  const fail = (e: unknown): void => {
     if (e instanceof CliError || e instanceof FfdError) {
       process.stderr.write(`ffd: ${errorMessage(e)}\n`);
       process.exitCode = 2;
@@ -135,6 +140,13 @@ function run(): void {
       if (process.env.FFD_DEBUG) process.stderr.write(`${(e as Error)?.stack ?? ''}\n`);
       process.exitCode = 70;
     }
+  };
+  try {
+    const status = main(process.argv.slice(2));
+    if (typeof status === 'number') process.exitCode = status;
+    else status.then((code) => (process.exitCode = code), fail);
+  } catch (e) {
+    fail(e);
   }
 }
 

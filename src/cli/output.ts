@@ -29,3 +29,11 @@ export class LineWriter {
 export function stdoutWriter(): LineWriter {
   return new LineWriter((chunk) => process.stdout.write(chunk));
 }
+
+/**
+ * Resolves once stdout has passed on what it holds, at once if it holds little. A pipe (`ffd eval | gzip`) takes
+ * the text asynchronously: a large output waits here, so that it is held in memory a slab at a time, not whole.
+ */
+export function stdoutDrained(): Promise<void> {
+  return process.stdout.writableNeedDrain ? new Promise((resolve) => process.stdout.once('drain', () => resolve())) : Promise.resolve();
+}

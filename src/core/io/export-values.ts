@@ -95,6 +95,34 @@ export function* surfaceExportLines(
   for (const slab of surfaceSlabs(lattice, counts, method, options.slabPoints)) yield* valueExportLines(slab, options);
 }
 
+/** Reusable buffers of surfaceSlabLines: each at least one slab's numbers (rows · points per row · dim). */
+export interface SlabBuffers {
+  positions: Float64Array;
+  displacements: Float64Array;
+}
+
+/**
+ * The lines of the first-axis samples [rows.start, rows.end) of surfaceExportLines's output in a streamed format,
+ * evaluated on their own: the slabs of a grid, written in order, give exactly surfaceExportLines's lines, so that
+ * workers can each evaluate and format a slab (`ffd eval --threads`). Allocates the slab's arrays unless `buffers`.
+ */
+export function surfaceSlabLines(
+  lattice: Lattice,
+  counts: readonly number[],
+  rows: RowRange,
+  options: ValueExportOptions & { readonly method?: Method },
+  buffers?: SlabBuffers,
+): Generator<string> {
+  let perRow = lattice.dim;
+  for (let a = 1; a < counts.length; a++) perRow *= counts[a];
+  const n = (rows.end - rows.start) * perRow;
+  const pick = (b: Float64Array | undefined) => (b && b.length >= n ? b.subarray(0, n) : new Float64Array(n));
+  const method = options.method ?? 'fast';
+  const positions = evaluateGrid(lattice, counts, { method, output: 'deformed', rows, out: pick(buffers?.positions) });
+  const displacements = evaluateGrid(lattice, counts, { method, output: 'displacement', rows, out: pick(buffers?.displacements) });
+  return valueExportLines({ what: 'surface', counts: Array.from(counts), rows, positions, displacements }, options);
+}
+
 /** The control points of a lattice: deformed positions and ΔP. Allocates. */
 export function controlValues(lattice: Lattice): ValueGrid {
   return { what: 'control', counts: Array.from(lattice.size), positions: deformedControlPoints(lattice), displacements: Float64Array.from(lattice.displacements) };
@@ -195,6 +223,39 @@ export function exportValues(grid: ValueGrid, options: ValueExportOptions): stri
 /** Samples per piece of gridJsonChunks. */
 const JSON_CHUNK = 4096;
 
+/** What a grid JSON document holds: the grid's method and which values. */
+export interface GridJsonOptions {
+  readonly method?: Method;
+  readonly output?: 'positions' | 'displacements';
+}
+
+/** The JSON document's text before its first value: `{"format":"ffd-lab-grid",…,"values":[`. */
+export function gridJsonHead(counts: readonly number[], options: GridJsonOptions = {}): string {
+  const head = JSON.stringify({ format: 'ffd-lab-grid', version: 1, method: options.method ?? 'fast', output: options.output ?? 'positions', counts, values: [] });
+  return head.slice(0, -2);
+}
+
+/** The JSON document's text after its last value. */
+export const GRID_JSON_TAIL = ']}\n';
+
+/**
+ * The JSON text of one slab's values (dim numbers per sample), in pieces of JSON_CHUNK samples: `[x,y]` joined by
+ * commas, with a leading comma unless the slab holds the grid's first sample (`first`). Non-finite numbers are null.
+ */
+export function* gridJsonSlabPieces(values: ArrayLike<number>, dim: number, first: boolean): Generator<string> {
+  const json = (x: number) => (Number.isFinite(x) ? String(x) : 'null');
+  const n = values.length / dim;
+  for (let start = 0; start < n; start += JSON_CHUNK) {
+    let piece = '';
+    for (let i = start; i < Math.min(n, start + JSON_CHUNK); i++) {
+      piece += first && i === 0 ? '[' : ',[';
+      for (let c = 0; c < dim; c++) piece += (c ? ',' : '') + json(values[i * dim + c]);
+      piece += ']';
+    }
+    yield piece;
+  }
+}
+
 /**
  * The lattice sampled on `counts` as the JSON document of `ffd eval --format json`: {"format": "ffd-lab-grid",
  * "version": 1, method, output, counts, "values": one [x, y(, z)] per sample in the grid's order}, on one line,
@@ -204,30 +265,14 @@ const JSON_CHUNK = 4096;
 export function* gridJsonChunks(
   lattice: Lattice,
   counts: readonly number[],
-  options: { method?: Method; output?: 'positions' | 'displacements'; slabPoints?: number } = {},
+  options: GridJsonOptions & { slabPoints?: number } = {},
 ): Generator<string> {
   const method = options.method ?? 'fast';
   const output = options.output ?? 'positions';
-  const dim = lattice.dim;
-  const head = JSON.stringify({ format: 'ffd-lab-grid', version: 1, method, output, counts, values: [] });
-  yield head.slice(0, -2);
-  const json = (x: number) => (Number.isFinite(x) ? String(x) : 'null');
-  let first = true;
-  for (const slab of gridSlabs(lattice, counts, { method, output: output === 'positions' ? 'deformed' : 'displacement', slabPoints: options.slabPoints })) {
-    const values = slab.values;
-    const n = values.length / dim;
-    for (let start = 0; start < n; start += JSON_CHUNK) {
-      let piece = '';
-      for (let i = start; i < Math.min(n, start + JSON_CHUNK); i++) {
-        piece += first ? '[' : ',[';
-        first = false;
-        for (let c = 0; c < dim; c++) piece += (c ? ',' : '') + json(values[i * dim + c]);
-        piece += ']';
-      }
-      yield piece;
-    }
-  }
-  yield ']}\n';
+  yield gridJsonHead(counts, { method, output });
+  for (const slab of gridSlabs(lattice, counts, { method, output: output === 'positions' ? 'deformed' : 'displacement', slabPoints: options.slabPoints }))
+    yield* gridJsonSlabPieces(slab.values, lattice.dim, slab.rows.start === 0);
+  yield GRID_JSON_TAIL;
 }
 
 /** `gridJsonChunks` joined: the whole JSON text. Allocates. */
