@@ -30,11 +30,17 @@ export interface StreamOptions {
   readonly threads?: number;
   /** Resolves when the sink can take more (stdoutDrained); awaited after every slab or few thousand lines. */
   readonly drained?: () => Promise<void>;
-  /** Points per slab (default STREAM_SLAB_POINTS). */
+  /** Points per slab (default: STREAM_SLAB_POINTS on the main thread, THREAD_SLAB_POINTS on workers). */
   readonly slabPoints?: number;
   /** A running pool to use (left running); otherwise one of `threads` workers is started and closed. */
   readonly pool?: ThreadPool;
 }
+
+/**
+ * Points per slab on worker threads (unless StreamOptions.slabPoints): a quarter of STREAM_SLAB_POINTS, so that the
+ * text of the slabs in flight (two per worker, ~2 MB of CSV each) and the workers' heaps stay small.
+ */
+export const THREAD_SLAB_POINTS = 1 << 14;
 
 /** Lines written between two waits for the sink on the main thread (a JSON piece, a few thousand samples, waits alone). */
 const LINES_PER_WAIT = 4096;
@@ -66,8 +72,10 @@ export async function writeGridStreamed(lattice: Lattice, counts: number[], outp
     }
     return;
   }
-  const slabs = slabRanges(counts, options.slabPoints);
-  const pool = options.pool ?? new ThreadPool(Math.min(threads, slabs.length));
+  const slabPoints = options.slabPoints ?? THREAD_SLAB_POINTS;
+  const slabs = slabRanges(counts, slabPoints);
+  const perSample = counts.slice(1).reduce((a, b) => a * b, 1);
+  const pool = options.pool ?? new ThreadPool(Math.min(threads, slabs.length), Math.max(slabPoints, perSample));
   const write = async (text: string) => {
     w.text(text);
     await drained();

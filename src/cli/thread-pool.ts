@@ -55,9 +55,18 @@ export class ThreadPool {
   private readonly pending = new Map<number, Pending>();
   private nextId = 0;
 
-  constructor(readonly size: number) {
+  /**
+   * Starts `size` workers. `slabPoints`, the most points one task evaluates, sizes each worker's heap: room for a
+   * few slabs' text (at most ~200 bytes a point) above a base of 64 MB, so that V8 collects a worker's garbage
+   * early rather than letting every worker's heap grow towards the default limit of gigabytes.
+   */
+  constructor(
+    readonly size: number,
+    slabPoints = 1 << 16,
+  ) {
+    const maxOldGenerationSizeMb = 64 + Math.ceil((4 * 200 * slabPoints) / 2 ** 20);
     for (let i = 0; i < size; i++) {
-      const w = new Worker(workerScript(), { eval: true });
+      const w = new Worker(workerScript(), { eval: true, resourceLimits: { maxOldGenerationSizeMb } });
       w.on('message', (m: { id: number; reply?: GridReply; error?: string }) => {
         const p = this.pending.get(m.id);
         if (!p) return;
