@@ -32,9 +32,12 @@ describe('architecture', () => {
       expect(src, relative(ROOT, f)).not.toMatch(/\b(document|window|navigator|GPUDevice|GPUBuffer|process)\./);
     }
   });
-  it('src/cli uses src/core, src/i18n and Node only', () => {
+  it('src/cli uses src/core, src/i18n and Node only (and esbuild where it bundles the worker threads\' code)', () => {
     for (const f of files(join(ROOT, 'src/cli')))
       for (const spec of imports(f)) {
+        // The CLI runs through tsx, which worker threads do not inherit: thread-pool.ts bundles their code with
+        // esbuild, tsx's own transpiler (docs/architecture.md, threads in the CLI). No other package is used.
+        if (spec === 'esbuild' && relative(ROOT, f) === join('src', 'cli', 'thread-pool.ts')) continue;
         if (!spec.startsWith('.')) expect(spec, relative(ROOT, f)).toMatch(/^node:/);
         else expect(['core', 'i18n', 'cli']).toContain(layer(f, spec));
       }
