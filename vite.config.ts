@@ -1,3 +1,4 @@
+import { availableParallelism } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vitest/config';
 import { offline } from './build/offline.ts';
@@ -65,6 +66,10 @@ export default defineConfig(({ mode }) => {
       // (a timeout is not an assertion; speed is measured by the benchmarks, not by tests).
       testTimeout: 120_000,
       hookTimeout: 120_000,
+      // Vitest's default of one worker less than the cores is one worker on a 2-core machine, and the CLI, export
+      // and GPU suites spend most of their time waiting for child processes (tsx, gnuplot, pdflatex, Octave): two
+      // test files at a time keep both cores busy.
+      maxWorkers: Math.max(2, availableParallelism() - 1),
       environment: 'node',
     },
   };
