@@ -132,9 +132,11 @@ test('the Czech 3D tab and every Theory panel show no English and nothing cut at
   test.slow();
   await openReady(page, '/#lang=cs&view=3d');
   await look(page, info, '3d');
+  // One Czech page: the Theory tab, then each panel by its own tab (what a reader does).
+  await page.getByTestId('tab-theory').click();
   for (const panel of PANELS) {
-    await page.goto('about:blank');
-    await openReady(page, `/#lang=cs&view=theory&t=${encodeURIComponent(`p=${panel}`)}`);
+    await page.locator(`.tp-tabs [data-panel=${panel}]`).click();
+    await expect(page.locator('.tp-tabs [role=tab][aria-selected=true]')).toHaveAttribute('data-panel', panel);
     await page.evaluate(() => document.fonts.ready);
     await settleFigures(page);
     await look(page, info, `theory-${panel}`);
