@@ -31,17 +31,19 @@ export default defineConfig<FfdLabTestOptions>({
     // WebGPU hidden by an init script (see e2e/fixtures.ts): the page must take its no-WebGPU path.
     // *.webgpu.spec.ts compare WebGPU with Canvas2D and lose the device: nothing to do without WebGPU. What does not
     // depend on the backend runs once, in the webgpu project: the layout and accessibility scans, the Theory
-    // section's SVG figures (theory.spec, whose Timing panel runs on the backend, stays in both), the CSP visit,
-    // hostile links and files, embed, print (whose Canvas2D switch only exists with WebGPU), offline, the editor's
-    // model-level behaviour and the lecture tools (their PNG capture of a WebGPU canvas is the hard case; a Canvas2D
-    // canvas copies the same way). The cpu project keeps what draws or evaluates: modes, render, editor, direct, 3D,
-    // export parity, GPU parity, smoke, screens, base path and the single file.
+    // section's SVG figures (theory.spec; its Timing panel runs on the backend: theory-timing.spec, in both), the
+    // CSP visit, hostile links and files, embed, print (whose Canvas2D switch only exists with WebGPU), offline, the
+    // editor's model-level behaviour, the lecture tools (their PNG capture of a WebGPU canvas is the hard case; a
+    // Canvas2D canvas copies the same way), the Czech page and export parity (the page's files are made from the f64
+    // CPU frame model in both projects: a GPU grid only above 129² samples, table 3.1 has 7×7). The cpu project
+    // keeps what draws or evaluates: modes, render, editor, direct, 3D, the Timing panel, GPU parity, smoke,
+    // screens, base path and the single file.
     {
       name: 'cpu',
       use: { webgpu: false },
       testIgnore: [
         '**/*.webgpu.spec.ts',
-        ...['layout', 'a11y', 'theory-layout', 'theory-teaching', 'theory-png', 'csp', 'hostile', 'embed', 'print', 'offline', 'editor-behaviour', 'lecture-tools', 'lattice-files', 'languages'].map((n) => `**/${n}.spec.ts`),
+        ...['layout', 'a11y', 'theory-layout', 'theory-teaching', 'theory-png', 'csp', 'hostile', 'embed', 'print', 'offline', 'editor-behaviour', 'lecture-tools', 'lattice-files', 'languages', 'theory', 'export-parity'].map((n) => `**/${n}.spec.ts`),
       ],
     },
   ],
