@@ -1,9 +1,10 @@
 /**
- * The editor with real input: a mouse drag of a control point (the model, the handle and the table follow the
- * Bernstein formula), keyboard nudges of 0.01 and 0.1, undo/redo (buttons and keys, one drag = one step), the URL
- * state surviving a reload and a fresh tab, refused bad scene files, and the LaTeX/CSV downloads.
+ * The editor with real input, in both projects (each drag and nudge is drawn by the backend, and no error may
+ * appear): a mouse drag of a control point (the model, the handle and the table follow the Bernstein formula),
+ * keyboard nudges of 0.01 and 0.1, undo/redo (buttons and keys, one drag = one step), numeric fields, Escape during
+ * a drag. The model-level parts (the presets list, the URL state, scene files, the table downloads) are in
+ * e2e/editor-behaviour.spec.ts.
  */
-import { readFile } from 'node:fs/promises';
 import { expect, test } from './fixtures';
 import { bezier44, cellNumber, centre, collectErrors, drag, handle, mapping, openReady, settle } from './helpers';
 
@@ -203,19 +204,6 @@ test('numeric fields: refused text is named with the rule and kept; Escape resto
   expect(errors).toEqual([]);
 });
 
-test('the thesis figures list steps through the presets with the arrow keys', async ({ page }) => {
-  const presets = page.getByTestId('presets');
-  await presets.focus();
-  await page.keyboard.press('ArrowDown');
-  await expect(page.locator('#caption')).toContainText('thesis fig. 3.2');
-  await page.keyboard.press('ArrowDown');
-  await expect(page.locator('#caption')).toContainText('thesis fig. 3.3');
-  await page.keyboard.press('ArrowDown');
-  await expect(page.locator('#caption')).toContainText('thesis fig. 3.4');
-  expect((await page.evaluate(() => window.ffdLab.lattice())).displacements.slice(20, 22)).toEqual([0.1, -0.2]); // [2;2]
-  await expect(presets).toBeFocused();
-});
-
 test('Escape during a drag puts the point back; overlapping handles are reachable by pressing again', async ({ page }) => {
   const m = await mapping(page);
   const p = await centre(handle(page, 2, 2));
@@ -239,124 +227,4 @@ test('Escape during a drag puts the point back; overlapping handles are reachabl
   await page.mouse.click(spot.x, spot.y);
   const second = await page.evaluate(() => window.ffdLab.state().selected);
   expect(new Set([first, second])).toEqual(new Set([2 * 4 + 1, 2 * 4 + 2]));
-});
-
-test('the URL holds the scene: a reload and a fresh tab reproduce it exactly', async ({ page, context }) => {
-  await handle(page, 0, 3).focus();
-  await page.keyboard.press('Shift+ArrowRight');
-  await page.keyboard.press('ArrowDown');
-  await page.getByTestId('mode-compare').focus();
-  await page.getByTestId('density').fill('7');
-  await page.getByTestId('density').press('Enter');
-  const hash = await page.evaluate(() => window.ffdLab.url());
-  expect(hash).toMatch(/^#s=1\.[A-Za-z0-9_-]+&lang=en$/);
-  const scene = await page.evaluate(() => window.ffdLab.scene());
-
-  await page.reload();
-  await page.evaluate(() => window.ffdLab.ready);
-  expect(await page.evaluate(() => window.ffdLab.scene())).toEqual(scene);
-  expect((await page.evaluate(() => window.ffdLab.state())).density).toBe(7);
-  expect(await page.evaluate(() => window.ffdLab.counts())).toEqual([22, 22]);
-
-  const other = await context.newPage();
-  await other.goto('/' + hash);
-  await other.evaluate(() => window.ffdLab.ready);
-  expect(await other.evaluate(() => window.ffdLab.scene())).toEqual(scene);
-  const l = await other.evaluate(() => window.ffdLab.lattice());
-  expect(l.displacements.slice(6, 8)).toEqual([0.1, -0.01]);
-  await other.close();
-
-  // A corrupted link is refused with a message; the page shows the default scene.
-  const bad = await context.newPage();
-  const errors = collectErrors(bad);
-  await bad.goto('/#s=1.AAAA');
-  await bad.evaluate(() => window.ffdLab.ready);
-  await expect(bad.locator('#status')).toContainText("The link's scene could not be read");
-  expect((await bad.evaluate(() => window.ffdLab.lattice())).size).toEqual([4, 4]);
-  expect(errors).toEqual([]);
-  await bad.close();
-});
-
-test('a bad scene file is refused with the field it fails on, and the scene is kept; a good one opens (picker and drop)', async ({ page }) => {
-  const errors = collectErrors(page);
-  const before = await page.evaluate(() => window.ffdLab.scene());
-  const input = page.getByTestId('scene-file');
-  await input.setInputFiles({
-    name: 'broken.json',
-    mimeType: 'application/json',
-    buffer: Buffer.from(JSON.stringify({ format: 'ffd-lab-scene', version: 1, dim: 2, size: [4, 1] })),
-  });
-  const msg = page.getByTestId('file-message');
-  await expect(msg).toBeVisible();
-  await expect(msg).toContainText('broken.json was not opened');
-  await expect(msg).toContainText('scene.size[v]');
-  await expect(msg).toContainText('The current scene is kept');
-  expect(await page.evaluate(() => window.ffdLab.scene())).toEqual(before);
-
-  await input.setInputFiles({ name: 'text.json', mimeType: 'application/json', buffer: Buffer.from('{"format": "ffd-lab-scene", ') });
-  await expect(msg).toContainText('must be valid JSON');
-  expect(await page.evaluate(() => window.ffdLab.scene())).toEqual(before);
-
-  const good = {
-    format: 'ffd-lab-scene',
-    version: 1,
-    dim: 2,
-    size: [5, 4],
-    degree: [2, 3],
-    basis: 'bspline',
-    knots: 'clamped',
-    name: 'dropped',
-  };
-  await page.evaluate(async (text) => {
-    const dt = new DataTransfer();
-    dt.items.add(new File([text], 'dropped.json', { type: 'application/json' }));
-    document.body.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
-  }, JSON.stringify(good));
-  await expect.poll(async () => (await page.evaluate(() => window.ffdLab.lattice())).size).toEqual([5, 4]);
-  await expect(msg).toBeHidden();
-  expect((await page.evaluate(() => window.ffdLab.lattice())).degree).toEqual([2, 3]);
-  await expect(page.getByTestId('control-point')).toHaveCount(20);
-  await page.getByTestId('undo').click();
-  expect(await page.evaluate(() => window.ffdLab.scene())).toEqual(before);
-  expect(errors).toEqual([]);
-});
-
-test('export-latex and export-csv download the table of the thesis (table 3.1/3.2 preset)', async ({ page }) => {
-  await page.getByTestId('presets').selectOption('table-3-1');
-  await settle(page);
-  // Thesis table 3.1 with the tie cell (row 4, column 3) printed 0.08;0.05 for every method (docs/thesis.md#the-tie-cell).
-  const thesis = [
-    '0;0 0;0 0;0 0;0 0;0 0;0 0;0',
-    '0;0 0.11;0.07 0.14;0.09 0.12;0.08 0.07;0.05 0.02;0.01 0;0',
-    '0;0 0.14;0.09 0.18;0.12 0.15;0.1 0.09;0.06 0.03;0.02 0;0',
-    '0;0 0.12;0.08 0.15;0.1 0.13;0.08 0.08;0.05 0.02;0.02 0;0',
-    '0;0 0.07;0.05 0.09;0.06 0.08;0.05 0.04;0.03 0.01;0.01 0;0',
-    '0;0 0.02;0.01 0.03;0.02 0.02;0.02 0.01;0.01 0;0 0;0',
-    '0;0 0;0 0;0 0;0 0;0 0;0 0;0',
-  ];
-  expect((await page.evaluate(() => window.ffdLab.table())).map((r) => r.join(' '))).toEqual(thesis);
-  await expect(page.locator('.table-tools .hint')).toHaveText('Both methods print the same 49 cells.');
-
-  const [latex] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-latex').click()]);
-  expect(latex.suggestedFilename()).toMatch(/\.tex$/);
-  const tex = await readFile((await latex.path())!, 'utf8');
-  expect(tex).toContain('\\begin{equation*}');
-  expect(tex).toContain('\\begin{array}{ccccccc}');
-  const rows = tex.split('\n').filter((l) => l.includes(' & '));
-  expect(rows.map((r) => r.replace(/ \\\\$/, '').split(' & ').join(' '))).toEqual(thesis);
-
-  await page.getByTestId('decimal').selectOption(',');
-  const [latexComma] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-latex').click()]);
-  expect(await readFile((await latexComma.path())!, 'utf8')).toContain('0{,}11;0{,}07');
-
-  const [csv] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-csv').click()]);
-  expect(csv.suggestedFilename()).toMatch(/\.csv$/);
-  const lines = (await readFile((await csv.path())!, 'utf8')).trim().split('\n');
-  expect(lines[0]).toBe('a,b,u,v,x,y,dx,dy');
-  expect(lines).toHaveLength(1 + 49);
-  const cell = lines.find((l) => l.startsWith('4,3,'))!.split(',').map(Number);
-  // u = 2/3, v = 1/2: ΔS = 0.9·B1(2/3)·B1(1/2) = 0.075 and 0.6·… = 0.05 (B1(t) = 3t(1−t)²).
-  expect(Math.abs(cell[6] - 0.075)).toBeLessThan(1e-12);
-  expect(Math.abs(cell[7] - 0.05)).toBeLessThan(1e-12);
-  expect(Math.abs(cell[4] - (4 / 6) * 3 - 0.075)).toBeLessThan(1e-12);
 });
