@@ -55,9 +55,12 @@ test.describe('Theory layout', () => {
   test.describe.configure({ timeout: 180_000 });
   test('no horizontal overflow at any width from 320 to 3840 px, every panel, with and without Presentation (320, 1280, 1920, 3840)', async ({ page }) => {
     test.setTimeout(300_000);
+    // One page, resized from width to width (a window dragged wider; each figure redraws on its resize observer).
+    await page.setViewportSize({ width: WIDTHS[0], height: 900 });
+    await openPanel(page, 'curves');
     for (const width of WIDTHS) {
       await page.setViewportSize({ width, height: 900 });
-      await openPanel(page, 'curves');
+      await settleFigures(page);
       // The section host spans the viewport (as the page's layout makes it, whatever the toolbar above needs).
       await page.evaluate(() => { document.querySelector<HTMLElement>('.section-host')!.style.maxWidth = `${document.documentElement.clientWidth}px`; });
       for (const presentation of PRESENTING.includes(width) ? [false, true] : [false]) {
@@ -137,10 +140,13 @@ test.describe('Theory layout', () => {
 
   test('labels never overlap: the de Boor levels, the basis continuity labels, at a phone, a laptop and a projector', async ({ page }) => {
     test.setTimeout(240_000);
-    for (const [width, height, presentation] of [[390, 844, false], [1280, 800, false], [1920, 1080, true]] as const) {
-      await page.setViewportSize({ width, height });
-      for (const [panel, extra] of [['deboor', 'u=1.4'], ['deboor', 'u=2.5'], ['basis', 'knots=0,0,0,0,1,1.2,1.4,3,3,3,3'], ['curves', ''], ['nurbs', '']] as const) {
-        await openPanel(page, panel, extra);
+    // Each scene opened once on a phone, then the window resized to a laptop and a projector (Presentation last).
+    for (const [panel, extra] of [['deboor', 'u=1.4'], ['deboor', 'u=2.5'], ['basis', 'knots=0,0,0,0,1,1.2,1.4,3,3,3,3'], ['curves', ''], ['nurbs', '']] as const) {
+      await page.setViewportSize({ width: 390, height: 844 });
+      await openPanel(page, panel, extra);
+      for (const [width, height, presentation] of [[390, 844, false], [1280, 800, false], [1920, 1080, true]] as const) {
+        await page.setViewportSize({ width, height });
+        await settleFigures(page);
         if (presentation) await present(page, true);
         expect(await overlappingLabels(page), `${panel} ${extra} at ${width}×${height}`).toEqual([]);
       }
