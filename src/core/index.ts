@@ -138,6 +138,7 @@ export {
   type ManipResult,
   type LinearRowResidual,
 } from './manip/direct';
+export { directManipulationSolver, type DirectManipulationSolver } from './manip/direct-solver';
 export { ENERGY_KINDS, DEFAULT_LAMBDA, energyMatrix, type EnergyKind, type EnergySpec } from './manip/energy';
 export { mirrorOf, MIRROR_TOLERANCE, type Mirror, type SymmetrySpec } from './manip/symmetry';
 export { lockMask, describeLock, type LockSpec, type PointLock } from './manip/locks';

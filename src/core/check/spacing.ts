@@ -121,12 +121,15 @@ function displacementInSpacingUnits(
   const inv = spacing.inverse;
   for (let i = 0; i < displacements.length; i += dim) {
     const x = displacements[i], y = displacements[i + 1], z = dim === 3 ? displacements[i + 2] : 0;
-    for (let a = 0; a < dim; a++) {
-      const r = a * dim;
-      out[i + a] = dim === 2 ? inv[r] * x + inv[r + 1] * y : inv[r] * x + inv[r + 1] * y + inv[r + 2] * z;
-    }
+    for (let a = 0; a < dim; a++) out[i + a] = spacingComponent(inv, dim, x, y, z, a);
   }
   return out;
+}
+
+/** Component a of the vector (x, y[, z]) in spacing units, (E⁻¹ v)_a, with `inverse` = LatticeSpacing.inverse. */
+export function spacingComponent(inverse: Float64Array, dim: number, x: number, y: number, z: number, a: number): number {
+  const r = a * dim;
+  return dim === 2 ? inverse[r] * x + inverse[r + 1] * y : inverse[r] * x + inverse[r + 1] * y + inverse[r + 2] * z;
 }
 
 export interface MaxDisplacement {

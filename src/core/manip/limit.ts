@@ -2,10 +2,15 @@
  * The displacement limit of direct manipulation (thesis Theorem 17's 0.48 of the spacing, or any bound): which
  * control points the min-norm ΔP pushes past it, which constraints no displacement within it can meet, and with
  * onLimit 'scale' the factor that shrinks ΔP until it fits. All in spacing units (check/spacing.ts), |·|∞ per point.
+ * A step that moves a few control points is checked on those only: the others keep their start displacement, whose
+ * verdict against the bound (LimitStart) is computed once per start and bound.
  */
 import { AXIS_NAMES, controlMultiIndex, type Lattice } from '../lattice/lattice';
 import type { LatticeSpacing } from '../check/spacing';
 import type { ConstraintRows } from './basis-row';
+
+/** Violations listed in a report at most. */
+const LISTED = 50;
 
 export interface LimitViolation {
   index: number;
@@ -34,7 +39,7 @@ export interface ManipLimitReport {
   status: 'within' | 'exceeds' | 'scaled';
   /** max |ΔP|∞ in spacing units after the solve (and scaling). */
   max: number;
-  /** Control points above the bound before scaling (at most 50 listed), and how many there are. */
+  /** Control points above the bound before scaling (at most LISTED = 50, in index order), and how many there are. */
   violating: LimitViolation[];
   violatingCount: number;
   scale: number;
@@ -45,10 +50,48 @@ export interface ManipLimitReport {
   infeasible: InfeasibleConstraint[];
 }
 
+/** The limit's verdict on the start displacements (lattice.displacements), for the points a step leaves. */
+export interface LimitStart {
+  bound: number;
+  /** max over axes of |start displacement| per control point, spacing units. */
+  worst: Float64Array;
+  /** The control points above the bound, in index order. */
+  over: Int32Array;
+  /** How many are above bound·(1 + 1e-12) (still above it after any scaling of a step). */
+  overScaled: number;
+}
+
+/** Component a, in spacing units, of the vector at v[o ..]. */
+function loc(inv: Float64Array, dim: number, v: ArrayLike<number>, o: number, a: number): number {
+  let s = 0;
+  for (let c = 0; c < dim; c++) s += inv[a * dim + c] * v[o + c];
+  return s;
+}
+
+/** The start's verdict against the bound L. Allocates; O(N). */
+export function limitStart(lattice: Lattice, spacing: LatticeSpacing, L: number): LimitStart {
+  const dim = lattice.dim;
+  const d0 = lattice.displacements;
+  const N = d0.length / dim;
+  const worst = new Float64Array(N);
+  const over: number[] = [];
+  let overScaled = 0;
+  for (let i = 0; i < N; i++) {
+    let w = 0;
+    for (let a = 0; a < dim; a++) w = Math.max(w, Math.abs(loc(spacing.inverse, dim, d0, i * dim, a)));
+    worst[i] = w;
+    if (w > L) over.push(i);
+    if (w > L * (1 + 1e-12)) overScaled++;
+  }
+  return { bound: L, worst, over: Int32Array.from(over), overScaled };
+}
+
 /**
  * Checks the total displacement (old + delta) of every control point against L and, with onLimit 'scale' and a
- * violation, scales delta in place by the largest factor that fits. Returns the report (its `max` is filled in by
- * the caller, after the solve) and the factor. Allocates the report.
+ * violation, scales delta in place by the largest factor that fits. `moved`: the `count` control points (in index
+ * order) outside which delta is zero, with `start` = limitStart(lattice, spacing, L); null: every point is checked
+ * (start unused). Returns the report (its `max` is filled in by the caller, after the solve) and the factor.
+ * Allocates the report.
  */
 export function applyLimit(
   lattice: Lattice,
@@ -59,6 +102,9 @@ export function applyLimit(
   dq: Float64Array,
   rows: ConstraintRows,
   pinned: Uint8Array,
+  moved: Int32Array | null,
+  count: number,
+  start: LimitStart | null,
 ): { limit: ManipLimitReport; scale: number } {
   const dim = lattice.dim;
   const N = delta.length / dim;
@@ -67,19 +113,19 @@ export function applyLimit(
   let scale = 1;
   const inv = spacing.inverse;
   const d0 = lattice.displacements;
-  const loc = (v: ArrayLike<number>, o: number, a: number): number => {
-    let s = 0;
-    for (let c = 0; c < dim; c++) s += inv[a * dim + c] * v[o + c];
-    return s;
-  };
-  const violating: LimitViolation[] = [];
+  const m = moved ? count : N;
+  const outside = moved && start ? start : null;
+  const movedOver: number[] = [];
+  const movedValue: number[] = [];
   let violatingCount = 0;
+  let wasOver = 0, wasOverScaled = 0;
   let sMax = 1;
-  for (let i = 0; i < N; i++) {
+  for (let e = 0; e < m; e++) {
+    const i = moved ? moved[e] : e;
     let worst = 0;
     for (let a = 0; a < dim; a++) {
-      const old = loc(d0, i * dim, a);
-      const step = loc(delta, i * dim, a);
+      const old = loc(inv, dim, d0, i * dim, a);
+      const step = loc(inv, dim, delta, i * dim, a);
       worst = Math.max(worst, Math.abs(old + step));
       if (step !== 0) {
         const bound = Math.max(L, Math.abs(old));
@@ -89,19 +135,24 @@ export function applyLimit(
     }
     if (worst > L) {
       violatingCount++;
-      if (violating.length < 50) violating.push({ index: i, multiIndex: controlMultiIndex(lattice, i), value: worst });
+      movedOver.push(i);
+      movedValue.push(worst);
     }
+    if (outside && outside.worst[i] > L) wasOver++;
+    if (outside && outside.worst[i] > L * (1 + 1e-12)) wasOverScaled++;
   }
+  if (outside) violatingCount += outside.over.length - wasOver;
+  const violating = listViolations(lattice, movedOver, movedValue, outside, moved, count);
   const infeasible: InfeasibleConstraint[] = [];
   for (let c = 0; c < k; c++)
     for (let a = 0; a < dim; a++) {
-      const need = loc(dq, c * dim, a);
+      const need = loc(inv, dim, dq, c * dim, a);
       let lo = 0, hi = 0;
       for (let e = 0; e < rowLen[c]; e++) {
         const i = rowIdx[c * S + e];
         if (pinned[i]) continue;
         const b = rowVal[c * S + e];
-        const old = loc(d0, i * dim, a);
+        const old = loc(inv, dim, d0, i * dim, a);
         lo += b * (-L - old);
         hi += b * (L - old);
       }
@@ -111,12 +162,13 @@ export function applyLimit(
   let stillViolating = violatingCount;
   if (onLimit === 'scale' && violatingCount > 0) {
     scale = sMax;
-    for (let i = 0; i < delta.length; i++) delta[i] *= scale;
     // What is left above the bound after scaling: displacements that were already there before the request.
-    stillViolating = 0;
-    for (let i = 0; i < N; i++) {
+    stillViolating = outside ? outside.overScaled - wasOverScaled : 0;
+    for (let e = 0; e < m; e++) {
+      const i = moved ? moved[e] : e;
+      for (let a = 0; a < dim; a++) delta[i * dim + a] *= scale;
       let worst = 0;
-      for (let a = 0; a < dim; a++) worst = Math.max(worst, Math.abs(loc(d0, i * dim, a) + loc(delta, i * dim, a)));
+      for (let a = 0; a < dim; a++) worst = Math.max(worst, Math.abs(loc(inv, dim, d0, i * dim, a) + loc(inv, dim, delta, i * dim, a)));
       if (worst > L * (1 + 1e-12)) stillViolating++;
     }
   }
@@ -130,4 +182,38 @@ export function applyLimit(
     infeasible,
   };
   return { limit, scale };
+}
+
+/** The report's list: the first LISTED violations in index order, the moved points' and the start's others merged. */
+function listViolations(
+  lattice: Lattice,
+  movedOver: number[],
+  movedValue: number[],
+  outside: LimitStart | null,
+  moved: Int32Array | null,
+  count: number,
+): LimitViolation[] {
+  const list: LimitViolation[] = [];
+  const over = outside ? outside.over : null;
+  let p = 0, q = 0, r = 0;
+  while (list.length < LISTED) {
+    // The next start violation the step leaves (moved points are measured anew).
+    if (over && moved)
+      while (q < over.length) {
+        while (r < count && moved[r] < over[q]) r++;
+        if (r < count && moved[r] === over[q]) q++;
+        else break;
+      }
+    const fromStart = over !== null && q < over.length;
+    const fromMoved = p < movedOver.length;
+    if (!fromStart && !fromMoved) break;
+    if (fromMoved && (!fromStart || movedOver[p] < over![q])) {
+      list.push({ index: movedOver[p], multiIndex: controlMultiIndex(lattice, movedOver[p]), value: movedValue[p] });
+      p++;
+    } else {
+      const i = over![q++];
+      list.push({ index: i, multiIndex: controlMultiIndex(lattice, i), value: outside!.worst[i] });
+    }
+  }
+  return list;
 }
