@@ -7,7 +7,7 @@
  * displacement bound where it applies and holds, else by the certified det J test
  * (docs/mathematics.md#fold-free-direct-manipulation); the whole ΔP is scaled, so the drag keeps its direction.
  */
-import { evaluateAtNormalised, FfdError, solveDirectManipulation, type Lattice, type ManipResult } from '../../../core';
+import { directManipulationSolver, evaluateAtNormalised, FfdError, type DirectManipulationSolver, type Lattice, type ManipResult } from '../../../core';
 import { manipOptionsOf } from '../../state/direct-options';
 import type { Store } from '../../state/store';
 import type { DirectHandle } from '../../state/view';
@@ -30,6 +30,8 @@ export interface DirectDrag {
   result: ManipResult | null;
   /** Why the last solve was refused (the lattice then stays as it was), e.g. a mirror plane it is not symmetric about. */
   error: string | null;
+  /** The solver of this drag's steps (from `start`), and the options it was made for. */
+  solver: { solver: DirectManipulationSolver; key: string } | null;
 }
 
 export function handlePosition(l: Lattice, hd: DirectHandle): Float64Array {
@@ -44,7 +46,7 @@ export function beginDirectDrag(store: Store, moving: number[]): DirectDrag {
     if (moveSet.has(k)) constraints.push({ at: [hd.u, hd.v], moving: true });
     else if (hd.pinned) constraints.push({ at: [hd.u, hd.v], moving: false });
   });
-  return { start: Float64Array.from(store.lattice.displacements), moving, constraints, delta: [0, 0], clipped: false, scale: 1, result: null, error: null };
+  return { start: Float64Array.from(store.lattice.displacements), moving, constraints, delta: [0, 0], clipped: false, scale: 1, result: null, error: null, solver: null };
 }
 
 /**
@@ -53,14 +55,16 @@ export function beginDirectDrag(store: Store, moving: number[]): DirectDrag {
  */
 export function applyDirectDrag(store: Store, drag: DirectDrag, dx: number, dy: number): void {
   const l = store.lattice;
-  const from: Lattice = { ...l, displacements: drag.start };
+  const options = { limit: GUARD, ...manipOptionsOf(store.view.direct.solve), noFold: store.view.direct.guard };
+  const key = JSON.stringify(options);
   let result: ManipResult;
   try {
-    result = solveDirectManipulation(
-      from,
-      drag.constraints.map((c) => ({ at: c.at, by: c.moving ? [dx, dy] : [0, 0] })),
-      { limit: GUARD, ...manipOptionsOf(store.view.direct.solve), noFold: store.view.direct.guard },
-    );
+    // One solver per drag and options: the steps share its per-lattice work (core/manip/direct-solver.ts).
+    if (!drag.solver || drag.solver.key !== key || drag.solver.solver.lattice.base !== l.base) {
+      const from: Lattice = { ...l, displacements: drag.start };
+      drag.solver = { solver: directManipulationSolver(from, options), key };
+    }
+    result = drag.solver.solver.solve(drag.constraints.map((c) => ({ at: c.at, by: c.moving ? [dx, dy] : [0, 0] })));
   } catch (e) {
     if (!(e instanceof FfdError)) throw e;
     drag.error = errorText(e);
