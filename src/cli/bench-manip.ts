@@ -2,10 +2,10 @@
  * `ffd bench --manip`: the median time of one direct-manipulation solve (what a Direct drag runs per pointer move)
  * for each option variant of MANIP_VARIANTS, on a uniform cubic B-spline lattice (default 16×16) with its centre
  * dragged by a small step (the displacement bound proves it) and by 1.5 spacings (the plain step folds; noFold
- * searches for the proven fraction, docs/mathematics.md#fold-free-direct-manipulation). Not a timed test: the
- * numbers depend on the machine and its load.
+ * searches for the proven fraction, docs/mathematics.md#fold-free-direct-manipulation); and how one point's drag
+ * scales with the lattice size (runManipScaling). Not a timed test: the numbers depend on the machine and its load.
  */
-import { createLattice, median, solveDirectManipulation, type Lattice, type ManipConstraint, type ManipOptions } from '../core';
+import { createLattice, directManipulationSolver, median, solveDirectManipulation, type Lattice, type ManipConstraint, type ManipOptions } from '../core';
 
 /** The option variants timed: one line each (name, options). */
 export const MANIP_VARIANTS: readonly { name: string; options: ManipOptions }[] = [
@@ -74,4 +74,61 @@ export function runManipBenchmark(size: readonly number[], runs: number): ManipB
     }
   }
   return rows;
+}
+
+/** The lattice sizes of the size-scaling table: n×n uniform cubic. */
+export const MANIP_SCALING_SIZES: readonly number[] = [8, 16, 32, 64];
+
+/** The ways a one-constraint drag is solved in the scaling table. */
+const SCALING_WAYS: readonly { name: string; solver: boolean; options: ManipOptions }[] = [
+  { name: 'solveDirectManipulation', solver: false, options: {} },
+  { name: 'solver (one drag)', solver: true, options: {} },
+  { name: 'solver, limit 0.48', solver: true, options: { limit: 0.48 } },
+];
+
+/** Solves per timed batch (the timer's resolution is far coarser than one solve). */
+export const MANIP_SCALING_BATCH = 20;
+
+export interface ManipScaling {
+  sizes: number[];
+  ways: string[];
+  /** Median ms per solve: medianMs[size][way]. */
+  medianMs: number[][];
+  /** medianMs of the largest size over the smallest, per way. */
+  ratio: number[];
+}
+
+/**
+ * One point dragged on n×n uniform cubic lattices, n from MANIP_SCALING_SIZES: the median ms per solve of each way
+ * (a fresh solveDirectManipulation per step, one directManipulationSolver per drag, with the limit), `rounds`
+ * interleaved rounds of MANIP_SCALING_BATCH drag steps after a warm-up. Allocates.
+ */
+export function runManipScaling(rounds: number): ManipScaling {
+  const sizes = Array.from(MANIP_SCALING_SIZES);
+  const lattices = sizes.map((n) => manipBenchLattice([n, n]));
+  const solvers = lattices.map((l) => SCALING_WAYS.map((w) => (w.solver ? directManipulationSolver(l, w.options) : null)));
+  const steps = Array.from({ length: MANIP_SCALING_BATCH }, (_, j): ManipConstraint[] => [{ at: [0.5, 0.5], by: [(0.2 * (j + 1)) / MANIP_SCALING_BATCH, 0] }]);
+  const batch = (s: number, w: number): number => {
+    const solver = solvers[s][w];
+    const t0 = performance.now();
+    for (const c of steps) {
+      if (solver) solver.solve(c);
+      else solveDirectManipulation(lattices[s], c, SCALING_WAYS[w].options);
+    }
+    return (performance.now() - t0) / MANIP_SCALING_BATCH;
+  };
+  const times = sizes.map(() => SCALING_WAYS.map(() => [] as number[]));
+  for (let r = -1; r < rounds; r++)
+    for (let s = 0; s < sizes.length; s++)
+      for (let w = 0; w < SCALING_WAYS.length; w++) {
+        const ms = batch(s, w);
+        if (r >= 0) times[s][w].push(ms);
+      }
+  const medianMs = times.map((row) => row.map((t) => median(t)));
+  return {
+    sizes,
+    ways: SCALING_WAYS.map((w) => w.name),
+    medianMs,
+    ratio: SCALING_WAYS.map((_, w) => medianMs[sizes.length - 1][w] / medianMs[0][w]),
+  };
 }

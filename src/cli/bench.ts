@@ -24,7 +24,7 @@ import { CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } fro
 import { formatCsvBench, runCsvBench } from './bench-csv';
 import { formatDegreeBench, runDegreeBench } from './bench-degrees';
 import { formatMapBench, runMapBench } from './bench-map';
-import { runManipBenchmark } from './bench-manip';
+import { MANIP_SCALING_BATCH, runManipBenchmark, runManipScaling } from './bench-manip';
 
 export const BENCH_FLAGS: Record<string, FlagSpec> = {
   lattice: { value: true },
@@ -124,9 +124,10 @@ function runManipBench(args: ParsedArgs): void {
   if (size.some((n) => n < 4)) throw new CliError(t('cli.bench.manipLattice', { value: size.join('x') }));
   const runs = intFlag(args, 'runs', 15, 1, 1000);
   const rows = runManipBenchmark(size, runs);
+  const scaling = runManipScaling(runs);
   const load = loadavg().map((x) => x.toFixed(2)).join(' ');
   if (args.flags.has('json')) {
-    process.stdout.write(JSON.stringify({ lattice: size, load, rows }, null, 2) + '\n');
+    process.stdout.write(JSON.stringify({ lattice: size, load, rows, scaling }, null, 2) + '\n');
     return;
   }
   const lines = [
@@ -144,6 +145,12 @@ function runManipBench(args: ParsedArgs): void {
         (r.certifications === null ? '—' : String(r.certifications)).padStart(13),
       ].join(' '),
     );
+  const { sizes, medianMs, ratio } = scaling;
+  const widths = [24, 22, 20];
+  lines.push('', t('cli.bench.manipScalingTitle', { rounds: runs, batch: MANIP_SCALING_BATCH }), t('cli.bench.manipScalingHeader'));
+  sizes.forEach((n, s) => lines.push(`${n}×${n}`.padEnd(9) + medianMs[s].map((ms, w) => ms.toFixed(4).padStart(widths[w])).join('')));
+  const label = t('cli.bench.manipScalingRatio', { large: `${sizes[sizes.length - 1]}×${sizes[sizes.length - 1]}`, small: `${sizes[0]}×${sizes[0]}` });
+  lines.push(label.padEnd(9) + ratio.map((x, w) => `${x.toFixed(2)}×`.padStart(widths[w])).join(''));
   process.stdout.write(lines.join('\n') + '\n');
 }
 

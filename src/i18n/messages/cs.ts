@@ -1436,4 +1436,8 @@ export const cs: Record<MessageKey, Message> = {
   'cli.bench.degreesHeader': 'dim  stupeň  mřížka        medián ms    Mbodů/s × kubický na člen × kubický',
   'cli.bench.mapTitle': 'zobrazení bodů — {points} bodů, medián z {runs} prokládaných běhů po zahřátí; Node {node}',
   'cli.bench.mapHeader': 'mřížka                      cyklus ms   mapPoints ms  × cyklus    M vrcholů/s       max |rozdíl|',
+  // ── direct-manipulation solve by lattice size ──
+  'cli.bench.manipScalingTitle': 'tažení jednoho bodu na stejnoměrných kubických mřížkách n×n — medián ms na jedno řešení, {rounds} prokládaných kol po {batch} krocích tažení po zahřátí',
+  'cli.bench.manipScalingHeader': 'mřížka    solveDirectManipulation  řešič (jedno tažení)     řešič, mez 0,48',
+  'cli.bench.manipScalingRatio': '{large}/{small}',
 };

@@ -1329,6 +1329,10 @@ export const en = {
   'cli.bench.degreesHeader': 'dim  degree  grid          median ms     Mpts/s   × cubic   per tap × cubic',
   'cli.bench.mapTitle': 'point mapping — {points} points, median of {runs} interleaved runs after a warm-up; Node {node}',
   'cli.bench.mapHeader': 'lattice                 plain loop ms   mapPoints ms   × plain   M vertices/s   max |difference|',
+  // ── direct-manipulation solve by lattice size ──
+  'cli.bench.manipScalingTitle': 'one point dragged on n×n uniform cubic lattices — median ms per solve, {rounds} interleaved rounds of {batch} drag steps after a warm-up',
+  'cli.bench.manipScalingHeader': 'lattice   solveDirectManipulation     solver (one drag)  solver, limit 0.48',
+  'cli.bench.manipScalingRatio': '{large}/{small}',
 } satisfies Catalogue;
 
 export type MessageKey = keyof typeof en;
