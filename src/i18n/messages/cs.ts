@@ -1441,4 +1441,8 @@ export const cs: Record<MessageKey, Message> = {
   'cli.bench.notWithThreads': '{flag} nelze kombinovat s --threads (mřížky jsou dané: 25×25 na 2048², 12×12×12 na 128³, CSV 1024²)',
   'cli.bench.threadsTitle': 'vlákna — jedno vlákno proti {threads} vláknům, medián z {runs} prokládaných běhů po zahřátí (vlákna se spustila za {start} ms, neměřeno); Node {node}, průměrná zátěž {load}',
   'cli.bench.threadsHeader': 'úloha     mřížka        1 vlákno ms    vlákna ms  zrychlení',
+  // ── direct-manipulation solve by lattice size ──
+  'cli.bench.manipScalingTitle': 'tažení jednoho bodu na stejnoměrných kubických mřížkách n×n — medián ms na jedno řešení, {rounds} prokládaných kol po {batch} krocích tažení po zahřátí',
+  'cli.bench.manipScalingHeader': 'mřížka    solveDirectManipulation  řešič (jedno tažení)     řešič, mez 0,48',
+  'cli.bench.manipScalingRatio': '{large}/{small}',
 };

@@ -1334,6 +1334,10 @@ export const en = {
   'cli.bench.notWithThreads': '{flag} cannot be combined with --threads (its grids are fixed: 25×25 at 2048², 12×12×12 at 128³, the 1024² CSV)',
   'cli.bench.threadsTitle': 'worker threads — one thread against {threads} workers, median of {runs} interleaved runs after a warm-up (the workers started in {start} ms, not timed); Node {node}, load average {load}',
   'cli.bench.threadsHeader': 'task      grid          1 thread ms   workers ms   speed-up',
+  // ── direct-manipulation solve by lattice size ──
+  'cli.bench.manipScalingTitle': 'one point dragged on n×n uniform cubic lattices — median ms per solve, {rounds} interleaved rounds of {batch} drag steps after a warm-up',
+  'cli.bench.manipScalingHeader': 'lattice   solveDirectManipulation     solver (one drag)  solver, limit 0.48',
+  'cli.bench.manipScalingRatio': '{large}/{small}',
 } satisfies Catalogue;
 
 export type MessageKey = keyof typeof en;
