@@ -1329,6 +1329,24 @@ export const en = {
   'cli.bench.degreesHeader': 'dim  degree  grid          median ms     Mpts/s   × cubic   per tap × cubic',
   'cli.bench.mapTitle': 'point mapping — {points} points, median of {runs} interleaved runs after a warm-up; Node {node}',
   'cli.bench.mapHeader': 'lattice                 plain loop ms   mapPoints ms   × plain   M vertices/s   max |difference|',
+  // ── grid workers ──
+  'editor.grid.notLoaded': 'the worker script did not load',
+  'editor.grid.unreadable': 'a reply of a worker could not be read',
+  'editor.grid.stopped': 'the grid workers were stopped',
+  'editor.grid.noWorkersSingle': 'the single file cannot start workers (its policy allows its own inline script only)',
+  'editor.grid.noWorkersBrowser': 'this browser has no Web Workers',
+  'editor.grid.workersRefused': 'the browser refused to start a worker ({error})',
+  'editor.grid.workersFailed': 'a grid worker failed: {error}',
+  'editor.grid.workersFailedStatus': 'The grid workers stopped ({reason}); dense grids are evaluated on the main thread.',
+  'editor.grid.pendingGpu': 'evaluating on the GPU…',
+  'editor.grid.pendingWorkers': { one: 'evaluating in {count} worker…', other: 'evaluating in {count} workers…' },
+  'editor.grid.inWorkers': { one: 'on the CPU (f64) in {count} worker, {ms} ms round trip', other: 'on the CPU (f64) in {count} workers, {ms} ms round trip' },
+  'editor.grid.mainThread': 'on the CPU (f64) on the main thread: {reason}',
+  'editor.grid.workersLabel': { one: '{method}, {count} worker (f64)', other: '{method}, {count} workers (f64)' },
+  'editor.grid.workersDetail': {
+    one: 'grid evaluated in {count} Web Worker (f64), the main thread free for input',
+    other: 'grid evaluated in {count} Web Workers (f64), split by rows, the main thread free for input',
+  },
 } satisfies Catalogue;
 
 export type MessageKey = keyof typeof en;

@@ -29,7 +29,7 @@ import { EditorInteraction } from './interaction';
 import { PaneLayout } from './pane-layout';
 import { PANELS, shownIn, type PanelEntry } from './panel-registry';
 import { SceneOrigin } from './scene-origin';
-import { language, localiseNumberText, num, point, t, type MessageKey } from '../../i18n';
+import { language, localiseNumberText, point, t, type MessageKey } from '../../i18n';
 
 /** What a screen reader hears when the mode changes. */
 const MODE_SAID: Record<Mode, MessageKey> = { compare: 'editor.mode.compare', lattice: 'editor.mode.lattice', direct: 'editor.mode.direct' };
@@ -95,6 +95,7 @@ export class Editor {
         ctx.status.say(t('editor.gpu.failedStatus', { error }), 'error');
         ctx.backend.fallBack(t('editor.gpu.failed', { error }));
       },
+      workersFailed: (reason) => ctx.status.say(t('editor.grid.workersFailedStatus', { reason }), 'error'),
     });
     this.interaction.attach(this.layout, this.grid);
     const say = (text: string, kind?: 'info' | 'error') => ctx.status.say(text, kind);
@@ -296,10 +297,7 @@ export class Editor {
   }
 
   private showFrame(info: FrameInfo): void {
-    const model = this.grid.model;
-    const side = model?.sides[0];
-    const where = side?.key === 'webgpu' ? t('editor.frame.onGpu', { ms: num(side.evalMs, 1) }) : t('editor.frame.onCpu');
-    this.ctx.status.setFrame(info.totalMs, info.computeMs, info.drawMs, model?.counts ?? null, where);
+    this.ctx.status.setFrame(info.totalMs, info.computeMs, info.drawMs, this.grid.model?.counts ?? null, this.grid.whereText());
   }
 
   private gpuEvaluator() {

@@ -1,16 +1,24 @@
 /**
- * Where the editor's frame model comes from: the f64 CPU evaluators (compute/frame-model.ts), or — for the dense
- * grids of Lattice and Direct mode on WebGPU — the GPU grid (compute/gpu-grid.ts), one evaluation in flight, the
- * newest state winning when it ends and the last grid of the same counts shown meanwhile.
+ * Where the editor's frame model comes from: the f64 CPU evaluators on the main thread (compute/frame-model.ts),
+ * or — for the dense grids of Lattice and Direct mode — the GPU grid on WebGPU (compute/gpu-grid.ts) or, on the
+ * CPU, the page's grid workers (compute/grid-workers.ts: f64, the main thread's numbers bit for bit). Both dense
+ * paths keep GpuGrid's bookkeeping: one evaluation in flight, the newest state winning when it ends and the last
+ * grid of the same counts shown meanwhile. Where no worker can run, the CPU's dense grids stay on the main thread
+ * and the status line says why.
  */
-import { cloneLattice, type Lattice } from '../../core';
+import { cloneLattice, isBezierLattice, type Lattice } from '../../core';
 import type { AutoEvaluator } from '../../gpu';
-import { computeFrame, viewCounts, type FrameModel, type GridOverride } from './compute/frame-model';
-import { GpuGrid } from './compute/gpu-grid';
+import { CATALOGUES, num, render, t } from '../../i18n';
+import { computeFrame, ghostMethod, METHOD_LABEL, viewCounts, type FrameModel, type GridOverride } from './compute/frame-model';
+import { GpuGrid, type GridEvaluator } from './compute/gpu-grid';
+import { gridWorkerCount, GridWorkers, startGridWorkers, WORKER_MIN_POINTS } from './compute/grid-workers';
 import { errorText } from '../dom';
 import type { Store } from '../state/store';
 import { COMPARE_DENSITY_MAX } from '../state/view';
 import { GPU_MIN_POINTS } from '../backend';
+
+/** Where a frame's primary grid is evaluated. */
+type GridPath = 'main' | 'gpu' | 'workers';
 
 export interface GridSourceHost {
   /** The evaluator of the backend now (null: CPU only). */
@@ -21,6 +29,8 @@ export interface GridSourceHost {
   invalidate(): void;
   /** The GPU evaluation failed (the error's text): fall back to the CPU for good. */
   gpuFailed(error: string): void;
+  /** The grid workers failed (the reason): dense CPU grids are evaluated on the main thread from now on. */
+  workersFailed(reason: string): void;
 }
 
 export class GridSource {
@@ -29,6 +39,13 @@ export class GridSource {
   /** Why no grid was computed (e.g. the density is too high), else null. */
   gridError: string | null = null;
   readonly gpu = new GpuGrid();
+  /** The CPU's dense grids, evaluated in the grid workers with the GPU grid's bookkeeping. */
+  readonly workerGrid = new GpuGrid();
+  private pool: GridWorkers | null = null;
+  /** Workers in the pool (kept after it stopped, for the grid it evaluated last). */
+  private workerCount = gridWorkerCount(globalThis.navigator?.hardwareConcurrency);
+  /** Why the CPU's dense grids are evaluated on the main thread (no worker can run, or they failed), else null. */
+  private noWorkers: string | null = null;
   private structureId = 0;
   private valuesVersion = 0;
   private lastLattice: Lattice | null = null;
@@ -49,9 +66,24 @@ export class GridSource {
     return v.mode === 'compare' ? Math.min(v.density, COMPARE_DENSITY_MAX) : v.density;
   }
 
-  /** Whether this frame's primary grid goes to the GPU. */
-  private gpuPath(counts: readonly number[]): boolean {
-    return this.host.evaluator()?.backend === 'webgpu' && this.store.view.mode !== 'compare' && counts[0] * counts[1] > GPU_MIN_POINTS;
+  /** Where this frame's primary grid is evaluated (starts the workers on the first dense CPU grid). */
+  private path(counts: readonly number[]): GridPath {
+    const v = this.store.view;
+    if (v.mode === 'compare') return 'main';
+    const points = counts[0] * counts[1];
+    if (this.host.evaluator()?.backend === 'webgpu') return points > GPU_MIN_POINTS ? 'gpu' : 'main';
+    // A method the lattice does not admit stays on the main thread, whose side says why.
+    if (points <= WORKER_MIN_POINTS || (v.method === 'bernstein' && !isBezierLattice(this.store.lattice))) return 'main';
+    return this.workers() ? 'workers' : 'main';
+  }
+
+  /** The pool, started on first use; null where no worker can run (noWorkers says why). */
+  private workers(): GridWorkers | null {
+    if (this.pool || this.noWorkers !== null) return this.pool;
+    const started = startGridWorkers(this.workerCount);
+    if (typeof started === 'string') this.noWorkers = started;
+    else this.pool = started;
+    return this.pool;
   }
 
   /** Computes the frame model of the store now. Returns whether the lattice is a new structure (refit the view). */
@@ -74,14 +106,24 @@ export class GridSource {
     }
     const wantFolds = st.view.mode === 'direct' || st.view.layers.heat === 'jacobian';
     let override: GridOverride | null = null;
-    if (this.gpuPath(counts)) {
-      const key = `${this.structureId}|${this.valuesVersion}|${counts.join('x')}`;
-      const r = this.gpu.result;
-      if (!r || r.key !== key) this.request(key, counts);
+    const path = this.path(counts);
+    if (path !== 'main') {
+      const method = st.view.method;
+      const grid = path === 'gpu' ? this.gpu : this.workerGrid;
+      // The workers' grid is the method's (the GPU has one evaluator); its undeformed grid is ghostMethod's.
+      const [key, ghostKey] =
+        path === 'gpu'
+          ? [`${this.structureId}|${this.valuesVersion}|${counts.join('x')}`, `${this.structureId}|${counts.join('x')}`]
+          : [`${this.structureId}|${this.valuesVersion}|${counts.join('x')}|${method}`, `${this.structureId}|${counts.join('x')}|${ghostMethod(method)}`];
+      const r = grid.result;
+      if (!r || r.key !== key) {
+        if (path === 'gpu') this.request(key, ghostKey, counts);
+        else this.requestWorkers(key, ghostKey, counts);
+      }
       // Until the new grid arrives, the last one of the same counts is shown (at most one frame behind).
-      if (r && r.countsKey === counts.join('x')) override = r;
+      if (r && r.countsKey === counts.join('x')) override = path === 'gpu' ? r : { ...r, ...this.workerSide() };
       else {
-        this.gridError = 'evaluating on the GPU…';
+        this.gridError = path === 'gpu' ? t('editor.grid.pendingGpu') : t('editor.grid.pendingWorkers', { count: this.workerCount });
         this.model = null;
         return newStructure;
       }
@@ -95,12 +137,24 @@ export class GridSource {
    * waiting input (unless a GPU grid that will answer it is still in flight).
    */
   inputStamp(): number | null {
-    const gr = this.gpu.result;
-    if (this.model?.sides[0]?.key === 'webgpu' && gr && !gr.drawn) {
+    const key = this.model?.sides[0]?.key;
+    const gr = key === 'webgpu' ? this.gpu.result : key === 'workers' ? this.workerGrid.result : null;
+    if (gr && !gr.drawn) {
       gr.drawn = true;
       return gr.stamp;
     }
-    return this.gpu.inFlight ? null : this.host.takeInput();
+    return this.gpu.inFlight || this.workerGrid.inFlight ? null : this.host.takeInput();
+  }
+
+  /** Where the grid now shown was evaluated, in the status line's words. */
+  whereText(): string {
+    const m = this.model;
+    const side = m?.sides[0];
+    if (side?.key === 'webgpu') return t('editor.frame.onGpu', { ms: num(side.evalMs, 1) });
+    if (side?.key === 'workers') return t('editor.grid.inWorkers', { count: this.workerCount, ms: num(side.evalMs, 1) });
+    if (m && this.noWorkers !== null && this.store.view.mode !== 'compare' && m.counts[0] * m.counts[1] > WORKER_MIN_POINTS)
+      return t('editor.grid.mainThread', { reason: this.noWorkers });
+    return t('editor.frame.onCpu');
   }
 
   /** The backend changed: forget the GPU grid. */
@@ -109,13 +163,48 @@ export class GridSource {
   }
 
   /** Starts a GPU evaluation of the current lattice unless one is running (the newest state wins when it ends). */
-  private request(key: string, counts: number[]): void {
+  private request(key: string, ghostKey: string, counts: number[]): void {
     const ev = this.host.evaluator();
     if (!ev || this.gpu.inFlight) return;
     const stamp = this.host.takeInput();
     this.gpu
-      .request(ev, cloneLattice(this.store.lattice), key, `${this.structureId}|${counts.join('x')}`, counts, stamp)
+      .request(ev, cloneLattice(this.store.lattice), key, ghostKey, counts, stamp)
       .catch((e: unknown) => this.host.gpuFailed(errorText(e)))
       .finally(() => this.host.invalidate());
+  }
+
+  /** The same in the grid workers, with the view's method (a failure moves dense grids to the main thread for good). */
+  private requestWorkers(key: string, ghostKey: string, counts: number[]): void {
+    const pool = this.pool;
+    if (!pool || this.workerGrid.inFlight) return;
+    const method = this.store.view.method;
+    const ev: GridEvaluator = {
+      backend: 'cpu',
+      evaluateGrid: (lattice, c, { output }) => pool.evaluate(lattice, c, output === 'undeformed' ? ghostMethod(method) : method, output),
+    };
+    const stamp = this.host.takeInput();
+    this.workerGrid
+      .request(ev, cloneLattice(this.store.lattice), key, ghostKey, counts, stamp)
+      .catch((e: unknown) => {
+        pool.terminate();
+        this.pool = null;
+        this.noWorkers = t('editor.grid.workersFailed', { error: errorText(e) });
+        this.workerGrid.reset();
+        this.host.workersFailed(this.noWorkers);
+      })
+      .finally(() => this.host.invalidate());
+  }
+
+  /** The names of the workers' side: the method's, with the workers that evaluated it. */
+  private workerSide(): Pick<GridOverride, 'sideKey' | 'label' | 'fileLabel' | 'detail'> {
+    const name = METHOD_LABEL[this.store.view.method];
+    const count = this.workerCount;
+    const en = CATALOGUES.en;
+    return {
+      sideKey: 'workers',
+      label: t('editor.grid.workersLabel', { method: t(name), count }),
+      fileLabel: render('en', en['editor.grid.workersLabel'], { method: render('en', en[name]), count }),
+      detail: t('editor.grid.workersDetail', { count }),
+    };
   }
 }

@@ -55,14 +55,18 @@ export const EXACT_DISPLACEMENT_POINTS = 129 * 129;
 
 const ghostCache = new WeakMap<Lattice, Map<string, Float64Array>>();
 
+/** The evaluator of a side's undeformed grid: the same map whichever evaluator draws it; `fast` unless Bernstein is the only one asked. */
+export function ghostMethod(method: Method): Method {
+  return method === 'bernstein' ? 'bernstein' : 'fast';
+}
+
 function ghostOf(lattice: Lattice, counts: number[], method: Method): Float64Array {
   let m = ghostCache.get(lattice);
   if (!m) ghostCache.set(lattice, (m = new Map()));
   const key = `${counts.join('x')}`;
   let g = m.get(key);
   if (!g) {
-    // The undeformed map is the same whichever evaluator draws it; `fast` unless Bernstein is the only one asked.
-    g = evaluateGrid(lattice, counts, { method: method === 'bernstein' ? 'bernstein' : 'fast', output: 'undeformed' }) as Float64Array;
+    g = evaluateGrid(lattice, counts, { method: ghostMethod(method), output: 'undeformed' }) as Float64Array;
     m.set(key, g);
   }
   return g;
@@ -111,16 +115,20 @@ function evaluateSide(key: string, label: string, fileLabel: string, detail: str
 }
 
 /** Each evaluator's short name (the pane title of Lattice and Direct mode); the same words as its Compare scheme. */
-const METHOD_LABEL: Record<Method, MessageKey> = { deboor: 'editor.scheme.deboor', bernstein: 'editor.scheme.bernstein', fast: 'editor.scheme.fast', pointwise: 'editor.scheme.pointwise' };
+export const METHOD_LABEL: Record<Method, MessageKey> = { deboor: 'editor.scheme.deboor', bernstein: 'editor.scheme.bernstein', fast: 'editor.scheme.fast', pointwise: 'editor.scheme.pointwise' };
 
-/** A grid evaluated elsewhere (the GPU) for the primary side of Lattice/Direct mode. */
+/** A grid evaluated elsewhere (the GPU, f32, or the page's workers, f64) for the primary side of Lattice/Direct mode. */
 export interface GridOverride {
-  readonly surface: Float32Array;
-  readonly ghost: Float32Array;
-  readonly displacement: Float32Array;
+  readonly surface: Float32Array | Float64Array;
+  readonly ghost: Float32Array | Float64Array;
+  readonly displacement: Float32Array | Float64Array;
   readonly evalMs: number;
   readonly label: string;
   readonly detail: string;
+  /** The side's key: 'webgpu' (the default) or 'workers' (the f64 grid of compute/grid-workers.ts). */
+  readonly sideKey?: 'webgpu' | 'workers';
+  /** The label in English (machine files' titles); default `label`. */
+  readonly fileLabel?: string;
 }
 
 export function computeFrame(store: Store, counts: number[], wantFolds: boolean, override: GridOverride | null = null): FrameModel {
@@ -143,9 +151,9 @@ export function computeFrame(store: Store, counts: number[], wantFolds: boolean,
   } else {
     if (override)
       sides.push({
-        key: 'webgpu',
+        key: override.sideKey ?? 'webgpu',
         label: override.label,
-        fileLabel: override.label,
+        fileLabel: override.fileLabel ?? override.label,
         detail: override.detail,
         method: v.method,
         lattice: scene,

@@ -18,13 +18,16 @@ export interface GpuGridResult extends GridOverride {
   drawn: boolean;
 }
 
-/** What the grid source needs of the evaluator. */
-export type GridEvaluator = Pick<AutoEvaluator, 'backend' | 'evaluateGrid'>;
+/** What the grid source needs of the evaluator: src/gpu's (f32), or the page's grid workers (f64, grid-workers.ts). */
+export interface GridEvaluator {
+  readonly backend: AutoEvaluator['backend'];
+  evaluateGrid(lattice: Lattice, counts: readonly number[], options: { output: 'deformed' | 'undeformed' }): Promise<Float32Array | Float64Array>;
+}
 
 export class GpuGrid {
   inFlight = false;
   result: GpuGridResult | null = null;
-  private ghost: { key: string; ghost: Float32Array } | null = null;
+  private ghost: { key: string; ghost: Float32Array | Float64Array } | null = null;
   /** Counts reset() calls: a request begun before the latest reset keeps neither its result nor the inFlight flag. */
   private generation = 0;
 
@@ -53,7 +56,7 @@ export class GpuGrid {
       ]);
       if (generation !== this.generation) return;
       this.ghost = { key: ghostKey, ghost };
-      const displacement = new Float32Array(surface.length);
+      const displacement = surface instanceof Float64Array ? new Float64Array(surface.length) : new Float32Array(surface.length);
       for (let i = 0; i < surface.length; i++) displacement[i] = surface[i] - ghost[i];
       const label = ev.backend === 'webgpu' ? 'WebGPU (f32)' : t('editor.gpu.cpuFallback');
       this.result = { key, countsKey: counts.join('x'), surface, ghost, displacement, evalMs: performance.now() - t0, label, detail: t('editor.gpu.detail'), stamp, drawn: false };
