@@ -10,8 +10,10 @@
  * more: `{count}` is the number the message's plural form agrees with (a whole number), and `{rule}` is a rule
  * inside the rule (an error that explains another: "…that the pins do not remove ({rule})"), translated in turn.
  * A rule no pattern matches stays in English: the catalogue test lists every rule of src/core and fails on one
- * without a pattern.
+ * without a pattern. The same matching words the GPU host's reasons (`gpu.*`) and the displacement bound's reasons
+ * and sources (`bound.*`, src/core/check/bound.ts), each family its own set of patterns.
  */
+import type { KnotKind } from '../core';
 import { formatValue } from '../core/errors';
 import { render } from './catalogue';
 import { CATALOGUES, language, t, type MessageKey } from './index';
@@ -26,8 +28,11 @@ interface Pattern {
   length: number;
 }
 
-/** The translatable texts read as patterns: FfdError rules (`rule.*`) and the GPU host's reasons (`gpu.*`). */
-export type PatternFamily = 'rule.' | 'gpu.';
+/**
+ * The translatable texts read as patterns: FfdError rules (`rule.*`), the GPU host's reasons (`gpu.*`) and why the
+ * displacement bound does (not) apply, with its source (`bound.*`).
+ */
+export type PatternFamily = 'rule.' | 'gpu.' | 'bound.';
 const patterns = new Map<PatternFamily, Pattern[]>();
 
 function escape(text: string): string {
@@ -75,14 +80,24 @@ export function matchRule(rule: string, family: PatternFamily = 'rule.'): { key:
   return null;
 }
 
+/** A knot vector's kind as a bound reason names it (`{knots}`: the core's KnotKind), in words of the language. */
+const KNOT_KIND: Record<KnotKind, MessageKey> = { clamped: 'knotKind.clamped', uniform: 'knotKind.uniform', explicit: 'knotKind.explicit' };
+
+/** A captured value in the language: a rule inside the rule translated in turn, a count as a number, a knot kind in words. */
+function localiseValue(name: string, value: string, lang: Language, family: PatternFamily): string | number {
+  if (name === 'rule' || name === 'reason') return translateRule(value, lang, family);
+  if (name === 'count' && /^\d+$/.test(value)) return Number(value);
+  if (name === 'knots' && Object.hasOwn(KNOT_KIND, value)) return render(lang, CATALOGUES[lang][KNOT_KIND[value as KnotKind]]);
+  return localiseNumberText(value, lang);
+}
+
 /** The rule in the language: its catalogue message with the captured values, or the rule itself if none matches. */
 export function translateRule(rule: string, lang: Language = language(), family: PatternFamily = 'rule.'): string {
   if (lang === 'en') return rule;
   const match = matchRule(rule, family);
   if (!match) return rule;
   const values: Record<string, string | number> = {};
-  for (const [k, v] of Object.entries(match.values))
-    values[k] = k === 'rule' || k === 'reason' ? translateRule(v, lang, family) : k === 'count' && /^\d+$/.test(v) ? Number(v) : localiseNumberText(v, lang);
+  for (const [k, v] of Object.entries(match.values)) values[k] = localiseValue(k, v, lang, family);
   return render(lang, CATALOGUES[lang][match.key], values);
 }
 
@@ -92,6 +107,14 @@ export function translateRule(rule: string, lang: Language = language(), family:
  */
 export function gpuReasonText(reason: string): string {
   return translateRule(reason, language(), 'gpu.');
+}
+
+/**
+ * Why the one-to-one displacement bound does not apply, or where it comes from (the report of src/core/check/bound.ts,
+ * in English words), in the language in effect: matched against the catalogue's `bound.*` patterns like a rule.
+ */
+export function boundText(text: string): string {
+  return translateRule(text, language(), 'bound.');
 }
 
 interface RuleError {

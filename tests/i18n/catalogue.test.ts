@@ -12,6 +12,7 @@ import { ffdErrorRules, literals, ROOT, sourceFiles } from './source-scan';
 
 const EN_KEYS = Object.keys(CATALOGUES.en).sort() as MessageKey[];
 const CATALOGUE_DIR = join(ROOT, 'src/i18n/messages');
+const BOUND_SOURCE = join(ROOT, 'src/core/check/bound.ts');
 
 describe('message catalogues', () => {
   it('the English catalogue has messages', () => {
@@ -51,7 +52,7 @@ describe('message catalogues', () => {
     });
   }
 
-  it('every key is used: it appears as a string literal outside the catalogues (rule.* keys: each matches a rule; gpu.* keys: a reason of src/gpu)', () => {
+  it('every key is used: it appears as a string literal outside the catalogues (rule.* keys: each matches a rule; gpu.* keys: a reason of src/gpu; bound.* keys: a text of core/check/bound.ts)', () => {
     const used = new Set<string>();
     for (const f of sourceFiles(join(ROOT, 'src')).filter((f) => !f.startsWith(CATALOGUE_DIR)))
       for (const l of literals(f)) used.add(l.text);
@@ -67,7 +68,13 @@ describe('message catalogues', () => {
         const m = matchRule(l.text.replace(/\{\}/g, '1'), 'gpu.');
         if (m) matched.add(m.key);
       }
-    const unused = EN_KEYS.filter((k) => (k.startsWith('rule.') || k.startsWith('gpu.') ? !matched.has(k) : !used.has(k)));
+    // bound.* keys are the displacement bound's reasons and sources read as patterns: each matches a text of its report.
+    for (const l of literals(BOUND_SOURCE)) {
+      const m = matchRule(l.text.replace(/\{\}/g, '1'), 'bound.');
+      if (m) matched.add(m.key);
+    }
+    const pattern = (k: string) => k.startsWith('rule.') || k.startsWith('gpu.') || k.startsWith('bound.');
+    const unused = EN_KEYS.filter((k) => (pattern(k) ? !matched.has(k) : !used.has(k)));
     expect(unused).toEqual([]);
   });
 

@@ -13,7 +13,7 @@ import { MorphControl, type MorphTarget } from '../morph-control';
 import { sampleLinks } from '../sample-links';
 import { MODEL_SAMPLES } from '../samples';
 import type { Scene3D, Warnings } from './scene3d';
-import { boundReasonText } from './bound-reason';
+import { boundText } from '../../i18n/errors';
 import { exportText, latticeFileName } from './export-names';
 import { BUILTIN_MODELS, type BuiltinModel } from './models';
 import type { LatticeShape } from './scene3d';
@@ -111,7 +111,7 @@ export class ThreeDPanel {
       numberField(t('three.size', { axis: 'uvw'[a] }), { ...SIZE_RULE, integer: true, step: 1, testid: `3d-size-${'uvw'[a]}`, message: this.shapeError }, shapeChanged),
     );
     this.basis = selectField(t('three.basis'), [['bspline', t('three.basis.bspline')], ['bernstein', t('three.basis.bernstein')], ['nurbs', t('three.basis.nurbs')]], () => void shapeChanged(), '3d-basis');
-    this.knots = selectField(t('three.knots'), [['clamped', t('three.knots.clamped')], ['uniform', t('three.knots.uniformOption')]], () => void shapeChanged(), '3d-knots');
+    this.knots = selectField(t('three.knots'), [['clamped', t('knotKind.clamped')], ['uniform', t('three.knots.uniformOption')]], () => void shapeChanged(), '3d-knots');
     this.degree = numberField(t('three.degree'), { ...DEGREE_RULE, integer: true, step: 1, testid: '3d-degree', message: this.shapeError }, shapeChanged);
     this.toolPoints = h('input', { type: 'radio', name: 'ffd3d-tool', value: 'points', checked: true });
     this.toolPoints.dataset.testid = '3d-tool-points';
@@ -244,7 +244,7 @@ export class ThreeDPanel {
   syncWarnings(warnings: Warnings): void {
     const b = warnings.bound;
     if (!b.applicable) {
-      this.warnBound.textContent = t('three.bound.na', { reason: boundReasonText(b.reason), max: fmtText(b.max) });
+      this.warnBound.textContent = t('three.bound.na', { reason: boundText(b.reason), max: fmtText(b.max) });
       this.warnBound.className = 'ffd3d-warn';
     } else {
       this.warnBound.textContent = b.holds

@@ -5,7 +5,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import { createLattice, displacementBound, EXPORT_FORMATS, LATTICE_FILE_FORMATS, type Lattice } from '../../../src/core';
 import { setLanguage } from '../../../src/i18n';
-import { boundReasonText } from '../../../src/ui/three-d/bound-reason';
+import { boundText } from '../../../src/i18n/errors';
 import { exportText, latticeFileName } from '../../../src/ui/three-d/export-names';
 import { THREE_D_EXPORTS } from '../../../src/ui/three-d/panel';
 import { decodeState } from '../../../src/ui/three-d/state';
@@ -43,9 +43,9 @@ describe('the 3D tab in both languages', () => {
   it("says each of the core's reasons for an inapplicable bound: in English as the core wrote it, in Czech in its own words", () => {
     const reasons = unboundLattices().map((l) => displacementBound(l));
     for (const r of reasons) expect(r.applicable).toBe(false);
-    for (const r of reasons) expect(boundReasonText(r.reason)).toBe(r.reason);
+    for (const r of reasons) expect(boundText(r.reason)).toBe(r.reason);
     setLanguage('cs');
-    const cs = reasons.map((r) => boundReasonText(r.reason));
+    const cs = reasons.map((r) => boundText(r.reason));
     cs.forEach((text, i) => expect(text).not.toBe(reasons[i].reason));
     expect(cs[2]).toBe('mez platí pro kubické B-spline; osa v má stupeň 2');
     expect(cs[3]).toBe('mez platí pro uniformní B-spline (všechny uzlové intervaly stejné); otevřený uzlový vektor osy u takový není');
