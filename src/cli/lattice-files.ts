@@ -8,7 +8,6 @@
  */
 import {
   LATTICE_FILE_FORMATS,
-  type LatticeFileId,
   latticeFileFormat,
   latticeFileIds,
   latticeFormatForFile,
@@ -18,21 +17,13 @@ import {
   type LatticeBlock,
   type Lattice,
 } from '../core';
-import { t, type MessageKey } from '../i18n';
+import { t } from '../i18n';
+import { latticeFileName } from '../i18n/lattice-file-names';
 import { CliError, flag, type FlagSpec, type ParsedArgs } from './args';
 import { writeOutputFile } from './files';
 import { readInputText } from './input';
 
 export const IMPORT_FLAGS: Record<string, FlagSpec> = { from: { value: true }, block: { value: true } };
-
-/** Each lattice file format's name as the CLI shows it (the English names are the registry's labels). */
-export const LATTICE_FORMAT_LABELS: Record<LatticeFileId, MessageKey> = {
-  prm: 'cli.latticeFormat.prm',
-  su2: 'cli.latticeFormat.su2',
-  plot3d: 'cli.latticeFormat.plot3d',
-  vts: 'cli.latticeFormat.vts',
-  vtk: 'cli.latticeFormat.vtk',
-};
 
 const readable = () => LATTICE_FILE_FORMATS.filter((f) => f.read);
 
@@ -68,7 +59,7 @@ export function runImport(args: ParsedArgs): void {
   const format = from !== undefined ? latticeFileFormat(from) : latticeFormatForFile(file);
   if (!format?.read)
     throw new CliError(t('cli.import.unknownFormat', { file, ids: ids.join('|') }));
-  const text = readInputText(file, t(LATTICE_FORMAT_LABELS[format.id]), { bytes: MAX_INPUT_BYTES, name: 'MAX_INPUT_BYTES' });
+  const text = readInputText(file, latticeFileName(format.id), { bytes: MAX_INPUT_BYTES, name: 'MAX_INPUT_BYTES' });
   const blocks = format.read(text, file);
   if (blocks.length > 1) {
     process.stderr.write(`${t('cli.import.holds', { file, blocks: t('cli.import.blocks', { count: blocks.length }) })}\n${blocks.map((b, i) => describeBlock(b, i + 1)).join('\n')}\n`);

@@ -6,6 +6,7 @@
 import { bundleFileNames, exportFileName, exportFormat, FfdError, LATTICE_FILE_FORMATS, MESH_FORMATS, serializeScene, type FormatOption } from '../core';
 import { t, type MessageKey } from '../i18n';
 import { errorMessage } from '../i18n/errors';
+import { latticeFileName } from '../i18n/lattice-file-names';
 import { CliError, parseArgs, type FlagSpec } from './args';
 import { BENCH_FLAGS, runBench } from './bench';
 import { CHECK_FLAGS, runCheck } from './check';
@@ -13,7 +14,7 @@ import { EVAL_FLAGS, EVAL_FORMATS, gridFromArgs, runEval, type EvalFormat } from
 import { EXPORT_FLAGS, runExport } from './export';
 import { INVERSE_FLAGS, runInverse } from './inverse';
 import { applyLanguage } from './lang';
-import { IMPORT_FLAGS, LATTICE_FORMAT_LABELS, runImport } from './lattice-files';
+import { IMPORT_FLAGS, runImport } from './lattice-files';
 import { MAP_FLAGS, runMap } from './map';
 import { SCENE_FLAGS, sceneFromArgs } from './scene-options';
 import { runSensitivity, SENSITIVITY_FLAGS } from './sensitivity';
@@ -72,7 +73,7 @@ function helpText(): string {
     '  ' + t('cli.help.exportAll', { files: wrap(t('cli.help.bundleFiles', { files: bundleFileNames(2).join(', '), only2d: only2d.join(', ') }), 33) }),
     '  ' + t('cli.help.exportLattice', {
       ids: latticeIds.join('|'),
-      formats: LATTICE_FILE_FORMATS.map((f) => `            ${f.id.padEnd(16)}${t(LATTICE_FORMAT_LABELS[f.id])}, ${f.dims.join('D/')}D`).join('\n'),
+      formats: LATTICE_FILE_FORMATS.map((f) => `            ${f.id.padEnd(16)}${latticeFileName(f.id)}, ${f.dims.join('D/')}D`).join('\n'),
     }),
     '  ' + t('cli.help.import', { ids: LATTICE_FILE_FORMATS.filter((f) => f.read).map((f) => f.id).join('|') }),
     '  ' + t('cli.help.map', { meshFormats: MESH_FORMATS.join('|') }),

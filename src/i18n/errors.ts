@@ -13,7 +13,7 @@
  * without a pattern. The same matching words the GPU host's reasons (`gpu.*`) and the displacement bound's reasons
  * and sources (`bound.*`, src/core/check/bound.ts), each family its own set of patterns.
  */
-import type { KnotKind } from '../core';
+import type { KnotKind } from '../core/lattice/lattice';
 import { formatValue } from '../core/errors';
 import { render } from './catalogue';
 import { CATALOGUES, language, t, type MessageKey } from './index';

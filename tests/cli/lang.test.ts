@@ -152,7 +152,7 @@ describe("the CLI's English words are the library's", () => {
     const key = (id: string) => `cli.format.${id.replace(/-(\w)/g, (_, c: string) => c.toUpperCase())}`;
     for (const id of ['csv', 'json', 'text', 'table', 'latex', 'latex-tabular', 'latex-booktabs', 'pmatrix', 'bmatrix', 'matlab', 'vts', 'vtk', 'gnuplot', 'tikz', 'svg'])
       expect(en[key(id)], id).toBe(exportFormat(id).description);
-    for (const f of LATTICE_FILE_FORMATS) expect(en[`cli.latticeFormat.${f.id}`], f.id).toBe(f.label);
+    for (const f of LATTICE_FILE_FORMATS) expect(en[`latticeFile.${f.id}`], f.id).toBe(f.label);
   });
   it('the figure words in English are the core defaults (FIGURE_LABELS)', () => {
     for (const [k, v] of Object.entries(FIGURE_LABELS)) expect(en[`figure.${k}`], k).toBe(v);

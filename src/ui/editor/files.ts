@@ -7,7 +7,7 @@
 import { EDITOR_SCENE_LIMITS, latticeFileFormat, MAX_INPUT_BYTES, parseScene, serializeScene, type Lattice, type LatticeFileId } from '../../core';
 import { download, errorText, h } from '../dom';
 import { t } from '../../i18n';
-import { latticeFormatName } from './export/format-names';
+import { latticeFileName } from '../../i18n/lattice-file-names';
 import { fileStem } from './export/page-exports';
 import { latticeFileAccept, LatticeFileOpener } from './lattice-file-open';
 import { messageLine, showMessage } from '../forms/form';
@@ -77,9 +77,9 @@ export class Files {
       const text = format.write(st.lattice, { deformed, name: st.name });
       download(`${fileStem(st.name)}${format.extensions[0]}`, text, 'text/plain');
       showMessage(this.message, null);
-      this.host.say(t(deformed ? 'editor.files.latticeSavedDeformed' : 'editor.files.latticeSaved', { format: latticeFormatName(format) }));
+      this.host.say(t(deformed ? 'editor.files.latticeSavedDeformed' : 'editor.files.latticeSaved', { format: latticeFileName(format.id) }));
     } catch (e) {
-      const text = t('editor.files.latticeNotSaved', { format: latticeFormatName(format), error: errorText(e) });
+      const text = t('editor.files.latticeNotSaved', { format: latticeFileName(format.id), error: errorText(e) });
       showMessage(this.message, text);
       this.host.say(text, 'error');
     }

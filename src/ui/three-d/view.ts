@@ -15,7 +15,7 @@ import { Deformation } from './deformation';
 import { ThreeDFrame } from './frame';
 import { ThreeDInput } from './input';
 import { builtinMesh, isBuiltinModel, readModelFile, spokenModelName, tooBigText, type BuiltinModel } from './models';
-import { latticeFileName } from './export-names';
+import { latticeFileName } from '../../i18n/lattice-file-names';
 import { ThreeDPanel } from './panel';
 import { DEFAULT_SHAPE, fitLattice, Scene3D, type LatticeShape } from './scene3d';
 import { decodeState, encodeState } from './state';

@@ -6,7 +6,8 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { createLattice, displacementBound, EXPORT_FORMATS, LATTICE_FILE_FORMATS, type Lattice } from '../../../src/core';
 import { setLanguage } from '../../../src/i18n';
 import { boundText } from '../../../src/i18n/errors';
-import { exportText, latticeFileName } from '../../../src/ui/three-d/export-names';
+import { latticeFileName } from '../../../src/i18n/lattice-file-names';
+import { exportText } from '../../../src/ui/three-d/export-names';
 import { THREE_D_EXPORTS } from '../../../src/ui/three-d/panel';
 import { decodeState } from '../../../src/ui/three-d/state';
 

@@ -1,9 +1,10 @@
 /**
- * The names the page shows for the core's export and lattice file formats, in the page's language. The core's format
- * tables (src/core/io/formats.ts, the lattice file registry) keep their English labels: the CLI lists them and they
- * name the formats in the files; names that are words rather than format names are translated here.
+ * The names the page shows for the core's export formats, in the page's language. The core's format table
+ * (src/core/io/formats.ts) keeps its English labels: the CLI lists them and they name the formats in the files; names
+ * that are words rather than format names are translated here (the lattice file formats' names:
+ * src/i18n/lattice-file-names.ts).
  */
-import type { ExportFormat, LatticeFileFormat, LatticeFileId, ValueFormat } from '../../../core';
+import type { ExportFormat, ValueFormat } from '../../../core';
 import { t, type MessageKey } from '../../../i18n';
 
 /** The message of an export format whose label is a word ("Text", "Table"); null for names (CSV, LaTeX, TikZ …). */
@@ -19,14 +20,6 @@ export type QuickTableFormat = Extract<ValueFormat, 'latex' | 'csv'>;
 /** What the quick table buttons' titles say (the core's descriptions, in the page's language). */
 const QUICK_DESCRIPTION: Record<QuickTableFormat, MessageKey> = { latex: 'editor.format.latex.description', csv: 'editor.format.csv.description' };
 
-const LATTICE_NAME: Record<LatticeFileId, MessageKey> = {
-  vts: 'editor.latticeFormat.vts',
-  vtk: 'editor.latticeFormat.vtk',
-  plot3d: 'editor.latticeFormat.plot3d',
-  su2: 'editor.latticeFormat.su2',
-  prm: 'editor.latticeFormat.prm',
-};
-
 /** An export format's name as the page shows it. */
 export function formatName(f: ExportFormat): string {
   const key = formatNameKey(f.id);
@@ -36,9 +29,4 @@ export function formatName(f: ExportFormat): string {
 /** A quick table format's one-line description (its button's title). */
 export function quickDescription(id: QuickTableFormat): string {
   return t(QUICK_DESCRIPTION[id]);
-}
-
-/** A lattice file format's name as the page shows it. */
-export function latticeFormatName(f: LatticeFileFormat): string {
-  return t(LATTICE_NAME[f.id]);
 }

@@ -9,7 +9,8 @@
 import { EXPORT_FORMATS, LATTICE_FILE_FORMATS, type FigureFormat, type LatticeFileId, type ValueFormat } from '../../../core';
 import { h } from '../../dom';
 import { t } from '../../../i18n';
-import { formatName, latticeFormatName, quickDescription, type QuickTableFormat } from '../export/format-names';
+import { latticeFileName } from '../../../i18n/lattice-file-names';
+import { formatName, quickDescription, type QuickTableFormat } from '../export/format-names';
 import { pngExportControl, type PngExportSource } from '../../png-export-control';
 import { button, checkField, section, selectField } from '../../forms/form';
 import { sampleLinks } from '../../sample-links';
@@ -56,7 +57,7 @@ export class FilePanel implements Panel {
     const tableFormat = selectField(t('editor.file.tableAs'), values.map((f) => [f.id, `${formatName(f)} (${f.extension})`] as const), () => undefined, 'table-format');
     const figureFormat = selectField(t('editor.file.figureAs'), figures.map((f) => [f.id, `${formatName(f)} (${f.extension})`] as const), () => undefined, 'figure-format');
     const latticeFormats = LATTICE_FILE_FORMATS.filter((f) => f.dims.includes(2));
-    const latticeFormat = selectField(t('editor.file.latticeAs'), latticeFormats.map((f) => [f.id, latticeFormatName(f)] as const), () => undefined, 'lattice-format');
+    const latticeFormat = selectField(t('editor.file.latticeAs'), latticeFormats.map((f) => [f.id, latticeFileName(f.id)] as const), () => undefined, 'lattice-format');
     const deformed = checkField(t('editor.file.deformed'), () => undefined, 'lattice-deformed');
     this.root = section(
       t('editor.file.title'),
@@ -66,7 +67,7 @@ export class FilePanel implements Panel {
         button(t('editor.file.save'), actions.save, { testid: 'save-scene' }),
         button(t('editor.file.open'), actions.open, {
           testid: 'open-scene',
-          title: t('editor.file.open.title', { formats: LATTICE_FILE_FORMATS.filter((f) => f.read).map(latticeFormatName).join(', ') }),
+          title: t('editor.file.open.title', { formats: LATTICE_FILE_FORMATS.filter((f) => f.read).map((f) => latticeFileName(f.id)).join(', ') }),
         }),
       ),
       blocks,
