@@ -20,7 +20,7 @@ import {
   type Side,
 } from '../core';
 import { language, localiseNumberText, point, t } from '../i18n';
-import { translateRule } from '../i18n/errors';
+import { phraseText, translateRule } from '../i18n/errors';
 import { CliError, flag, numberTuple, type FlagSpec, type ParsedArgs } from './args';
 import { readInputText } from './input';
 import { parsePointsCsv, readMesh } from './map';
@@ -168,7 +168,7 @@ export function smoothReport(options: ManipOptions, r: ManipResult, fmt: (x: num
   const c = options.continuity;
   if (c !== undefined)
     lines.push(`  ${t('cli.smooth.continuityLine', { sides: typeof c === 'number' ? t('cli.smooth.everySide', { order: `C${c}` }) : Object.entries(c).map(([k, v]) => `${k} C${v}`).join(', ') })}`);
-  if (options.lock !== undefined) lines.push(`  ${t('cli.smooth.locks', { locks: describeLock(options.lock) })}`);
+  if (options.lock !== undefined) lines.push(`  ${t('cli.smooth.locks', { locks: describeLock(options.lock).split('; ').map(phraseText).join('; ') })}`);
   for (const l of r.linear) lines.push(`  ${t('cli.smooth.kept', { label: linearLabel(l.label), residual: fmt(l.residual) })}`);
   const m = r.measure;
   if (m)

@@ -18,7 +18,8 @@ import {
   type ManipConstraint,
   type ManipOptions,
 } from '../core';
-import { language, localiseNumberText, point, t } from '../i18n';
+import { indexText, language, listSeparator, localiseNumberText, point, t } from '../i18n';
+import { phraseText } from '../i18n/errors';
 import { CliError, flag, numberTuple, type FlagSpec, type ParsedArgs } from './args';
 import { SMOOTH_FLAGS, smoothOptions, smoothReport } from './inverse-options';
 
@@ -119,7 +120,7 @@ export function runInverse(lattice: Lattice, args: ParsedArgs, name?: string): v
   lines.push(`  ${t(r.exact ? 'cli.inverse.residualExact' : 'cli.inverse.residual', { residual: fmt(r.residual) })}`);
   const m = r.maxDisplacement;
   const max = fmt(m.value);
-  lines.push(`  ${m.index >= 0 ? t('cli.inverse.maxAt', { max, index: m.multiIndex.join(','), axis: m.axis }) : t('cli.inverse.max', { max })}`);
+  lines.push(`  ${m.index >= 0 ? t('cli.inverse.maxAt', { max, index: indexText(m.multiIndex), axis: m.axis }) : t('cli.inverse.max', { max })}`);
   const problems: string[] = [];
   if (r.limit) {
     const L = r.limit;
@@ -127,8 +128,8 @@ export function runInverse(lattice: Lattice, args: ParsedArgs, name?: string): v
     if (L.status === 'within') lines.push(`  ${t('cli.inverse.limitHolds', { bound })}`);
     else if (L.status === 'scaled') lines.push(`  ${t('cli.inverse.limitScaled', { bound, count: L.violatingCount, scale: fmt(L.scale) })}`);
     else {
-      const who = L.violating.slice(0, 8).map((v) => `[${v.multiIndex.join(',')}] ${fmt(v.value)}`).join(', ');
-      lines.push(`  ${t('cli.inverse.limitExceeded', { bound, count: L.violatingCount, points: `${who}${L.violatingCount > 8 ? ', …' : ''}` })}`);
+      const who = L.violating.slice(0, 8).map((v) => `[${indexText(v.multiIndex)}] ${fmt(v.value)}`).join(listSeparator());
+      lines.push(`  ${t('cli.inverse.limitExceeded', { bound, count: L.violatingCount, points: `${who}${L.violatingCount > 8 ? `${listSeparator()}…` : ''}` })}`);
       problems.push(t('cli.inverse.problemLimit', { bound, max: fmt(L.max) }));
     }
     for (const f of L.infeasible) {
@@ -141,19 +142,19 @@ export function runInverse(lattice: Lattice, args: ParsedArgs, name?: string): v
   if (f) {
     const test = t(f.test === 'displacement-bound' ? 'cli.inverse.testBound' : 'cli.inverse.testCertified');
     const pct = localiseNumberText(formatSignificant(100 * f.fraction, 4), language());
-    if (f.status === 'full') lines.push(`  ${t('cli.inverse.foldFull', { percent: pct, test, claim: f.claim })}`);
+    if (f.status === 'full') lines.push(`  ${t('cli.inverse.foldFull', { percent: pct, test, claim: phraseText(f.claim) })}`);
     else if (f.status === 'start-not-proven') {
-      lines.push(`  ${t('cli.inverse.foldNone', { claim: f.claim })}`);
+      lines.push(`  ${t('cli.inverse.foldNone', { claim: phraseText(f.claim) })}`);
       problems.push(t('cli.inverse.problemStart'));
     } else {
       const stop = localiseNumberText(formatSignificant(100 * f.stop!.fraction, 4), language());
       lines.push(`  ${t('cli.inverse.foldPart', { percent: pct, test, count: f.certifications })}`);
-      lines.push(`  ${t(f.undecided ? 'cli.inverse.foldUndecided' : 'cli.inverse.foldFolded', { percent: stop, claim: f.stop!.claim })}`);
+      lines.push(`  ${t(f.undecided ? 'cli.inverse.foldUndecided' : 'cli.inverse.foldFolded', { percent: stop, claim: phraseText(f.stop!.claim) })}`);
       problems.push(t(f.undecided ? 'cli.inverse.problemUndecided' : 'cli.inverse.problemFolds', { percent: pct }));
     }
   }
   for (const c of r.conflicts) {
-    const msg = t('cli.inverse.conflict', { count: c.constraints.length, indices: c.constraints.map((i) => `[${i}]`).join(', '), reason: c.reason });
+    const msg = t('cli.inverse.conflict', { count: c.constraints.length, indices: c.constraints.map((i) => `[${i}]`).join(', '), reason: phraseText(c.reason) });
     lines.push(`  ${t('cli.inverse.warning', { message: msg })}`);
     problems.push(msg);
   }

@@ -13,12 +13,11 @@
  * without a pattern. The same matching words the GPU host's reasons (`gpu.*`) and the displacement bound's reasons
  * and sources (`bound.*`, src/core/check/bound.ts), each family its own set of patterns.
  */
-import type { KnotKind } from '../core/lattice/lattice';
 import { formatValue } from '../core/errors';
 import { render } from './catalogue';
 import { CATALOGUES, language, t, type MessageKey } from './index';
 import type { Language } from './languages';
-import { localiseNumberText } from './number';
+import { decimalListSeparator, formatIndex, localiseNumberText } from './number';
 
 interface Pattern {
   key: MessageKey;
@@ -29,10 +28,12 @@ interface Pattern {
 }
 
 /**
- * The translatable texts read as patterns: FfdError rules (`rule.*`), the GPU host's reasons (`gpu.*`) and why the
- * displacement bound does (not) apply, with its source (`bound.*`).
+ * The translatable texts read as patterns: FfdError rules (`rule.*`), the GPU host's reasons (`gpu.*`), why the
+ * displacement bound does (not) apply, with its source (`bound.*`), and the other phrases the core builds in
+ * English words (`phrase.*`: certificate claims, conflict reasons, axis locks, a control point's description, a part
+ * of a lattice file), which a rule or a report can hold. An error's value stays as given (it is data).
  */
-export type PatternFamily = 'rule.' | 'gpu.' | 'bound.';
+export type PatternFamily = 'rule.' | 'gpu.' | 'bound.' | 'phrase.';
 const patterns = new Map<PatternFamily, Pattern[]>();
 
 function escape(text: string): string {
@@ -80,14 +81,34 @@ export function matchRule(rule: string, family: PatternFamily = 'rule.'): { key:
   return null;
 }
 
-/** A knot vector's kind as a bound reason names it (`{knots}`: the core's KnotKind), in words of the language. */
-const KNOT_KIND: Record<KnotKind, MessageKey> = { clamped: 'knotKind.clamped', uniform: 'knotKind.uniform', explicit: 'knotKind.explicit' };
+/**
+ * The words a captured value of a name can be, each an English message equal to the core's word: a knot vector's
+ * kind (`{knots}`, the core's KnotKind, as a bound reason names it), who sets a scene's limits (`{owner}`,
+ * SceneLimits.owner of src/core/limits.ts).
+ */
+const VALUE_WORDS: Readonly<Record<string, readonly MessageKey[]>> = {
+  knots: ['knotKind.clamped', 'knotKind.uniform', 'knotKind.explicit'],
+  owner: ['limitsOwner.editor2d', 'limitsOwner.section3d'],
+};
 
-/** A captured value in the language: a rule inside the rule translated in turn, a count as a number, a knot kind in words. */
+/** The families a captured value may be a text of: the core's phrases and the bound's reasons and sources. */
+const INNER: readonly PatternFamily[] = ['phrase.', 'bound.'];
+
+/**
+ * A captured value in the language: a rule inside the rule translated in turn, a count as a number, a known word in
+ * words, a control point's multi-index and a point's coordinates in the language's notation, a phrase of the core in
+ * its words.
+ */
 function localiseValue(name: string, value: string, lang: Language, family: PatternFamily): string | number {
-  if (name === 'rule' || name === 'reason') return translateRule(value, lang, family);
+  const inner = name === 'rule' || name === 'reason' ? [family, ...INNER] : INNER;
+  for (const f of inner) if (matchRule(value, f)) return translateRule(value, lang, f);
+  if (name === 'rule' || name === 'reason') return value;
   if (name === 'count' && /^\d+$/.test(value)) return Number(value);
-  if (name === 'knots' && Object.hasOwn(KNOT_KIND, value)) return render(lang, CATALOGUES[lang][KNOT_KIND[value as KnotKind]]);
+  const word = VALUE_WORDS[name]?.find((key) => CATALOGUES.en[key] === value);
+  if (word) return render(lang, CATALOGUES[lang][word]);
+  if (name === 'index' && /^\d+(,\d+)*$/.test(value)) return formatIndex(value.split(',').map(Number), lang);
+  // A point's coordinates inside the message's brackets: separated as a point's are ("[0; 0,5]" in Czech).
+  if (name === 'coords' && /^[-\d.e+]+(, [-\d.e+]+)*$/.test(value)) return value.split(', ').map((x) => localiseNumberText(x, lang)).join(decimalListSeparator(lang));
   return localiseNumberText(value, lang);
 }
 
@@ -116,6 +137,15 @@ export function gpuReasonText(reason: string): string {
 export function boundText(text: string): string {
   return translateRule(text, language(), 'bound.');
 }
+
+/**
+ * A phrase the core builds in English words (a certificate's claim, a conflict's reason, an axis lock), in
+ * the language in effect: matched against the catalogue's `phrase.*` patterns like a rule; unmatched, as it is.
+ */
+export function phraseText(text: string): string {
+  return translateRule(text, language(), 'phrase.');
+}
+
 
 interface RuleError {
   readonly field: string;

@@ -7,10 +7,10 @@ import { render, type Message, type Params } from './catalogue';
 import { DEFAULT_LANGUAGE, type Language } from './languages';
 import { cs } from './messages/cs';
 import { en, type MessageKey } from './messages/en';
-import { formatNumber, formatPoint } from './number';
+import { decimalListSeparator, formatIndex, formatNumber, formatPoint } from './number';
 
 export { LANGUAGES, LANGUAGE_NAMES, DEFAULT_LANGUAGE, isLanguage, languageOfTag, pickLanguage, type Language } from './languages';
-export { formatNumber, formatPoint, localiseNumberText, THIN_SPACE } from './number';
+export { decimalListSeparator, formatIndex, formatNumber, formatPoint, localiseNumberText, THIN_SPACE } from './number';
 export { placeholders, render, type Catalogue, type Message, type Params, type PluralMessage } from './catalogue';
 export type { MessageKey } from './messages/en';
 
@@ -42,4 +42,14 @@ export function num(x: number, digits?: number): string {
 /** A point (already printed coordinates) in the language in effect's notation: "(x, y)" or "[x; y]". */
 export function point(coords: readonly string[]): string {
   return formatPoint(coords, current);
+}
+
+/** A control point's multi-index in the language in effect's notation, without its brackets: "1,1" or "1; 1". */
+export function indexText(index: readonly number[]): string {
+  return formatIndex(index, current);
+}
+
+/** The separator of a list of numbers with decimals in the language in effect: ", " or "; ". */
+export function listSeparator(): string {
+  return decimalListSeparator(current);
 }

@@ -20,13 +20,18 @@ function groupThousands(digits: string): string {
   return out;
 }
 
+/** A list of numbers joined by ", " in which some number has a decimal point ("1.00, 2.00", "0.5, 2"). */
+const DECIMAL_LIST = /[-−]?\d+(?:\.\d+)?(?:[eE][+-]?\d+)?(?:, [-−]?\d+(?:\.\d+)?(?:[eE][+-]?\d+)?)+/g;
+
 /**
  * Rewrites a number already printed with a decimal point ("-12345.5", "0.25", "1.5e-7") in the language's notation.
- * English text is returned as it is.
+ * In Czech a list of numbers with decimals is separated by "; " (the decimal comma would make "1,00, 2,00"
+ * ambiguous), as the thesis's points [x; y] are. English text is returned as it is.
  */
 export function localiseNumberText(text: string, lang: Language): string {
   if (lang === 'en') return text;
-  return text.replace(/(\d+)(\.(\d+))?/g, (whole, int: string, _frac: string | undefined, frac: string | undefined, offset: number, all: string) => {
+  const listed = text.replace(DECIMAL_LIST, (list) => (list.includes('.') ? list.replace(/, /g, '; ') : list));
+  return listed.replace(/(\d+)(\.(\d+))?/g, (whole, int: string, _frac: string | undefined, frac: string | undefined, offset: number, all: string) => {
     // Only the mantissa's integer part is grouped: the digits after "e" are an exponent.
     const inExponent = offset > 0 && /[eE][+-]?$/.test(all.slice(0, offset));
     const head = inExponent ? int : groupThousands(int);
@@ -38,6 +43,16 @@ export function localiseNumberText(text: string, lang: Language): string {
 export function formatNumber(x: number, lang: Language, digits?: number): string {
   const text = digits === undefined ? String(x) : x.toFixed(digits);
   return localiseNumberText(text, lang);
+}
+
+/** The separator of a list of numbers with decimals: ", " in English, "; " where the decimal mark is a comma. */
+export function decimalListSeparator(lang: Language): string {
+  return lang === 'cs' ? '; ' : ', ';
+}
+
+/** A control point's multi-index inside its brackets: "1,1" in English, "1; 1" in Czech (as the thesis's P[1; 1]). */
+export function formatIndex(index: readonly number[], lang: Language): string {
+  return index.join(lang === 'cs' ? '; ' : ',');
 }
 
 /**

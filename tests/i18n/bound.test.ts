@@ -39,7 +39,7 @@ describe('the displacement bound in both languages (bound.*)', () => {
   it('each bound.* pattern matches a text of core/check/bound.ts (a ${…} reads "1")', () => {
     const keys = (Object.keys(CATALOGUES.en) as MessageKey[]).filter((k) => k.startsWith('bound.'));
     const matched = new Set(literals(join(ROOT, 'src/core/check/bound.ts')).map((l) => matchRule(l.text.replace(/\{\}/g, '1'), 'bound.')?.key));
-    expect(keys.length).toBe(7);
+    expect(keys.length).toBe(9);
     expect(keys.filter((k) => !matched.has(k))).toEqual([]);
   });
 

@@ -52,7 +52,7 @@ describe('message catalogues', () => {
     });
   }
 
-  it('every key is used: it appears as a string literal outside the catalogues (rule.* keys: each matches a rule; gpu.* keys: a reason of src/gpu; bound.* keys: a text of core/check/bound.ts)', () => {
+  it('every key is used: it appears as a string literal outside the catalogues (rule.* keys: each matches a rule; gpu.* keys: a reason of src/gpu; bound.* keys: a text of core/check/bound.ts; phrase.* keys: a text of src/core)', () => {
     const used = new Set<string>();
     for (const f of sourceFiles(join(ROOT, 'src')).filter((f) => !f.startsWith(CATALOGUE_DIR)))
       for (const l of literals(f)) used.add(l.text);
@@ -73,7 +73,13 @@ describe('message catalogues', () => {
       const m = matchRule(l.text.replace(/\{\}/g, '1'), 'bound.');
       if (m) matched.add(m.key);
     }
-    const pattern = (k: string) => k.startsWith('rule.') || k.startsWith('gpu.') || k.startsWith('bound.');
+    // phrase.* keys are the phrases the core builds (claims, reasons, descriptions): each matches a text of src/core.
+    for (const f of sourceFiles(join(ROOT, 'src/core')))
+      for (const l of literals(f)) {
+        const m = matchRule(l.text.replace(/\{\}/g, '1'), 'phrase.');
+        if (m) matched.add(m.key);
+      }
+    const pattern = (k: string) => ['rule.', 'gpu.', 'bound.', 'phrase.'].some((family) => k.startsWith(family));
     const unused = EN_KEYS.filter((k) => (pattern(k) ? !matched.has(k) : !used.has(k)));
     expect(unused).toEqual([]);
   });

@@ -162,13 +162,14 @@ function formatJson(v: unknown, indent: string): string {
  * before anything else of the document; what they do not cover is validated afterwards as always.
  */
 function checkLimits(doc: Record<string, unknown>, limits: SceneLimits): void {
-  const owner = limits.owner ? ` for ${limits.owner}` : '';
-  if (limits.dim !== undefined && doc.dim !== limits.dim) throw new FfdError('scene.dim', doc.dim, `must be ${limits.dim}${owner}`);
+  const owner = limits.owner;
+  if (limits.dim !== undefined && doc.dim !== limits.dim)
+    throw new FfdError('scene.dim', doc.dim, owner ? `must be ${limits.dim} for ${owner}` : `must be ${limits.dim}`);
   const size = Array.isArray(doc.size) ? (doc.size.slice(0, 3) as unknown[]) : [];
   const maxSize = limits.maxSizePerAxis;
   if (maxSize !== undefined)
     size.forEach((n, a) => {
-      if (typeof n === 'number' && n > maxSize) throw new FfdError(`scene.size[${a}]`, n, `must be at most ${maxSize}${owner}`);
+      if (typeof n === 'number' && n > maxSize) throw new FfdError(`scene.size[${a}]`, n, owner ? `must be at most ${maxSize} for ${owner}` : `must be at most ${maxSize}`);
     });
   const maxDegree = limits.maxDegree;
   // A Bernstein lattice's degree is its size − 1, bounded by the size limit: the degree limit is for B-splines.
@@ -183,7 +184,7 @@ function checkLimits(doc: Record<string, unknown>, limits: SceneLimits): void {
       p = Math.min(3, n - 1);
       field = `scene.degree[${a}] (implied by scene.size[${a}])`;
     }
-    if (typeof p === 'number' && p > maxDegree) throw new FfdError(field, p, `must be at most ${maxDegree}${owner}`);
+    if (typeof p === 'number' && p > maxDegree) throw new FfdError(field, p, owner ? `must be at most ${maxDegree} for ${owner}` : `must be at most ${maxDegree}`);
   });
 }
 

@@ -31,10 +31,8 @@ export function fmtText(x: number, digits = 3): string {
   return local(fmt(x, digits));
 }
 
-/** The separator of a list of numbers: ", ", or "; " where the decimal mark is a comma (the thesis's [1; 1]). */
-export function listSeparator(): string {
-  return local('0.5') === '0.5' ? ', ' : '; ';
-}
+/** The separator of a list of numbers: ", ", or "; " where the decimal mark is a comma (src/i18n, one home). */
+export { listSeparator } from '../../i18n';
 
 /** A number printed with a decimal point, for TeX in the language's notation: Czech's decimal comma as "{,}". */
 export function texNumber(text: string): string {
