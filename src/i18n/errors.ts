@@ -36,6 +36,12 @@ interface Pattern {
 export type PatternFamily = 'rule.' | 'gpu.' | 'bound.' | 'phrase.';
 const patterns = new Map<PatternFamily, Pattern[]>();
 
+/**
+ * A phrase's placeholder: text whose parentheses pair up (two levels deep), so that "{why} ({source})" splits a
+ * reason that holds "(2D)" from a source that holds "(1996)" where they really part.
+ */
+const BALANCED = '((?:[^()]|\\((?:[^()]|\\([^()]*\\))*\\))+?)';
+
 function escape(text: string): string {
   return text.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
 }
@@ -59,7 +65,7 @@ function rulePatterns(family: PatternFamily): Pattern[] {
           const m = /^\{([A-Za-z][A-Za-z0-9]*)\}$/.exec(part);
           if (!m) return escape(part);
           names.push(m[1]);
-          return '([\\s\\S]+?)';
+          return family === 'phrase.' ? BALANCED : '([\\s\\S]+?)';
         })
         .join('');
       return { key, regex: new RegExp(`^${source}$`), names, length: text.replace(/\{[A-Za-z][A-Za-z0-9]*\}/g, '').length };
@@ -115,7 +121,8 @@ function localiseValue(name: string, value: string, lang: Language, family: Patt
 /** The rule in the language: its catalogue message with the captured values, or the rule itself if none matches. */
 export function translateRule(rule: string, lang: Language = language(), family: PatternFamily = 'rule.'): string {
   if (lang === 'en') return rule;
-  const match = matchRule(rule, family);
+  // A phrase of the core that is a rule too (decimalProblem's "must be a number (…)") is more specific than any rule.
+  const match = (family === 'rule.' && matchRule(rule, 'phrase.')) || matchRule(rule, family);
   if (!match) return rule;
   const values: Record<string, string | number> = {};
   for (const [k, v] of Object.entries(match.values)) values[k] = localiseValue(k, v, lang, family);

@@ -117,4 +117,15 @@ describe("the core's phrases in Czech", () => {
     expect(cs).toContain('tyto podmínky jsou lineárně závislé (hodnost 2 z 4 řádků) a jejich cíle si odporují');
     expect(englishIn(cs)).toEqual([]);
   });
+
+  it("ffd --lang cs: a bad number's reason and a no-fold claim that quotes the bound's reason and source", () => {
+    const bad = ffd(['--lang', 'cs', 'eval', '--move', '1,1=,1']).err;
+    expect(bad).toBe('ffd: --move: hodnota musí být 2 čísla oddělená čárkou (zadáno ",1"): "" musí být číslo (zadán prázdný text)\n');
+    expect(ffd(['eval', '--move', '1,1=,1']).err).toContain('"" must be a number (got an empty text)');
+    const args = ['inverse', '--size', '7x7', '--basis', 'bspline', '--knots', 'uniform', '--at', '0.5,0.5', '--by', '0.01,0', '--no-fold'];
+    expect(ffd(args).err).toContain('spacing: uniform cubic B-spline lattice (2D): |ΔP|∞ ≤ 0.48 spacing is sufficient for a one-to-one map (Lee, Wolberg, Chwa, Shin, IEEE TVCG 2 (1996); thesis Theorem 17)');
+    const cs = ffd(['--lang', 'cs', ...args]).err;
+    expect(cs).toContain('kroku mřížky: mřížka uniformních kubických B-spline (2D): k prosté deformaci stačí |ΔP|∞ ≤ 0,48 kroku mřížky (Lee, Wolberg, Chwa, Shin, IEEE TVCG 2 (1996); věta 17 v práci)');
+    expect(englishIn(cs.replace(/no-fold:/g, ''))).toEqual([]);
+  });
 });

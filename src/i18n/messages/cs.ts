@@ -1458,4 +1458,8 @@ export const cs: Record<MessageKey, Message> = {
   'phrase.lock.point': '[{index}] podél os {axes}',
   'phrase.noFold.sample': 'det J = 0 ve vzorku s parametry ({at})',
   'phrase.noFold.root': 'det J = 0 v parametrech ({at}), kde certifikát při {step} našel přeložení',
+  'phrase.decimal.empty': 'musí být číslo (zadán prázdný text)',
+  'phrase.decimal.radix': 'musí být desetinné číslo: šestnáctkové, dvojkové a osmičkové zápisy se nečtou',
+  'phrase.decimal.example': 'musí být desetinné číslo, například 0,25; -1,5 nebo 2e-3',
+  'phrase.decimal.overflow': 'musí být konečné číslo (přetéká rozsah čísla double, ±1,8e308)',
 };

@@ -1351,6 +1351,10 @@ export const en = {
   'phrase.lock.point': '[{index}] along {axes}',
   'phrase.noFold.sample': 'det J = 0 at the sample at parameters ({at})',
   'phrase.noFold.root': 'det J = 0 at parameters ({at}), where the certificate at {step} found the fold',
+  'phrase.decimal.empty': 'must be a number (got an empty text)',
+  'phrase.decimal.radix': 'must be a decimal number: hex, binary and octal literals are not read',
+  'phrase.decimal.example': 'must be a decimal number such as 0.25, -1.5 or 2e-3',
+  'phrase.decimal.overflow': 'must be a finite number (it overflows a double, ±1.8e308)',
 } satisfies Catalogue;
 
 export type MessageKey = keyof typeof en;
