@@ -75,7 +75,7 @@ function rulePatterns(family: PatternFamily): Pattern[] {
   return made;
 }
 
-/** The `rule.*` (or `gpu.*`) key whose English pattern matches the text, with the captured values, or null. */
+/** The key of the family (`rule.*` unless named) whose English pattern matches the text, with the captured values, or null. */
 export function matchRule(rule: string, family: PatternFamily = 'rule.'): { key: MessageKey; values: Record<string, string> } | null {
   for (const p of rulePatterns(family)) {
     const m = p.regex.exec(rule);
