@@ -10,13 +10,14 @@
  * more: `{count}` is the number the message's plural form agrees with (a whole number), and `{rule}` is a rule
  * inside the rule (an error that explains another: "…that the pins do not remove ({rule})"), translated in turn.
  * A rule no pattern matches stays in English: the catalogue test lists every rule of src/core and fails on one
- * without a pattern.
+ * without a pattern. The same matching words the GPU host's reasons (`gpu.*`) and the displacement bound's reasons
+ * and sources (`bound.*`, src/core/check/bound.ts), each family its own set of patterns.
  */
 import { formatValue } from '../core/errors';
 import { render } from './catalogue';
 import { CATALOGUES, language, t, type MessageKey } from './index';
 import type { Language } from './languages';
-import { localiseNumberText } from './number';
+import { decimalListSeparator, formatIndex, localiseNumberText } from './number';
 
 interface Pattern {
   key: MessageKey;
@@ -26,9 +27,20 @@ interface Pattern {
   length: number;
 }
 
-/** The translatable texts read as patterns: FfdError rules (`rule.*`) and the GPU host's reasons (`gpu.*`). */
-export type PatternFamily = 'rule.' | 'gpu.';
+/**
+ * The translatable texts read as patterns: FfdError rules (`rule.*`), the GPU host's reasons (`gpu.*`), why the
+ * displacement bound does (not) apply, with its source (`bound.*`), and the other phrases the core builds in
+ * English words (`phrase.*`: certificate claims, conflict reasons, axis locks, a control point's description, a part
+ * of a lattice file), which a rule or a report can hold. An error's value stays as given (it is data).
+ */
+export type PatternFamily = 'rule.' | 'gpu.' | 'bound.' | 'phrase.';
 const patterns = new Map<PatternFamily, Pattern[]>();
+
+/**
+ * A phrase's placeholder: text whose parentheses pair up (two levels deep), so that "{why} ({source})" splits a
+ * reason that holds "(2D)" from a source that holds "(1996)" where they really part.
+ */
+const BALANCED = '((?:[^()]|\\((?:[^()]|\\([^()]*\\))*\\))+?)';
 
 function escape(text: string): string {
   return text.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
@@ -53,7 +65,7 @@ function rulePatterns(family: PatternFamily): Pattern[] {
           const m = /^\{([A-Za-z][A-Za-z0-9]*)\}$/.exec(part);
           if (!m) return escape(part);
           names.push(m[1]);
-          return '([\\s\\S]+?)';
+          return family === 'phrase.' ? BALANCED : '([\\s\\S]+?)';
         })
         .join('');
       return { key, regex: new RegExp(`^${source}$`), names, length: text.replace(/\{[A-Za-z][A-Za-z0-9]*\}/g, '').length };
@@ -63,7 +75,7 @@ function rulePatterns(family: PatternFamily): Pattern[] {
   return made;
 }
 
-/** The `rule.*` (or `gpu.*`) key whose English pattern matches the text, with the captured values, or null. */
+/** The key of the family (`rule.*` unless named) whose English pattern matches the text, with the captured values, or null. */
 export function matchRule(rule: string, family: PatternFamily = 'rule.'): { key: MessageKey; values: Record<string, string> } | null {
   for (const p of rulePatterns(family)) {
     const m = p.regex.exec(rule);
@@ -75,14 +87,45 @@ export function matchRule(rule: string, family: PatternFamily = 'rule.'): { key:
   return null;
 }
 
+/**
+ * The words a captured value of a name can be, each an English message equal to the core's word: a knot vector's
+ * kind (`{knots}`, the core's KnotKind, as a bound reason names it), who sets a scene's limits (`{owner}`,
+ * SceneLimits.owner of src/core/limits.ts).
+ */
+const VALUE_WORDS: Readonly<Record<string, readonly MessageKey[]>> = {
+  knots: ['knotKind.clamped', 'knotKind.uniform', 'knotKind.explicit'],
+  owner: ['limitsOwner.editor2d', 'limitsOwner.section3d'],
+};
+
+/** The families a captured value may be a text of: the core's phrases and the bound's reasons and sources. */
+const INNER: readonly PatternFamily[] = ['phrase.', 'bound.'];
+
+/**
+ * A captured value in the language: a rule inside the rule translated in turn, a count as a number, a known word in
+ * words, a control point's multi-index and a point's coordinates in the language's notation, a phrase of the core in
+ * its words.
+ */
+function localiseValue(name: string, value: string, lang: Language, family: PatternFamily): string | number {
+  const inner = name === 'rule' || name === 'reason' ? [family, ...INNER] : INNER;
+  for (const f of inner) if (matchRule(value, f)) return translateRule(value, lang, f);
+  if (name === 'rule' || name === 'reason') return value;
+  if (name === 'count' && /^\d+$/.test(value)) return Number(value);
+  const word = VALUE_WORDS[name]?.find((key) => CATALOGUES.en[key] === value);
+  if (word) return render(lang, CATALOGUES[lang][word]);
+  if (name === 'index' && /^\d+(,\d+)*$/.test(value)) return formatIndex(value.split(',').map(Number), lang);
+  // A point's coordinates inside the message's brackets: separated as a point's are ("[0; 0,5]" in Czech).
+  if (name === 'coords' && /^[-\d.e+]+(, [-\d.e+]+)*$/.test(value)) return value.split(', ').map((x) => localiseNumberText(x, lang)).join(decimalListSeparator(lang));
+  return localiseNumberText(value, lang);
+}
+
 /** The rule in the language: its catalogue message with the captured values, or the rule itself if none matches. */
 export function translateRule(rule: string, lang: Language = language(), family: PatternFamily = 'rule.'): string {
   if (lang === 'en') return rule;
-  const match = matchRule(rule, family);
+  // A phrase of the core that is a rule too (decimalProblem's "must be a number (…)") is more specific than any rule.
+  const match = (family === 'rule.' && matchRule(rule, 'phrase.')) || matchRule(rule, family);
   if (!match) return rule;
   const values: Record<string, string | number> = {};
-  for (const [k, v] of Object.entries(match.values))
-    values[k] = k === 'rule' || k === 'reason' ? translateRule(v, lang, family) : k === 'count' && /^\d+$/.test(v) ? Number(v) : localiseNumberText(v, lang);
+  for (const [k, v] of Object.entries(match.values)) values[k] = localiseValue(k, v, lang, family);
   return render(lang, CATALOGUES[lang][match.key], values);
 }
 
@@ -93,6 +136,23 @@ export function translateRule(rule: string, lang: Language = language(), family:
 export function gpuReasonText(reason: string): string {
   return translateRule(reason, language(), 'gpu.');
 }
+
+/**
+ * Why the one-to-one displacement bound does not apply, or where it comes from (the report of src/core/check/bound.ts,
+ * in English words), in the language in effect: matched against the catalogue's `bound.*` patterns like a rule.
+ */
+export function boundText(text: string): string {
+  return translateRule(text, language(), 'bound.');
+}
+
+/**
+ * A phrase the core builds in English words (a certificate's claim, a conflict's reason, an axis lock), in
+ * the language in effect: matched against the catalogue's `phrase.*` patterns like a rule; unmatched, as it is.
+ */
+export function phraseText(text: string): string {
+  return translateRule(text, language(), 'phrase.');
+}
+
 
 interface RuleError {
   readonly field: string;
