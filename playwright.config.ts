@@ -27,7 +27,8 @@ export default defineConfig<FfdLabTestOptions>({
     trace: 'retain-on-failure',
   },
   projects: [
-    { name: 'webgpu', use: { webgpu: true } },
+    // grid-workers.spec checks the CPU path's Web Workers, which only a page without WebGPU uses.
+    { name: 'webgpu', use: { webgpu: true }, testIgnore: ['**/grid-workers.spec.ts'] },
     // WebGPU hidden by an init script (see e2e/fixtures.ts): the page must take its no-WebGPU path.
     // *.webgpu.spec.ts compare WebGPU with Canvas2D and lose the device: nothing to do without WebGPU. What does not
     // depend on the backend runs once, in the webgpu project: the layout and accessibility scans, the Theory
