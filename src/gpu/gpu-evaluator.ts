@@ -11,7 +11,7 @@
  */
 import type { Lattice, OutputKind } from '../core';
 import { acquireGpu, GpuUnavailableError, type AcquireOptions, type AdapterSummary, type GpuDevice } from './device';
-import { checkGrid, planGrid, type GridBuffer, type GridOptions, type GridPass } from './grid-pass';
+import { checkGrid, planGrid, type BufferOptions, type GridBuffer, type GridOptions, type GridPass } from './grid-pass';
 import { checkMap, mapAndRead, submitMap, type MapBuffer, type MapResult32 } from './map-pass';
 import { encodePasses, readMapped, submitScoped } from './pass-sequence';
 import { Resources } from './resources';
@@ -97,9 +97,23 @@ export class GpuEvaluator {
     return this.run((r) => this.gridAndRead(r, lattice, counts, 'jacobian', 'deformed'));
   }
 
-  /** Evaluates the grid into the evaluator's output buffer and returns it without reading it back. */
-  gridToBuffer(lattice: Lattice, counts: readonly number[], options: GridOptions = {}): Promise<GridBuffer> {
-    return this.toBuffer(lattice, counts, 'grid', options.output ?? 'deformed');
+  /** Evaluates the grid into the evaluator's output buffer (or the named slot) and returns it without reading it back. */
+  gridToBuffer(lattice: Lattice, counts: readonly number[], options: BufferOptions = {}): Promise<GridBuffer> {
+    return this.toBuffer(lattice, counts, 'grid', options.output ?? 'deformed', options.slot);
+  }
+
+  /**
+   * Reads a result of gridToBuffer / jacobianToBuffer back (one copy into the read-back buffer, one mapAsync).
+   * Allocates the result. Throws RangeError for a buffer of another device generation (it died with its device).
+   */
+  readBuffer(grid: GridBuffer): Promise<Float32Array> {
+    return this.run(async (r) => {
+      if (grid.generation !== r.generation)
+        throw new RangeError(`grid buffer is of device generation ${grid.generation}; the device is at generation ${r.generation} (a lost device's buffers are gone)`);
+      const rb = r.readback.ensure(grid.byteLength);
+      await submitScoped(r.device, 'ffd grid buffer readback', (enc) => enc.copyBufferToBuffer(grid.buffer, 0, rb, 0, grid.byteLength));
+      return new Float32Array(await readMapped(rb, grid.byteLength));
+    });
   }
 
   /** Jacobian determinants into the evaluator's Jacobian buffer (for the fold heat map), not read back. */
@@ -208,10 +222,11 @@ export class GpuEvaluator {
     return new Float32Array(await readMapped(rb, grid.bytes));
   }
 
-  private async toBuffer(lattice: Lattice, counts: readonly number[], pass: GridPass, output: OutputKind): Promise<GridBuffer> {
+  private async toBuffer(lattice: Lattice, counts: readonly number[], pass: GridPass, output: OutputKind, slot?: string): Promise<GridBuffer> {
     checkGrid(lattice, counts, output);
     return this.run(async (r) => {
-      const grid = await planGrid(r, lattice, counts, pass, output, pass === 'grid' ? r.gridOut : r.jacobianOut);
+      const target = slot !== undefined ? r.slot(slot) : pass === 'grid' ? r.gridOut : r.jacobianOut;
+      const grid = await planGrid(r, lattice, counts, pass, output, target);
       await submitScoped(r.device, `ffd ${pass} to buffer`, (enc) => encodePasses(enc, grid.seq, 1));
       const points = counts.reduce((a, b) => a * b, 1);
       const floatsPerPoint = pass === 'grid' ? lattice.dim : 1;

@@ -17,9 +17,18 @@ export interface GridOptions {
   output?: OutputKind;
 }
 
+/** Where gridToBuffer leaves its result. */
+export interface BufferOptions extends GridOptions {
+  /**
+   * A named output buffer of the evaluator (one per name and device generation), written only by calls that name
+   * it; default the shared grid output.
+   */
+  slot?: string;
+}
+
 /**
  * A result left on the GPU. The buffer belongs to the evaluator: the next *ToBuffer call of the same kind (grid or
- * Jacobian) writes it again, and replaces it when it needs a larger one; a device loss ends it (compare
+ * Jacobian, or the same slot) writes it again, and replaces it when it needs a larger one; a device loss ends it (compare
  * `generation` with the evaluator's). Read-back calls (evaluateGrid, jacobianGrid, timeGrid) never touch it.
  */
 export interface GridBuffer {

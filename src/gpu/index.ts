@@ -2,7 +2,7 @@
 export { createEvaluator, describeBackend, AutoEvaluator, type Backend, type FfdEvaluator, type CreateEvaluatorOptions } from './evaluator';
 export { GpuEvaluator, createGpuEvaluator, type GpuEvaluatorOptions } from './gpu-evaluator';
 export { DEFAULT_WORKGROUPS, type WorkgroupSizes } from './workgroups';
-export type { GridOptions, GridBuffer } from './grid-pass';
+export type { BufferOptions, GridOptions, GridBuffer } from './grid-pass';
 export { MAP_INSIDE_TOLERANCE_F32, type MapBuffer, type MapResult32 } from './map-pass';
 export type { GpuTiming } from './timing';
 export { CpuEvaluator } from './cpu-evaluator';

@@ -39,6 +39,8 @@ export class Resources {
   private readonly gridPipelineLayout: GPUPipelineLayout;
   private readonly mapPipelineLayout: GPUPipelineLayout;
   private timer: TimestampQuery | null = null;
+  /** Grid outputs that callers name (see slot()), made on first use. */
+  private readonly slots = new Map<string, GrowableBuffer>();
   /** Packed control points before upload (8 floats each), grown on demand. */
   private controls = new Float32Array(0);
 
@@ -144,6 +146,20 @@ export class Resources {
     return buffer;
   }
 
+  /**
+   * The grid output buffer called `name` (usage as gridOut's), made on first use: a caller that keeps several
+   * results alive at once (the page draws one while the next is evaluated) gives each its own slot.
+   */
+  slot(name: string): GrowableBuffer {
+    let b = this.slots.get(name);
+    if (!b) {
+      const U = GPUBufferUsage;
+      b = new GrowableBuffer(this.device, `ffd grid output (${name})`, U.STORAGE | U.VERTEX | U.COPY_SRC, this.device.limits.maxBufferSize);
+      this.slots.set(name, b);
+    }
+    return b;
+  }
+
   /** The timestamp query objects, made on first use; null when the device has no 'timestamp-query'. */
   timestamps(): TimestampQuery | null {
     if (!this.device.features.has('timestamp-query')) return null;
@@ -153,7 +169,7 @@ export class Resources {
 
   destroy(): void {
     const all = [this.uniforms, this.ctrl, this.spans, this.basis, this.knots, this.gridOut, this.jacobianOut, this.scratchOut];
-    for (const b of [...all, this.mapIn, this.mapOut, this.mapInside, this.readback, this.readbackInside]) b.destroy();
+    for (const b of [...all, this.mapIn, this.mapOut, this.mapInside, this.readback, this.readbackInside, ...this.slots.values()]) b.destroy();
     this.timer?.destroy();
   }
 

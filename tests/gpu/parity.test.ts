@@ -367,6 +367,21 @@ describe('results left on the GPU, timing, shader messages', () => {
     expect(Array.from(new Uint32Array(await readBack(res.inside, 300 * 4)))).toEqual(Array.from(expected.inside));
   });
 
+  it('gridToBuffer into named slots: each slot keeps its own result, and readBuffer gives back exactly it', async () => {
+    const l = randomLattice(79, { dim: 2 });
+    const m = randomLattice(80, { dim: 2 });
+    const counts = [33, 41];
+    const a = await gpu.gridToBuffer(l, counts, { slot: 'test a' });
+    const b = await gpu.gridToBuffer(m, counts, { slot: 'test b', output: 'undeformed' });
+    const shared = await gpu.gridToBuffer(m, counts);
+    expect(new Set([a.buffer, b.buffer, shared.buffer]).size).toBe(3);
+    expect(a.buffer.label).toBe('ffd grid output (test a)');
+    expect(a.buffer.usage & GPUBufferUsage.STORAGE).toBeTruthy();
+    expect(Array.from(await gpu.readBuffer(a))).toEqual(Array.from(await gpu.evaluateGrid(l, counts)));
+    expect(Array.from(await gpu.readBuffer(b))).toEqual(Array.from(await gpu.evaluateGrid(m, counts, { output: 'undeformed' })));
+    await expect(gpu.readBuffer({ ...a, generation: a.generation + 1 })).rejects.toThrow(/device generation/);
+  });
+
   it('the buffers are reused: same grid, same buffer; a larger grid grows it once', async () => {
     const l = randomLattice(78, { dim: 2 });
     const a = await gpu.gridToBuffer(l, [40, 40]);
