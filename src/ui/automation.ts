@@ -5,6 +5,7 @@
  */
 import { controlCount, sceneToObject } from '../core';
 import type { App } from './app';
+import type { SideResult } from './editor/compute/frame-model';
 import type { FrameInfo } from './editor/frame-loop';
 import type { Mode } from './state/view';
 
@@ -22,7 +23,10 @@ export interface FfdLabAutomation {
   };
   /** Deformed surface points of the primary (left) pane, flat (a * counts[1] + b) * 2, f64 CPU reference. */
   surface(): number[];
-  /** Every pane's surface (Compare mode: left, right); null for a side that cannot evaluate. */
+  /**
+   * Every pane's surface (Compare mode: left, right); null for a side that cannot evaluate. The values of a grid on
+   * the GPU are asked for here and read back: null (surface(): []) until they arrive, then the GPU's f32 numbers.
+   */
   surfaces(): (number[] | null)[];
   /** Every pane's surface as drawn (the morph applied: ghost + t·displacement); null for a side that cannot evaluate. */
   shownSurfaces(): (number[] | null)[];
@@ -71,6 +75,12 @@ declare global {
   }
 }
 
+/** A side's surface as a plain array (null without one); a grid on the GPU has its CPU copy asked for. */
+function samples(side: SideResult): number[] | null {
+  if (!side.surface) side.resident?.requestCopy();
+  return side.surface ? Array.from(side.surface) : null;
+}
+
 /** The automation surface of `app()` (null until the page is built; calls then throw "not ready"). */
 export function automation(app: () => App | null, ready: Promise<void>): FfdLabAutomation {
   const need = (): App => {
@@ -98,12 +108,12 @@ export function automation(app: () => App | null, ready: Promise<void>): FfdLabA
         displacements: Array.from(l.displacements),
       };
     },
-    surface: () => Array.from(drawn().editor.model?.sides[0]?.surface ?? []),
-    surfaces: () => (drawn().editor.model?.sides ?? []).map((s) => (s.surface ? Array.from(s.surface) : null)),
-    shownSurfaces: () => {
-      const e = drawn().editor;
-      return (e.layout.shown?.sides ?? []).map((s) => (s.surface ? Array.from(s.surface) : null));
+    surface: () => {
+      const s = drawn().editor.model?.sides[0];
+      return (s && samples(s)) ?? [];
     },
+    surfaces: () => (drawn().editor.model?.sides ?? []).map(samples),
+    shownSurfaces: () => (drawn().editor.layout.shown?.sides ?? []).map(samples),
     morph: () => need().store.morph,
     setMorph: (t) => need().store.setMorph(t),
     counts: () => [...(drawn().editor.model?.counts ?? [])],

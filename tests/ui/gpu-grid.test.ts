@@ -88,7 +88,7 @@ describe('GpuGrid', () => {
     expect(r.drawn).toBe(false);
     expect(r.surface).toBe(surface);
     expect(r.ghost).toBe(ghost);
-    expect(Array.from(r.displacement)).toEqual(Array.from(surface, (s, i) => Math.fround(s - ghost[i])));
+    expect(Array.from(r.displacement!)).toEqual(Array.from(surface, (s, i) => Math.fround(s - ghost[i])));
     expect(r.label).toBe('WebGPU (f32)');
     expect(r.detail).toBe('grid evaluated by src/gpu');
     expect(r.evalMs).toBeGreaterThanOrEqual(0);
@@ -119,7 +119,7 @@ describe('GpuGrid', () => {
     await done;
     expect(grid.result!.key).toBe('state 2');
     expect(grid.result!.stamp).toBe(2);
-    expect(Array.from(grid.result!.surface)).toEqual(Array.from(surfaceOf(2)));
+    expect(Array.from(grid.result!.surface!)).toEqual(Array.from(surfaceOf(2)));
   });
 
   it('the undeformed grid is evaluated once per structure and grid size (ghost key), again when that changes', async () => {
@@ -136,7 +136,7 @@ describe('GpuGrid', () => {
     take('deformed').resolve(surfaceOf(2));
     await done;
     expect(grid.result!.ghost).toBe(ghost);
-    expect(grid.result!.displacement[0]).toBe(Math.fround(surfaceOf(2)[0] - ghost[0]));
+    expect(grid.result!.displacement![0]).toBe(Math.fround(surfaceOf(2)[0] - ghost[0]));
 
     done = grid.request(ev, lattice, 'c', 'struct 2|2x3', COUNTS, null);
     expect(calls.map((c) => c.output).sort()).toEqual(['deformed', 'undeformed']);

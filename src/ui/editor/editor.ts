@@ -196,14 +196,16 @@ export class Editor {
 
   /**
    * Resolves after the first frame drawn by the renderer the page settles on (WebGPU once its pipelines are
-   * built, else Canvas2D); gives up waiting after 20 s (a stuck driver) and resolves with what draws then.
+   * built, else Canvas2D) with everything it asked for (Canvas2D draws a GPU grid from its CPU copy, read back);
+   * gives up waiting after 20 s (a stuck driver) and resolves with what draws then.
    */
   async rendererSettled(): Promise<RenderState> {
     const until = performance.now() + RENDERER_SETTLE_MS;
     for (;;) {
       await this.loop.nextFrame();
       const r = this.layout.renderState;
-      const waiting = r.active === 'canvas2d' && (r.reason === STARTING || r.reason === DETECTING || r.reason === REBUILDING);
+      const starting = r.active === 'canvas2d' && (r.reason === STARTING || r.reason === DETECTING || r.reason === REBUILDING);
+      const waiting = starting || this.grid.gpu.copyPending;
       if (!waiting || performance.now() > until) return r;
       await new Promise((res) => setTimeout(res, RENDERER_POLL_MS));
     }

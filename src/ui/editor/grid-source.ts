@@ -28,7 +28,8 @@ export class GridSource {
   model: FrameModel | null = null;
   /** Why no grid was computed (e.g. the density is too high), else null. */
   gridError: string | null = null;
-  readonly gpu = new GpuGrid();
+  /** The GPU grid; a CPU copy it reads back later draws the frame again (a failed read ends the GPU path). */
+  readonly gpu = new GpuGrid((e) => (e === null ? this.host.invalidate() : this.host.gpuFailed(errorText(e))));
   private structureId = 0;
   private valuesVersion = 0;
   private lastLattice: Lattice | null = null;

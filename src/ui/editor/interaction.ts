@@ -14,6 +14,7 @@ import { controlPointLabel, surfaceHandleLabel } from '../a11y/labels';
 import type { Store } from '../state/store';
 import type { Pane } from './view/pane';
 import type { GridSource } from './grid-source';
+import { hasSurface } from './compute/frame-model';
 import type { PaneLayout } from './pane-layout';
 import { t } from '../../i18n';
 
@@ -82,10 +83,12 @@ export class EditorInteraction implements InteractionHost {
   handlePositions(): Float64Array {
     return this.positions;
   }
-  pickSurface(): { lattice: Lattice; surface: ArrayLike<number>; counts: number[] } | null {
+  pickSurface(): { lattice: Lattice; surface: ArrayLike<number> | null; counts: number[] } | null {
     const model = this.grid?.model;
     const side = model?.sides[0];
-    if (!side?.surface || !side.lattice || !model) return null;
+    if (!hasSurface(side) || !side?.lattice || !model) return null;
+    // A grid on the GPU: its copy is asked for, so that the next pick starts from its samples.
+    if (!side.surface) side.resident?.requestCopy();
     return { lattice: side.lattice, surface: side.surface, counts: model.counts };
   }
   input(timeStamp: number): void {

@@ -146,7 +146,7 @@ export class PaneLayout {
       pane.setMessage(side?.error ?? (idx === 0 ? f.gridError : null));
       pane.title.textContent = side ? (v.mode === 'compare' ? `${side.label}${side.error ? '' : ` · ${t('editor.ms', { ms: num(side.evalMs, 2) })}`}` : t('editor.pane.evaluator', { side: side.label })) : '';
       pane.title.title = side?.detail ?? '';
-      pane.renderer.draw(this.scenes.paneScene(pane.viewport, idx, model, v, f.palette));
+      pane.renderer.draw(this.scenes.paneScene(pane.viewport, idx, model, v, f.palette, pane.renderer.kind));
       pane.overlay.update({
         viewport: pane.viewport,
         margins,
@@ -187,6 +187,8 @@ export class PaneLayout {
   private contentBox(control: Float64Array, model: FrameModel | null, positions: Float64Array): Box {
     const l = this.store.lattice;
     const sets: ArrayLike<number>[] = [l.base, control, positions];
+    // A grid on the GPU without its CPU copy adds nothing: a B-spline surface (positive weights) lies in the convex
+    // hull of its control points, which are in the box already.
     for (const s of model?.sides ?? []) if (s.surface) sets.push(s.surface);
     return unionBox(padBox(boundsOf([l.base]), LATTICE_PAD), padBox(boundsOf(sets), CONTENT_PAD));
   }

@@ -4,6 +4,7 @@
  * only on the lattice's structure and are cached per lattice object.
  */
 import { countText } from '../../chrome/count-text';
+import type { GridBuffer } from '../../../gpu';
 import { evaluateGrid, FfdError, gridCounts, isBezierLattice, type Lattice, type Method } from '../../../core';
 import { errorMessage } from '../../../i18n/errors';
 import { CATALOGUES, language, num, render, t, type MessageKey } from '../../../i18n';
@@ -23,10 +24,15 @@ export interface SideResult {
   readonly method: Method;
   /** The lattice this side evaluates (Compare mode may re-read the scene's control points with another basis). */
   readonly lattice: Lattice | null;
-  /** Deformed samples: f64 from the CPU evaluators, f32 from the GPU. */
+  /**
+   * Deformed samples: f64 from the CPU evaluators, f32 from the GPU. Null also for a grid that lies on the GPU
+   * while its CPU copy has not been asked for or is on its way (see `resident`).
+   */
   readonly surface: Float64Array | Float32Array | null;
   readonly ghost: Float64Array | Float32Array | null;
   readonly displacement: Float64Array | Float32Array | null;
+  /** The same grids on the GPU device, when the GPU computed them (the WebGPU renderer draws these); else null. */
+  readonly resident: ResidentGrid | null;
   /** Why this side shows no surface (an FfdError message), else null. */
   readonly error: string | null;
   /** Wall time of the deformed-grid evaluation, ms. */
@@ -103,21 +109,46 @@ function evaluateSide(key: string, label: string, fileLabel: string, detail: str
       displacement = new Float64Array(surface.length);
       for (let i = 0; i < surface.length; i++) displacement[i] = surface[i] - ghost[i];
     }
-    return { key, label, fileLabel, detail, method, lattice, surface, ghost, displacement, error: null, evalMs };
+    return { key, label, fileLabel, detail, method, lattice, surface, ghost, displacement, resident: null, error: null, evalMs };
   } catch (e) {
     const error = errorMessage(e);
-    return { key, label, fileLabel, detail, method, lattice, surface: null, ghost: null, displacement: null, error, evalMs: 0 };
+    return { key, label, fileLabel, detail, method, lattice, surface: null, ghost: null, displacement: null, resident: null, error, evalMs: 0 };
   }
 }
 
 /** Each evaluator's short name (the pane title of Lattice and Direct mode); the same words as its Compare scheme. */
 const METHOD_LABEL: Record<Method, MessageKey> = { deboor: 'editor.scheme.deboor', bernstein: 'editor.scheme.bernstein', fast: 'editor.scheme.fast', pointwise: 'editor.scheme.pointwise' };
 
-/** A grid evaluated elsewhere (the GPU) for the primary side of Lattice/Direct mode. */
-export interface GridOverride {
+/** A side's grids as they lie on the GPU device, drawn from there by the WebGPU renderer (no copy). */
+export interface ResidentGrid {
+  readonly surface: GridBuffer;
+  readonly ghost: GridBuffer;
+  /** Asks for the CPU copy (surface, ghost, displacement): read back once; the frame is computed again when it is here. */
+  requestCopy(): void;
+}
+
+/** A grid's CPU arrays (f32, the GPU's numbers). */
+export interface GridArrays {
   readonly surface: Float32Array;
   readonly ghost: Float32Array;
   readonly displacement: Float32Array;
+}
+
+/** Whether a side has a surface, on the CPU or on the GPU (an evaluated grid, as opposed to an error). */
+export function hasSurface(side: SideResult | null | undefined): boolean {
+  return !!side && (side.surface !== null || side.resident !== null);
+}
+
+/**
+ * A grid evaluated elsewhere (the GPU) for the primary side of Lattice/Direct mode. The CPU arrays are there from
+ * the start when the evaluator worked on the CPU; for a grid on the GPU, once its copy was asked for and read.
+ */
+export interface GridOverride {
+  readonly surface: Float32Array | null;
+  readonly ghost: Float32Array | null;
+  readonly displacement: Float32Array | null;
+  /** The grids on the GPU device; absent or null when the evaluator computed them on the CPU. */
+  readonly resident?: ResidentGrid | null;
   readonly evalMs: number;
   readonly label: string;
   readonly detail: string;
@@ -152,18 +183,22 @@ export function computeFrame(store: Store, counts: number[], wantFolds: boolean,
         surface: override.surface,
         ghost: override.ghost,
         displacement: override.displacement,
+        resident: override.resident ?? null,
         error: null,
         evalMs: override.evalMs,
       });
     else sides.push(evaluateSide(v.method, t(METHOD_LABEL[v.method]), render('en', CATALOGUES.en[METHOD_LABEL[v.method]]), '', v.method, () => scene, counts));
-    if (v.layers.heat === 'difference' && sides[0].surface) {
+    const first = sides[0];
+    if (v.layers.heat === 'difference' && hasSurface(first)) {
       if (v.method === 'deboor') differenceNote = t('editor.frame.deBoorItself');
       else if (counts[0] * counts[1] > MAX_REFERENCE_POINTS)
         differenceNote = t('editor.frame.referenceLimit', { max: countText(MAX_REFERENCE_POINTS), samples: countText(counts[0] * counts[1]) });
-      else difference = differenceStats(sides[0].surface, evaluateGrid(scene, counts, { method: 'deboor' }));
+      else if (first.surface) difference = differenceStats(first.surface, evaluateGrid(scene, counts, { method: 'deboor' }));
+      // A GPU grid's values are read back for the difference; the frame is computed again when they arrive.
+      else first.resident?.requestCopy();
     }
   }
-  const sideFolds = sides.map((s) => (wantFolds && s.surface && s.lattice ? foldField(s.lattice, counts) : null));
+  const sideFolds = sides.map((s) => (wantFolds && hasSurface(s) && s.lattice ? foldField(s.lattice, counts) : null));
   return { counts, sides, difference, differenceNote, folds: sideFolds[0], sideFolds, computeMs: performance.now() - t0 };
 }
 

@@ -1,38 +1,107 @@
 /**
- * The dense grid of Lattice/Direct mode evaluated by src/gpu (WebGPU, f32): one evaluation in flight at a time
- * (the newest lattice wins when it ends), the undeformed grid cached per lattice structure and grid size, the
- * displacement as deformed − undeformed. The result stands in for the CPU grid of the frame model (GridOverride).
+ * The dense grid of Lattice/Direct mode evaluated by src/gpu (WebGPU, f32) and left on the GPU where it was
+ * computed: the WebGPU renderer draws it from there, and its CPU copy (deformed and undeformed grid, displacement)
+ * is read back only when something asks for it (a LazyCopy) — or together with the evaluation when the previous
+ * grid's copy was asked for (a layer that needs the values is on, so it will be asked for again). One evaluation in
+ * flight at a time (the newest lattice wins when it ends); the undeformed grid is cached per lattice structure and
+ * grid size. Each result owns its buffers: the deformed grid alternates between two slots of the evaluator and the
+ * undeformed grid between two more, so the grid on screen is never the one the next evaluation writes. When the
+ * evaluator works on the CPU (it fell back), the arrays come at once. The result stands in for the CPU grid of the
+ * frame model (GridOverride).
  */
 import type { Lattice } from '../../../core';
-import type { AutoEvaluator } from '../../../gpu';
-import type { GridOverride } from './frame-model';
+import { GpuUnavailableError, type AutoEvaluator, type GpuEvaluator, type GridBuffer } from '../../../gpu';
+import type { GridArrays, GridOverride, ResidentGrid } from './frame-model';
+import { LazyCopy } from './lazy-copy';
 import { t } from '../../../i18n';
 
-export interface GpuGridResult extends GridOverride {
-  /** structure | values | counts of the lattice it shows. */
-  readonly key: string;
-  readonly countsKey: string;
-  /** Time stamp of the input event it answers (for the latency), or null. */
-  readonly stamp: number | null;
-  /** Whether a frame has shown it. */
-  drawn: boolean;
-}
+/** What the grid needs of the GPU evaluator. */
+export type GridGpu = Pick<GpuEvaluator, 'gridToBuffer' | 'readBuffer' | 'generation'>;
 
 /** What the grid source needs of the evaluator. */
-export type GridEvaluator = Pick<AutoEvaluator, 'backend' | 'evaluateGrid'>;
+export type GridEvaluator = Pick<AutoEvaluator, 'backend' | 'evaluateGrid'> & { readonly gpu?: GridGpu | null };
+
+/** A grid of the GPU, or of the CPU fallback, with its (lazy) CPU copy. */
+export class GpuGridResult implements GridOverride {
+  /** Whether a frame has shown it. */
+  drawn = false;
+
+  constructor(
+    /** structure | values | counts of the lattice it shows. */
+    readonly key: string,
+    readonly countsKey: string,
+    /** Time stamp of the input event it answers (for the latency), or null. */
+    readonly stamp: number | null,
+    readonly evalMs: number,
+    readonly label: string,
+    readonly detail: string,
+    readonly resident: ResidentGrid | null,
+    readonly copy: LazyCopy<GridArrays>,
+    /** The evaluator slots of its deformed and undeformed grid (0 or 1). */
+    readonly slots: readonly [number, number],
+  ) {}
+
+  get surface(): Float32Array | null {
+    return this.copy.value?.surface ?? null;
+  }
+  get ghost(): Float32Array | null {
+    return this.copy.value?.ghost ?? null;
+  }
+  get displacement(): Float32Array | null {
+    return this.copy.value?.displacement ?? null;
+  }
+}
+
+/** The undeformed grid of one lattice structure and grid size: on the GPU (null on the CPU fallback), its values once read. */
+interface Ghost {
+  readonly key: string;
+  readonly buffer: GridBuffer | null;
+  readonly slot: number;
+  values: Float32Array | null;
+}
+
+/** deformed − undeformed, sample by sample. Allocates. */
+function difference(surface: Float32Array, ghost: Float32Array): Float32Array {
+  const d = new Float32Array(surface.length);
+  for (let i = 0; i < surface.length; i++) d[i] = surface[i] - ghost[i];
+  return d;
+}
 
 export class GpuGrid {
   inFlight = false;
-  result: GpuGridResult | null = null;
-  private ghost: { key: string; ghost: Float32Array } | null = null;
+  private current: GpuGridResult | null = null;
+  private ghost: Ghost | null = null;
+  /** The GPU evaluator of the last request (its generation tells whether the buffers still live). */
+  private lastGpu: GridGpu | null = null;
   /** Counts reset() calls: a request begun before the latest reset keeps neither its result nor the inFlight flag. */
   private generation = 0;
+
+  /**
+   * `copied`: a CPU copy read back later arrived (null) or its read failed (the error); the page draws again or
+   * falls back. Without it nothing is told (a grid on the CPU has its copy at once).
+   */
+  constructor(private readonly copied: (error: unknown) => void = () => undefined) {}
+
+  /** The newest grid, or null; a grid whose buffers died with a lost device is forgotten here. */
+  get result(): GpuGridResult | null {
+    const r = this.current;
+    if (r?.resident && r.resident.surface.generation !== this.lastGpu?.generation) {
+      this.current = null;
+      this.ghost = null;
+    }
+    return this.current;
+  }
+
+  /** Whether the CPU copy of the newest grid is being read. */
+  get copyPending(): boolean {
+    return this.current?.copy.pending ?? false;
+  }
 
   /** Forgets the result and the cached undeformed grid; an evaluation still running is dropped when it ends. */
   reset(): void {
     this.generation++;
     this.inFlight = false;
-    this.result = null;
+    this.current = null;
     this.ghost = null;
   }
 
@@ -46,19 +115,80 @@ export class GpuGrid {
     this.inFlight = true;
     try {
       const t0 = performance.now();
-      const cached = this.ghost?.key === ghostKey ? this.ghost.ghost : null;
-      const [surface, ghost] = await Promise.all([
-        ev.evaluateGrid(lattice, counts, { output: 'deformed' }),
-        cached ?? ev.evaluateGrid(lattice, counts, { output: 'undeformed' }),
-      ]);
+      const made = { key, countsKey: counts.join('x'), stamp, t0 };
+      let next: { result: GpuGridResult; ghost: Ghost } | null = null;
+      const gpu = ev.backend === 'webgpu' ? ev.gpu : null;
+      if (gpu) {
+        try {
+          next = await this.onGpu(gpu, lattice, ghostKey, counts, made);
+        } catch (e) {
+          // The device is gone for good: the evaluator computes on the CPU from now on.
+          if (!(e instanceof GpuUnavailableError)) throw e;
+        }
+      }
+      next ??= await this.onCpu(ev, lattice, ghostKey, counts, made);
       if (generation !== this.generation) return;
-      this.ghost = { key: ghostKey, ghost };
-      const displacement = new Float32Array(surface.length);
-      for (let i = 0; i < surface.length; i++) displacement[i] = surface[i] - ghost[i];
-      const label = ev.backend === 'webgpu' ? 'WebGPU (f32)' : t('editor.gpu.cpuFallback');
-      this.result = { key, countsKey: counts.join('x'), surface, ghost, displacement, evalMs: performance.now() - t0, label, detail: t('editor.gpu.detail'), stamp, drawn: false };
+      this.current = next.result;
+      this.ghost = next.ghost;
     } finally {
       if (generation === this.generation) this.inFlight = false;
     }
+  }
+
+  private async onGpu(
+    gpu: GridGpu,
+    lattice: Lattice,
+    ghostKey: string,
+    counts: number[],
+    made: { key: string; countsKey: string; stamp: number | null; t0: number },
+  ): Promise<{ result: GpuGridResult; ghost: Ghost }> {
+    this.lastGpu = gpu;
+    const previous = this.current;
+    const cached = this.ghost?.key === ghostKey && this.ghost.buffer?.generation === gpu.generation ? this.ghost : null;
+    const slot = previous ? 1 - previous.slots[0] : 0;
+    const ghostSlot = cached ? cached.slot : this.ghost ? 1 - this.ghost.slot : 0;
+    const [surface, ghostBuffer] = await Promise.all([
+      gpu.gridToBuffer(lattice, counts, { output: 'deformed', slot: `surface ${slot}` }),
+      cached?.buffer ?? gpu.gridToBuffer(lattice, counts, { output: 'undeformed', slot: `ghost ${ghostSlot}` }),
+    ]);
+    const evalMs = performance.now() - made.t0;
+    const ghost: Ghost = cached ?? { key: ghostKey, buffer: ghostBuffer, slot: ghostSlot, values: null };
+    const read = async (): Promise<GridArrays> => {
+      const [s, g] = await Promise.all([gpu.readBuffer(surface), ghost.values ?? gpu.readBuffer(ghostBuffer)]);
+      ghost.values = g;
+      return { surface: s, ghost: g, displacement: difference(s, g) };
+    };
+    // A copy asked for last time will be asked for again (a layer needs the values): read it with the grid.
+    const arrays = previous?.copy.asked ? await read() : null;
+    let result: GpuGridResult | null = null;
+    const copy = new LazyCopy(read, (e) => this.settled(result, e), arrays);
+    const resident: ResidentGrid = { surface, ghost: ghostBuffer, requestCopy: () => copy.request() };
+    result = new GpuGridResult(made.key, made.countsKey, made.stamp, evalMs, 'WebGPU (f32)', t('editor.gpu.detail'), resident, copy, [slot, ghostSlot]);
+    return { result, ghost };
+  }
+
+  private async onCpu(
+    ev: GridEvaluator,
+    lattice: Lattice,
+    ghostKey: string,
+    counts: number[],
+    made: { key: string; countsKey: string; stamp: number | null; t0: number },
+  ): Promise<{ result: GpuGridResult; ghost: Ghost }> {
+    const cached = this.ghost?.key === ghostKey ? this.ghost.values : null;
+    const [surface, g] = await Promise.all([
+      ev.evaluateGrid(lattice, counts, { output: 'deformed' }),
+      cached ?? ev.evaluateGrid(lattice, counts, { output: 'undeformed' }),
+    ]);
+    const arrays: GridArrays = { surface, ghost: g, displacement: difference(surface, g) };
+    const label = ev.backend === 'webgpu' ? 'WebGPU (f32)' : t('editor.gpu.cpuFallback');
+    const copy = new LazyCopy(() => Promise.resolve(arrays), () => undefined, arrays);
+    const result = new GpuGridResult(made.key, made.countsKey, made.stamp, performance.now() - made.t0, label, t('editor.gpu.detail'), null, copy, [0, 0]);
+    return { result, ghost: { key: ghostKey, buffer: null, slot: 0, values: g } };
+  }
+
+  /** A copy's read ended: draw again; a failed read counts only while its grid is still the one shown. */
+  private settled(result: GpuGridResult | null, error: unknown): void {
+    if (error === null) this.copied(null);
+    else if (result !== null && result === this.current) this.copied(error);
   }
 }

@@ -52,12 +52,18 @@ export class Morph {
   }
 
   private side(s: SideResult, i: number): SideResult {
-    if (!s.surface || !s.ghost || !s.displacement) return s;
+    if (!s.surface || !s.ghost || !s.displacement) {
+      // A grid on the GPU is morphed from its CPU copy: until that arrives (the frame is then computed again) the
+      // deformed grid stays drawn.
+      s.resident?.requestCopy();
+      return s;
+    }
     const n = s.surface.length;
     if (this.surfaces[i]?.length !== n) {
       this.surfaces[i] = new Float64Array(n);
       this.displacements[i] = new Float64Array(n);
     }
-    return { ...s, surface: this.surfaces[i], displacement: this.displacements[i] };
+    // The morphed arrays are drawn, not the GPU's deformed grid.
+    return { ...s, surface: this.surfaces[i], displacement: this.displacements[i], resident: null };
   }
 }

@@ -2,13 +2,14 @@
  * The editor's export files, through the same functions as the CLI and named and typed by the core's format table
  * (src/core/io/formats.ts): the displacement table of the side the table shows in any value format (the bytes of
  * `ffd eval --output displacements --format <id>` for the same scene, evaluator and grid), and the figure of the
- * primary pane in any figure format. Tables are always f64: a grid the page drew from the GPU (f32) is evaluated
- * again on the CPU for the file.
+ * primary pane in any figure format. Files are always f64: a grid the page drew from the GPU (f32, whose values
+ * stay on the GPU) is evaluated again on the CPU for the file.
  */
 import { figureWords } from '../../../i18n/figure-words';
 import {
   DECIMAL_COMMA_FORMATS,
   deformedControlPoints,
+  evaluateGrid,
   exportFigure,
   exportFileName,
   exportFormat,
@@ -17,7 +18,7 @@ import {
   type FigureFormat,
   type ValueFormat,
 } from '../../../core';
-import type { FrameModel } from '../compute/frame-model';
+import { hasSurface, type FrameModel } from '../compute/frame-model';
 import { CATALOGUES, language, render, t, type MessageKey, type Params } from '../../../i18n';
 import { formatName } from './format-names';
 
@@ -44,9 +45,10 @@ export function fileStem(name: string | undefined): string {
 /** The figure of the primary pane in format `id`; null when it has no surface. */
 export function figureFile(id: FigureFormat, model: FrameModel | null, name: string | undefined): ExportFile | null {
   const side = model?.sides[0];
-  if (!model || !side?.surface || !side.lattice) return null;
+  if (!model || !side || !hasSurface(side) || !side.lattice) return null;
   const l = side.lattice;
-  const fig = { size: [...l.size], base: l.base, control: deformedControlPoints(l), counts: model.counts, surface: side.surface, displacements: l.displacements };
+  const surface = side.key === 'webgpu' || !side.surface ? evaluateGrid(l, model.counts, { method: 'fast' }) : side.surface;
+  const fig = { size: [...l.size], base: l.base, control: deformedControlPoints(l), counts: model.counts, surface, displacements: l.displacements };
   const f = exportFormat(id);
   const text = exportFigure(fig, { ...figureWords(), format: id, title: name ?? 'FFD Lab', terminal: 'pngcairo', output: 'ffd-figure.png' });
   return { filename: exportFileName(`${fileStem(name)}-figure`, id), text, mime: f.mime, message: t('editor.export.figure', { format: formatName(f) }) };
@@ -58,7 +60,7 @@ export function figureFile(id: FigureFormat, model: FrameModel | null, name: str
  */
 export function tableFile(id: ValueFormat, model: FrameModel | null, sideIndex: number, name: string | undefined, decimal: '.' | ','): ExportFile | null {
   const side = model?.sides[sideIndex];
-  if (!model || !side?.lattice || !side.surface) return null;
+  if (!model || !side?.lattice || !hasSurface(side)) return null;
   const gpu = side.key === 'webgpu';
   // Formats written for people (those that take a decimal comma: text, tables, LaTeX) follow the page's language;
   // the others (CSV, Matlab) are machine formats, in English whatever the page's language.

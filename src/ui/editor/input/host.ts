@@ -15,8 +15,11 @@ export interface InteractionHost {
   hitRadius(): number;
   /** World positions of Direct mode's surface handles now, 2 per handle. */
   handlePositions(): Float64Array;
-  /** The primary side's evaluated surface (for picking a surface point), or null. */
-  pickSurface(): { lattice: Lattice; surface: ArrayLike<number>; counts: number[] } | null;
+  /**
+   * The primary side's evaluated surface (for picking a surface point), or null without one; its samples are null
+   * for a grid whose values are on the GPU only (the pick then starts from a coarse grid of its own).
+   */
+  pickSurface(): { lattice: Lattice; surface: ArrayLike<number> | null; counts: number[] } | null;
   /** Records the time stamp of an input event that changes the drawing (latency measurement). */
   input(timeStamp: number): void;
   /** The running direct drag (the panel shows its guard state), or null. */

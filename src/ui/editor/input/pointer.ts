@@ -163,25 +163,14 @@ export class PointerInput {
 
   /**
    * Parameters (u, v) of the surface point under world (x, y): core point inversion started from the nearest
-   * drawn sample; accepted when the surface passes within `tolerance` (a miss just outside the border picks the
-   * border point).
+   * drawn sample (from its own coarse grid when the samples are on the GPU only); accepted when the surface passes
+   * within `tolerance` (a miss just outside the border picks the border point).
    */
   pickParameters(x: number, y: number, tolerance: number): { u: number; v: number } | null {
     const pick = this.host.pickSurface();
     if (!pick) return null;
     const { surface, counts } = pick;
-    const [nu, nv] = counts;
-    let best = 0;
-    let bestD = Infinity;
-    for (let i = 0; i < nu * nv; i++) {
-      const d = (surface[2 * i] - x) ** 2 + (surface[2 * i + 1] - y) ** 2;
-      if (d < bestD) {
-        bestD = d;
-        best = i;
-      }
-    }
-    const start = [nu > 1 ? Math.floor(best / nv) / (nu - 1) : 0, nv > 1 ? (best % nv) / (nv - 1) : 0];
-    const r = invertPoint(pick.lattice, [x, y], { start });
+    const r = invertPoint(pick.lattice, [x, y], surface ? { start: nearestSample(surface, counts, x, y) } : {});
     return r.distance <= tolerance ? { u: r.params[0], v: r.params[1] } : null;
   }
 
@@ -246,4 +235,19 @@ function sameSet(a: number[], b: number[]): boolean {
   if (a.length !== b.length) return false;
   const s = new Set(a);
   return b.every((x) => s.has(x));
+}
+
+/** The (u, v) parameters of the grid sample nearest to world (x, y) (samples flat, (a · n_v + b) · 2). */
+function nearestSample(surface: ArrayLike<number>, counts: readonly number[], x: number, y: number): number[] {
+  const [nu, nv] = counts;
+  let best = 0;
+  let bestD = Infinity;
+  for (let i = 0; i < nu * nv; i++) {
+    const d = (surface[2 * i] - x) ** 2 + (surface[2 * i + 1] - y) ** 2;
+    if (d < bestD) {
+      bestD = d;
+      best = i;
+    }
+  }
+  return [nu > 1 ? Math.floor(best / nv) / (nu - 1) : 0, nv > 1 ? (best % nv) / (nv - 1) : 0];
 }

@@ -6,7 +6,7 @@
 import { h } from '../../dom';
 import { t } from '../../../i18n';
 import { tableCell, type TableData } from '../export/table-text';
-import type { FrameModel } from '../compute/frame-model';
+import { hasSurface, type FrameModel } from '../compute/frame-model';
 import type { Store } from '../../state/store';
 import { selectField } from '../../forms/form';
 import type { Panel, PanelContext } from './panel';
@@ -64,15 +64,16 @@ export class TablePanel implements Panel {
     this.side.input.value = this.store.view.compare.table;
     const d = shownTable(this.store, ctx.frame);
     const f = ctx.frame;
-    if (!d || !f) {
-      this.note.textContent = ctx.gridError ?? t('editor.table.noSurface');
+    // Too large to show is known from the counts alone: a grid on the GPU (always larger) is not read back for it.
+    const [nu, nv] = f?.counts ?? [0, 0];
+    if (f && hasSurface(f.sides[compare && this.store.view.compare.table === 'right' ? 1 : 0] ?? f.sides[0]) && (nu > MAX_TABLE_AXIS || nv > MAX_TABLE_AXIS)) {
+      this.note.textContent = t('editor.table.tooMany', { nu, nv });
       this.table.replaceChildren();
       this.shape = '';
       return;
     }
-    const [nu, nv] = d.counts;
-    if (nu > MAX_TABLE_AXIS || nv > MAX_TABLE_AXIS) {
-      this.note.textContent = t('editor.table.tooMany', { nu, nv });
+    if (!d || !f) {
+      this.note.textContent = ctx.gridError ?? t('editor.table.noSurface');
       this.table.replaceChildren();
       this.shape = '';
       return;

@@ -12,6 +12,11 @@ export interface PaneScene {
   readonly surface: Float64Array | Float32Array | null;
   /** Undeformed surface points, same layout (drawn when `ghostVisible`). */
   readonly ghost: Float64Array | Float32Array | null;
+  /**
+   * The same two grids as GPU buffers (packed f32 x, y pairs) when the GPU computed them: the WebGPU renderer
+   * draws them from there; `surface` and `ghost` are then null unless their CPU copy was made.
+   */
+  readonly resident: { readonly surface: GPUBuffer; readonly ghost: GPUBuffer } | null;
   readonly ghostVisible: boolean;
   readonly style: SurfaceStyle;
   readonly vectors: boolean;

@@ -4,13 +4,13 @@
  * legend of the heat layer. Keeps the heat canvases between frames and the picture the user chose.
  */
 import { evaluateGrid } from '../../../core';
-import { displacementMagnitude, type FrameModel } from '../compute/frame-model';
+import { displacementMagnitude, hasSurface, type FrameModel } from '../compute/frame-model';
 import type { HeatLegend } from '../panels/legend';
 import type { ViewState } from '../../state/view';
 import type { Viewport } from '../view/viewport';
 import { heatTexture } from './heat-texture';
 import type { Palette } from './palette';
-import type { PaneScene } from './pane-scene';
+import type { PaneScene, Renderer } from './pane-scene';
 import type { MeshTexture } from './textured-mesh';
 import { t } from '../../../i18n';
 
@@ -27,7 +27,11 @@ export class SceneBuilder {
   private heatValues(idx: number, model: FrameModel, view: ViewState): { values: ArrayLike<number>; max: number; kind: 'sequential' | 'folds'; counts?: readonly number[] } | null {
     const heat = view.layers.heat;
     const side = model.sides[idx];
-    if (!side?.surface) return null;
+    if (!side?.surface) {
+      // The values (and the heat mesh's positions) of a grid on the GPU come with its CPU copy: ask for it.
+      side?.resident?.requestCopy();
+      return null;
+    }
     if (heat === 'displacement') {
       const m = displacementMagnitude(side);
       return m ? { values: m.values, max: m.max, kind: 'sequential' } : null;
@@ -51,11 +55,16 @@ export class SceneBuilder {
     return { kind: hv.kind, title, max: hv.max };
   }
 
-  /** What pane idx draws this frame. */
-  paneScene(viewport: Viewport, idx: number, model: FrameModel | null, v: ViewState, palette: Palette): PaneScene {
+  /**
+   * What pane idx draws this frame with `renderer`. A grid that lies on the GPU is passed as its buffers; what
+   * needs its values on the CPU — Canvas2D, the heat map, the arrows, the fold markers — asks for its copy.
+   */
+  paneScene(viewport: Viewport, idx: number, model: FrameModel | null, v: ViewState, palette: Palette, renderer: Renderer['kind']): PaneScene {
     const side = model?.sides[idx] ?? null;
+    const resident = side?.resident ?? null;
+    if (resident && !side?.surface && (renderer !== 'webgpu' || v.layers.vectors)) resident.requestCopy();
     let heat: MeshTexture | null = null;
-    if (model && side?.surface && v.layers.heat !== 'none') {
+    if (model && hasSurface(side) && v.layers.heat !== 'none') {
       const hv = this.heatValues(idx, model, v);
       if (hv) {
         const [hu, hv2] = hv.counts ?? model.counts;
@@ -71,7 +80,8 @@ export class SceneBuilder {
     }
     let folds: Float64Array | null = null;
     const ff = model?.sideFolds[idx];
-    if (ff && ff.folded > 0 && side?.surface && model && (v.layers.heat === 'jacobian' || v.mode === 'direct')) {
+    if (ff && ff.folded > 0 && !side?.surface && (v.layers.heat === 'jacobian' || v.mode === 'direct')) resident?.requestCopy();
+    else if (ff && ff.folded > 0 && side?.surface && model && (v.layers.heat === 'jacobian' || v.mode === 'direct')) {
       // Folded samples of the det J grid, placed at the nearest surface sample.
       const [fu, fv] = ff.counts;
       const [nu, nv] = model.counts;
@@ -90,6 +100,7 @@ export class SceneBuilder {
       folds,
       surface: side?.surface ?? null,
       ghost: side?.ghost ?? null,
+      resident: resident ? { surface: resident.surface.buffer, ghost: resident.ghost.buffer } : null,
       ghostVisible: v.layers.ghost,
       style: v.layers.surface,
       vectors: v.layers.vectors,

@@ -8,7 +8,8 @@
  * webgpu2d-pipelines.ts, buffers in webgpu2d-buffers.ts, textures in webgpu2d-textures.ts.
  *
  * Buffers are uploaded when the arrays they come from change (the page makes a new array for every new grid), so a
- * frame that only moves the hover highlight uploads nothing. A validation or out-of-memory error in a frame calls
+ * frame that only moves the hover highlight uploads nothing; a grid the GPU computed (PaneScene.resident) is read
+ * from its own buffers and never uploaded. A validation or out-of-memory error in a frame calls
  * `onFailure` once; the page then goes back to Canvas2D and says why.
  */
 import { WGSL_FILES, type GpuDevice } from '../../../gpu';
@@ -199,15 +200,17 @@ export class WebGpu2DRenderer implements Renderer {
       this.drawTexMesh(pass, this.heatMesh, bind, this.style('#000', 0, { alpha: heatAlpha(scene.picture !== null) }));
     }
 
-    if (scene.ghost && scene.ghostVisible && nu > 0 && nv > 0) {
-      const points = this.ghost.points(scene.ghost);
+    // A grid computed on this device is drawn from the buffers it was computed in (no upload).
+    const resident = scene.resident;
+    const ghostPoints = !scene.ghostVisible || nu === 0 || nv === 0 ? null : resident ? resident.ghost : scene.ghost ? this.ghost.points(scene.ghost) : null;
+    if (ghostPoints) {
       const segs = this.ghostSegments.indices(`${nu}x${nv}/${MAX_GHOST_LINES_PER_AXIS}`, () => gridSegments(nu, nv, MAX_GHOST_LINES_PER_AXIS), 2);
-      this.drawSegments(pass, points, segs, this.ghostSegments.count, this.style(scene.palette.ghost, LINE_WIDTH.ghost * ls));
+      this.drawSegments(pass, ghostPoints, segs, this.ghostSegments.count, this.style(scene.palette.ghost, LINE_WIDTH.ghost * ls));
     }
 
-    if (scene.surface && nu > 0 && nv > 0) {
-      const points = this.surface.points(scene.surface);
-      if (scene.vectors && scene.ghost) {
+    const points = nu === 0 || nv === 0 ? null : resident ? resident.surface : scene.surface ? this.surface.points(scene.surface) : null;
+    if (points) {
+      if (scene.vectors && scene.ghost && scene.surface) {
         const arrows = this.arrowGeometry(scene.ghost, scene.surface, nu, nv, vp, ls);
         if (arrows.count > 0) {
           const s = this.style(scene.palette.vector, LINE_WIDTH.vector * ls);
