@@ -31,6 +31,7 @@ function fakeGpu() {
     async readBuffer(grid: GridBuffer): Promise<Float32Array> {
       log.reads++;
       if (log.failRead) throw log.failRead;
+      if (grid.generation !== gpu.generation) throw new RangeError("grid buffer of another device generation");
       return Float32Array.from(contents.get(grid.buffer)!);
     },
   };
@@ -103,12 +104,21 @@ describe('GpuGrid on the GPU', () => {
     expect(log.reads).toBe(3);
   });
 
-  it('forgets a grid whose device generation ended', async () => {
+  it('a grid whose device was lost is not live: the page is told once (to evaluate again), its failed read is not an error, and it is forgotten', async () => {
     const { ev, gpu } = fakeGpu();
-    const grid = new GpuGrid(() => undefined);
+    const told: unknown[] = [];
+    const grid = new GpuGrid((e) => told.push(e));
     await grid.request(ev, lattice, 'a', 'g', COUNTS, null);
-    expect(grid.result).not.toBeNull();
+    const r = grid.result!;
+    expect(r.resident!.live()).toBe(true);
     gpu.generation = 2;
+    expect(r.resident!.live()).toBe(false);
+    expect(r.resident!.live()).toBe(false);
+    await flush();
+    expect(told).toEqual([null]);
+    r.resident!.requestCopy();
+    await flush();
+    expect(told).toEqual([null]);
     expect(grid.result).toBeNull();
   });
 

@@ -125,6 +125,11 @@ export interface ResidentGrid {
   readonly ghost: GridBuffer;
   /** Asks for the CPU copy (surface, ghost, displacement): read back once; the frame is computed again when it is here. */
   requestCopy(): void;
+  /**
+   * Whether the buffers still live: false once their device was lost (the page then evaluates the grid again and
+   * draws it when it is here; the dead buffers must not be drawn).
+   */
+  live(): boolean;
 }
 
 /** A grid's CPU arrays (f32, the GPU's numbers). */

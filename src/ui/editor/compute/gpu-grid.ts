@@ -162,7 +162,15 @@ export class GpuGrid {
     const arrays = previous?.copy.asked ? await read() : null;
     let result: GpuGridResult | null = null;
     const copy = new LazyCopy(read, (e) => this.settled(result, e), arrays);
-    const resident: ResidentGrid = { surface, ghost: ghostBuffer, requestCopy: () => copy.request() };
+    let dead = false;
+    const live = (): boolean => {
+      if (surface.generation === gpu.generation) return true;
+      // Told once: the page computes the frame again, which drops this grid and evaluates anew.
+      if (!dead) queueMicrotask(() => this.copied(null));
+      dead = true;
+      return false;
+    };
+    const resident: ResidentGrid = { surface, ghost: ghostBuffer, requestCopy: () => copy.request(), live };
     result = new GpuGridResult(made.key, made.countsKey, made.stamp, evalMs, 'WebGPU (f32)', t('editor.gpu.detail'), resident, copy, [slot, ghostSlot]);
     return { result, ghost };
   }
@@ -186,9 +194,12 @@ export class GpuGrid {
     return { result, ghost: { key: ghostKey, buffer: null, slot: 0, values: g } };
   }
 
-  /** A copy's read ended: draw again; a failed read counts only while its grid is still the one shown. */
+  /**
+   * A copy's read ended: draw again. A failed read counts only while its grid is still the one shown and its
+   * device lives (the buffers of a lost device are simply gone: live() has the grid evaluated again).
+   */
   private settled(result: GpuGridResult | null, error: unknown): void {
     if (error === null) this.copied(null);
-    else if (result !== null && result === this.current) this.copied(error);
+    else if (result !== null && result === this.current && result.resident?.live() !== false) this.copied(error);
   }
 }

@@ -61,7 +61,8 @@ export class SceneBuilder {
    */
   paneScene(viewport: Viewport, idx: number, model: FrameModel | null, v: ViewState, palette: Palette, renderer: Renderer['kind']): PaneScene {
     const side = model?.sides[idx] ?? null;
-    const resident = side?.resident ?? null;
+    // A grid of a lost device is not drawn (its buffers are gone); it is evaluated again.
+    const resident = side?.resident?.live() ? side.resident : null;
     if (resident && !side?.surface && (renderer !== 'webgpu' || v.layers.vectors)) resident.requestCopy();
     let heat: MeshTexture | null = null;
     if (model && hasSurface(side) && v.layers.heat !== 'none') {
