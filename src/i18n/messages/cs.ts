@@ -1436,4 +1436,6 @@ export const cs: Record<MessageKey, Message> = {
   'cli.bench.degreesHeader': 'dim  stupeň  mřížka        medián ms    Mbodů/s × kubický na člen × kubický',
   'cli.bench.mapTitle': 'zobrazení bodů — {points} bodů, medián z {runs} prokládaných běhů po zahřátí; Node {node}',
   'cli.bench.mapHeader': 'mřížka                      cyklus ms   mapPoints ms  × cyklus    M vrcholů/s       max |rozdíl|',
+  // ── GPU grid drawn where it is computed ──
+  'editor.frame.onGpuBuffer': 'na GPU (f32, {ms} ms, kreslí se přímo z bufferu GPU)',
 };

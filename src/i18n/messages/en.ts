@@ -1329,6 +1329,8 @@ export const en = {
   'cli.bench.degreesHeader': 'dim  degree  grid          median ms     Mpts/s   × cubic   per tap × cubic',
   'cli.bench.mapTitle': 'point mapping — {points} points, median of {runs} interleaved runs after a warm-up; Node {node}',
   'cli.bench.mapHeader': 'lattice                 plain loop ms   mapPoints ms   × plain   M vertices/s   max |difference|',
+  // ── GPU grid drawn where it is computed ──
+  'editor.frame.onGpuBuffer': 'on the GPU (f32, {ms} ms, drawn from the GPU buffer)',
 } satisfies Catalogue;
 
 export type MessageKey = keyof typeof en;

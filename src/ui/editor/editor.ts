@@ -300,7 +300,9 @@ export class Editor {
   private showFrame(info: FrameInfo): void {
     const model = this.grid.model;
     const side = model?.sides[0];
-    const where = side?.key === 'webgpu' ? t('editor.frame.onGpu', { ms: num(side.evalMs, 1) }) : t('editor.frame.onCpu');
+    const ms = num(side?.evalMs ?? 0, 1);
+    // A grid on the GPU is drawn from its buffer (no read-back); the CPU fallback's numbers made the round trip.
+    const where = side?.resident ? t('editor.frame.onGpuBuffer', { ms }) : side?.key === 'webgpu' ? t('editor.frame.onGpu', { ms }) : t('editor.frame.onCpu');
     this.ctx.status.setFrame(info.totalMs, info.computeMs, info.drawMs, model?.counts ?? null, where);
   }
 
