@@ -1,8 +1,9 @@
 /**
  * WebGPU only (the cpu project ignores *.webgpu.spec.ts): dragging a control point on a dense GPU-evaluated grid
  * (fig. 3.8 at density 13: 118 × 144 samples, default layers) reads nothing back — the page draws each grid from
- * the buffer it was computed in — and afterwards the values, asked for, arrive in exactly one read-back of the
- * deformed and one of the undeformed grid, equal to the f64 CPU reference within f32 accuracy. The WebGPU calls are
+ * the buffer it was computed in — and afterwards the values, asked for, arrive in exactly one read-back (the
+ * deformed grid; the undeformed values were read with the first grid of the size), equal to the f64 CPU reference
+ * within f32 accuracy. The WebGPU calls are
  * counted by wrapping their prototypes before the page loads.
  */
 import { evaluateGrid, sceneFromObject } from '../src/core';
@@ -79,11 +80,11 @@ test('a drag on a dense GPU grid reads nothing back; the values come once, when 
   // Uploads per evaluation are the lattice's tables and control points, never the grid itself.
   expect(drag.writeBytes / drag.computePasses).toBeLessThan(118 * 144 * 8);
 
-  // Asked for (here by the automation getter), the values arrive: one read-back of each grid, the f64 reference's.
+  // Asked for (here by the automation getter), the values arrive in one read-back: the f64 reference's.
   await expect.poll(() => page.evaluate(() => window.ffdLab.surface().length), { timeout: 20_000 }).toBe(118 * 144 * 2);
   const surface = await page.evaluate(() => window.ffdLab.surface());
   const after = await page.evaluate(() => ({ ...window.gpuCounts }));
-  expect(after.maps - drag.maps).toBe(2);
+  expect(after.maps - drag.maps).toBe(1);
   const lattice = sceneFromObject(await page.evaluate(() => window.ffdLab.scene())).lattice;
   expect(lattice.displacements.some((d) => d !== 0)).toBe(true);
   expect(maxAbsDiff(surface, evaluateGrid(lattice, [118, 144], { method: 'deboor' }))).toBeLessThan(POSITION_TOL * extent(lattice));

@@ -1,8 +1,9 @@
 /**
  * The GPU grid left where it was computed (src/ui/editor/compute/gpu-grid.ts, lazy-copy.ts), against a fake GPU
- * evaluator that counts its read-backs: none while nothing asks for the values, one per grid when something does
- * (then the next grid is read with its evaluation), the deformed grid in alternating slots so the one drawn is never
- * the one written, the undeformed grid once per structure, and grids of a lost device forgotten.
+ * evaluator that counts its read-backs: the first grid of a size with its evaluation, then none while nothing asks
+ * for the values, one per grid when something does (then the next grid is read with its evaluation), the deformed
+ * grid in alternating slots so the one drawn is never the one written, the undeformed grid evaluated and read once
+ * per structure, and grids of a lost device forgotten.
  */
 import { describe, expect, it } from 'vitest';
 import { createLattice } from '../../src/core';
@@ -43,22 +44,29 @@ function fakeGpu() {
   return { gpu, ev, log };
 }
 
+/** The first grid of a size, read back with its evaluation; the read count starts again from 0 after it. */
+async function firstOfItsSize(grid: GpuGrid, ev: GridEvaluator, log: { reads: number }): Promise<void> {
+  await grid.request(ev, lattice, 'first', 'g', COUNTS, null);
+  expect(grid.result!.surface).not.toBeNull();
+  log.reads = 0;
+}
+
 /** Lets the read-backs started by requestCopy end. */
 const flush = () => new Promise<void>((r) => setTimeout(r, 0));
 
 describe('GpuGrid on the GPU', () => {
-  it('reads nothing back while nothing asks; the deformed grid alternates between two slots, the undeformed is made once', async () => {
+  it('reads the first grid of a size back with it, then nothing while nothing asks; the deformed grid alternates between two slots, the undeformed is made once', async () => {
     const { ev, log } = fakeGpu();
     const grid = new GpuGrid(() => undefined);
     const slots: string[] = [];
     for (let k = 0; k < 5; k++) {
       await grid.request(ev, lattice, `s${k}`, 'g', COUNTS, null);
       const r = grid.result!;
-      expect(r.surface).toBeNull();
+      expect(r.surface === null).toBe(k > 0);
       expect(r.resident).not.toBeNull();
       slots.push((r.resident!.surface.buffer as unknown as { label: string }).label);
     }
-    expect(log.reads).toBe(0);
+    expect(log.reads).toBe(2);
     expect(slots).toEqual(['surface 0', 'surface 1', 'surface 0', 'surface 1', 'surface 0']);
     expect(log.slots.filter((s) => s.startsWith('ghost'))).toEqual(['ghost 0']);
     // A new structure's undeformed grid goes to the other slot (the old one may still be drawn).
@@ -66,13 +74,14 @@ describe('GpuGrid on the GPU', () => {
     expect(log.slots.filter((s) => s.startsWith('ghost'))).toEqual(['ghost 0', 'ghost 1']);
   });
 
-  it('a copy asked for is read once (deformed and undeformed), tells the page, and gives deformed − undeformed', async () => {
+  it('a copy asked for is read once (the deformed grid: the undeformed values are kept), tells the page, and gives deformed − undeformed', async () => {
     const { ev, log } = fakeGpu();
     let told = 0;
     const grid = new GpuGrid((e) => {
       expect(e).toBeNull();
       told++;
     });
+    await firstOfItsSize(grid, ev, log);
     await grid.request(ev, lattice, 'a', 'g', COUNTS, null);
     const r = grid.result!;
     r.resident!.requestCopy();
@@ -80,28 +89,30 @@ describe('GpuGrid on the GPU', () => {
     expect(grid.copyPending).toBe(true);
     await flush();
     expect(grid.copyPending).toBe(false);
-    expect(log.reads).toBe(2);
+    expect(log.reads).toBe(1);
     expect(told).toBe(1);
-    expect(Array.from(r.surface!)).toEqual(Array.from({ length: 12 }, (_, i) => 100 + i));
-    expect(Array.from(r.displacement!)).toEqual(Array.from({ length: 12 }, (_, i) => Math.fround(100 + i - i / 2)));
+    // The fake's evaluations count up: 'first' (1), its undeformed grid (2), this one (3).
+    expect(Array.from(r.surface!)).toEqual(Array.from({ length: 12 }, (_, i) => 300 + i));
+    expect(Array.from(r.displacement!)).toEqual(Array.from({ length: 12 }, (_, i) => Math.fround(300 + i - i / 2)));
     r.resident!.requestCopy();
     await flush();
-    expect(log.reads).toBe(2);
+    expect(log.reads).toBe(1);
   });
 
-  it('after a copy was asked for, the next grid comes with its copy (one read: the undeformed values are kept); unasked, the one after does not', async () => {
+  it('after a copy was asked for, the next grid comes with its copy; unasked, the one after does not', async () => {
     const { ev, log } = fakeGpu();
     const grid = new GpuGrid(() => undefined);
+    await firstOfItsSize(grid, ev, log);
     await grid.request(ev, lattice, 'a', 'g', COUNTS, null);
     grid.result!.resident!.requestCopy();
     await flush();
-    expect(log.reads).toBe(2);
+    expect(log.reads).toBe(1);
     await grid.request(ev, lattice, 'b', 'g', COUNTS, null);
     expect(grid.result!.surface).not.toBeNull();
-    expect(log.reads).toBe(3);
+    expect(log.reads).toBe(2);
     await grid.request(ev, lattice, 'c', 'g', COUNTS, null);
     expect(grid.result!.surface).toBeNull();
-    expect(log.reads).toBe(3);
+    expect(log.reads).toBe(2);
   });
 
   it('a grid whose device was lost is not live: the page is told once (to evaluate again), its failed read is not an error, and it is forgotten', async () => {
@@ -126,6 +137,7 @@ describe('GpuGrid on the GPU', () => {
     const { ev, log } = fakeGpu();
     const errors: unknown[] = [];
     const grid = new GpuGrid((e) => errors.push(e));
+    await firstOfItsSize(grid, ev, log);
     log.failRead = new Error('mapAsync failed');
     await grid.request(ev, lattice, 'a', 'g', COUNTS, null);
     const old = grid.result!;

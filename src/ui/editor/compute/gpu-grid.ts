@@ -1,8 +1,8 @@
 /**
  * The dense grid of Lattice/Direct mode evaluated by src/gpu (WebGPU, f32) and left on the GPU where it was
  * computed: the WebGPU renderer draws it from there, and its CPU copy (deformed and undeformed grid, displacement)
- * is read back only when something asks for it (a LazyCopy) — or together with the evaluation when the previous
- * grid's copy was asked for (a layer that needs the values is on, so it will be asked for again). One evaluation in
+ * is read back only when something asks for it (a LazyCopy) — or together with the evaluation for the first grid
+ * of a size and when the previous grid's copy was asked for (a layer that needs the values is on). One evaluation in
  * flight at a time (the newest lattice wins when it ends); the undeformed grid is cached per lattice structure and
  * grid size. Each result owns its buffers: the deformed grid alternates between two slots of the evaluator and the
  * undeformed grid between two more, so the grid on screen is never the one the next evaluation writes. When the
@@ -158,8 +158,10 @@ export class GpuGrid {
       ghost.values = g;
       return { surface: s, ghost: g, displacement: difference(s, g) };
     };
-    // A copy asked for last time will be asked for again (a layer needs the values): read it with the grid.
-    const arrays = previous?.copy.asked ? await read() : null;
+    // Read with the grid: the first grid of a size (what reads the grid at once — a pick, the automation — finds
+    // its values; the drag that follows reads nothing), and a grid after one whose copy was asked for (a layer
+    // needs the values, and will ask again).
+    const arrays = !previous || previous.countsKey !== made.countsKey || previous.copy.asked ? await read() : null;
     let result: GpuGridResult | null = null;
     const copy = new LazyCopy(read, (e) => this.settled(result, e), arrays);
     let dead = false;
