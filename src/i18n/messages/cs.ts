@@ -1496,4 +1496,6 @@ export const cs: Record<MessageKey, Message> = {
   'phrase.decimal.radix': 'musí být desetinné číslo: šestnáctkové, dvojkové a osmičkové zápisy se nečtou',
   'phrase.decimal.example': 'musí být desetinné číslo, například 0,25; -1,5 nebo 2e-3',
   'phrase.decimal.overflow': 'musí být konečné číslo (přetéká rozsah čísla double, ±1,8e308)',
+  // ── GPU grid drawn where it is computed ──
+  'editor.frame.onGpuBuffer': 'na GPU (f32, {ms} ms, kreslí se přímo z bufferu GPU)',
 };

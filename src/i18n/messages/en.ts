@@ -1382,6 +1382,8 @@ export const en = {
   'phrase.decimal.radix': 'must be a decimal number: hex, binary and octal literals are not read',
   'phrase.decimal.example': 'must be a decimal number such as 0.25, -1.5 or 2e-3',
   'phrase.decimal.overflow': 'must be a finite number (it overflows a double, ±1.8e308)',
+  // ── GPU grid drawn where it is computed ──
+  'editor.frame.onGpuBuffer': 'on the GPU (f32, {ms} ms, drawn from the GPU buffer)',
 } satisfies Catalogue;
 
 export type MessageKey = keyof typeof en;

@@ -38,7 +38,8 @@ export class GridSource {
   model: FrameModel | null = null;
   /** Why no grid was computed (e.g. the density is too high), else null. */
   gridError: string | null = null;
-  readonly gpu = new GpuGrid();
+  /** The GPU grid; a CPU copy it reads back later draws the frame again (a failed read ends the GPU path). */
+  readonly gpu = new GpuGrid((e) => (e === null ? this.host.invalidate() : this.host.gpuFailed(errorText(e))));
   /** The CPU's dense grids, evaluated in the grid workers with the GPU grid's bookkeeping. */
   readonly workerGrid = new GpuGrid();
   private pool: GridWorkers | null = null;
@@ -121,7 +122,9 @@ export class GridSource {
         else this.requestWorkers(key, ghostKey, counts);
       }
       // Until the new grid arrives, the last one of the same counts is shown (at most one frame behind).
-      if (r && r.countsKey === counts.join('x')) override = path === 'gpu' ? r : { ...r, ...this.workerSide() };
+      // (The workers' side: the result's arrays, read through its getters, under the workers' names.)
+      if (r && r.countsKey === counts.join('x'))
+        override = path === 'gpu' ? r : { surface: r.surface, ghost: r.ghost, displacement: r.displacement, resident: null, evalMs: r.evalMs, ...this.workerSide() };
       else {
         this.gridError = path === 'gpu' ? t('editor.grid.pendingGpu') : t('editor.grid.pendingWorkers', { count: this.workerCount });
         this.model = null;
@@ -150,6 +153,8 @@ export class GridSource {
   whereText(): string {
     const m = this.model;
     const side = m?.sides[0];
+    // A grid on the GPU is drawn from its buffer (no read-back); the CPU fallback's numbers made the round trip.
+    if (side?.resident) return t('editor.frame.onGpuBuffer', { ms: num(side.evalMs, 1) });
     if (side?.key === 'webgpu') return t('editor.frame.onGpu', { ms: num(side.evalMs, 1) });
     if (side?.key === 'workers') return t('editor.grid.inWorkers', { count: this.workerCount, ms: num(side.evalMs, 1) });
     if (m && this.noWorkers !== null && this.store.view.mode !== 'compare' && m.counts[0] * m.counts[1] > WORKER_MIN_POINTS)
