@@ -76,7 +76,8 @@ export function runEval(lattice: Lattice, args: ParsedArgs): void | Promise<void
   const kind = exportFormat(format).kind;
   if (kind === 'figure') return runFigure(lattice, counts, method, format as FigureFormat, args);
   const w = stdoutWriter();
-  const threads = threadCount(points, asked);
+  // JSON's formatting is cheap beside its writing: on workers it measured no faster (README), so it takes them only when asked.
+  const threads = format === 'json' && asked === undefined ? 1 : threadCount(points, asked);
   const stream = (output: StreamedOutput) => writeGridStreamed(lattice, counts, output, w, { threads, drained: stdoutDrained }).then(() => w.flush());
   const large = streamed && (asked !== undefined || points >= AUTO_THREAD_POINTS);
   if (kind === 'grid') {
