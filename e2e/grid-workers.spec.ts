@@ -22,6 +22,8 @@ test('a dense grid without WebGPU is evaluated in the grid workers, f64, bit for
   test.skip(webgpu, 'with WebGPU the dense grids go to the GPU');
   test.slow(); // a 301² Canvas2D grid per frame on 2 shared cores
   const errors = collectErrors(page);
+  // The page uses the workers from MIN_WORKER_CORES (3) cores on; this machine may have 2, so it says it has 4.
+  await page.addInitScript(() => Object.defineProperty(navigator, 'hardwareConcurrency', { get: () => 4 }));
   await openReady(page);
   await page.getByTestId('mode-lattice').click();
   // 4×4 cubic lattice at density 100: 301² = 90,601 samples, above the workers' threshold (256²).

@@ -84,6 +84,15 @@ describe('GridSource on the CPU path', () => {
     expect(source.whereText()).toBe('on the CPU (f64)');
   });
 
+  it('on two cores a dense grid is evaluated on the main thread (the workers slowed the drag there), and the status words say why', () => {
+    vi.stubGlobal('Worker', StandInWorker);
+    vi.stubGlobal('navigator', { hardwareConcurrency: 2 });
+    const { source } = setUp(27);
+    source.recompute();
+    expect(source.model!.sides[0].key).toBe('fast');
+    expect(source.whereText()).toBe('on the CPU (f64) on the main thread: this machine has too few cores for the workers to pay (on 2 cores they slowed the drag down)');
+  });
+
   it('without Worker a dense grid is evaluated on the main thread, and the status words say why', () => {
     vi.stubGlobal('Worker', undefined);
     const { source } = setUp(27);

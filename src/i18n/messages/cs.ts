@@ -1498,4 +1498,6 @@ export const cs: Record<MessageKey, Message> = {
   'phrase.decimal.overflow': 'musí být konečné číslo (přetéká rozsah čísla double, ±1,8e308)',
   // ── GPU grid drawn where it is computed ──
   'editor.frame.onGpuBuffer': 'na GPU (f32, {ms} ms, kreslí se přímo z bufferu GPU)',
+  // ── grid workers: cores ──
+  'editor.grid.fewCores': 'tento počítač má na vlákna příliš málo jader (na 2 jádrech tažení zpomalila)',
 };

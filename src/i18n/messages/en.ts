@@ -1384,6 +1384,8 @@ export const en = {
   'phrase.decimal.overflow': 'must be a finite number (it overflows a double, ±1.8e308)',
   // ── GPU grid drawn where it is computed ──
   'editor.frame.onGpuBuffer': 'on the GPU (f32, {ms} ms, drawn from the GPU buffer)',
+  // ── grid workers: cores ──
+  'editor.grid.fewCores': 'this machine has too few cores for the workers to pay (on 2 cores they slowed the drag down)',
 } satisfies Catalogue;
 
 export type MessageKey = keyof typeof en;

@@ -11,7 +11,7 @@ import type { AutoEvaluator } from '../../gpu';
 import { CATALOGUES, num, render, t } from '../../i18n';
 import { computeFrame, ghostMethod, METHOD_LABEL, viewCounts, type FrameModel, type GridOverride } from './compute/frame-model';
 import { GpuGrid, type GridEvaluator } from './compute/gpu-grid';
-import { gridWorkerCount, GridWorkers, startGridWorkers, WORKER_MIN_POINTS } from './compute/grid-workers';
+import { gridWorkerCount, GridWorkers, startGridWorkers, WORKER_MIN_POINTS, workersPay } from './compute/grid-workers';
 import { errorText } from '../dom';
 import type { Store } from '../state/store';
 import { COMPARE_DENSITY_MAX } from '../state/view';
@@ -81,6 +81,10 @@ export class GridSource {
   /** The pool, started on first use; null where no worker can run (noWorkers says why). */
   private workers(): GridWorkers | null {
     if (this.pool || this.noWorkers !== null) return this.pool;
+    if (!workersPay(globalThis.navigator?.hardwareConcurrency)) {
+      this.noWorkers = t('editor.grid.fewCores');
+      return null;
+    }
     const started = startGridWorkers(this.workerCount);
     if (typeof started === 'string') this.noWorkers = started;
     else this.pool = started;

@@ -25,6 +25,19 @@ export const MAX_GRID_WORKERS = 4;
  */
 export const WORKER_MIN_POINTS = 256 * 256;
 
+/**
+ * The fewest logical cores on which the page uses the workers. Measured on a 2-core machine without WebGPU
+ * (e2e/latency-bench.mjs, 1024², README): two workers freed the main thread (15.6 ms of JS per frame against 124)
+ * but made the drag slower (330 ms pointer-to-frame against 140), the workers and the browser's own threads sharing
+ * two cores. So on two cores or fewer the main thread evaluates, and the status line says why.
+ */
+export const MIN_WORKER_CORES = 3;
+
+/** Whether the workers pay on a machine with `cores` logical cores (unknown: they are tried). */
+export function workersPay(cores: number | undefined): boolean {
+  return cores === undefined || cores >= MIN_WORKER_CORES;
+}
+
 /** What the pool needs of one worker (a Web Worker; the tests pass fakes). */
 export interface JobWorker {
   post(message: GridMessage, transfer: Transferable[]): void;
