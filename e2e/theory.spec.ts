@@ -35,10 +35,11 @@ test.describe('theory panels', () => {
   test('tabs switch panels and the panel id goes to the URL', async ({ page }) => {
     await openPanel(page, 'curves');
     await page.locator('.tp-tabs [data-panel=nurbs]').click();
-    expect((await auto(page)).panel).toBe('nurbs');
-    expect((await urlState(page)).get('p')).toBe('nurbs');
+    // The section's state follows the click asynchronously: read it once it has settled (a single read raced it).
+    await expect.poll(async () => (await auto(page)).panel).toBe('nurbs');
+    await expect.poll(async () => (await urlState(page)).get('p')).toBe('nurbs');
     await page.locator('.tp-tabs [data-panel=nurbs]').press('ArrowRight');
-    expect((await auto(page)).panel).toBe('pinv');
+    await expect.poll(async () => (await auto(page)).panel).toBe('pinv');
   });
 
   test('1 curves: anti-centroid start, Ferguson end points, the straight-segment paradox', async ({ page }) => {
