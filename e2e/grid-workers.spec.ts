@@ -18,8 +18,7 @@ async function differing(page: Page): Promise<number> {
   return n;
 }
 
-test('a dense grid without WebGPU is evaluated in the grid workers, f64, bit for bit the core\'s grid', async ({ page, webgpu }) => {
-  test.skip(webgpu, 'with WebGPU the dense grids go to the GPU');
+test('a dense grid without WebGPU is evaluated in the grid workers, f64, bit for bit the core\'s grid', async ({ page }) => {
   test.slow(); // a 301² Canvas2D grid per frame on 2 shared cores
   const errors = collectErrors(page);
   // The page uses the workers from MIN_WORKER_CORES (3) cores on; this machine may have 2, so it says it has 4.
