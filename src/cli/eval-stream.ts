@@ -9,12 +9,11 @@ import {
   GRID_JSON_TAIL,
   gridJsonChunks,
   gridJsonHead,
-  slabRowCount,
+  slabRanges,
   surfaceExportLines,
   type GridJsonOptions,
   type Lattice,
   type Method,
-  type RowRange,
   type ValueExportOptions,
 } from '../core';
 import type { LineWriter } from './output';
@@ -44,14 +43,6 @@ export const THREAD_SLAB_POINTS = 1 << 14;
 
 /** Lines written between two waits for the sink on the main thread (a JSON piece, a few thousand samples, waits alone). */
 const LINES_PER_WAIT = 4096;
-
-/** The slabs [start, end) of first-axis samples, slabPoints points each. */
-function slabRanges(counts: readonly number[], slabPoints?: number): RowRange[] {
-  const step = slabRowCount(counts, slabPoints);
-  const ranges: RowRange[] = [];
-  for (let start = 0; start < counts[0]; start += step) ranges.push({ start, end: Math.min(counts[0], start + step) });
-  return ranges;
-}
 
 /** Evaluates and writes the grid into `w` (not flushed), on the main thread or on worker threads. */
 export async function writeGridStreamed(lattice: Lattice, counts: number[], output: StreamedOutput, w: LineWriter, options: StreamOptions = {}): Promise<void> {

@@ -102,7 +102,7 @@ export { createFrame, defaultFrame, frameDeterminant, worldToLocal, localToWorld
 // Evaluation: dense grids of normalised parameters, one point, the per-axis basis tables.
 export { gridCounts, validateCounts, sampleAt, gridParameters, OUTPUT_KINDS, type OutputKind } from './lattice/grid';
 export { evaluateGrid, validateRows, METHODS, type Method, type EvaluateOptions, type RowRange } from './lattice/evaluate';
-export { gridSlabs, slabRowCount, splitRows, type GridSlab, type GridSlabOptions } from './lattice/grid-slabs';
+export { gridSlabs, slabRanges, slabRowCount, splitRows, type GridSlab, type GridSlabOptions } from './lattice/grid-slabs';
 export { assertBezierLattice } from './lattice/eval-bernstein';
 export { axisBasisTable, type AxisBasisTable } from './lattice/basis-table';
 

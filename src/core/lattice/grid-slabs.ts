@@ -31,6 +31,14 @@ export function slabRowCount(counts: readonly number[], slabPoints: number = STR
   return Math.max(1, Math.min(counts[0], Math.floor(slabPoints / perRow)));
 }
 
+/** The slabs' ranges of first-axis samples, in order: slabRowCount samples each, the last one the rest. */
+export function slabRanges(counts: readonly number[], slabPoints?: number): RowRange[] {
+  const step = slabRowCount(counts, slabPoints);
+  const ranges: RowRange[] = [];
+  for (let start = 0; start < counts[0]; start += step) ranges.push({ start, end: Math.min(counts[0], start + step) });
+  return ranges;
+}
+
 /**
  * The first-axis samples [0, count) split into at most `parts` contiguous ranges of sizes that differ by at most
  * one, in order (fewer ranges when count < parts): how workers share one grid, each evaluating its own range of
@@ -54,8 +62,7 @@ export function* gridSlabs(lattice: Lattice, counts: readonly number[], options:
   let perRow = lattice.dim;
   for (let a = 1; a < counts.length; a++) perRow *= counts[a];
   const buffer = new Float64Array(rowsPerSlab * perRow);
-  for (let start = 0; start < counts[0]; start += rowsPerSlab) {
-    const rows = { start, end: Math.min(counts[0], start + rowsPerSlab) };
+  for (const rows of slabRanges(counts, options.slabPoints)) {
     const values = buffer.subarray(0, (rows.end - rows.start) * perRow);
     evaluateGrid(lattice, counts, { method: options.method, output: options.output, rows, out: values });
     yield { rows, values };
