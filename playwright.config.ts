@@ -14,7 +14,9 @@ export default defineConfig<FfdLabTestOptions>({
   workers: 2,
   retries: 0,
   forbidOnly: !!process.env.CI,
-  timeout: 30_000,
+  // A hang guard, not a speed check (speed is measured by the benchmarks): 30 s failed a multi-step test once when the
+  // 2-core CI machine ran a second suite beside this one.
+  timeout: 60_000,
   // One baseline per screenshot for both projects and every machine: the page ships its own fonts (src/ui/fonts.ts),
   // so nothing in a screenshot depends on the project or on the fonts a machine happens to have.
   snapshotPathTemplate: '{testDir}/{testFileName}-snapshots/{arg}{ext}',

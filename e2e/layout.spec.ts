@@ -89,11 +89,12 @@ test.describe('no horizontal overflow', () => {
     });
 });
 
-test('the figure takes the room: plot panes ≥ 50 % of the viewport at 1280×800 and 1366×768, ≥ 55 % in Presentation', async ({ page }) => {
-  for (const [w, h] of [
-    [1280, 800],
-    [1366, 768],
-  ]) {
+// One test per laptop size: each opens the page once (two sizes in one test ran past the timeout on a loaded CI machine).
+for (const [w, h] of [
+  [1280, 800],
+  [1366, 768],
+]) {
+  test(`the figure takes the room at ${w}×${h}: plot panes ≥ 50 % of the viewport, ≥ 55 % in Presentation`, async ({ page }) => {
     await page.setViewportSize({ width: w, height: h });
     await openReady(page);
     for (const mode of ['compare', 'lattice', 'direct']) {
@@ -112,9 +113,8 @@ test('the figure takes the room: plot panes ≥ 50 % of the viewport at 1280×80
     await expect(page.getByTestId('controls')).toHaveAttribute('aria-expanded', 'true');
     await page.getByTestId('controls').click();
     await expect(page.locator('#side')).toBeHidden();
-    await setPresentation(page, false);
-  }
-});
+  });
+}
 
 test('text inside the figure scales with it: ≥ 20 px at 1920×1080 in Presentation; type ≥ 17 px at 1920 without', async ({ page }) => {
   await page.setViewportSize({ width: 1920, height: 1080 });
