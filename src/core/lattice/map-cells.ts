@@ -26,32 +26,11 @@ const P1 = MAX_DEGREE + 1;
 /** Scratch of the cell transforms: (MAX_DEGREE + 1)³ coefficients of up to 4 components. */
 const t1 = new Float64Array(P1 * P1 * P1 * 4);
 const t2 = new Float64Array(P1 * P1 * P1 * 4);
-const local = new Float64Array(3);
-const spans = new Int32Array(3);
-const ts = new Float64Array(3);
 
 /** Points per cell from which building the table pays (a cubic 3D cell costs about as much as 8 points). */
 export const POINTS_PER_CELL_TO_GROUP = 4;
 /** Numbers of the coefficient table at most (2²¹ = 16 MiB); larger lattices map point by point. */
 export const MAX_CELL_TABLE = 1 << 21;
-
-/** Frame coordinates of the point at x[o ..], the operations of worldToLocal (so the same bits) with its cross products precomputed. */
-function toLocal(frame: Frame, x: ArrayLike<number>, o: number, cross: Float64Array): void {
-  const org = frame.origin;
-  if (frame.dim === 2) {
-    const a = frame.axes;
-    const dx = x[o] - org[0];
-    const dy = x[o + 1] - org[1];
-    const det = a[0] * a[3] - a[1] * a[2];
-    local[0] = (dx * a[3] - dy * a[2]) / det;
-    local[1] = (a[0] * dy - a[1] * dx) / det;
-    return;
-  }
-  const dx = x[o] - org[0];
-  const dy = x[o + 1] - org[1];
-  const dz = x[o + 2] - org[2];
-  for (let a = 0; a < 3; a++) local[a] = (cross[a * 4] * dx + cross[a * 4 + 1] * dy + cross[a * 4 + 2] * dz) / cross[a * 4 + 3];
-}
 
 /** worldToLocal's cross products T×U, S×U, S×T and their denominators, once per call (3D). */
 function frameCross(frame: Frame): Float64Array {
@@ -100,36 +79,103 @@ export function mapPointsByCells(
       for (let kw = 0; kw < cellsPer[2]; kw++, c++)
         if (dim === 2) cellCoefficients2(lattice, ctrl, comps, polys[0]!, polys[1]!, ku, kv, table, c * perCell);
         else cellCoefficients3(lattice, ctrl, comps, polys as SpanPolynomials[], ku, kv, kw, table, c * perCell);
+  const axes = [0, 1, 2].map((a): AxisCells => ({ cells: cellsPer[a], uniform: a < dim && hasUniformDomain(lattice.knots[a], deg[a], size[a]) }));
+  return dim === 2
+    ? mapCells2(lattice, axes, table, perCell, comps, points, result, inside, tolerance)
+    : mapCells3(lattice, axes, table, perCell, comps, points, result, inside, tolerance);
+}
+
+/** One axis of the cell table: how many cells, and whether they are equal (then a point's cell needs no search). */
+interface AxisCells {
+  readonly cells: number;
+  readonly uniform: boolean;
+}
+
+/** The cell-local t of the last knotCell call (a second return value, so the point loops keep their t's in locals). */
+const cellT = new Float64Array(1);
+
+/** The cell of the normalised parameter s ∈ [0, 1] on an axis of unequal spans (findSpan); its t goes to cellT[0]. */
+function knotCell(lattice: Lattice, axis: number, s: number): number {
+  const knots = lattice.knots[axis];
+  const p = lattice.degree[axis];
+  const u = knotParameter(lattice, axis, s);
+  const k = findSpan(knots, p, lattice.size[axis], u);
+  cellT[0] = (u - knots[k]) / (knots[k + 1] - knots[k]);
+  return k - p;
+}
+
+/** The cell of g = s·cells on an axis of equal spans (t = g − cell): no search, no division. */
+function uniformCell(g: number, cells: number): number {
+  return g >= cells ? cells - 1 : Math.floor(g);
+}
+
+/**
+ * The 3D point loop: each point's frame coordinates (worldToLocal's operations, its cross products once per call,
+ * so the same bits), its cell and t's per axis, then the cell's Horner sum; everything per point in locals.
+ */
+function mapCells3(
+  lattice: Lattice, axes: readonly AxisCells[], table: Float64Array, perCell: number, comps: number,
+  points: ArrayLike<number>, result: Float64Array, inside: Uint8Array, tolerance: number,
+): number {
+  const [p, q, r] = lattice.degree;
   const cross = frameCross(lattice.frame);
-  const uniform = [0, 1, 2].map((a) => a < dim && hasUniformDomain(lattice.knots[a], deg[a], size[a]));
+  const [c0x, c0y, c0z, d0, c1x, c1y, c1z, d1, c2x, c2y, c2z, d2] = cross;
+  const [o0, o1, o2] = lattice.frame.origin;
+  const n0 = axes[0].cells, n1 = axes[1].cells, n2 = axes[2].cells;
+  const uni0 = axes[0].uniform, uni1 = axes[1].uniform, uni2 = axes[2].uniform;
+  const lo = -tolerance, hi = 1 + tolerance;
+  const m = inside.length;
   let count = 0;
   for (let i = 0; i < m; i++) {
-    toLocal(lattice.frame, points, i * dim, cross);
-    let ok = true;
-    for (let a = 0; a < dim; a++) {
-      const s = local[a];
-      if (!(s >= -tolerance && s <= 1 + tolerance)) ok = false;
-    }
-    if (!ok) continue;
-    for (let a = 0; a < dim; a++) {
-      const sa = Math.min(1, Math.max(0, local[a]));
-      if (uniform[a]) {
-        const g = sa * cellsPer[a];
-        const k = g >= cellsPer[a] ? cellsPer[a] - 1 : Math.floor(g);
-        spans[a] = k;
-        ts[a] = g - k;
-      } else {
-        const knots = lattice.knots[a];
-        const u = knotParameter(lattice, a, sa);
-        const k = findSpan(knots, deg[a], size[a], u);
-        spans[a] = k - deg[a];
-        ts[a] = (u - knots[k]) / (knots[k + 1] - knots[k]);
-      }
-    }
-    const at = ((spans[0] * cellsPer[1] + spans[1]) * cellsPer[2] + (dim === 3 ? spans[2] : 0)) * perCell;
-    if (dim === 2) horner2(deg[0], deg[1], comps, table, at, result, i * 2);
-    else if (comps === 3) horner3(deg[0], deg[1], deg[2], table, at, result, i * 3);
-    else horner3h(deg[0], deg[1], deg[2], table, at, result, i * 3);
+    const dx = points[3 * i] - o0, dy = points[3 * i + 1] - o1, dz = points[3 * i + 2] - o2;
+    const l0 = (c0x * dx + c0y * dy + c0z * dz) / d0;
+    const l1 = (c1x * dx + c1y * dy + c1z * dz) / d1;
+    const l2 = (c2x * dx + c2y * dy + c2z * dz) / d2;
+    if (!(l0 >= lo && l0 <= hi && l1 >= lo && l1 <= hi && l2 >= lo && l2 <= hi)) continue;
+    const s0 = Math.min(1, Math.max(0, l0)), s1 = Math.min(1, Math.max(0, l1)), s2 = Math.min(1, Math.max(0, l2));
+    const g0 = s0 * n0, g1 = s1 * n1, g2 = s2 * n2;
+    const k0 = uni0 ? uniformCell(g0, n0) : knotCell(lattice, 0, s0);
+    const t0 = uni0 ? g0 - k0 : cellT[0];
+    const k1 = uni1 ? uniformCell(g1, n1) : knotCell(lattice, 1, s1);
+    const t1 = uni1 ? g1 - k1 : cellT[0];
+    const k2 = uni2 ? uniformCell(g2, n2) : knotCell(lattice, 2, s2);
+    const t2 = uni2 ? g2 - k2 : cellT[0];
+    // The cell's last coefficient: the Horner sums walk its coefficients from there backwards.
+    const last = ((k0 * n1 + k1) * n2 + k2 + 1) * perCell - comps;
+    if (comps === 3) horner3(p, q, r, table, last, t0, t1, t2, result, 3 * i);
+    else horner3h(p, q, r, table, last, t0, t1, t2, result, 3 * i);
+    inside[i] = 1;
+    count++;
+  }
+  return count;
+}
+
+/** The 2D point loop (mapCells3 with two axes; worldToLocal's 2D operations). */
+function mapCells2(
+  lattice: Lattice, axes: readonly AxisCells[], table: Float64Array, perCell: number, comps: number,
+  points: ArrayLike<number>, result: Float64Array, inside: Uint8Array, tolerance: number,
+): number {
+  const [p, q] = lattice.degree;
+  const [o0, o1] = lattice.frame.origin;
+  const [a0, a1, a2, a3] = lattice.frame.axes;
+  const det = a0 * a3 - a1 * a2;
+  const n0 = axes[0].cells, n1 = axes[1].cells;
+  const uni0 = axes[0].uniform, uni1 = axes[1].uniform;
+  const lo = -tolerance, hi = 1 + tolerance;
+  const m = inside.length;
+  let count = 0;
+  for (let i = 0; i < m; i++) {
+    const dx = points[2 * i] - o0, dy = points[2 * i + 1] - o1;
+    const l0 = (dx * a3 - dy * a2) / det;
+    const l1 = (a0 * dy - a1 * dx) / det;
+    if (!(l0 >= lo && l0 <= hi && l1 >= lo && l1 <= hi)) continue;
+    const s0 = Math.min(1, Math.max(0, l0)), s1 = Math.min(1, Math.max(0, l1));
+    const g0 = s0 * n0, g1 = s1 * n1;
+    const k0 = uni0 ? uniformCell(g0, n0) : knotCell(lattice, 0, s0);
+    const t0 = uni0 ? g0 - k0 : cellT[0];
+    const k1 = uni1 ? uniformCell(g1, n1) : knotCell(lattice, 1, s1);
+    const t1 = uni1 ? g1 - k1 : cellT[0];
+    horner2(p, q, comps, table, (k0 * n1 + k1 + 1) * perCell - comps, t0, t1, result, 2 * i);
     inside[i] = 1;
     count++;
   }
@@ -197,19 +243,21 @@ function cellCoefficients3(
         }
 }
 
-/** The 2D point at t = ts from the cell at table[at ..] (Horner in t_v inside Horner in t_u), to out[o ..]. */
-function horner2(p: number, q: number, comps: number, table: Float64Array, at: number, out: Float64Array, o: number): void {
-  const tu = ts[0], tv = ts[1];
+/**
+ * The 2D point at (tu, tv) from the cell whose last coefficient is table[k ..] (Horner in t_v inside Horner in t_u,
+ * walking the cell's coefficients backwards), to out[o ..]; comps = 3: homogeneous, divided by the weight.
+ */
+function horner2(p: number, q: number, comps: number, table: Float64Array, k: number, tu: number, tv: number, out: Float64Array, o: number): void {
   const h3 = comps === 3;
   let x = 0, y = 0, h = 0;
   for (let eu = p; eu >= 0; eu--) {
-    let k = at + (eu * (q + 1) + q) * comps;
     let vx = table[k], vy = table[k + 1], vh = h3 ? table[k + 2] : 0;
-    for (let ev = q - 1; ev >= 0; ev--) {
-      k -= comps;
+    k -= comps;
+    for (let ev = q; ev > 0; ev--) {
       vx = vx * tv + table[k];
       vy = vy * tv + table[k + 1];
       if (h3) vh = vh * tv + table[k + 2];
+      k -= comps;
     }
     x = x * tu + vx;
     y = y * tu + vy;
@@ -225,31 +273,21 @@ function horner2(p: number, q: number, comps: number, table: Float64Array, at: n
 }
 
 /**
- * The 3D point at t = ts from the cell at table[at ..] (Horner in t_w inside t_v inside t_u), polynomial bases
- * (comps = 3): x, y, z in locals; the innermost Horner written out for cubic w.
+ * The 3D point at (tu, tv, tw) from the cell whose last coefficient is table[k ..] (Horner in t_w inside t_v inside
+ * t_u, walking backwards), polynomial bases (comps = 3), to out[o ..].
  */
-function horner3(p: number, q: number, r: number, table: Float64Array, at: number, out: Float64Array, o: number): void {
-  const tu = ts[0], tv = ts[1], tw = ts[2];
+function horner3(p: number, q: number, r: number, table: Float64Array, k: number, tu: number, tv: number, tw: number, out: Float64Array, o: number): void {
   let x = 0, y = 0, z = 0;
   for (let eu = p; eu >= 0; eu--) {
     let vx = 0, vy = 0, vz = 0;
     for (let ev = q; ev >= 0; ev--) {
-      let k = at + ((eu * (q + 1) + ev) * (r + 1) + r) * 3;
-      let wx: number, wy: number, wz: number;
-      if (r === 3) {
-        wx = ((table[k] * tw + table[k - 3]) * tw + table[k - 6]) * tw + table[k - 9];
-        wy = ((table[k + 1] * tw + table[k - 2]) * tw + table[k - 5]) * tw + table[k - 8];
-        wz = ((table[k + 2] * tw + table[k - 1]) * tw + table[k - 4]) * tw + table[k - 7];
-      } else {
-        wx = table[k];
-        wy = table[k + 1];
-        wz = table[k + 2];
-        for (let ew = r - 1; ew >= 0; ew--) {
-          k -= 3;
-          wx = wx * tw + table[k];
-          wy = wy * tw + table[k + 1];
-          wz = wz * tw + table[k + 2];
-        }
+      let wx = table[k], wy = table[k + 1], wz = table[k + 2];
+      k -= 3;
+      for (let ew = r; ew > 0; ew--) {
+        wx = wx * tw + table[k];
+        wy = wy * tw + table[k + 1];
+        wz = wz * tw + table[k + 2];
+        k -= 3;
       }
       vx = vx * tv + wx;
       vy = vy * tv + wy;
@@ -265,20 +303,19 @@ function horner3(p: number, q: number, r: number, table: Float64Array, at: numbe
 }
 
 /** horner3 for NURBS (comps = 4: w·x, w·y, w·z, w), divided by the weight at the end. */
-function horner3h(p: number, q: number, r: number, table: Float64Array, at: number, out: Float64Array, o: number): void {
-  const tu = ts[0], tv = ts[1], tw = ts[2];
+function horner3h(p: number, q: number, r: number, table: Float64Array, k: number, tu: number, tv: number, tw: number, out: Float64Array, o: number): void {
   let x = 0, y = 0, z = 0, h = 0;
   for (let eu = p; eu >= 0; eu--) {
     let vx = 0, vy = 0, vz = 0, vh = 0;
     for (let ev = q; ev >= 0; ev--) {
-      let k = at + ((eu * (q + 1) + ev) * (r + 1) + r) * 4;
       let wx = table[k], wy = table[k + 1], wz = table[k + 2], wh = table[k + 3];
-      for (let ew = r - 1; ew >= 0; ew--) {
-        k -= 4;
+      k -= 4;
+      for (let ew = r; ew > 0; ew--) {
         wx = wx * tw + table[k];
         wy = wy * tw + table[k + 1];
         wz = wz * tw + table[k + 2];
         wh = wh * tw + table[k + 3];
+        k -= 4;
       }
       vx = vx * tv + wx;
       vy = vy * tv + wy;
