@@ -4,6 +4,10 @@
  * median per degree, points per second, and two ratios to cubic: points/s, and points/s per inner tap (the q + 1
  * multiply-adds of the innermost sum per output point and coordinate, eval-fast.ts; the outer axes' collapse is
  * shared by a whole row). Cubic is the reference: the common lattice, and the one the evaluator was first tuned for.
+ * Per dimension, a least-squares line through the medians against the taps, time ≈ F + T·(degree + 1), splits the
+ * time into what every point costs whatever its degree (F: its stores and the loop) and what a tap costs (T). Per
+ * tap, degree d then runs at (F + 4T)(d + 1) / (4(F + (d + 1)T)) of cubic: it reaches 0.9 only while F is small
+ * next to T (degree 1: F ≤ T/2), which the fit shows.
  */
 import { benchmarkLattice, evaluateGrid, median } from '../core';
 import { t } from '../i18n';
@@ -21,6 +25,24 @@ export interface DegreeBenchRow {
 }
 
 export const BENCH_DEGREES = [1, 2, 3, 4, 5] as const;
+
+/** time ≈ fixedMs + perTapMs · (degree + 1), least squares over one dimension's rows. */
+export interface DegreeFit {
+  dim: 2 | 3;
+  fixedMs: number;
+  perTapMs: number;
+}
+
+export function fitDegreeRows(rows: readonly DegreeBenchRow[], dim: 2 | 3): DegreeFit {
+  const pts = rows.filter((r) => r.dim === dim).map((r) => [r.degree + 1, r.medianMs]);
+  const n = pts.length;
+  const mx = pts.reduce((s, [x]) => s + x, 0) / n;
+  const my = pts.reduce((s, [, y]) => s + y, 0) / n;
+  const sxy = pts.reduce((s, [x, y]) => s + (x - mx) * (y - my), 0);
+  const sxx = pts.reduce((s, [x]) => s + (x - mx) ** 2, 0);
+  const perTapMs = sxy / sxx;
+  return { dim, fixedMs: my - perTapMs * mx, perTapMs };
+}
 
 export function runDegreeBench(runs: number, now: () => number = () => performance.now()): DegreeBenchRow[] {
   const rows: DegreeBenchRow[] = [];
@@ -56,5 +78,9 @@ export function formatDegreeBench(rows: readonly DegreeBenchRow[], runs: number)
     lines.push(
       [`${r.dim}D`.padEnd(4), String(r.degree).padStart(6), r.grid.join('×').padEnd(12).padStart(14), r.medianMs.toFixed(2).padStart(10), r.mptsPerS.toFixed(1).padStart(10), r.vsCubic.toFixed(2).padStart(9), r.perTapVsCubic.toFixed(2).padStart(17)].join(' '),
     );
+  for (const dim of [2, 3] as const) {
+    const f = fitDegreeRows(rows, dim);
+    lines.push(t('cli.bench.degreesFit', { dim, fixed: f.fixedMs.toFixed(2), tap: f.perTapMs.toFixed(2), ratio: (f.fixedMs / f.perTapMs).toFixed(1) }));
+  }
   return lines.join('\n') + '\n';
 }

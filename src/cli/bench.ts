@@ -22,7 +22,7 @@ import {
 import { language, localiseNumberText, t } from '../i18n';
 import { CliError, flag, intFlag, sizeList, type FlagSpec, type ParsedArgs } from './args';
 import { formatCsvBench, runCsvBench } from './bench-csv';
-import { formatDegreeBench, runDegreeBench } from './bench-degrees';
+import { fitDegreeRows, formatDegreeBench, runDegreeBench } from './bench-degrees';
 import { formatMapBench, runMapBench } from './bench-map';
 import { MANIP_SCALING_BATCH, runManipBenchmark, runManipScaling } from './bench-manip';
 import { formatThreadBench, runThreadBench } from './bench-threads';
@@ -185,7 +185,9 @@ export function runBench(args: ParsedArgs): void | Promise<void> {
       if (args.flags.has(f)) throw new CliError(t('cli.bench.notWithDegrees', { flag: `--${f}` }));
     const runs = intFlag(args, 'runs', 15, 1, 1000);
     const rows = runDegreeBench(runs);
-    process.stdout.write(args.flags.has('json') ? JSON.stringify({ runs, rows }, null, 2) + '\n' : formatDegreeBench(rows, runs));
+    process.stdout.write(
+      args.flags.has('json') ? JSON.stringify({ runs, rows, fits: [fitDegreeRows(rows, 2), fitDegreeRows(rows, 3)] }, null, 2) + '\n' : formatDegreeBench(rows, runs),
+    );
     return;
   }
   const size = sizeList(flag(args, 'lattice') ?? '25x25', 'lattice', 2, 3);

@@ -23,12 +23,12 @@ export function evaluateGridFast(
   const tu = axisBasisTable(lattice, 0, counts[0]);
   const tv = axisBasisTable(lattice, 1, counts[1]);
   if (dim === 2) {
-    if (comps === 2) fast2(lattice, ctrl, counts, tu.spans, tu.values, tv.spans, tv.values, out, a0, a1);
+    if (comps === 2) fast2(lattice, ctrl, counts, tu.spans, tu.values, tv.spans, tv.values, tv.runs, out, a0, a1);
     else fast2h(lattice, ctrl, comps, counts, tu.spans, tu.values, tv.spans, tv.values, out, a0, a1);
     return;
   }
   const tw = axisBasisTable(lattice, 2, counts[2]);
-  fast3(lattice, ctrl, comps, counts, tu.spans, tu.values, tv.spans, tv.values, tw.spans, tw.values, out, a0, a1);
+  fast3(lattice, ctrl, comps, counts, tu.spans, tu.values, tv.spans, tv.values, tw.spans, tw.values, tw.runs, out, a0, a1);
 }
 
 /** Collapses the p+1 control slabs of `ctrl` (each `len` numbers, slab i at i·len) into `dst`. */
@@ -59,6 +59,7 @@ function fast2(
   nu: Float64Array,
   sv: Int32Array,
   nv: Float64Array,
+  runsV: Int32Array,
   out: Float64Array | Float32Array,
   a0: number,
   a1: number,
@@ -73,7 +74,7 @@ function fast2(
   for (let a = a0; a < a1; a++) {
     collapse(ctrl, su[a] - p, len, nu, a * (p + 1), p, row);
     if (sum) {
-      o = sum(row, sv, nv, cv, out, o);
+      o = sum(row, sv, nv, runsV, out, o);
       continue;
     }
     for (let b = 0; b < cv; b++) {
@@ -153,6 +154,7 @@ function fast3(
   nv: Float64Array,
   sw: Int32Array,
   nw: Float64Array,
+  runsW: Int32Array,
   out: Float64Array | Float32Array,
   a0: number,
   a1: number,
@@ -172,7 +174,7 @@ function fast3(
     for (let b = 0; b < counts[1]; b++) {
       collapse(plane, sv[b] - q, lineLen, nv, b * (q + 1), q, line);
       if (sum) {
-        o = sum(line, sw, nw, counts[2], out, o);
+        o = sum(line, sw, nw, runsW, out, o);
         continue;
       }
       for (let c = 0; c < counts[2]; c++) {

@@ -38,18 +38,21 @@ describe('fast evaluator, every degree', () => {
       for (let degree = 1; degree <= 6; degree++)
         it(`${dim}D, degree ${degree}, ${knots} knots: equals the Cox–de Boor tensor sum to 1e-13`, () => {
           const l = lattice(dim, degree, knots);
-          const counts = dim === 2 ? [23, 31] : [7, 6, 19];
-          const got = evaluateGrid(l, counts, { method: 'fast' });
-          const nw = dim === 3 ? counts[2] : 1;
-          let o = 0, worst = 0;
-          for (let a = 0; a < counts[0]; a++)
-            for (let b = 0; b < counts[1]; b++)
-              for (let c = 0; c < nw; c++, o += dim) {
-                const s = [sampleAt(a, counts[0]), sampleAt(b, counts[1]), sampleAt(c, nw)].slice(0, dim);
-                const want = reference(l, s);
-                for (let k = 0; k < dim; k++) worst = Math.max(worst, Math.abs(got[o + k] - want[k]));
-              }
-          expect(o).toBe(got.length);
-          expect(worst).toBeLessThan(1e-13 * (degree + 3));
+          // The kernels take two samples of a span at a time: runs of many samples, of 1, 2 and 3 (the last axis has
+          // 3 spans), and a single sample.
+          for (const counts of dim === 2 ? [[23, 31], [5, 4], [4, 2], [3, 1]] : [[7, 6, 19], [3, 3, 4], [2, 2, 2], [2, 1, 1]]) {
+            const got = evaluateGrid(l, counts, { method: 'fast' });
+            const nw = dim === 3 ? counts[2] : 1;
+            let o = 0, worst = 0;
+            for (let a = 0; a < counts[0]; a++)
+              for (let b = 0; b < counts[1]; b++)
+                for (let c = 0; c < nw; c++, o += dim) {
+                  const s = [sampleAt(a, counts[0]), sampleAt(b, counts[1]), sampleAt(c, nw)].slice(0, dim);
+                  const want = reference(l, s);
+                  for (let k = 0; k < dim; k++) worst = Math.max(worst, Math.abs(got[o + k] - want[k]));
+                }
+            expect(o).toBe(got.length);
+            expect(worst).toBeLessThan(1e-13 * (degree + 3));
+          }
         });
 });
