@@ -1,13 +1,16 @@
 /**
- * The innermost sums of the `fast` evaluator (eval-fast.ts), written out per degree 1–5: after the outer axes are collapsed into one row of control points (2D: size[1] points of
- * x, y; 3D: a line of size[2] points of x, y, z), each output point is Σ_s N_s · row[span − q + s]. Samples are
- * sorted, so consecutive samples share a span: its q + 1 row points are loaded once into locals and stay in
- * registers while the samples of that span are summed. A generic loop over s costs more than its taps at low
- * and high degrees (a loop counter, an index and a load per tap); written out, every degree runs at about the
- * cost of its taps. The sums are in the generic loop's order (s = 0 first), so the results are the same bits.
+ * The innermost sums of the `fast` evaluator (eval-fast.ts), written out per degree 1–5: after the outer axes are
+ * collapsed into one row of control points (2D: size[1] points of x, y; 3D: a line of size[2] points of x, y, z),
+ * each output point is Σ_s N_s · row[span − q + s]. Samples are sorted, so they come in runs that share a span (the
+ * basis table's `runs`): a run's q + 1 row points are loaded once into locals and stay in registers while its
+ * samples are summed, two samples per pass (the loop's own work, a compare and the index updates, is then shared by
+ * two points; the odd sample last). A generic loop over s costs more than its taps at low and high degrees (a loop
+ * counter, an index and a load per tap); written out, every degree runs at about the cost of its taps plus what a
+ * point costs anyway (its stores; `ffd bench --degrees` measures both). The sums are in the generic loop's order
+ * (s = 0 first), so the results are the same bits.
  *
- * A kernel writes n points (comps numbers each) from out[o] and returns the next o. Polynomial bases only (comps =
- * dim); NURBS (comps = dim + 1) keep the generic loop with the division per point. Allocates nothing.
+ * A kernel writes the points of every run (comps numbers each) from out[o] and returns the next o. Polynomial bases
+ * only (comps = dim); NURBS (comps = dim + 1) keep the generic loop with the division per point. Allocates nothing.
  */
 
 export type SpanSum = (
