@@ -1,7 +1,9 @@
 /**
  * The CPU path's dense grids (WebGPU hidden, the cpu project only): a Lattice-mode grid above WORKER_MIN_POINTS
- * is evaluated in the page's grid workers (src/ui/editor/compute/grid-workers.ts) — the status line and the pane
- * title say so — and its numbers are the core's f64 grid bit for bit, before and after a control point moves.
+ * of an evaluator slower than `fast` (here pointwise) is evaluated in the page's grid workers
+ * (src/ui/editor/compute/grid-workers.ts) — the status line and the pane title say so — and its numbers are the
+ * core's f64 grid bit for bit, before and after a control point moves. The fast evaluator's grid of the same size
+ * stays on the main thread, with the same numbers.
  */
 import type { Page } from '@playwright/test';
 import { evaluateGrid, parseScene, type Method } from '../src/core';
@@ -30,6 +32,9 @@ test('a dense grid without WebGPU is evaluated in the grid workers, f64, bit for
   await page.getByTestId('lattice-density').press('Enter');
   const status = page.locator('#status');
   await expect(status).toContainText('grid 301×301', { timeout: 20_000 });
+  await expect(status).toContainText(/grid 301×301 = [\d,]+ points, on the CPU \(f64\)(?! in)/);
+  expect(await differing(page)).toBe(0);
+  await page.getByTestId('method').selectOption('pointwise');
   await expect(status).toContainText(/on the CPU \(f64\) in \d+ workers?, [\d.]+ ms round trip/);
   await expect(page.locator('.pane-title')).toContainText(/workers? \(f64\)/);
   expect(await differing(page)).toBe(0);

@@ -2,8 +2,11 @@
 // pointermove event's timeStamp to the end of the frame that first shows its effect (window.ffdLab.latency()).
 //
 //   npx vite build && node e2e/latency-bench.mjs [--grid 1024] [--moves 60] [--project webgpu|cpu|both]
-//                                                [--renderer auto|canvas2d]
+//                                                [--renderer auto|canvas2d] [--method fast|deboor|bernstein|pointwise]
+//                                                [--cores N]
 //
+// --method picks Lattice mode's evaluator (default: the page's, fast). --cores N makes navigator.hardwareConcurrency
+// say N (the page sizes and enables its grid workers from it), to time the worker path on a machine with fewer cores.
 // --renderer canvas2d draws with the Canvas2D fallback even where WebGPU could (window.ffdLab.setRenderer).
 // It uses the page at FFD_BENCH_URL (default http://127.0.0.1:4173/, the test server) and starts `vite preview`
 // there when nothing answers. Chromium flags
@@ -24,6 +27,8 @@ const grids = opt('grid', '') ? [Number(opt('grid'))] : null;
 // --lattice N: an N×N cubic lattice instead of the thesis's 4×4 (the grid is then (N − 1)·h + 1 per axis).
 const latticeSize = Number(opt('lattice', '4'));
 const rendererMode = opt('renderer', 'auto');
+const method = opt('method', '');
+const cores = opt('cores', '');
 
 let server = null;
 let url = process.env.FFD_BENCH_URL ?? 'http://127.0.0.1:4173/';
@@ -57,6 +62,7 @@ try {
     for (const n of grids ?? (project === 'webgpu' ? [1024, 256] : [256, 1024])) {
       const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
       if (project === 'cpu') await context.addInitScript(() => delete Navigator.prototype.gpu);
+      if (cores) await context.addInitScript((n) => Object.defineProperty(navigator, 'hardwareConcurrency', { get: () => n }), Number(cores));
       const page = await context.newPage();
       await page.goto(url);
       await page.evaluate(() => window.ffdLab.ready);
@@ -66,6 +72,7 @@ try {
       await page.getByTestId('mode-lattice').click();
       if (latticeSize !== 4)
         await page.evaluate((s) => window.ffdLab.setScene(JSON.stringify({ format: 'ffd-lab-scene', version: 1, dim: 2, size: [s, s] })), latticeSize);
+      if (method) await page.getByTestId('method').selectOption(method);
       await page.getByTestId('lattice-density').fill(String(h));
       await page.getByTestId('lattice-density').press('Enter');
       const samples = (latticeSize - 1) * h + 1;

@@ -1,7 +1,8 @@
 /**
- * Where the editor's frame model comes from: the f64 CPU evaluators on the main thread (compute/frame-model.ts),
- * or — for the dense grids of Lattice and Direct mode — the GPU grid on WebGPU (compute/gpu-grid.ts) or, on the
- * CPU, the page's grid workers (compute/grid-workers.ts: f64, the main thread's numbers bit for bit). Both dense
+ * Where the editor's frame model comes from: the f64 CPU evaluators on the main thread (compute/frame-model.ts; its
+ * dense grids into reused arrays, compute/frame-buffers.ts), or — for the dense grids of Lattice and Direct mode —
+ * the GPU grid on WebGPU (compute/gpu-grid.ts) or, on the CPU, for the evaluators slower than `fast`, the page's
+ * grid workers (compute/grid-workers.ts: f64, the main thread's numbers bit for bit). Both dense
  * paths keep GpuGrid's bookkeeping: one evaluation in flight, the newest state winning when it ends and the last
  * grid of the same counts shown meanwhile. Where no worker can run, the CPU's dense grids stay on the main thread
  * and the status line says why.
@@ -9,9 +10,10 @@
 import { cloneLattice, isBezierLattice, type Lattice } from '../../core';
 import type { AutoEvaluator } from '../../gpu';
 import { CATALOGUES, num, render, t } from '../../i18n';
+import { FrameBuffers } from './compute/frame-buffers';
 import { computeFrame, ghostMethod, METHOD_LABEL, viewCounts, type FrameModel, type GridOverride } from './compute/frame-model';
 import { GpuGrid, type GridEvaluator } from './compute/gpu-grid';
-import { gridWorkerCount, GridWorkers, startGridWorkers, WORKER_MIN_POINTS, workersPay } from './compute/grid-workers';
+import { gridWorkerCount, GridWorkers, startGridWorkers, WORKER_MIN_POINTS, workersFor, workersPay } from './compute/grid-workers';
 import { errorText } from '../dom';
 import type { Store } from '../state/store';
 import { COMPARE_DENSITY_MAX } from '../state/view';
@@ -50,6 +52,8 @@ export class GridSource {
   private structureId = 0;
   private valuesVersion = 0;
   private lastLattice: Lattice | null = null;
+  /** The main thread's dense grids are evaluated into these (frame-buffers.ts). */
+  private readonly buffers = new FrameBuffers();
 
   constructor(
     private readonly store: Store,
@@ -73,8 +77,9 @@ export class GridSource {
     if (v.mode === 'compare') return 'main';
     const points = counts[0] * counts[1];
     if (this.host.evaluator()?.backend === 'webgpu') return points > GPU_MIN_POINTS ? 'gpu' : 'main';
-    // A method the lattice does not admit stays on the main thread, whose side says why.
-    if (points <= WORKER_MIN_POINTS || (v.method === 'bernstein' && !isBezierLattice(this.store.lattice))) return 'main';
+    // The fast evaluator costs less than a frame on the main thread (workersFor); a method the lattice does not admit
+    // stays there too, and its side says why.
+    if (points <= WORKER_MIN_POINTS || !workersFor(v.method) || (v.method === 'bernstein' && !isBezierLattice(this.store.lattice))) return 'main';
     return this.workers() ? 'workers' : 'main';
   }
 
@@ -135,7 +140,8 @@ export class GridSource {
         return newStructure;
       }
     }
-    this.model = computeFrame(st, counts, wantFolds, override);
+    if (path !== 'main') this.buffers.clear();
+    this.model = computeFrame(st, counts, wantFolds, override, path === 'main' ? this.buffers : null);
     return newStructure;
   }
 
@@ -161,7 +167,7 @@ export class GridSource {
     if (side?.resident) return t('editor.frame.onGpuBuffer', { ms: num(side.evalMs, 1) });
     if (side?.key === 'webgpu') return t('editor.frame.onGpu', { ms: num(side.evalMs, 1) });
     if (side?.key === 'workers') return t('editor.grid.inWorkers', { count: this.workerCount, ms: num(side.evalMs, 1) });
-    if (m && this.noWorkers !== null && this.store.view.mode !== 'compare' && m.counts[0] * m.counts[1] > WORKER_MIN_POINTS)
+    if (m && this.noWorkers !== null && this.store.view.mode !== 'compare' && workersFor(this.store.view.method) && m.counts[0] * m.counts[1] > WORKER_MIN_POINTS)
       return t('editor.grid.mainThread', { reason: this.noWorkers });
     return t('editor.frame.onCpu');
   }

@@ -10,6 +10,7 @@ import { errorMessage } from '../../../i18n/errors';
 import { CATALOGUES, language, num, render, t, type MessageKey } from '../../../i18n';
 import type { Store } from '../../state/store';
 import { MAX_GRID_AXIS, MAX_GRID_TOTAL } from '../../state/view';
+import { FrameBuffers, REUSE_MIN_NUMBERS } from './frame-buffers';
 import { foldField, type FoldField } from './folds';
 import { schemeById, type Scheme } from './schemes';
 import { differenceStats, magnitudes, type DifferenceStats } from './stats';
@@ -89,7 +90,9 @@ export function viewCounts(lattice: Lattice, density: number): number[] {
   return counts;
 }
 
-function evaluateSide(key: string, label: string, fileLabel: string, detail: string, method: Method, make: () => Lattice, counts: number[]): SideResult {
+function evaluateSide(
+  key: string, label: string, fileLabel: string, detail: string, method: Method, make: () => Lattice, counts: number[], buffers: FrameBuffers | null,
+): SideResult {
   let lattice: Lattice | null = null;
   try {
     lattice = make();
@@ -102,7 +105,9 @@ function evaluateSide(key: string, label: string, fileLabel: string, detail: str
     const sideCounts = counts;
     const ghost = ghostOf(lattice, sideCounts, method);
     const t0 = performance.now();
-    const surface = evaluateGrid(lattice, sideCounts, { method }) as Float64Array;
+    const numbers = sideCounts[0] * sideCounts[1] * 2;
+    const reuse = buffers !== null && numbers > REUSE_MIN_NUMBERS;
+    const surface = evaluateGrid(lattice, sideCounts, { method, out: reuse ? buffers.take(`${key}|surface`, numbers) : undefined }) as Float64Array;
     const evalMs = performance.now() - t0;
     // Up to table size, Σ N ΔP itself (the numbers `ffd eval --output displacements` prints, bit for bit); on
     // larger grids, which only feed the drawing, deformed − undeformed (the same to ~1e-15) saves an evaluation.
@@ -110,7 +115,7 @@ function evaluateSide(key: string, label: string, fileLabel: string, detail: str
     if (sideCounts[0] * sideCounts[1] <= EXACT_DISPLACEMENT_POINTS)
       displacement = evaluateGrid(lattice, sideCounts, { method, output: 'displacement' }) as Float64Array;
     else {
-      displacement = new Float64Array(surface.length);
+      displacement = reuse ? buffers.take(`${key}|displacement`, numbers) : new Float64Array(surface.length);
       for (let i = 0; i < surface.length; i++) displacement[i] = surface[i] - ghost[i];
     }
     return { key, label, fileLabel, detail, method, lattice, surface, ghost, displacement, resident: null, error: null, evalMs };
@@ -168,7 +173,11 @@ export interface GridOverride {
   readonly fileLabel?: string;
 }
 
-export function computeFrame(store: Store, counts: number[], wantFolds: boolean, override: GridOverride | null = null): FrameModel {
+/**
+ * The frame model of the store now. With `buffers` (GridSource's), the dense grids are evaluated into reused arrays
+ * (frame-buffers.ts): the model is then valid until the second model after it is computed.
+ */
+export function computeFrame(store: Store, counts: number[], wantFolds: boolean, override: GridOverride | null = null, buffers: FrameBuffers | null = null): FrameModel {
   const t0 = performance.now();
   const v = store.view;
   const scene = store.lattice;
@@ -180,7 +189,7 @@ export function computeFrame(store: Store, counts: number[], wantFolds: boolean,
       const sc: Scheme = schemeById(id);
       const reading = sc.reading?.(scene);
       const fileReading = reading ? sc.reading?.(scene, 'en') : null;
-      sides.push(evaluateSide(id, reading ? `${sc.label} ${reading}` : sc.label, fileReading ? `${sc.name('en')} ${fileReading}` : sc.name('en'), sc.detail, sc.method, () => sc.lattice(scene), counts));
+      sides.push(evaluateSide(id, reading ? `${sc.label} ${reading}` : sc.label, fileReading ? `${sc.name('en')} ${fileReading}` : sc.name('en'), sc.detail, sc.method, () => sc.lattice(scene), counts, buffers));
     }
     const [a, b] = sides;
     if (a.surface && b.surface) difference = differenceStats(a.surface, b.surface);
@@ -201,7 +210,7 @@ export function computeFrame(store: Store, counts: number[], wantFolds: boolean,
         error: null,
         evalMs: override.evalMs,
       });
-    else sides.push(evaluateSide(v.method, t(METHOD_LABEL[v.method]), render('en', CATALOGUES.en[METHOD_LABEL[v.method]]), '', v.method, () => scene, counts));
+    else sides.push(evaluateSide(v.method, t(METHOD_LABEL[v.method]), render('en', CATALOGUES.en[METHOD_LABEL[v.method]]), '', v.method, () => scene, counts, buffers));
     const first = sides[0];
     if (v.layers.heat === 'difference' && hasSurface(first)) {
       if (v.method === 'deboor') differenceNote = t('editor.frame.deBoorItself');
