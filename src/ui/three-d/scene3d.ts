@@ -11,7 +11,8 @@ import {
   meshBounds,
   sampleJacobian,
   FfdError,
-  solveDirectManipulation,
+  directManipulationSolver,
+  type DirectManipulationSolver,
   type ManipOptions,
   worldToLocal,
   type BasisKind,
@@ -197,6 +198,11 @@ export class Scene3D {
   directOptions: ManipOptions = {};
   /** Why the last Direct solve was refused (the lattice then stays), or null. */
   directError: string | null = null;
+  /**
+   * The Direct drag's solver: one per drag (its start), lattice and options, so that a drag's steps share its
+   * per-lattice work (core/manip/direct-solver.ts) instead of redoing it on every move.
+   */
+  private direct: { solver: DirectManipulationSolver; lattice: Lattice; options: ManipOptions; start: Float64Array } | null = null;
 
   /**
    * Direct manipulation: the surface point at parameters `at` moves by `by` from the state saved at begin()
@@ -207,10 +213,14 @@ export class Scene3D {
    */
   directFromStart(at: readonly number[], by: readonly number[]): number {
     const start = this.pending?.displacements ?? this.lattice.displacements.slice();
-    const l = cloneLattice(this.lattice);
-    l.displacements.set(start);
     try {
-      const r = solveDirectManipulation(l, [{ at, by }], { ...this.directOptions, noFold: true });
+      const d = this.direct;
+      if (!d || d.start !== start || d.lattice !== this.lattice || d.options !== this.directOptions) {
+        const l = cloneLattice(this.lattice);
+        l.displacements.set(start);
+        this.direct = { solver: directManipulationSolver(l, { ...this.directOptions, noFold: true }), lattice: this.lattice, options: this.directOptions, start };
+      }
+      const r = this.direct!.solver.solve([{ at, by }]);
       this.directError = null;
       this.lattice.displacements.set(r.displacements);
       this.lastFold = r.fold;

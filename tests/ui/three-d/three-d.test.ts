@@ -1,6 +1,6 @@
 /** The 3D mode's DOM-free parts: camera and projection, picking, constrained drags, URL state, the scene model. */
 import { describe, expect, it } from 'vitest';
-import { controlCount, createLattice, deformMesh, mapPoints, meshBounds, parseObj, serializeBinaryStl, serializeObj, uvSphere, parseStl } from '../../../src/core';
+import { cloneLattice, controlCount, createLattice, deformMesh, mapPoints, meshBounds, parseObj, serializeBinaryStl, serializeObj, solveDirectManipulation, uvSphere, parseStl } from '../../../src/core';
 import { eye, fitCamera, orbit, pan, project, screenRay, viewDirection, viewProjection, zoom, type OrbitCamera } from '../../../src/ui/three-d/camera';
 import { dragDelta, rayAxis, rayPlane } from '../../../src/ui/three-d/drag';
 import { builtinMesh, BUILTIN_MODELS, ModelFileError, readModelFile } from '../../../src/ui/three-d/models';
@@ -228,6 +228,28 @@ describe('scene model', () => {
     expect(moved[2] - x[2]).toBeCloseTo(0.4, 10);
     expect(s.parametersOf([9, 9, 9])).toBeNull();
     expect(controlCount(s.lattice)).toBe(125);
+  });
+
+  it('a Direct drag keeps one solver: every step equals the one-shot solve from the drag\'s start, bit for bit, also after the options change', () => {
+    const mesh = builtinMesh('sphere');
+    const s = new Scene3D(mesh, fitLattice(mesh, { size: [6, 5, 5], basis: 'bspline', knots: 'clamped', degree: 3 }));
+    s.lattice.displacements[40] = 0.05; // a start that is not the identity
+    const h = pickMesh({ origin: [0.1, 0.2, 5], dir: [0, 0, -1] }, mesh.positions, mesh.indices)!;
+    const at = s.parametersOf(pointOnTriangle(mesh.positions, mesh.indices, h.triangle, h.b))!;
+    const start = cloneLattice(s.lattice);
+    const oneShot = (by: number[]) => Array.from(solveDirectManipulation(start, [{ at, by }], { ...s.directOptions, noFold: true }).displacements);
+    s.begin();
+    for (const by of [[0.1, 0, 0.3], [0.2, -0.1, 0.4], [0.05, 0.02, -0.1]]) {
+      s.directFromStart(at, by);
+      expect(Array.from(s.lattice.displacements)).toEqual(oneShot(by));
+    }
+    s.directOptions = { energy: { kind: 'bending' } };
+    s.directFromStart(at, [0.2, -0.1, 0.4]);
+    const bending = oneShot([0.2, -0.1, 0.4]);
+    expect(Array.from(s.lattice.displacements)).toEqual(bending);
+    // The energy matters: the minimum-norm solve of the same step differs.
+    expect(bending).not.toEqual(Array.from(solveDirectManipulation(start, [{ at, by: [0.2, -0.1, 0.4] }], { noFold: true }).displacements));
+    s.commit();
   });
 
   it('warnings: the 3D Choi–Lee bound applies to uniform cubic lattices and is broken by a large move; det J sees a fold', () => {
