@@ -22,7 +22,12 @@ export interface Timing {
   maxMs: number;
   /** Million points per second at the median. */
   mptsPerS: number;
+  /** Evaluations timed together per run (the time of a run is divided by it). */
+  repeat: number;
 }
+
+/** Doublings of `repeat` at most while calibrating a batch to minBatchMs (a clock that stands still stops there). */
+const MAX_CALIBRATION_DOUBLINGS = 12;
 
 export function median(xs: readonly number[]): number {
   if (xs.length === 0) throw new FfdError('times', 0, 'must hold at least one measurement');
@@ -34,7 +39,9 @@ export function median(xs: readonly number[]): number {
 /**
  * One warm-up evaluation, then `runs` timed evaluations of the grid into one reused buffer. `repeat` evaluations
  * are timed together per run (for grids so small that one evaluation is below the clock's resolution) and the
- * time is divided by it.
+ * time is divided by it. With `minBatchMs`, `repeat` is first doubled (at most 2¹² times) until one batch takes at
+ * least that long on the given clock: a browser page's clock may tick in steps of 0.1 ms (Chromium coarsens
+ * performance.now where the page is not cross-origin isolated), and a batch shorter than a few ticks would time 0.
  */
 export function timeEvaluation(
   lattice: Lattice,
@@ -42,13 +49,20 @@ export function timeEvaluation(
   counts: readonly number[],
   runs: number,
   now: Clock,
-  options: { f32?: boolean; repeat?: number } = {},
+  options: { f32?: boolean; repeat?: number; minBatchMs?: number } = {},
 ): Timing {
   if (!Number.isInteger(runs) || runs < 1) throw new FfdError('runs', runs, 'must be an integer of at least 1');
-  const repeat = options.repeat ?? 1;
+  let repeat = options.repeat ?? 1;
   const points = counts.reduce((a, b) => a * b, 1);
   const out = options.f32 ? new Float32Array(points * lattice.dim) : new Float64Array(points * lattice.dim);
   evaluateGrid(lattice, counts, { method, out });
+  const minBatch = options.minBatchMs ?? 0;
+  for (let k = 0; minBatch > 0 && k < MAX_CALIBRATION_DOUBLINGS; k++) {
+    const t0 = now();
+    for (let i = 0; i < repeat; i++) evaluateGrid(lattice, counts, { method, out });
+    if (now() - t0 >= minBatch) break;
+    repeat *= 2;
+  }
   const times: number[] = [];
   for (let r = 0; r < runs; r++) {
     const t0 = now();
@@ -66,6 +80,7 @@ export function timeEvaluation(
     minMs: Math.min(...times),
     maxMs: Math.max(...times),
     mptsPerS: med > 0 ? points / med / 1e3 : Infinity,
+    repeat,
   };
 }
 

@@ -11,6 +11,12 @@ import { methodName, msText, timingCsv, timingLatex, timingSpread, type TimingRo
 
 const CPU_METHODS: Method[] = ['deboor', 'bernstein', 'fast'];
 const LARGE_DENSITY = 64;
+/**
+ * Shortest batch of evaluations timed as one run, ms: the page's clock may tick in 0.1 ms steps (performance.now
+ * is coarsened where the page is not cross-origin isolated), and the fast evaluator's 625-point grid takes a few
+ * microseconds, so a batch of 32 of them timed 0.
+ */
+const MIN_BATCH_MS = 2;
 const COLORS: Record<string, string> = { thesis_deboor: 'tp-bar-t0', thesis_bernstein: 'tp-bar-t1', deboor: 'tp-bar0', bernstein: 'tp-bar1', fast: 'tp-bar2', gpu: 'tp-bar3' };
 
 export const TIMING_FIGURE: SketchOptions = { world: [0, 5, -3, 3], width: 760, height: 380, get label() { return t('theory.timing.figure'); } };
@@ -129,7 +135,7 @@ export const timingPanel: Panel = {
           status = `H = ${r.density}: ${methodName(m)}…`;
           render();
           await tick();
-          const tm = timeEvaluation(lat, m, counts, r.density >= LARGE_DENSITY ? Math.min(runs, 7) : runs, now, { repeat });
+          const tm = timeEvaluation(lat, m, counts, r.density >= LARGE_DENSITY ? Math.min(runs, 7) : runs, now, { repeat, minBatchMs: MIN_BATCH_MS });
           r.ours[m] = timingSpread(tm.times);
         }
         if (gpuOn && ev?.gpu) {

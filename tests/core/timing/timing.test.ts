@@ -32,6 +32,21 @@ describe('timing', () => {
     expect(r.times).toEqual([2, 2]);
     expect(r.f32).toBe(true);
   });
+  it('minBatchMs doubles the repeat until one batch lasts that long, so a coarse clock does not time 0', () => {
+    const lat = createLattice({ size: [4, 4] });
+    // The real clock in 0.1 ms ticks, as a page's performance.now may tick: one evaluation of 16 points takes
+    // microseconds, so most runs of one evaluation read 0.
+    const coarse = () => Math.floor(performance.now() / 0.1) * 0.1;
+    const plain = timeEvaluation(lat, 'fast', [4, 4], 9, coarse, { repeat: 1 });
+    expect(plain.repeat).toBe(1);
+    expect(plain.minMs).toBe(0);
+    const calibrated = timeEvaluation(lat, 'fast', [4, 4], 3, coarse, { repeat: 1, minBatchMs: 2 });
+    expect(calibrated.repeat).toBeGreaterThan(1);
+    expect(Math.log2(calibrated.repeat) % 1).toBe(0); // doubled
+    expect(calibrated.minMs).toBeGreaterThan(0);
+    // A clock that stands still stops the calibration after 2¹² doublings' worth.
+    expect(timeEvaluation(lat, 'fast', [4, 4], 1, () => 0, { repeat: 3, minBatchMs: 2 }).repeat).toBe(3 * 2 ** 12);
+  });
   it('the thesis numbers of table 3.5 and the comparison layout', () => {
     expect(THESIS_TIMING.map((t) => [t.density, t.points, t.deboorMs, t.bernsteinMs])).toEqual([
       [1, 16, 5.64, 0.56],
