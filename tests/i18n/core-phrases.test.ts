@@ -6,7 +6,7 @@
  */
 import { join } from 'node:path';
 import { afterEach, describe, expect, it } from 'vitest';
-import { applyDirectManipulation, createLattice, EDITOR_SCENE_LIMITS, FfdError, PAGE_3D_SCENE_LIMITS, parseScene, readSu2 } from '../../src/core';
+import { applyDirectManipulation, createLattice, directManipulationSolver, EDITOR_SCENE_LIMITS, FfdError, PAGE_3D_SCENE_LIMITS, parseScene, readSu2 } from '../../src/core';
 import { CATALOGUES, localiseNumberText, setLanguage, type MessageKey } from '../../src/i18n';
 import { errorMessage, matchRule, phraseText } from '../../src/i18n/errors';
 import { ffd } from '../util/ffd';
@@ -95,6 +95,18 @@ describe("the core's phrases in Czech", () => {
       expect(englishIn(phraseText(text)), phraseText(text)).toEqual([]);
     }
     expect(phraseText(r.conflicts[0].reason)).toBe('tentýž bod (0,5; 0,5) má být posunut o různá posunutí; řešení nejmenších čtverců jej posune o jejich průměr');
+  });
+
+  it("a drag's certificate that examined only the moved cells: in Czech wholly Czech, the inner claim too", () => {
+    const l = createLattice({ dim: 2, size: [16, 16], knots: 'uniform' });
+    const solver = directManipulationSolver(l, { noFold: true });
+    solver.solve([{ at: [0.5, 0.5], by: [0.3, 0.1] }]);
+    const claim = solver.solve([{ at: [0.5, 0.5], by: [2.2, 0.4] }]).fold!.certified!.claim;
+    expect(claim).toMatch(/^det J > 0 on the whole closed domain: .* \(the \d+ cells whose control points move examined; the others are the start's, certified\)$/);
+    setLanguage('cs');
+    const cs = phraseText(claim);
+    expect(cs).toMatch(/^det J > 0 na celé uzavřené oblasti: .* \(prozkoumáno \d+ buněk, jejichž řídicí body se hýbou; ostatní jsou jako ve výchozím stavu, certifikované\)$/);
+    expect(englishIn(cs), cs).toEqual([]);
   });
 
   it('ffd inverse --lang cs: locks, conflicts, claims and indices read in Czech; English unchanged', () => {

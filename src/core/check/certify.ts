@@ -52,6 +52,12 @@ export interface CertifyOptions {
   maxPatches?: number;
   /** Orientation σ (default: mapOrientation — the frame's, or its opposite for a mirrored lattice). */
   orientation?: 1 | -1;
+  /**
+   * Only the cells marked 1 (flat, first axis slowest: jacobian-patch.ts's movedCells) are examined; the caller
+   * vouches for the others (noFold: cells whose control points do not move from a certified start). The verdict
+   * and the claims then speak of the whole domain on that ground; `cells` counts the cells marked.
+   */
+  cells?: Uint8Array;
 }
 
 export interface CertifiedReport {
@@ -132,13 +138,17 @@ export function certifyJacobian(lattice: Lattice, options: CertifyOptions = {}):
     cornerIdx[c] = (j0 * (deg[1] + 1) + j1) * (deg[2] + 1) + j2;
   }
   const total = counts.reduce((x, y) => x * y, 1);
+  const only = options.cells;
+  if (only && only.length !== total) throw new FfdError('cells', only.length, `must have ${total} numbers`);
+  let marked = 0;
+  if (only) for (let ci = 0; ci < total; ci++) if (only[ci]) marked++;
   const report = (verdict: CertifiedVerdict, extra: Partial<CertifiedReport>, claim: string, global = false): CertifiedReport => ({
     verdict,
     ...extra,
     subdivisions: deepest,
     maxSubdivisions: maxSub,
     patches,
-    cells: total,
+    cells: only ? marked : total,
     degree,
     rational,
     orientation: sigma,
@@ -146,6 +156,7 @@ export function certifyJacobian(lattice: Lattice, options: CertifyOptions = {}):
     claim,
   });
   for (let ci = 0; ci < total; ci++) {
+    if (only && !only[ci]) continue;
     let rest = ci;
     for (let a = dim - 1; a >= 0; a--) {
       cell[a] = rest % counts[a];

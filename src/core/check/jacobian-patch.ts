@@ -299,6 +299,44 @@ export function jacobianDeterminantPatch(lattice: Lattice, cell: readonly number
 }
 
 /** Number of non-empty knot spans per axis (the cells of jacobianDeterminantPatch). */
+/**
+ * The cells (flat, first axis slowest, as certifyJacobian walks them) whose map depends on a control point that
+ * `delta` (a displacement change, N·dim) moves: cell (c_0, …) with span k_a on axis a depends on the control points
+ * k_a − p_a … k_a per axis. The others have the same det J whatever the multiple of delta added. Allocates the mask.
+ */
+export function movedCells(lattice: Lattice, delta: ArrayLike<number>): Uint8Array {
+  const dim = lattice.dim;
+  const spans = lattice.knots.map((k, a) => nonEmptySpans(k, lattice.degree[a], lattice.size[a]));
+  const counts = spans.map((s) => s.length);
+  const mask = new Uint8Array(counts.reduce((x, y) => x * y, 1));
+  const size = lattice.size;
+  const lo = [0, 0, 0], hi = [0, 0, 0];
+  for (let i = 0; i < delta.length / dim; i++) {
+    let moved = false;
+    for (let c = 0; c < dim; c++) if (delta[i * dim + c] !== 0) moved = true;
+    if (!moved) continue;
+    // Control point i's index per axis (first axis slowest), then the cells whose span k has k − p ≤ index ≤ k.
+    let rest = i;
+    for (let a = dim - 1; a >= 0; a--) {
+      const idx = rest % size[a];
+      rest = Math.floor(rest / size[a]);
+      const p = lattice.degree[a];
+      const s = spans[a];
+      let first = 0;
+      while (first < s.length && s[first] < idx) first++;
+      let last = first;
+      while (last < s.length && s[last] - p <= idx) last++;
+      lo[a] = first;
+      hi[a] = last;
+    }
+    for (let c0 = lo[0]; c0 < hi[0]; c0++)
+      for (let c1 = lo[1]; c1 < hi[1]; c1++)
+        if (dim === 2) mask[c0 * counts[1] + c1] = 1;
+        else for (let c2 = lo[2]; c2 < hi[2]; c2++) mask[(c0 * counts[1] + c1) * counts[2] + c2] = 1;
+  }
+  return mask;
+}
+
 export function cellCounts(lattice: Lattice): number[] {
   return lattice.knots.map((k, a) => nonEmptySpans(k, lattice.degree[a], lattice.size[a]).length);
 }

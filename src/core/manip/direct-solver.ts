@@ -10,7 +10,8 @@
  * buffers that are zero (delta) and the start (displacements) elsewhere, checks the limit on those points only and
  * finds the largest displacement from the moved points and the start's maxima. The weighted solve (energies,
  * mirror, locks, extra rows) couples every free control point through the energy or T, so it stays O(N) and more.
- * The noFold step certifies the whole lattice (no-fold.ts), O(N) as well.
+ * The noFold step certifies the start once per drag and, on each solve, only the cells whose control points move
+ * (no-fold.ts).
  */
 import { FfdError } from '../errors';
 import { evaluateAtKnotParameters } from '../lattice/eval-pointwise';
@@ -27,7 +28,7 @@ import { validateEnergy, energyMatrix } from './energy';
 import { applyLimit, limitStart, type LimitStart } from './limit';
 import { areaRow, barycentreRows, measureChange, volumeRow, type LinearRow } from './linear-constraints';
 import { lockMask } from './locks';
-import { restrictToFoldFree } from './no-fold';
+import { restrictToFoldFree, type NoFoldContext } from './no-fold';
 import { borderControlMask, continuityMask, pinMask } from './pins';
 import { expandReduced, reducedUnknowns, type ReducedUnknowns } from './reduced-unknowns';
 import { solveWeighted } from './smooth-solve';
@@ -75,6 +76,8 @@ export interface SolverState {
   control: { ctrl: Float64Array; comps: number } | null;
   limitStart: LimitStart | null;
   maxima: StartMaxima | null;
+  /** noFold's start certificate, shared by the solves of one drag (a drag's solver only; a single solve: undefined). */
+  readonly foldContext: NoFoldContext | undefined;
 }
 
 /** A request's validated displacements ΔQ (k·dim) and parameters (k·dim). */
@@ -121,7 +124,7 @@ export function prepareConstraints(lattice: Lattice, constraints: readonly Manip
 }
 
 /** Validates the options and computes what every solve shares. Throws FfdError naming the option. Allocates; O(N) and more. */
-export function solverState(lattice: Lattice, options: ManipOptions): SolverState {
+export function solverState(lattice: Lattice, options: ManipOptions, forDrag = false): SolverState {
   const dim = lattice.dim;
   const N = controlCount(lattice);
   const limitValue = options.limit;
@@ -170,6 +173,7 @@ export function solverState(lattice: Lattice, options: ManipOptions): SolverStat
     control: null,
     limitStart: null,
     maxima: null,
+    foldContext: forDrag ? {} : undefined,
   };
 }
 
@@ -281,7 +285,7 @@ export function solvePrepared(state: SolverState, { k, dq, params }: Prepared): 
   if (noFold !== undefined && typeof noFold !== 'boolean' && (typeof noFold !== 'object' || noFold === null))
     throw new FfdError('noFold', noFold, 'must be true, false or the options {maxSubdivisions, maxPatches}');
   if (noFold) {
-    restrictToFoldFree(lattice, result, noFold === true ? {} : noFold);
+    restrictToFoldFree(lattice, result, noFold === true ? {} : noFold, state.foldContext);
     // The extra rows are linear in ΔP: their residuals scale with the applied fraction.
     const s = result.fold!.fraction;
     for (const l of linear) l.residual *= s;
@@ -339,6 +343,6 @@ function solveMinNorm(
  * validates the options once (FfdError naming the option) and keeps what the solves share. Allocates; O(N).
  */
 export function directManipulationSolver(lattice: Lattice, options: ManipOptions = {}): DirectManipulationSolver {
-  const state = solverState(lattice, options);
+  const state = solverState(lattice, options, true);
   return { lattice, solve: (constraints) => solvePrepared(state, prepareConstraints(lattice, constraints, state)) };
 }

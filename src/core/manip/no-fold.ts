@@ -6,8 +6,13 @@
  * The proofs are the existing ones: the displacement bound (check/bound.ts: Theorem 17's 0.48 in 2D, Choi & Lee's
  * 1/K₃ in 3D, uniform cubic B-splines only) when it holds for the whole step, else the certified Bernstein-form
  * det J test (check/certify.ts). The search:
- *   1. the whole step: bound, then certificate;
- *   2. the start P₀ must be certified, else s = 0 (nothing is applied; the report says so);
+ *   1. the whole step by the bound;
+ *   2. the start P₀'s certificate (a drag's solver keeps it for all its steps, `context`; a single request
+ *      certifies the whole step over every cell first, which settles a fold-free step in one certificate). Once P₀
+ *      is certified, every further certificate examines only the cells whose control points ΔP moves
+ *      (movedCells): on the others det J is the start's, proven positive, so the work of a drag step follows the
+ *      size of the change, not of the lattice. P₀ not certified: the whole step must be certified over every
+ *      cell, else s = 0 (nothing is applied; the report says so);
  *   3. a predictor from above: at every sample x of a grid, det J(x; s) is a polynomial of degree dim in s (J is
  *      affine in s for fixed weights, NURBS too), known exactly from dim + 1 sampled grids (check/jacobian-grid.ts);
  *      its first root s_x in (0, 1] is where that sample folds, and no certificate can hold at or beyond
@@ -21,7 +26,7 @@ import { displacementBound } from '../check/bound';
 import { certifyJacobian, type CertifiedReport } from '../check/certify';
 import { jacobianAt, mapOrientation } from '../check/jacobian';
 import { jacobianGrid } from '../check/jacobian-grid';
-import { cellCounts } from '../check/jacobian-patch';
+import { cellCounts, movedCells } from '../check/jacobian-patch';
 import { latticeSpacing, maxDisplacement } from '../check/spacing';
 import type { Lattice } from '../lattice/lattice';
 import type { ManipResult } from './direct';
@@ -68,11 +73,11 @@ const MAX_BISECTIONS = 40;
 
 /**
  * solveDirectManipulation's `noFold` step: the result scaled to the largest proven fraction of its ΔP
- * (foldFreeFraction), with `achieved`, the residuals, `exact`, the largest displacement (and the limit report's
+ * (foldFreeFraction; `context` as there), with `achieved`, the residuals, `exact`, the largest displacement (and the limit report's
  * `max`) of the scaled step and the report in `fold`. Modifies and returns `result`. Allocates.
  */
-export function restrictToFoldFree(lattice: Lattice, result: ManipResult, options: NoFoldOptions): ManipResult {
-  const fold = foldFreeFraction(lattice, result.delta, options);
+export function restrictToFoldFree(lattice: Lattice, result: ManipResult, options: NoFoldOptions, context?: NoFoldContext): ManipResult {
+  const fold = foldFreeFraction(lattice, result.delta, options, context);
   const s = fold.fraction;
   result.fold = fold;
   if (s === 1) return result;
@@ -101,11 +106,17 @@ export function restrictToFoldFree(lattice: Lattice, result: ManipResult, option
   return result;
 }
 
+/** What the steps of one drag share: the start's certificate, made by the first step that needs it. */
+export interface NoFoldContext {
+  start?: CertifiedReport;
+}
+
 /**
- * The largest proven fraction of `delta` added to lattice.displacements (see the module doc). Does not modify the
- * lattice or delta. Allocates (certificates, grids).
+ * The largest proven fraction of `delta` added to lattice.displacements (see the module doc). `context`: kept
+ * between calls on the same lattice and start (a drag's solver). Does not modify the lattice or delta. Allocates
+ * (certificates, grids).
  */
-export function foldFreeFraction(lattice: Lattice, delta: Float64Array, options: NoFoldOptions = {}): NoFoldReport {
+export function foldFreeFraction(lattice: Lattice, delta: Float64Array, options: NoFoldOptions = {}, context?: NoFoldContext): NoFoldReport {
   const { maxSubdivisions, maxPatches } = options;
   const d0 = lattice.displacements;
   const buf = new Float64Array(d0.length);
@@ -116,9 +127,12 @@ export function foldFreeFraction(lattice: Lattice, delta: Float64Array, options:
   };
   const sigma = mapOrientation(lattice);
   let certifications = 0;
+  let cells: Uint8Array | undefined;
   const certify = (s: number): CertifiedReport => {
     certifications++;
-    return certifyJacobian(place(s), { maxSubdivisions, maxPatches, orientation: sigma });
+    const r = certifyJacobian(place(s), { maxSubdivisions, maxPatches, orientation: sigma, cells });
+    if (!cells || r.verdict !== 'proven-injective-locally') return r;
+    return { ...r, claim: `${r.claim} (the ${r.cells} cells whose control points move examined; the others are the start's, certified)` };
   };
   const base = { sampledFold: null };
   const finish = (r: Omit<NoFoldReport, 'certifications'>): NoFoldReport => ({ ...r, certifications });
@@ -131,10 +145,22 @@ export function foldFreeFraction(lattice: Lattice, delta: Float64Array, options:
       claim: `max |ΔP|∞ = ${bound.maxDisplacement.value.toPrecision(4)} ${bound.inclusive ? '≤' : '<'} ${b.toPrecision(4)} spacing: ${bound.reason} (${bound.source})`,
     });
   }
-  const whole = certify(1);
-  if (whole.verdict === 'proven-injective-locally')
-    return finish({ ...base, fraction: 1, status: 'full', test: 'certified-det-j', certified: whole, stop: null, undecided: false, claim: whole.claim });
-  const start = certify(0);
+  const proven = (r: CertifiedReport) => r.verdict === 'proven-injective-locally';
+  const full = (r: CertifiedReport) =>
+    finish({ ...base, fraction: 1, status: 'full', test: 'certified-det-j', certified: r, stop: null, undecided: false, claim: r.claim });
+  let whole: CertifiedReport | null = null;
+  if (!context) {
+    // One request: the whole step first, which settles a fold-free step with one certificate.
+    whole = certify(1);
+    if (proven(whole)) return full(whole);
+  }
+  const start = context?.start ?? certify(0);
+  if (context) context.start = start;
+  if (proven(start)) cells = movedCells(lattice, delta);
+  if (!whole) {
+    whole = certify(1);
+    if (proven(whole)) return full(whole);
+  }
   if (start.verdict !== 'proven-injective-locally')
     return finish({
       ...base, fraction: 0, status: 'start-not-proven', test: 'certified-det-j', certified: start,

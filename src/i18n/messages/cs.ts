@@ -1475,6 +1475,12 @@ export const cs: Record<MessageKey, Message> = {
   'phrase.claim.undecidedDepth': 'nerozhodnuto po {max} děleních poblíž parametrů ({at}): det J tam může dosáhnout 0',
   'phrase.claim.injective': 'det J > 0 na celé uzavřené oblasti: zobrazení je lokální difeomorfismus a jeho hranice je nedeformovaná, je tedy globálně prosté',
   'phrase.claim.locallyInjective': 'det J > 0 na celé uzavřené oblasti: zobrazení je lokální difeomorfismus (lokálně prosté); globální prostota není dokázána: {why}',
+  'phrase.claim.movedCells': {
+    one: '{claim} (prozkoumána {count} buňka, jejíž řídicí body se hýbou; ostatní jsou jako ve výchozím stavu, certifikované)',
+    few: '{claim} (prozkoumány {count} buňky, jejichž řídicí body se hýbou; ostatní jsou jako ve výchozím stavu, certifikované)',
+    many: '{claim} (prozkoumáno {count} buňky, jejichž řídicí body se hýbou; ostatní jsou jako ve výchozím stavu, certifikované)',
+    other: '{claim} (prozkoumáno {count} buněk, jejichž řídicí body se hýbou; ostatní jsou jako ve výchozím stavu, certifikované)',
+  },
   'phrase.global.explicit': 'řídicí body byly zadány výčtem, o nedeformovaném zobrazení tedy není známo, že je prosté',
   'phrase.global.weights': 'váhy NURBS, které nejsou všechny stejné, mohou posunout hranici',
   'phrase.global.boundary': 'řídicí body, které určují hranici oblasti, jsou posunuté',

@@ -1361,6 +1361,10 @@ export const en = {
   'phrase.claim.undecidedDepth': 'undecided after {max} subdivisions near parameters ({at}): det J may touch 0 there',
   'phrase.claim.injective': 'det J > 0 on the whole closed domain: the map is a local diffeomorphism, and its boundary is the undeformed one, so it is globally injective',
   'phrase.claim.locallyInjective': 'det J > 0 on the whole closed domain: the map is a local diffeomorphism (locally injective); global injectivity not proven: {why}',
+  'phrase.claim.movedCells': {
+    one: '{claim} (the {count} cells whose control points move examined; the others are the start\'s, certified)',
+    other: '{claim} (the {count} cells whose control points move examined; the others are the start\'s, certified)',
+  },
   'phrase.global.explicit': 'the control points were given explicitly, so the undeformed map is not known to be injective',
   'phrase.global.weights': 'NURBS weights that are not all equal may move the boundary',
   'phrase.global.boundary': 'control points that shape the domain boundary are displaced',

@@ -10,6 +10,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   certifyJacobian,
+  directManipulationSolver,
   controlCount,
   controlIndex,
   createLattice,
@@ -19,6 +20,8 @@ import {
   type Lattice,
   type ManipConstraint,
 } from '../../../src/core';
+import { cellCounts, jacobianDeterminantPatch, movedCells } from '../../../src/core/check/jacobian-patch';
+import { mulberry32, randomKnots } from '../../util/random-lattice';
 
 function cubic(t: number, out: Float64Array, d: Float64Array): void {
   const s = 1 - t;
@@ -258,5 +261,81 @@ describe('noFold on a NURBS lattice (the displacement bound does not apply)', ()
     // The core's sampled det J (check/jacobian-grid.ts, pointwise evaluation: not the Bernstein expansion of certify).
     expect(sampleJacobian(m, { counts: [600, 600] }).foldedSamples).toBe(0);
     expect(certifyJacobian(at(l, plain.delta, r.fold!.fraction * 1.01)).verdict).not.toBe('proven-injective-locally');
+  });
+});
+
+describe('noFold examines only the cells a step changes', () => {
+  it('movedCells marks exactly the cells whose control net holds a moved point; the others keep their det J bit for bit', () => {
+    const rand = mulberry32(5);
+    for (let trial = 0; trial < 12; trial++) {
+      const dim = trial % 3 === 0 ? 3 : 2;
+      const degree = Array.from({ length: dim }, () => 1 + Math.floor(rand() * 3));
+      const size = degree.map((p) => p + 2 + Math.floor(rand() * 3));
+      const knots = size.map((n, a) => randomKnots(rand, n, degree[a]));
+      const l = createLattice({ dim, size, degree, knots, basis: 'bspline' });
+      const delta = new Float64Array(l.displacements.length);
+      for (let m = 0; m < 2; m++) delta[Math.floor(rand() * controlCount(l)) * dim + Math.floor(rand() * dim)] = 0.3;
+      const mask = movedCells(l, delta);
+      const counts = cellCounts(l);
+      expect(mask.length).toBe(counts.reduce((x, y) => x * y, 1));
+      // Each axis's non-empty spans, found here from the knots.
+      const spans = knots.map((k, a) => { const s: number[] = []; for (let i = degree[a]; i < size[a]; i++) if (k[i] < k[i + 1]) s.push(i); return s; });
+      const moved = (i: number) => Array.from({ length: dim }, (_, c) => delta[i * dim + c]).some((x) => x !== 0);
+      const moving = { ...l, displacements: l.displacements.map((d, i) => d + delta[i]) };
+      for (let ci = 0; ci < mask.length; ci++) {
+        const cell: number[] = [];
+        for (let a = dim - 1, rest = ci; a >= 0; a--) { cell[a] = rest % counts[a]; rest = Math.floor(rest / counts[a]); }
+        let touches = false;
+        for (let i = 0; i < controlCount(l); i++) {
+          if (!moved(i)) continue;
+          const idx: number[] = [];
+          for (let a = dim - 1, rest = i; a >= 0; a--) { idx[a] = rest % size[a]; rest = Math.floor(rest / size[a]); }
+          if (idx.every((x, a) => x >= spans[a][cell[a]] - degree[a] && x <= spans[a][cell[a]])) touches = true;
+        }
+        expect(mask[ci], `cell ${cell}`).toBe(touches ? 1 : 0);
+        if (!touches) expect(Array.from(jacobianDeterminantPatch(moving, cell).patch.c)).toEqual(Array.from(jacobianDeterminantPatch(l, cell).patch.c));
+      }
+    }
+  });
+
+  it('certifyJacobian with a cell mask: all cells give the full verdict; a mask without the folded cells is the caller\'s word; a wrong length is refused', () => {
+    const l = uniformCubic(2, 6);
+    const plain = solveDirectManipulation(l, centreDrag2);
+    const folded = { ...l, displacements: plain.displacements };
+    const all = new Uint8Array(cellCounts(l).reduce((x, y) => x * y, 1)).fill(1);
+    const full = certifyJacobian(folded);
+    const masked = certifyJacobian(folded, { cells: all });
+    expect([masked.verdict, masked.cells, masked.location, masked.value]).toEqual([full.verdict, full.cells, full.location, full.value]);
+    expect(certifyJacobian(folded, { cells: new Uint8Array(all.length) })).toMatchObject({ verdict: 'proven-injective-locally', cells: 0 });
+    expect(() => certifyJacobian(folded, { cells: new Uint8Array(3) })).toThrow(/cells must have 9 numbers \(got 3\)/);
+  });
+
+  it('a drag\'s solver: every step equals the one-shot solve bit for bit; the start is certified once and a step examines the cells around the moved points only', () => {
+    const l = uniformCubic(2, 16); // 13×13 cells
+    const solver = directManipulationSolver(l, { noFold: true });
+    const total = 13 * 13;
+    let certified = 0, ours = 0, oneShot = 0;
+    for (const by of [[0.3, 0.1], [1.2, 0.2], [1.6, -0.3], [2.2, 0.4]]) {
+      const step = solver.solve([{ at: [0.5, 0.5], by }]);
+      const one = solveDirectManipulation(l, [{ at: [0.5, 0.5], by }], { noFold: true });
+      expect(Array.from(step.displacements)).toEqual(Array.from(one.displacements));
+      expect(step.fold!.fraction).toBe(one.fold!.fraction);
+      if (step.fold!.test === 'certified-det-j') {
+        certified++;
+        // The certificate of the applied step looked at the cells of the moved points' supports only: a cubic
+        // point's 4×4 control net touches at most 7×7 cells.
+        expect(step.fold!.certified!.cells).toBeLessThanOrEqual(49);
+        expect(step.fold!.certified!.cells).toBeLessThan(total);
+        expect(step.fold!.claim).toMatch(/cells whose control points move examined|stopped at/);
+        // The whole lattice at the applied step, certified over every cell.
+        expect(certifyJacobian({ ...l, displacements: step.displacements }).verdict).toBe('proven-injective-locally');
+      }
+      ours += step.fold!.certifications;
+      oneShot += one.fold!.certifications;
+    }
+    expect(certified).toBeGreaterThanOrEqual(2);
+    // The start's certificate is made once for the drag: at most one certificate more than the one-shot solves,
+    // which certify the whole step before the start.
+    expect(ours).toBeLessThanOrEqual(oneShot + 1);
   });
 });
