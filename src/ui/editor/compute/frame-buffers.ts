@@ -15,16 +15,19 @@
 export const REUSE_MIN_NUMBERS = 2 * 129 * 129;
 
 export class FrameBuffers {
-  private readonly rings = new Map<string, { arrays: Float64Array[]; next: number }>();
+  private readonly rings = new Map<string, { length: number; arrays: (Float64Array | null)[]; next: number }>();
 
-  /** An array of exactly `length` numbers for `role`, the other one of its two than last time (contents: stale). */
+  /**
+   * An array of exactly `length` numbers for `role`, the other one of its two than last time (contents: stale).
+   * Each array is allocated when first handed out, so a grid shown once costs one.
+   */
   take(role: string, length: number): Float64Array {
     let ring = this.rings.get(role);
-    if (!ring || ring.arrays[0].length !== length) {
-      ring = { arrays: [new Float64Array(length), new Float64Array(length)], next: 0 };
+    if (!ring || ring.length !== length) {
+      ring = { length, arrays: [null, null], next: 0 };
       this.rings.set(role, ring);
     }
-    const a = ring.arrays[ring.next];
+    const a = (ring.arrays[ring.next] ??= new Float64Array(length));
     ring.next = 1 - ring.next;
     return a;
   }
