@@ -79,11 +79,16 @@ export function runManipBenchmark(size: readonly number[], runs: number): ManipB
 /** The lattice sizes of the size-scaling table: n×n uniform cubic. */
 export const MANIP_SCALING_SIZES: readonly number[] = [8, 16, 32, 64];
 
-/** The ways a one-constraint drag is solved in the scaling table. */
-const SCALING_WAYS: readonly { name: string; solver: boolean; options: ManipOptions }[] = [
-  { name: 'solveDirectManipulation', solver: false, options: {} },
-  { name: 'solver (one drag)', solver: true, options: {} },
-  { name: 'solver, limit 0.48', solver: true, options: { limit: 0.48 } },
+/**
+ * The ways a one-constraint drag is solved in the scaling table, and how far the drag goes (spacings along x): 0.2
+ * stays within the 0.48 bound; the noFold drag to 1.5 spacings folds from about 0.65 on, so its later steps stop
+ * at the proven fraction and run the certified det J test.
+ */
+const SCALING_WAYS: readonly { name: string; solver: boolean; options: ManipOptions; reach: number }[] = [
+  { name: 'solveDirectManipulation', solver: false, options: {}, reach: 0.2 },
+  { name: 'solver (one drag)', solver: true, options: {}, reach: 0.2 },
+  { name: 'solver, limit 0.48', solver: true, options: { limit: 0.48 }, reach: 0.2 },
+  { name: 'solver, noFold, to 1.5', solver: true, options: { noFold: true }, reach: 1.5 },
 ];
 
 /** Solves per timed batch (the timer's resolution is far coarser than one solve). */
@@ -107,11 +112,13 @@ export function runManipScaling(rounds: number): ManipScaling {
   const sizes = Array.from(MANIP_SCALING_SIZES);
   const lattices = sizes.map((n) => manipBenchLattice([n, n]));
   const solvers = lattices.map((l) => SCALING_WAYS.map((w) => (w.solver ? directManipulationSolver(l, w.options) : null)));
-  const steps = Array.from({ length: MANIP_SCALING_BATCH }, (_, j): ManipConstraint[] => [{ at: [0.5, 0.5], by: [(0.2 * (j + 1)) / MANIP_SCALING_BATCH, 0] }]);
+  const steps = SCALING_WAYS.map((w) =>
+    Array.from({ length: MANIP_SCALING_BATCH }, (_, j): ManipConstraint[] => [{ at: [0.5, 0.5], by: [(w.reach * (j + 1)) / MANIP_SCALING_BATCH, 0] }]),
+  );
   const batch = (s: number, w: number): number => {
     const solver = solvers[s][w];
     const t0 = performance.now();
-    for (const c of steps) {
+    for (const c of steps[w]) {
       if (solver) solver.solve(c);
       else solveDirectManipulation(lattices[s], c, SCALING_WAYS[w].options);
     }

@@ -149,7 +149,7 @@ function runManipBench(args: ParsedArgs): void {
       ].join(' '),
     );
   const { sizes, medianMs, ratio } = scaling;
-  const widths = [24, 22, 20];
+  const widths = [24, 22, 20, 24];
   lines.push('', t('cli.bench.manipScalingTitle', { rounds: runs, batch: MANIP_SCALING_BATCH }), t('cli.bench.manipScalingHeader'));
   sizes.forEach((n, s) => lines.push(`${n}×${n}`.padEnd(9) + medianMs[s].map((ms, w) => ms.toFixed(4).padStart(widths[w])).join('')));
   const label = t('cli.bench.manipScalingRatio', { large: `${sizes[sizes.length - 1]}×${sizes[sizes.length - 1]}`, small: `${sizes[0]}×${sizes[0]}` });

@@ -337,6 +337,34 @@ export function movedCells(lattice: Lattice, delta: ArrayLike<number>): Uint8Arr
   return mask;
 }
 
+/**
+ * The box of normalised parameters the marked cells span (per axis from the first to the last marked cell's span)
+ * and how many cells it holds per axis; null when no cell is marked. `mask` as movedCells makes it.
+ */
+export function markedCellsBox(lattice: Lattice, mask: Uint8Array): { lo: number[]; hi: number[]; cells: number[] } | null {
+  const dim = lattice.dim;
+  const spans = lattice.knots.map((k, a) => nonEmptySpans(k, lattice.degree[a], lattice.size[a]));
+  const counts = spans.map((s) => s.length);
+  const first = counts.map((c) => c), last = counts.map(() => -1);
+  for (let ci = 0; ci < mask.length; ci++) {
+    if (!mask[ci]) continue;
+    for (let a = dim - 1, rest = ci; a >= 0; a--) {
+      const c = rest % counts[a];
+      rest = Math.floor(rest / counts[a]);
+      if (c < first[a]) first[a] = c;
+      if (c > last[a]) last[a] = c;
+    }
+  }
+  if (last[0] < 0) return null;
+  const lo: number[] = [], hi: number[] = [], cells: number[] = [];
+  for (let a = 0; a < dim; a++) {
+    lo.push(cellBox(lattice, a, spans[a][first[a]])[0]);
+    hi.push(cellBox(lattice, a, spans[a][last[a]])[1]);
+    cells.push(last[a] - first[a] + 1);
+  }
+  return { lo, hi, cells };
+}
+
 export function cellCounts(lattice: Lattice): number[] {
   return lattice.knots.map((k, a) => nonEmptySpans(k, lattice.degree[a], lattice.size[a]).length);
 }

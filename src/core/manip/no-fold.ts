@@ -24,9 +24,10 @@
  */
 import { displacementBound } from '../check/bound';
 import { certifyJacobian, type CertifiedReport } from '../check/certify';
-import { jacobianAt, mapOrientation } from '../check/jacobian';
+import { evaluateJacobian, jacobianAt, mapOrientation } from '../check/jacobian';
 import { jacobianGrid } from '../check/jacobian-grid';
-import { cellCounts, movedCells } from '../check/jacobian-patch';
+import { cellCounts, markedCellsBox, movedCells } from '../check/jacobian-patch';
+import { evaluationControl } from '../lattice/grid';
 import { latticeSpacing, maxDisplacement } from '../check/spacing';
 import type { Lattice } from '../lattice/lattice';
 import type { ManipResult } from './direct';
@@ -178,7 +179,7 @@ export function foldFreeFraction(lattice: Lattice, delta: Float64Array, options:
     hi = Math.min(hi, s);
     if (s < stop.fraction) stop = { fraction: s, verdict, claim };
   };
-  const sampled = sampledFoldFraction(lattice, sigma, place);
+  const sampled = sampledFoldFraction(lattice, sigma, place, cells);
   if (sampled) block(sampled.fraction, 'folded', `det J = 0 at the sample at parameters (${where(sampled.at)})`);
   const tryStep = (s: number): boolean => {
     const r = certify(s);
@@ -214,15 +215,40 @@ export function foldFreeFraction(lattice: Lattice, delta: Float64Array, options:
 
 /**
  * The predictor (module doc, step 3): the smallest first root in (0, 1] of σ·det J(x; s) over a grid of samples x
- * and that sample's parameters, or null. `place(s)` returns the lattice at fraction s. Allocates the grids.
+ * and that sample's parameters, or null. `place(s)` returns the lattice at fraction s. With `cells` (the start is
+ * certified), only the box of the cells whose control points move is sampled, at 4 samples per cell: elsewhere
+ * det J is the start's at every s and has no root. Allocates the grids.
  */
-function sampledFoldFraction(lattice: Lattice, sigma: 1 | -1, place: (s: number) => Lattice): { fraction: number; at: number[] } | null {
+function sampledFoldFraction(
+  lattice: Lattice, sigma: 1 | -1, place: (s: number) => Lattice, cells: Uint8Array | undefined,
+): { fraction: number; at: number[] } | null {
   const dim = lattice.dim;
   const cap = dim === 2 ? 129 : 33;
-  const counts = cellCounts(lattice).map((c) => Math.min(cap, Math.max(17, 4 * c + 1)));
+  const box = cells ? markedCellsBox(lattice, cells) : { lo: new Array<number>(dim).fill(0), hi: new Array<number>(dim).fill(1), cells: cellCounts(lattice) };
+  if (!box) return null;
+  const counts = box.cells.map((c) => Math.min(cap, Math.max(17, 4 * c + 1)));
   const total = counts.reduce((a, b) => a * b, 1);
+  const param = (a: number, i: number) => box.lo[a] + ((box.hi[a] - box.lo[a]) * i) / (counts[a] - 1);
   const grids: Float64Array[] = [];
-  for (let j = 0; j <= dim; j++) grids.push(jacobianGrid(place(j / dim), counts) as Float64Array);
+  for (let j = 0; j <= dim; j++) {
+    const l = place(j / dim);
+    if (!cells) {
+      grids.push(jacobianGrid(l, counts) as Float64Array);
+      continue;
+    }
+    // The box's samples, first axis slowest, det J from the per-point Jacobian.
+    const { ctrl, comps } = evaluationControl(l, 'deformed');
+    const g = new Float64Array(total);
+    const uvw = new Float64Array(3), point = new Float64Array(3), jac = new Float64Array(9);
+    for (let i = 0; i < total; i++) {
+      for (let a = dim - 1, rest = i; a >= 0; a--) {
+        uvw[a] = param(a, rest % counts[a]);
+        rest = Math.floor(rest / counts[a]);
+      }
+      g[i] = evaluateJacobian(l, ctrl, comps, uvw, 0, point, 0, jac, 0);
+    }
+    grids.push(g);
+  }
   const v = new Float64Array(4);
   const p = new Float64Array(4);
   let best = Infinity, bestAt = -1;
@@ -237,10 +263,10 @@ function sampledFoldFraction(lattice: Lattice, sigma: 1 | -1, place: (s: number)
     }
   }
   if (bestAt < 0) return null;
-  // Sample i of the grid (first axis slowest) at parameters a/(n − 1) per axis.
+  // Sample i of the grid (first axis slowest) at its parameters.
   const at: number[] = new Array(dim);
   for (let a = dim - 1, rest = bestAt; a >= 0; a--) {
-    at[a] = (rest % counts[a]) / (counts[a] - 1);
+    at[a] = param(a, rest % counts[a]);
     rest = Math.floor(rest / counts[a]);
   }
   return { fraction: best, at };

@@ -1414,7 +1414,7 @@ export const cs: Record<MessageKey, Message> = {
   'cli.bench.threadsHeader': 'úloha     mřížka        1 vlákno ms    vlákna ms  zrychlení',
   // ── direct-manipulation solve by lattice size ──
   'cli.bench.manipScalingTitle': 'tažení jednoho bodu na stejnoměrných kubických mřížkách n×n — medián ms na jedno řešení, {rounds} prokládaných kol po {batch} krocích tažení po zahřátí',
-  'cli.bench.manipScalingHeader': 'mřížka    solveDirectManipulation  řešič (jedno tažení)     řešič, mez 0,48',
+  'cli.bench.manipScalingHeader': 'mřížka    solveDirectManipulation  řešič (jedno tažení)     řešič, mez 0,48  řešič, noFold, do 1,5',
   'cli.bench.manipScalingRatio': '{large}/{small}',
   // ── grid workers ──
   'editor.grid.notLoaded': 'skript vlákna se nenačetl',

@@ -1307,7 +1307,7 @@ export const en = {
   'cli.bench.threadsHeader': 'task      grid          1 thread ms   workers ms   speed-up',
   // ── direct-manipulation solve by lattice size ──
   'cli.bench.manipScalingTitle': 'one point dragged on n×n uniform cubic lattices — median ms per solve, {rounds} interleaved rounds of {batch} drag steps after a warm-up',
-  'cli.bench.manipScalingHeader': 'lattice   solveDirectManipulation     solver (one drag)  solver, limit 0.48',
+  'cli.bench.manipScalingHeader': 'lattice   solveDirectManipulation     solver (one drag)  solver, limit 0.48  solver, noFold, to 1.5',
   'cli.bench.manipScalingRatio': '{large}/{small}',
   // ── grid workers ──
   'editor.grid.notLoaded': 'the worker script did not load',
