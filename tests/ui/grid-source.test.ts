@@ -78,6 +78,32 @@ describe('GridSource on the CPU path', () => {
     expect(failures).toEqual([]);
   });
 
+  it('the workers\' grids arrive with their displacements in two kept arrays used in turn, each surface − ghost', async () => {
+    vi.stubGlobal('Worker', StandInWorker);
+    const { store, source, invalidated } = setUp(27); // pointwise, 244×298
+    const arrive = async () => {
+      const before = invalidated();
+      source.recompute();
+      for (let i = 0; i < 100 && invalidated() === before; i++) await nextTask();
+      source.recompute();
+      const side = source.model!.sides[0];
+      expect(side.key).toBe('workers');
+      for (let i = 0; i < side.surface!.length; i += 997) expect(side.displacement![i]).toBe(side.surface![i] - side.ghost![i]);
+      return side;
+    };
+    const a = await arrive();
+    const aNumbers = Float64Array.from(a.displacement!);
+    store.edit(() => (store.lattice.displacements[5] += 0.25));
+    source.valuesChanged();
+    const b = await arrive();
+    expect(b.displacement).not.toBe(a.displacement);
+    expect(Buffer.from(a.displacement!.buffer).equals(Buffer.from(aNumbers.buffer))).toBe(true); // the grid before keeps its numbers
+    store.edit(() => (store.lattice.displacements[5] -= 0.5));
+    source.valuesChanged();
+    const c = await arrive();
+    expect(c.displacement).toBe(a.displacement);
+  });
+
   it('a grid of at most WORKER_MIN_POINTS samples stays on the main thread', () => {
     vi.stubGlobal('Worker', StandInWorker);
     const { source } = setUp(20); // 181×221 = 40,001 samples

@@ -9,6 +9,7 @@
  * evaluator works on the CPU (it fell back), the arrays come at once. The result stands in for the CPU grid of the
  * frame model (GridOverride).
  */
+import { FrameBuffers } from './frame-buffers';
 import type { Lattice } from '../../../core';
 import { GpuUnavailableError, type AutoEvaluator, type GpuEvaluator, type GridBuffer } from '../../../gpu';
 import type { GridArrays, GridOverride, ResidentGrid } from './frame-model';
@@ -67,9 +68,9 @@ interface Ghost {
   values: Float32Array | Float64Array | null;
 }
 
-/** deformed − undeformed, sample by sample, in the surface's precision. Allocates. */
-function difference(surface: Float32Array | Float64Array, ghost: Float32Array | Float64Array): Float32Array | Float64Array {
-  const d = surface instanceof Float64Array ? new Float64Array(surface.length) : new Float32Array(surface.length);
+/** deformed − undeformed, sample by sample, in the surface's precision, into `into` (of its length) or a new array. */
+function difference(surface: Float32Array | Float64Array, ghost: Float32Array | Float64Array, into?: Float64Array): Float32Array | Float64Array {
+  const d = into ?? (surface instanceof Float64Array ? new Float64Array(surface.length) : new Float32Array(surface.length));
   for (let i = 0; i < surface.length; i++) d[i] = surface[i] - ghost[i];
   return d;
 }
@@ -82,6 +83,12 @@ export class GpuGrid {
   private lastGpu: GridGpu | null = null;
   /** Counts reset() calls: a request begun before the latest reset keeps neither its result nor the inFlight flag. */
   private generation = 0;
+  /**
+   * The displacements of f64 grids evaluated off the GPU (the page's grid workers): two kept arrays used in turn
+   * (frame-buffers.ts), so that a grid's arrival does not cost the main thread a fresh array (45.7 ms for 16 MB in
+   * Chromium); the result before keeps its numbers until the next one arrives.
+   */
+  private readonly kept = new FrameBuffers();
 
   /**
    * `copied`: a CPU copy read back later arrived (null) or its read failed (the error); the page draws again or
@@ -196,7 +203,8 @@ export class GpuGrid {
       ev.evaluateGrid(lattice, counts, { output: 'deformed' }),
       cached ?? ev.evaluateGrid(lattice, counts, { output: 'undeformed' }),
     ]);
-    const arrays: GridArrays = { surface, ghost: g, displacement: difference(surface, g) };
+    const into = surface instanceof Float64Array ? this.kept.take('displacement', surface.length) : undefined;
+    const arrays: GridArrays = { surface, ghost: g, displacement: difference(surface, g, into) };
     const label = ev.backend === 'webgpu' ? 'WebGPU (f32)' : t('editor.gpu.cpuFallback');
     const copy = new LazyCopy(() => Promise.resolve(arrays), () => undefined, arrays);
     const result = new GpuGridResult(made.key, made.countsKey, made.stamp, performance.now() - made.t0, label, t('editor.gpu.detail'), null, copy, [0, 0]);
