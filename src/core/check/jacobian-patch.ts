@@ -298,7 +298,11 @@ export function jacobianDeterminantPatch(lattice: Lattice, cell: readonly number
   return { patch, lo, hi };
 }
 
-/** Number of non-empty knot spans per axis (the cells of jacobianDeterminantPatch). */
+/** Each axis's non-empty knot spans, in order: the cells of certifyJacobian and jacobianDeterminantPatch. */
+function cellSpans(lattice: Lattice): number[][] {
+  return lattice.knots.map((k, a) => nonEmptySpans(k, lattice.degree[a], lattice.size[a]));
+}
+
 /**
  * The cells (flat, first axis slowest, as certifyJacobian walks them) whose map depends on a control point that
  * `delta` (a displacement change, N·dim) moves: cell (c_0, …) with span k_a on axis a depends on the control points
@@ -306,7 +310,7 @@ export function jacobianDeterminantPatch(lattice: Lattice, cell: readonly number
  */
 export function movedCells(lattice: Lattice, delta: ArrayLike<number>): Uint8Array {
   const dim = lattice.dim;
-  const spans = lattice.knots.map((k, a) => nonEmptySpans(k, lattice.degree[a], lattice.size[a]));
+  const spans = cellSpans(lattice);
   const counts = spans.map((s) => s.length);
   const mask = new Uint8Array(counts.reduce((x, y) => x * y, 1));
   const size = lattice.size;
@@ -343,7 +347,7 @@ export function movedCells(lattice: Lattice, delta: ArrayLike<number>): Uint8Arr
  */
 export function markedCellsBox(lattice: Lattice, mask: Uint8Array): { lo: number[]; hi: number[]; cells: number[] } | null {
   const dim = lattice.dim;
-  const spans = lattice.knots.map((k, a) => nonEmptySpans(k, lattice.degree[a], lattice.size[a]));
+  const spans = cellSpans(lattice);
   const counts = spans.map((s) => s.length);
   const first = counts.map((c) => c), last = counts.map(() => -1);
   for (let ci = 0; ci < mask.length; ci++) {
@@ -365,8 +369,9 @@ export function markedCellsBox(lattice: Lattice, mask: Uint8Array): { lo: number
   return { lo, hi, cells };
 }
 
+/** Number of non-empty knot spans per axis (the cells of jacobianDeterminantPatch). */
 export function cellCounts(lattice: Lattice): number[] {
-  return lattice.knots.map((k, a) => nonEmptySpans(k, lattice.degree[a], lattice.size[a]).length);
+  return cellSpans(lattice).map((s) => s.length);
 }
 
 function cellBox(lattice: Lattice, axis: number, span: number): [number, number] {

@@ -27,8 +27,8 @@ import { certifyJacobian, type CertifiedReport } from '../check/certify';
 import { evaluateJacobian, jacobianAt, mapOrientation } from '../check/jacobian';
 import { jacobianGrid } from '../check/jacobian-grid';
 import { cellCounts, markedCellsBox, movedCells } from '../check/jacobian-patch';
-import { evaluationControl } from '../lattice/grid';
 import { latticeSpacing, maxDisplacement } from '../check/spacing';
+import { evaluationControl } from '../lattice/grid';
 import type { Lattice } from '../lattice/lattice';
 import type { ManipResult } from './direct';
 
