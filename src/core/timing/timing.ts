@@ -39,8 +39,8 @@ export function median(xs: readonly number[]): number {
 /**
  * One warm-up evaluation, then `runs` timed evaluations of the grid into one reused buffer. `repeat` evaluations
  * are timed together per run (for grids so small that one evaluation is below the clock's resolution) and the
- * time is divided by it. With `minBatchMs`, `repeat` is first doubled (at most 2¹² times) until one batch takes at
- * least that long on the given clock: a browser page's clock may tick in steps of 0.1 ms (Chromium coarsens
+ * time is divided by it. With `minBatchMs`, `repeat` is first doubled (at most 2¹² times) until two batches in a
+ * row each take at least that long on the given clock: a browser page's clock may tick in steps of 0.1 ms (Chromium coarsens
  * performance.now where the page is not cross-origin isolated), and a batch shorter than a few ticks would time 0.
  */
 export function timeEvaluation(
@@ -57,10 +57,15 @@ export function timeEvaluation(
   const out = options.f32 ? new Float32Array(points * lattice.dim) : new Float64Array(points * lattice.dim);
   evaluateGrid(lattice, counts, { method, out });
   const minBatch = options.minBatchMs ?? 0;
-  for (let k = 0; minBatch > 0 && k < MAX_CALIBRATION_DOUBLINGS; k++) {
+  // The shorter of two batches decides, so that one pause of the host (a collection, a compilation) does not end
+  // the calibration with batches too short for the clock.
+  const batch = (): number => {
     const t0 = now();
     for (let i = 0; i < repeat; i++) evaluateGrid(lattice, counts, { method, out });
-    if (now() - t0 >= minBatch) break;
+    return now() - t0;
+  };
+  for (let k = 0; minBatch > 0 && k < MAX_CALIBRATION_DOUBLINGS; k++) {
+    if (Math.min(batch(), batch()) >= minBatch) break;
     repeat *= 2;
   }
   const times: number[] = [];
