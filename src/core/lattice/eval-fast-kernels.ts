@@ -4,13 +4,18 @@
  * each output point is Σ_s N_s · row[span − q + s]. Samples are sorted, so they come in runs that share a span (the
  * basis table's `runs`): a run's q + 1 row points are loaded once into locals and stay in registers while its
  * samples are summed, two samples per pass (the loop's own work, a compare and the index updates, is then shared by
- * two points; the odd sample last). A generic loop over s costs more than its taps at low and high degrees (a loop
- * counter, an index and a load per tap); written out, every degree runs at about the cost of its taps plus what a
- * point costs anyway (its stores; `ffd bench --degrees` measures both). The sums are in the generic loop's order
- * (s = 0 first), so the results are the same bits.
+ * two points; the rest one at a time). 2D degree 1 takes eight samples per pass and 2D degree 2 four: their taps
+ * are so few that the loop's own work showed (`ffd bench --degrees`, measured side by side).
  *
- * A kernel writes the points of every run (comps numbers each) from out[o] and returns the next o. Polynomial bases
- * only (comps = dim); NURBS (comps = dim + 1) keep the generic loop with the division per point. Allocates nothing.
+ * The basis values of a span sum to 1 on the domain (partition of unity, docs/mathematics.md), so each sum is
+ * written P_0 + Σ_{s≥1} N_s · (P_s − P_0): the differences are formed once per run, and a point costs q multiply-adds
+ * per coordinate instead of q + 1 (the first basis value is not even loaded). This is the same number up to
+ * rounding, not the same bits as the generic loop (degree 6 and up): tests/core/lattice/eval-fast-kernels.test.ts
+ * holds every degree to 1e-13 of an independent Cox–de Boor sum. Polynomial bases only (comps = dim): a NURBS
+ * point's weights do not sum to 1 before the division, so NURBS keep the generic loop (comps = dim + 1).
+ *
+ * A kernel writes the points of every run (comps numbers each) from out[o] and returns the next o. Allocates
+ * nothing.
  */
 
 export type SpanSum = (
@@ -29,23 +34,41 @@ function sum2d1(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const end = runs[r + 1];
     const k = (spans[b] - 1) * 2;
     const x0 = src[k], y0 = src[k + 1];
-    const x1 = src[k + 2], y1 = src[k + 3];
+    const dx1 = src[k + 2] - x0, dy1 = src[k + 3] - y0;
     // Here a sample's two basis values and its point have the same stride: one index walks both.
     const shift = o - b * 2;
     const stop = end * 2;
     let wo = b * 2;
-    for (; wo + 2 < stop; wo += 4) {
-      const w0 = basis[wo], w1 = basis[wo + 1];
-      out[shift + wo] = w0 * x0 + w1 * x1;
-      out[shift + wo + 1] = w0 * y0 + w1 * y1;
-      const v0 = basis[wo + 2], v1 = basis[wo + 3];
-      out[shift + wo + 2] = v0 * x0 + v1 * x1;
-      out[shift + wo + 3] = v0 * y0 + v1 * y1;
+    for (; wo + 14 < stop; wo += 16) {
+      const w0 = basis[wo + 1];
+      out[shift + wo] = x0 + w0 * dx1;
+      out[shift + wo + 1] = y0 + w0 * dy1;
+      const w1 = basis[wo + 3];
+      out[shift + wo + 2] = x0 + w1 * dx1;
+      out[shift + wo + 3] = y0 + w1 * dy1;
+      const w2 = basis[wo + 5];
+      out[shift + wo + 4] = x0 + w2 * dx1;
+      out[shift + wo + 5] = y0 + w2 * dy1;
+      const w3 = basis[wo + 7];
+      out[shift + wo + 6] = x0 + w3 * dx1;
+      out[shift + wo + 7] = y0 + w3 * dy1;
+      const w4 = basis[wo + 9];
+      out[shift + wo + 8] = x0 + w4 * dx1;
+      out[shift + wo + 9] = y0 + w4 * dy1;
+      const w5 = basis[wo + 11];
+      out[shift + wo + 10] = x0 + w5 * dx1;
+      out[shift + wo + 11] = y0 + w5 * dy1;
+      const w6 = basis[wo + 13];
+      out[shift + wo + 12] = x0 + w6 * dx1;
+      out[shift + wo + 13] = y0 + w6 * dy1;
+      const w7 = basis[wo + 15];
+      out[shift + wo + 14] = x0 + w7 * dx1;
+      out[shift + wo + 15] = y0 + w7 * dy1;
     }
-    if (wo < stop) {
-      const w0 = basis[wo], w1 = basis[wo + 1];
-      out[shift + wo] = w0 * x0 + w1 * x1;
-      out[shift + wo + 1] = w0 * y0 + w1 * y1;
+    for (; wo < stop; wo += 2) {
+      const w0 = basis[wo + 1];
+      out[shift + wo] = x0 + w0 * dx1;
+      out[shift + wo + 1] = y0 + w0 * dy1;
     }
     o = shift + stop;
   }
@@ -59,22 +82,28 @@ function sum2d2(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const end = runs[r + 1];
     const k = (spans[b] - 2) * 2;
     const x0 = src[k], y0 = src[k + 1];
-    const x1 = src[k + 2], y1 = src[k + 3];
-    const x2 = src[k + 4], y2 = src[k + 5];
+    const dx1 = src[k + 2] - x0, dy1 = src[k + 3] - y0;
+    const dx2 = src[k + 4] - x0, dy2 = src[k + 5] - y0;
     let wo = b * 3;
-    for (; b + 1 < end; b += 2, wo += 6) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2;
-      const v0 = basis[wo + 3], v1 = basis[wo + 4], v2 = basis[wo + 5];
-      out[o + 2] = v0 * x0 + v1 * x1 + v2 * x2;
-      out[o + 3] = v0 * y0 + v1 * y1 + v2 * y2;
-      o += 4;
+    for (; b + 3 < end; b += 4, wo += 12) {
+      const w0_1 = basis[wo + 1], w0_2 = basis[wo + 2];
+      out[o] = x0 + w0_1 * dx1 + w0_2 * dx2;
+      out[o + 1] = y0 + w0_1 * dy1 + w0_2 * dy2;
+      const w1_1 = basis[wo + 4], w1_2 = basis[wo + 5];
+      out[o + 2] = x0 + w1_1 * dx1 + w1_2 * dx2;
+      out[o + 3] = y0 + w1_1 * dy1 + w1_2 * dy2;
+      const w2_1 = basis[wo + 7], w2_2 = basis[wo + 8];
+      out[o + 4] = x0 + w2_1 * dx1 + w2_2 * dx2;
+      out[o + 5] = y0 + w2_1 * dy1 + w2_2 * dy2;
+      const w3_1 = basis[wo + 10], w3_2 = basis[wo + 11];
+      out[o + 6] = x0 + w3_1 * dx1 + w3_2 * dx2;
+      out[o + 7] = y0 + w3_1 * dy1 + w3_2 * dy2;
+      o += 8;
     }
-    if (b < end) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2;
+    for (; b < end; b++, wo += 3) {
+      const w0_1 = basis[wo + 1], w0_2 = basis[wo + 2];
+      out[o] = x0 + w0_1 * dx1 + w0_2 * dx2;
+      out[o + 1] = y0 + w0_1 * dy1 + w0_2 * dy2;
       o += 2;
     }
   }
@@ -88,23 +117,23 @@ function sum2d3(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const end = runs[r + 1];
     const k = (spans[b] - 3) * 2;
     const x0 = src[k], y0 = src[k + 1];
-    const x1 = src[k + 2], y1 = src[k + 3];
-    const x2 = src[k + 4], y2 = src[k + 5];
-    const x3 = src[k + 6], y3 = src[k + 7];
+    const dx1 = src[k + 2] - x0, dy1 = src[k + 3] - y0;
+    const dx2 = src[k + 4] - x0, dy2 = src[k + 5] - y0;
+    const dx3 = src[k + 6] - x0, dy3 = src[k + 7] - y0;
     let wo = b * 4;
     for (; b + 1 < end; b += 2, wo += 8) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3;
-      const v0 = basis[wo + 4], v1 = basis[wo + 5], v2 = basis[wo + 6], v3 = basis[wo + 7];
-      out[o + 2] = v0 * x0 + v1 * x1 + v2 * x2 + v3 * x3;
-      out[o + 3] = v0 * y0 + v1 * y1 + v2 * y2 + v3 * y3;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3;
+      const v1 = basis[wo + 5], v2 = basis[wo + 6], v3 = basis[wo + 7];
+      out[o + 2] = x0 + v1 * dx1 + v2 * dx2 + v3 * dx3;
+      out[o + 3] = y0 + v1 * dy1 + v2 * dy2 + v3 * dy3;
       o += 4;
     }
     if (b < end) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3;
       o += 2;
     }
   }
@@ -118,24 +147,24 @@ function sum2d4(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const end = runs[r + 1];
     const k = (spans[b] - 4) * 2;
     const x0 = src[k], y0 = src[k + 1];
-    const x1 = src[k + 2], y1 = src[k + 3];
-    const x2 = src[k + 4], y2 = src[k + 5];
-    const x3 = src[k + 6], y3 = src[k + 7];
-    const x4 = src[k + 8], y4 = src[k + 9];
+    const dx1 = src[k + 2] - x0, dy1 = src[k + 3] - y0;
+    const dx2 = src[k + 4] - x0, dy2 = src[k + 5] - y0;
+    const dx3 = src[k + 6] - x0, dy3 = src[k + 7] - y0;
+    const dx4 = src[k + 8] - x0, dy4 = src[k + 9] - y0;
     let wo = b * 5;
     for (; b + 1 < end; b += 2, wo += 10) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3 + w4 * x4;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3 + w4 * y4;
-      const v0 = basis[wo + 5], v1 = basis[wo + 6], v2 = basis[wo + 7], v3 = basis[wo + 8], v4 = basis[wo + 9];
-      out[o + 2] = v0 * x0 + v1 * x1 + v2 * x2 + v3 * x3 + v4 * x4;
-      out[o + 3] = v0 * y0 + v1 * y1 + v2 * y2 + v3 * y3 + v4 * y4;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3 + w4 * dx4;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3 + w4 * dy4;
+      const v1 = basis[wo + 6], v2 = basis[wo + 7], v3 = basis[wo + 8], v4 = basis[wo + 9];
+      out[o + 2] = x0 + v1 * dx1 + v2 * dx2 + v3 * dx3 + v4 * dx4;
+      out[o + 3] = y0 + v1 * dy1 + v2 * dy2 + v3 * dy3 + v4 * dy4;
       o += 4;
     }
     if (b < end) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3 + w4 * x4;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3 + w4 * y4;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3 + w4 * dx4;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3 + w4 * dy4;
       o += 2;
     }
   }
@@ -149,25 +178,25 @@ function sum2d5(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const end = runs[r + 1];
     const k = (spans[b] - 5) * 2;
     const x0 = src[k], y0 = src[k + 1];
-    const x1 = src[k + 2], y1 = src[k + 3];
-    const x2 = src[k + 4], y2 = src[k + 5];
-    const x3 = src[k + 6], y3 = src[k + 7];
-    const x4 = src[k + 8], y4 = src[k + 9];
-    const x5 = src[k + 10], y5 = src[k + 11];
+    const dx1 = src[k + 2] - x0, dy1 = src[k + 3] - y0;
+    const dx2 = src[k + 4] - x0, dy2 = src[k + 5] - y0;
+    const dx3 = src[k + 6] - x0, dy3 = src[k + 7] - y0;
+    const dx4 = src[k + 8] - x0, dy4 = src[k + 9] - y0;
+    const dx5 = src[k + 10] - x0, dy5 = src[k + 11] - y0;
     let wo = b * 6;
     for (; b + 1 < end; b += 2, wo += 12) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4], w5 = basis[wo + 5];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3 + w4 * x4 + w5 * x5;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3 + w4 * y4 + w5 * y5;
-      const v0 = basis[wo + 6], v1 = basis[wo + 7], v2 = basis[wo + 8], v3 = basis[wo + 9], v4 = basis[wo + 10], v5 = basis[wo + 11];
-      out[o + 2] = v0 * x0 + v1 * x1 + v2 * x2 + v3 * x3 + v4 * x4 + v5 * x5;
-      out[o + 3] = v0 * y0 + v1 * y1 + v2 * y2 + v3 * y3 + v4 * y4 + v5 * y5;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4], w5 = basis[wo + 5];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3 + w4 * dx4 + w5 * dx5;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3 + w4 * dy4 + w5 * dy5;
+      const v1 = basis[wo + 7], v2 = basis[wo + 8], v3 = basis[wo + 9], v4 = basis[wo + 10], v5 = basis[wo + 11];
+      out[o + 2] = x0 + v1 * dx1 + v2 * dx2 + v3 * dx3 + v4 * dx4 + v5 * dx5;
+      out[o + 3] = y0 + v1 * dy1 + v2 * dy2 + v3 * dy3 + v4 * dy4 + v5 * dy5;
       o += 4;
     }
     if (b < end) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4], w5 = basis[wo + 5];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3 + w4 * x4 + w5 * x5;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3 + w4 * y4 + w5 * y5;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4], w5 = basis[wo + 5];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3 + w4 * dx4 + w5 * dx5;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3 + w4 * dy4 + w5 * dy5;
       o += 2;
     }
   }
@@ -181,24 +210,24 @@ function sum3d1(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const end = runs[r + 1];
     const k = (spans[b] - 1) * 3;
     const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
-    const x1 = src[k + 3], y1 = src[k + 4], z1 = src[k + 5];
+    const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
     let wo = b * 2;
     for (; b + 1 < end; b += 2, wo += 4) {
-      const w0 = basis[wo], w1 = basis[wo + 1];
-      out[o] = w0 * x0 + w1 * x1;
-      out[o + 1] = w0 * y0 + w1 * y1;
-      out[o + 2] = w0 * z0 + w1 * z1;
-      const v0 = basis[wo + 2], v1 = basis[wo + 3];
-      out[o + 3] = v0 * x0 + v1 * x1;
-      out[o + 4] = v0 * y0 + v1 * y1;
-      out[o + 5] = v0 * z0 + v1 * z1;
+      const w1 = basis[wo + 1];
+      out[o] = x0 + w1 * dx1;
+      out[o + 1] = y0 + w1 * dy1;
+      out[o + 2] = z0 + w1 * dz1;
+      const v1 = basis[wo + 3];
+      out[o + 3] = x0 + v1 * dx1;
+      out[o + 4] = y0 + v1 * dy1;
+      out[o + 5] = z0 + v1 * dz1;
       o += 6;
     }
     if (b < end) {
-      const w0 = basis[wo], w1 = basis[wo + 1];
-      out[o] = w0 * x0 + w1 * x1;
-      out[o + 1] = w0 * y0 + w1 * y1;
-      out[o + 2] = w0 * z0 + w1 * z1;
+      const w1 = basis[wo + 1];
+      out[o] = x0 + w1 * dx1;
+      out[o + 1] = y0 + w1 * dy1;
+      out[o + 2] = z0 + w1 * dz1;
       o += 3;
     }
   }
@@ -212,25 +241,25 @@ function sum3d2(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const end = runs[r + 1];
     const k = (spans[b] - 2) * 3;
     const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
-    const x1 = src[k + 3], y1 = src[k + 4], z1 = src[k + 5];
-    const x2 = src[k + 6], y2 = src[k + 7], z2 = src[k + 8];
+    const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
+    const dx2 = src[k + 6] - x0, dy2 = src[k + 7] - y0, dz2 = src[k + 8] - z0;
     let wo = b * 3;
     for (; b + 1 < end; b += 2, wo += 6) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2;
-      out[o + 2] = w0 * z0 + w1 * z1 + w2 * z2;
-      const v0 = basis[wo + 3], v1 = basis[wo + 4], v2 = basis[wo + 5];
-      out[o + 3] = v0 * x0 + v1 * x1 + v2 * x2;
-      out[o + 4] = v0 * y0 + v1 * y1 + v2 * y2;
-      out[o + 5] = v0 * z0 + v1 * z1 + v2 * z2;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2];
+      out[o] = x0 + w1 * dx1 + w2 * dx2;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2;
+      const v1 = basis[wo + 4], v2 = basis[wo + 5];
+      out[o + 3] = x0 + v1 * dx1 + v2 * dx2;
+      out[o + 4] = y0 + v1 * dy1 + v2 * dy2;
+      out[o + 5] = z0 + v1 * dz1 + v2 * dz2;
       o += 6;
     }
     if (b < end) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2;
-      out[o + 2] = w0 * z0 + w1 * z1 + w2 * z2;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2];
+      out[o] = x0 + w1 * dx1 + w2 * dx2;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2;
       o += 3;
     }
   }
@@ -244,26 +273,26 @@ function sum3d3(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const end = runs[r + 1];
     const k = (spans[b] - 3) * 3;
     const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
-    const x1 = src[k + 3], y1 = src[k + 4], z1 = src[k + 5];
-    const x2 = src[k + 6], y2 = src[k + 7], z2 = src[k + 8];
-    const x3 = src[k + 9], y3 = src[k + 10], z3 = src[k + 11];
+    const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
+    const dx2 = src[k + 6] - x0, dy2 = src[k + 7] - y0, dz2 = src[k + 8] - z0;
+    const dx3 = src[k + 9] - x0, dy3 = src[k + 10] - y0, dz3 = src[k + 11] - z0;
     let wo = b * 4;
     for (; b + 1 < end; b += 2, wo += 8) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3;
-      out[o + 2] = w0 * z0 + w1 * z1 + w2 * z2 + w3 * z3;
-      const v0 = basis[wo + 4], v1 = basis[wo + 5], v2 = basis[wo + 6], v3 = basis[wo + 7];
-      out[o + 3] = v0 * x0 + v1 * x1 + v2 * x2 + v3 * x3;
-      out[o + 4] = v0 * y0 + v1 * y1 + v2 * y2 + v3 * y3;
-      out[o + 5] = v0 * z0 + v1 * z1 + v2 * z2 + v3 * z3;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2 + w3 * dz3;
+      const v1 = basis[wo + 5], v2 = basis[wo + 6], v3 = basis[wo + 7];
+      out[o + 3] = x0 + v1 * dx1 + v2 * dx2 + v3 * dx3;
+      out[o + 4] = y0 + v1 * dy1 + v2 * dy2 + v3 * dy3;
+      out[o + 5] = z0 + v1 * dz1 + v2 * dz2 + v3 * dz3;
       o += 6;
     }
     if (b < end) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3;
-      out[o + 2] = w0 * z0 + w1 * z1 + w2 * z2 + w3 * z3;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2 + w3 * dz3;
       o += 3;
     }
   }
@@ -277,27 +306,27 @@ function sum3d4(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const end = runs[r + 1];
     const k = (spans[b] - 4) * 3;
     const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
-    const x1 = src[k + 3], y1 = src[k + 4], z1 = src[k + 5];
-    const x2 = src[k + 6], y2 = src[k + 7], z2 = src[k + 8];
-    const x3 = src[k + 9], y3 = src[k + 10], z3 = src[k + 11];
-    const x4 = src[k + 12], y4 = src[k + 13], z4 = src[k + 14];
+    const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
+    const dx2 = src[k + 6] - x0, dy2 = src[k + 7] - y0, dz2 = src[k + 8] - z0;
+    const dx3 = src[k + 9] - x0, dy3 = src[k + 10] - y0, dz3 = src[k + 11] - z0;
+    const dx4 = src[k + 12] - x0, dy4 = src[k + 13] - y0, dz4 = src[k + 14] - z0;
     let wo = b * 5;
     for (; b + 1 < end; b += 2, wo += 10) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3 + w4 * x4;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3 + w4 * y4;
-      out[o + 2] = w0 * z0 + w1 * z1 + w2 * z2 + w3 * z3 + w4 * z4;
-      const v0 = basis[wo + 5], v1 = basis[wo + 6], v2 = basis[wo + 7], v3 = basis[wo + 8], v4 = basis[wo + 9];
-      out[o + 3] = v0 * x0 + v1 * x1 + v2 * x2 + v3 * x3 + v4 * x4;
-      out[o + 4] = v0 * y0 + v1 * y1 + v2 * y2 + v3 * y3 + v4 * y4;
-      out[o + 5] = v0 * z0 + v1 * z1 + v2 * z2 + v3 * z3 + v4 * z4;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3 + w4 * dx4;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3 + w4 * dy4;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2 + w3 * dz3 + w4 * dz4;
+      const v1 = basis[wo + 6], v2 = basis[wo + 7], v3 = basis[wo + 8], v4 = basis[wo + 9];
+      out[o + 3] = x0 + v1 * dx1 + v2 * dx2 + v3 * dx3 + v4 * dx4;
+      out[o + 4] = y0 + v1 * dy1 + v2 * dy2 + v3 * dy3 + v4 * dy4;
+      out[o + 5] = z0 + v1 * dz1 + v2 * dz2 + v3 * dz3 + v4 * dz4;
       o += 6;
     }
     if (b < end) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3 + w4 * x4;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3 + w4 * y4;
-      out[o + 2] = w0 * z0 + w1 * z1 + w2 * z2 + w3 * z3 + w4 * z4;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3 + w4 * dx4;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3 + w4 * dy4;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2 + w3 * dz3 + w4 * dz4;
       o += 3;
     }
   }
@@ -311,34 +340,34 @@ function sum3d5(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const end = runs[r + 1];
     const k = (spans[b] - 5) * 3;
     const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
-    const x1 = src[k + 3], y1 = src[k + 4], z1 = src[k + 5];
-    const x2 = src[k + 6], y2 = src[k + 7], z2 = src[k + 8];
-    const x3 = src[k + 9], y3 = src[k + 10], z3 = src[k + 11];
-    const x4 = src[k + 12], y4 = src[k + 13], z4 = src[k + 14];
-    const x5 = src[k + 15], y5 = src[k + 16], z5 = src[k + 17];
+    const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
+    const dx2 = src[k + 6] - x0, dy2 = src[k + 7] - y0, dz2 = src[k + 8] - z0;
+    const dx3 = src[k + 9] - x0, dy3 = src[k + 10] - y0, dz3 = src[k + 11] - z0;
+    const dx4 = src[k + 12] - x0, dy4 = src[k + 13] - y0, dz4 = src[k + 14] - z0;
+    const dx5 = src[k + 15] - x0, dy5 = src[k + 16] - y0, dz5 = src[k + 17] - z0;
     let wo = b * 6;
     for (; b + 1 < end; b += 2, wo += 12) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4], w5 = basis[wo + 5];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3 + w4 * x4 + w5 * x5;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3 + w4 * y4 + w5 * y5;
-      out[o + 2] = w0 * z0 + w1 * z1 + w2 * z2 + w3 * z3 + w4 * z4 + w5 * z5;
-      const v0 = basis[wo + 6], v1 = basis[wo + 7], v2 = basis[wo + 8], v3 = basis[wo + 9], v4 = basis[wo + 10], v5 = basis[wo + 11];
-      out[o + 3] = v0 * x0 + v1 * x1 + v2 * x2 + v3 * x3 + v4 * x4 + v5 * x5;
-      out[o + 4] = v0 * y0 + v1 * y1 + v2 * y2 + v3 * y3 + v4 * y4 + v5 * y5;
-      out[o + 5] = v0 * z0 + v1 * z1 + v2 * z2 + v3 * z3 + v4 * z4 + v5 * z5;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4], w5 = basis[wo + 5];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3 + w4 * dx4 + w5 * dx5;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3 + w4 * dy4 + w5 * dy5;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2 + w3 * dz3 + w4 * dz4 + w5 * dz5;
+      const v1 = basis[wo + 7], v2 = basis[wo + 8], v3 = basis[wo + 9], v4 = basis[wo + 10], v5 = basis[wo + 11];
+      out[o + 3] = x0 + v1 * dx1 + v2 * dx2 + v3 * dx3 + v4 * dx4 + v5 * dx5;
+      out[o + 4] = y0 + v1 * dy1 + v2 * dy2 + v3 * dy3 + v4 * dy4 + v5 * dy5;
+      out[o + 5] = z0 + v1 * dz1 + v2 * dz2 + v3 * dz3 + v4 * dz4 + v5 * dz5;
       o += 6;
     }
     if (b < end) {
-      const w0 = basis[wo], w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4], w5 = basis[wo + 5];
-      out[o] = w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3 + w4 * x4 + w5 * x5;
-      out[o + 1] = w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3 + w4 * y4 + w5 * y5;
-      out[o + 2] = w0 * z0 + w1 * z1 + w2 * z2 + w3 * z3 + w4 * z4 + w5 * z5;
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4], w5 = basis[wo + 5];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3 + w4 * dx4 + w5 * dx5;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3 + w4 * dy4 + w5 * dy5;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2 + w3 * dz3 + w4 * dz4 + w5 * dz5;
       o += 3;
     }
   }
   return o;
 }
 
-/** The written-out sums by degree (index = degree 1–5; undefined: the generic loop), 2D (x, y) and 3D (x, y, z). */
 export const SPAN_SUM_2D: readonly (SpanSum | undefined)[] = [undefined, sum2d1, sum2d2, sum2d3, sum2d4, sum2d5];
 export const SPAN_SUM_3D: readonly (SpanSum | undefined)[] = [undefined, sum3d1, sum3d2, sum3d3, sum3d4, sum3d5];
+

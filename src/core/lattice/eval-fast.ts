@@ -2,7 +2,8 @@
  * The `fast` evaluator: separable tensor-product evaluation for any basis and degree. Spans and basis values are
  * computed once per grid row and column (once per plane in 3D); for each u-sample the p+1 relevant control rows
  * are collapsed into one row of size[1] points, so each output point costs (q+1)·comps multiply-adds — written out
- * per degree 1–5 for the polynomial bases (eval-fast-kernels.ts), a generic loop otherwise.
+ * per degree 1–5 for the polynomial bases (eval-fast-kernels.ts, q·comps there by the partition of unity), a
+ * generic loop otherwise.
  * No allocation inside the loops; writes into the caller's Float64Array or Float32Array.
  */
 import { axisBasisTable } from './basis-table';
@@ -31,7 +32,11 @@ export function evaluateGridFast(
   fast3(lattice, ctrl, comps, counts, tu.spans, tu.values, tv.spans, tv.values, tw.spans, tw.values, tw.runs, out, a0, a1);
 }
 
-/** Collapses the p+1 control slabs of `ctrl` (each `len` numbers, slab i at i·len) into `dst`. */
+/**
+ * Collapses the p+1 control slabs of `ctrl` (each `len` numbers, slab i at i·len) into `dst`: dst[t] = Σ_r w_r ·
+ * slab_r[t], summed in r's order. Degrees 1–5 in one pass over dst (the generic loop passes p+1 times and reads
+ * dst back each time; in 3D a line is collapsed for every line of the grid, so its passes show).
+ */
 function collapse(
   ctrl: Float64Array,
   first: number,
@@ -41,12 +46,41 @@ function collapse(
   p: number,
   dst: Float64Array,
 ): void {
-  let w = weights[wOffset];
-  let src = first * len;
-  for (let t = 0; t < len; t++) dst[t] = w * ctrl[src + t];
+  const s0 = first * len;
+  const w0 = weights[wOffset];
+  if (p === 1) {
+    const w1 = weights[wOffset + 1];
+    for (let t = 0, s1 = s0 + len; t < len; t++) dst[t] = w0 * ctrl[s0 + t] + w1 * ctrl[s1 + t];
+    return;
+  }
+  if (p === 2) {
+    const w1 = weights[wOffset + 1], w2 = weights[wOffset + 2];
+    for (let t = 0, s1 = s0 + len, s2 = s1 + len; t < len; t++) dst[t] = w0 * ctrl[s0 + t] + w1 * ctrl[s1 + t] + w2 * ctrl[s2 + t];
+    return;
+  }
+  if (p === 3) {
+    const w1 = weights[wOffset + 1], w2 = weights[wOffset + 2], w3 = weights[wOffset + 3];
+    for (let t = 0, s1 = s0 + len, s2 = s1 + len, s3 = s2 + len; t < len; t++)
+      dst[t] = w0 * ctrl[s0 + t] + w1 * ctrl[s1 + t] + w2 * ctrl[s2 + t] + w3 * ctrl[s3 + t];
+    return;
+  }
+  if (p === 4) {
+    const w1 = weights[wOffset + 1], w2 = weights[wOffset + 2], w3 = weights[wOffset + 3], w4 = weights[wOffset + 4];
+    for (let t = 0, s1 = s0 + len, s2 = s1 + len, s3 = s2 + len, s4 = s3 + len; t < len; t++)
+      dst[t] = w0 * ctrl[s0 + t] + w1 * ctrl[s1 + t] + w2 * ctrl[s2 + t] + w3 * ctrl[s3 + t] + w4 * ctrl[s4 + t];
+    return;
+  }
+  if (p === 5) {
+    const w1 = weights[wOffset + 1], w2 = weights[wOffset + 2], w3 = weights[wOffset + 3], w4 = weights[wOffset + 4];
+    const w5 = weights[wOffset + 5];
+    for (let t = 0, s1 = s0 + len, s2 = s1 + len, s3 = s2 + len, s4 = s3 + len, s5 = s4 + len; t < len; t++)
+      dst[t] = w0 * ctrl[s0 + t] + w1 * ctrl[s1 + t] + w2 * ctrl[s2 + t] + w3 * ctrl[s3 + t] + w4 * ctrl[s4 + t] + w5 * ctrl[s5 + t];
+    return;
+  }
+  for (let t = 0; t < len; t++) dst[t] = w0 * ctrl[s0 + t];
   for (let r = 1; r <= p; r++) {
-    w = weights[wOffset + r];
-    src = (first + r) * len;
+    const w = weights[wOffset + r];
+    const src = (first + r) * len;
     for (let t = 0; t < len; t++) dst[t] += w * ctrl[src + t];
   }
 }
