@@ -184,9 +184,10 @@ export function runBench(args: ParsedArgs): void | Promise<void> {
     for (const f of ['lattice', 'degree', 'grid', 'thesis'])
       if (args.flags.has(f)) throw new CliError(t('cli.bench.notWithDegrees', { flag: `--${f}` }));
     const runs = intFlag(args, 'runs', 15, 1, 1000);
-    const rows = runDegreeBench(runs);
+    const bench = runDegreeBench(runs);
+    const { rows, stores } = bench;
     process.stdout.write(
-      args.flags.has('json') ? JSON.stringify({ runs, rows, fits: [fitDegreeRows(rows, 2), fitDegreeRows(rows, 3)] }, null, 2) + '\n' : formatDegreeBench(rows, runs),
+      args.flags.has('json') ? JSON.stringify({ runs, rows, fits: [fitDegreeRows(rows, 2), fitDegreeRows(rows, 3)], stores }, null, 2) + '\n' : formatDegreeBench(bench, runs),
     );
     return;
   }
