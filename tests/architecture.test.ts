@@ -63,9 +63,8 @@ describe('architecture', () => {
 });
 
 describe('the shape of the code', () => {
-  it("no file under src/ is over 400 lines (one concept per file; a language's catalogue is one concept: its messages)", () => {
+  it('no file under src/ is over 400 lines (one concept per file; a catalogue is one file per key family)', () => {
     const long = files(join(ROOT, 'src'))
-      .filter((f) => !relative(ROOT, f).startsWith(join('src', 'i18n', 'messages')))
       .map((f) => ({ f: relative(ROOT, f), n: readFileSync(f, 'utf8').split('\n').length }))
       .filter((x) => x.n > 400);
     expect(long).toEqual([]);

@@ -1,6 +1,6 @@
 /**
  * The languages FFD Lab speaks, and how one is picked from what the user's browser or shell asks for
- * (docs/architecture.md#languages). Adding a language is adding its catalogue (messages/<id>.ts) and its entry here.
+ * (docs/architecture.md#languages). Adding a language is adding its catalogue (messages/<id>/) and its entry here.
  */
 export const LANGUAGES = ['en', 'cs'] as const;
 export type Language = (typeof LANGUAGES)[number];

@@ -91,9 +91,24 @@ describe('message catalogues', () => {
     expect(missing).toEqual([]);
   });
 
-  it('the catalogues are the only files that hold messages (one file per language)', () => {
-    const files = sourceFiles(CATALOGUE_DIR).map((f) => relative(CATALOGUE_DIR, f)).sort();
-    expect(files).toEqual(LANGUAGES.map((l) => `${l}.ts`).sort());
-    for (const l of LANGUAGES) expect(readFileSync(join(CATALOGUE_DIR, `${l}.ts`), 'utf8')).toContain(`export const ${l}`);
+  it('the catalogues are the only files that hold messages: one folder per language, the same files as English, each with the keys of its English file', async () => {
+    const files = (lang: string) => sourceFiles(join(CATALOGUE_DIR, lang)).map((f) => relative(join(CATALOGUE_DIR, lang), f)).sort();
+    const all = sourceFiles(CATALOGUE_DIR).map((f) => relative(CATALOGUE_DIR, f).split(/[\\/]/)[0]);
+    expect([...new Set(all)].sort()).toEqual([...LANGUAGES].sort());
+    const families = files('en').filter((f) => f !== 'index.ts');
+    expect(families.length).toBeGreaterThan(1);
+    for (const l of LANGUAGES) {
+      expect(files(l), l).toEqual(files('en'));
+      expect(readFileSync(join(CATALOGUE_DIR, l, 'index.ts'), 'utf8')).toContain(`export const ${l}`);
+      let keys = 0;
+      for (const f of families) {
+        const en = Object.values(await import(`../../src/i18n/messages/en/${f.replace(/\.ts$/, '')}`))[0] as object;
+        const mine = Object.values(await import(`../../src/i18n/messages/${l}/${f.replace(/\.ts$/, '')}`))[0] as object;
+        expect(Object.keys(mine).sort(), `${l}/${f}`).toEqual(Object.keys(en).sort());
+        keys += Object.keys(mine).length;
+      }
+      // The family files hold the whole catalogue, each key once.
+      expect(keys, l).toBe(EN_KEYS.length);
+    }
   });
 });
