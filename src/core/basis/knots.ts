@@ -110,3 +110,10 @@ export function hasUniformDomain(knots: ArrayLike<number>, p: number, n: number)
   for (let k = p; k <= n; k++) if (Math.abs(knots[k] - (a + (k - p) * h)) > 1e-12 * (b - a)) return false;
   return true;
 }
+
+/** True when two knot vectors hold the same values (the key of the caches of per-axis tables). */
+export function sameKnots(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}

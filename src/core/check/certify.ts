@@ -53,7 +53,7 @@ export interface CertifyOptions {
   /** Orientation σ (default: mapOrientation — the frame's, or its opposite for a mirrored lattice). */
   orientation?: 1 | -1;
   /**
-   * Only the cells marked 1 (flat, first axis slowest: jacobian-patch.ts's movedCells) are examined; the caller
+   * Only the cells marked 1 (flat, first axis slowest: lattice-cells.ts's movedCells) are examined; the caller
    * vouches for the others (noFold: cells whose control points do not move from a certified start). The verdict
    * and the claims then speak of the whole domain on that ground; `cells` counts the cells marked.
    */

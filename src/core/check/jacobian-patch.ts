@@ -8,40 +8,7 @@ import { FfdError } from '../errors';
 import type { Lattice } from '../lattice/lattice';
 import { inversePowerOfTwo } from '../lattice/weights';
 import { accumulatePatch, createPatch, derivativePatch, evaluatePatch, mulPatch, PatchWorkspace, type Patch } from './bernstein-patch';
-
-/** The non-empty spans k (U[k] < U[k+1]) of an axis, in order. */
-function nonEmptySpans(knots: Float64Array, p: number, n: number): number[] {
-  const out: number[] = [];
-  for (let k = p; k < n; k++) if (knots[k] < knots[k + 1]) out.push(k);
-  return out;
-}
-
-/**
- * Bézier extraction of one span: C[r*(p+1) + j] = j-th Bernstein coefficient of N_(k−p+r) on [U[k], U[k+1]],
- * the blossom N(a, …, a, b, …, b) (p − j a's), by de Boor's recurrence with argument x_l at level l:
- * d_i ← (1 − α) d_(i−1) + α d_i, α = (x_l − U[i]) / (U[i+p+1−l] − U[i]), i = k down to k−p+l (NURBS Book eq. 5.18).
- * Allocates the matrix.
- */
-function spanExtraction(knots: Float64Array, p: number, k: number): Float64Array {
-  const C = new Float64Array((p + 1) * (p + 1));
-  const a = knots[k], b = knots[k + 1];
-  const d = new Float64Array(p + 1);
-  for (let r = 0; r <= p; r++)
-    for (let j = 0; j <= p; j++) {
-      d.fill(0);
-      d[r] = 1;
-      for (let l = 1; l <= p; l++) {
-        const x = l <= p - j ? a : b;
-        for (let i = k; i >= k - p + l; i--) {
-          const ti = knots[i];
-          const alpha = (x - ti) / (knots[i + p + 1 - l] - ti);
-          d[i - (k - p)] = (1 - alpha) * d[i - 1 - (k - p)] + alpha * d[i - (k - p)];
-        }
-      }
-      C[r * (p + 1) + j] = d[p];
-    }
-  return C;
-}
+import { axisCells, cellBox } from './lattice-cells';
 
 /** Per-lattice data of the cell expansions. */
 export interface CellContext {
@@ -71,20 +38,19 @@ export interface CellContext {
   tmp2: Float64Array;
 }
 
-/** The per-lattice data of the cell expansions (workspace included). Allocates. */
+/** The per-lattice data of the cell expansions (workspace included; the axes' cells kept, axisCells). Allocates. */
 export function cellContext(lattice: Lattice): CellContext {
   const dim = lattice.dim;
   const comps = lattice.weights ? dim + 1 : dim;
   const spans: number[][] = [], extraction: Float64Array[][] = [], scale: number[][] = [];
   const boxLo: number[][] = [], boxHi: number[][] = [];
   for (let a = 0; a < dim; a++) {
-    const k = lattice.knots[a], p = lattice.degree[a], n = lattice.size[a];
-    const s = nonEmptySpans(k, p, n);
-    spans.push(s);
-    extraction.push(s.map((span) => spanExtraction(k, p, span)));
-    scale.push(s.map((span) => (k[n] - k[p]) / (k[span + 1] - k[span])));
-    boxLo.push(s.map((span) => cellBox(lattice, a, span)[0]));
-    boxHi.push(s.map((span) => cellBox(lattice, a, span)[1]));
+    const c = axisCells(lattice, a);
+    spans.push(c.spans);
+    extraction.push(c.extraction);
+    scale.push(c.scale);
+    boxLo.push(c.boxLo);
+    boxHi.push(c.boxHi);
   }
   const p = lattice.degree[0], q = lattice.degree[1], r = dim === 3 ? lattice.degree[2] : 0;
   const nets: Patch[] = [];
@@ -296,86 +262,4 @@ export function jacobianDeterminantPatch(lattice: Lattice, cell: readonly number
     hi.push(h);
   }
   return { patch, lo, hi };
-}
-
-/** Each axis's non-empty knot spans, in order: the cells of certifyJacobian and jacobianDeterminantPatch. */
-function cellSpans(lattice: Lattice): number[][] {
-  return lattice.knots.map((k, a) => nonEmptySpans(k, lattice.degree[a], lattice.size[a]));
-}
-
-/**
- * The cells (flat, first axis slowest, as certifyJacobian walks them) whose map depends on a control point that
- * `delta` (a displacement change, N·dim) moves: cell (c_0, …) with span k_a on axis a depends on the control points
- * k_a − p_a … k_a per axis. The others have the same det J whatever the multiple of delta added. Allocates the mask.
- */
-export function movedCells(lattice: Lattice, delta: ArrayLike<number>): Uint8Array {
-  const dim = lattice.dim;
-  const spans = cellSpans(lattice);
-  const counts = spans.map((s) => s.length);
-  const mask = new Uint8Array(counts.reduce((x, y) => x * y, 1));
-  const size = lattice.size;
-  const lo = [0, 0, 0], hi = [0, 0, 0];
-  for (let i = 0; i < delta.length / dim; i++) {
-    let moved = false;
-    for (let c = 0; c < dim; c++) if (delta[i * dim + c] !== 0) moved = true;
-    if (!moved) continue;
-    // Control point i's index per axis (first axis slowest), then the cells whose span k has k − p ≤ index ≤ k.
-    let rest = i;
-    for (let a = dim - 1; a >= 0; a--) {
-      const idx = rest % size[a];
-      rest = Math.floor(rest / size[a]);
-      const p = lattice.degree[a];
-      const s = spans[a];
-      let first = 0;
-      while (first < s.length && s[first] < idx) first++;
-      let last = first;
-      while (last < s.length && s[last] - p <= idx) last++;
-      lo[a] = first;
-      hi[a] = last;
-    }
-    for (let c0 = lo[0]; c0 < hi[0]; c0++)
-      for (let c1 = lo[1]; c1 < hi[1]; c1++)
-        if (dim === 2) mask[c0 * counts[1] + c1] = 1;
-        else for (let c2 = lo[2]; c2 < hi[2]; c2++) mask[(c0 * counts[1] + c1) * counts[2] + c2] = 1;
-  }
-  return mask;
-}
-
-/**
- * The box of normalised parameters the marked cells span (per axis from the first to the last marked cell's span)
- * and how many cells it holds per axis; null when no cell is marked. `mask` as movedCells makes it.
- */
-export function markedCellsBox(lattice: Lattice, mask: Uint8Array): { lo: number[]; hi: number[]; cells: number[] } | null {
-  const dim = lattice.dim;
-  const spans = cellSpans(lattice);
-  const counts = spans.map((s) => s.length);
-  const first = counts.map((c) => c), last = counts.map(() => -1);
-  for (let ci = 0; ci < mask.length; ci++) {
-    if (!mask[ci]) continue;
-    for (let a = dim - 1, rest = ci; a >= 0; a--) {
-      const c = rest % counts[a];
-      rest = Math.floor(rest / counts[a]);
-      if (c < first[a]) first[a] = c;
-      if (c > last[a]) last[a] = c;
-    }
-  }
-  if (last[0] < 0) return null;
-  const lo: number[] = [], hi: number[] = [], cells: number[] = [];
-  for (let a = 0; a < dim; a++) {
-    lo.push(cellBox(lattice, a, spans[a][first[a]])[0]);
-    hi.push(cellBox(lattice, a, spans[a][last[a]])[1]);
-    cells.push(last[a] - first[a] + 1);
-  }
-  return { lo, hi, cells };
-}
-
-/** Number of non-empty knot spans per axis (the cells of jacobianDeterminantPatch). */
-export function cellCounts(lattice: Lattice): number[] {
-  return cellSpans(lattice).map((s) => s.length);
-}
-
-function cellBox(lattice: Lattice, axis: number, span: number): [number, number] {
-  const k = lattice.knots[axis], p = lattice.degree[axis], n = lattice.size[axis];
-  const lo = k[p], len = k[n] - k[p];
-  return [(k[span] - lo) / len, span + 1 === n ? 1 : (k[span + 1] - lo) / len];
 }

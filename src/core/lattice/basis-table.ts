@@ -9,7 +9,7 @@
  * tables once per slab. A returned table is shared: callers read it and never write it.
  */
 import { basisFuns, basisFunsDeriv, findSpan, findSpanUniform } from '../basis/bspline';
-import { hasUniformDomain } from '../basis/knots';
+import { hasUniformDomain, sameKnots } from '../basis/knots';
 import { axisParameters } from './grid';
 import type { Lattice } from './lattice';
 
@@ -32,12 +32,6 @@ interface Kept {
   readonly table: AxisBasisTable;
 }
 const kept: Kept[] = [];
-
-function sameKnots(a: Float64Array, b: ArrayLike<number>): boolean {
-  if (a.length !== b.length) return false;
-  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
-  return true;
-}
 
 /**
  * The table for n samples on one axis (see the module comment: possibly shared, read only); `withDerivs` adds

@@ -93,20 +93,36 @@ export function evaluationControl(lattice: Lattice, output: OutputKind): { ctrl:
   const w = lattice.weights;
   const comps = w ? dim + 1 : dim;
   const ctrl = new Float64Array(n * comps);
+  const scale = w ? powerOfTwoScale(w) : 1;
+  for (let i = 0; i < n; i++) writeControl(lattice, output, scale, ctrl, i);
+  return { ctrl, comps };
+}
+
+/**
+ * Writes again the entries of control points `points` (flat indices) into an evaluationControl array of the same
+ * lattice and output, from the lattice's current displacements: the numbers evaluationControl would write now. For
+ * a step that moves a few control points. Allocates nothing (NURBS: reads every weight once for their scale).
+ */
+export function updateEvaluationControl(lattice: Lattice, output: OutputKind, ctrl: Float64Array, points: readonly number[]): void {
+  const scale = lattice.weights ? powerOfTwoScale(lattice.weights) : 1;
+  for (const i of points) writeControl(lattice, output, scale, ctrl, i);
+}
+
+/** Control point i's entries of evaluationControl, the weights scaled by `scale`. */
+function writeControl(lattice: Lattice, output: OutputKind, scale: number, ctrl: Float64Array, i: number): void {
+  const dim = lattice.dim;
+  const w = lattice.weights;
+  const comps = w ? dim + 1 : dim;
   const b = lattice.base;
   const d = lattice.displacements;
   const useBase = output !== 'displacement';
   const useDisp = output !== 'undeformed';
-  const scale = w ? powerOfTwoScale(w) : 1;
-  for (let i = 0; i < n; i++) {
-    const wi = w ? w[i] * scale : 1;
-    for (let c = 0; c < dim; c++) {
-      const v = (useBase ? b[i * dim + c] : 0) + (useDisp ? d[i * dim + c] : 0);
-      ctrl[i * comps + c] = v * wi;
-    }
-    if (w) ctrl[i * comps + dim] = wi;
+  const wi = w ? w[i] * scale : 1;
+  for (let c = 0; c < dim; c++) {
+    const v = (useBase ? b[i * dim + c] : 0) + (useDisp ? d[i * dim + c] : 0);
+    ctrl[i * comps + c] = v * wi;
   }
-  return { ctrl, comps };
+  if (w) ctrl[i * comps + dim] = wi;
 }
 
 /** Writes an evaluated homogeneous/affine point into out at o: divides by the weight when comps = dim + 1. */

@@ -26,9 +26,9 @@ import { displacementBound } from '../check/bound';
 import { certifyJacobian, type CertifiedReport } from '../check/certify';
 import { evaluateJacobian, jacobianAt, mapOrientation } from '../check/jacobian';
 import { jacobianGrid } from '../check/jacobian-grid';
-import { cellCounts, markedCellsBox, movedCells } from '../check/jacobian-patch';
+import { cellCounts, markedCellsBox, movedCells } from '../check/lattice-cells';
 import { latticeSpacing, maxDisplacement } from '../check/spacing';
-import { evaluationControl } from '../lattice/grid';
+import { evaluationControl, updateEvaluationControl } from '../lattice/grid';
 import type { Lattice } from '../lattice/lattice';
 import type { ManipResult } from './direct';
 
@@ -120,10 +120,13 @@ export interface NoFoldContext {
 export function foldFreeFraction(lattice: Lattice, delta: Float64Array, options: NoFoldOptions = {}, context?: NoFoldContext): NoFoldReport {
   const { maxSubdivisions, maxPatches } = options;
   const d0 = lattice.displacements;
-  const buf = new Float64Array(d0.length);
+  const buf = Float64Array.from(d0);
   const at: Lattice = { ...lattice, displacements: buf };
+  // The numbers delta changes (a drag moves a few control points): placing the lattice at s rewrites only those.
+  const changed: number[] = [];
+  for (let i = 0; i < delta.length; i++) if (delta[i] !== 0) changed.push(i);
   const place = (s: number): Lattice => {
-    for (let i = 0; i < buf.length; i++) buf[i] = d0[i] + s * delta[i];
+    for (const i of changed) buf[i] = d0[i] + s * delta[i];
     return at;
   };
   const sigma = mapOrientation(lattice);
@@ -179,7 +182,7 @@ export function foldFreeFraction(lattice: Lattice, delta: Float64Array, options:
     hi = Math.min(hi, s);
     if (s < stop.fraction) stop = { fraction: s, verdict, claim };
   };
-  const sampled = sampledFoldFraction(lattice, sigma, place, cells);
+  const sampled = sampledFoldFraction(lattice, sigma, place, cells, changed);
   if (sampled) block(sampled.fraction, 'folded', `det J = 0 at the sample at parameters (${where(sampled.at)})`);
   const tryStep = (s: number): boolean => {
     const r = certify(s);
@@ -217,10 +220,11 @@ export function foldFreeFraction(lattice: Lattice, delta: Float64Array, options:
  * The predictor (module doc, step 3): the smallest first root in (0, 1] of σ·det J(x; s) over a grid of samples x
  * and that sample's parameters, or null. `place(s)` returns the lattice at fraction s. With `cells` (the start is
  * certified), only the box of the cells whose control points move is sampled, at 4 samples per cell: elsewhere
- * det J is the start's at every s and has no root. Allocates the grids.
+ * det J is the start's at every s and has no root. `changed`: the numbers of the displacements the step changes.
+ * Allocates the grids.
  */
 function sampledFoldFraction(
-  lattice: Lattice, sigma: 1 | -1, place: (s: number) => Lattice, cells: Uint8Array | undefined,
+  lattice: Lattice, sigma: 1 | -1, place: (s: number) => Lattice, cells: Uint8Array | undefined, changed: readonly number[],
 ): { fraction: number; at: number[] } | null {
   const dim = lattice.dim;
   const cap = dim === 2 ? 129 : 33;
@@ -230,14 +234,19 @@ function sampledFoldFraction(
   const total = counts.reduce((a, b) => a * b, 1);
   const param = (a: number, i: number) => box.lo[a] + ((box.hi[a] - box.lo[a]) * i) / (counts[a] - 1);
   const grids: Float64Array[] = [];
+  // With cells: one control array, whose moved control points are written again for each s.
+  const moved = [...new Set(changed.map((i) => Math.floor(i / dim)))];
+  let control: { ctrl: Float64Array; comps: number } | null = null;
   for (let j = 0; j <= dim; j++) {
     const l = place(j / dim);
     if (!cells) {
       grids.push(jacobianGrid(l, counts) as Float64Array);
       continue;
     }
+    if (control) updateEvaluationControl(l, 'deformed', control.ctrl, moved);
+    else control = evaluationControl(l, 'deformed');
     // The box's samples, first axis slowest, det J from the per-point Jacobian.
-    const { ctrl, comps } = evaluationControl(l, 'deformed');
+    const { ctrl, comps } = control;
     const g = new Float64Array(total);
     const uvw = new Float64Array(3), point = new Float64Array(3), jac = new Float64Array(9);
     for (let i = 0; i < total; i++) {

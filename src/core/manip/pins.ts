@@ -40,12 +40,14 @@ export function boundaryControlMask(lattice: Lattice): Uint8Array {
     }
     touches.push(t);
   }
-  const count = controlCount(lattice);
-  const mask = new Uint8Array(count);
-  for (let i = 0; i < count; i++) {
-    const m = controlMultiIndex(lattice, i);
-    for (let a = 0; a < dim; a++) if (touches[a][m[a]]) mask[i] = 1;
-  }
+  const mask = new Uint8Array(controlCount(lattice));
+  // Flat index (i·size[1] + j)·size[2] + k (lattice/lattice.ts), walked in order without a multi-index per point.
+  const [n0, n1] = lattice.size;
+  const n2 = dim === 3 ? lattice.size[2] : 1;
+  const t2 = dim === 3 ? touches[2] : new Uint8Array(1);
+  for (let i = 0, f = 0; i < n0; i++)
+    for (let j = 0; j < n1; j++)
+      for (let k = 0; k < n2; k++, f++) mask[f] = touches[0][i] | touches[1][j] | t2[k];
   return mask;
 }
 

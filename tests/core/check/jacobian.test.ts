@@ -13,7 +13,8 @@ import {
   type Lattice,
 } from '../../../src/core';
 import { evaluatePatch } from '../../../src/core/check/bernstein-patch';
-import { cellCounts, jacobianDeterminantPatch } from '../../../src/core/check/jacobian-patch';
+import { jacobianDeterminantPatch } from '../../../src/core/check/jacobian-patch';
+import { cellCounts } from '../../../src/core/check/lattice-cells';
 import { extent, mulberry32, randomLattice } from '../../util/random-lattice';
 
 const SEED = 20171103;

@@ -229,6 +229,18 @@ describe('pinned control points', () => {
     expect(u.reduce((x, y) => x + y, 0)).toBe(48);
     expect(u[controlIndex(uniform, 3, 3)]).toBe(0);
   });
+  it('boundaryControlMask in 3D: the border for clamped knots, three layers per side for uniform cubic knots', () => {
+    const clamped = createLattice({ dim: 3, size: [4, 5, 6], degree: [3, 2, 1] });
+    expect(Array.from(boundaryControlMask(clamped))).toEqual(Array.from(borderControlMask(clamped)));
+    const size = [7, 8, 9];
+    const uniform = createLattice({ dim: 3, size, knots: 'uniform' });
+    const mask = boundaryControlMask(uniform);
+    const layer = (i: number, n: number) => i < 3 || i >= n - 3;
+    for (let i = 0; i < size[0]; i++)
+      for (let j = 0; j < size[1]; j++)
+        for (let k = 0; k < size[2]; k++)
+          expect(mask[controlIndex(uniform, i, j, k)], `[${i};${j};${k}]`).toBe(layer(i, size[0]) || layer(j, size[1]) || layer(k, size[2]) ? 1 : 0);
+  });
   it('pinBorder combines with an explicit list', () => {
     const l = createLattice({ size: [5, 5] });
     const r = solveDirectManipulation(l, [{ at: [0.5, 0.5], by: [0.1, 0.1] }], { pinBorder: true, pin: [[2, 2]] });

@@ -20,7 +20,8 @@ import {
   type Lattice,
   type ManipConstraint,
 } from '../../../src/core';
-import { cellCounts, jacobianDeterminantPatch, movedCells } from '../../../src/core/check/jacobian-patch';
+import { jacobianDeterminantPatch } from '../../../src/core/check/jacobian-patch';
+import { cellCounts, movedCells } from '../../../src/core/check/lattice-cells';
 import { mulberry32, randomKnots } from '../../util/random-lattice';
 
 function cubic(t: number, out: Float64Array, d: Float64Array): void {
