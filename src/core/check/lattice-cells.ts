@@ -72,12 +72,13 @@ export function axisCells(lattice: Lattice, a: number): AxisCells {
     }
   }
   const spans = nonEmptySpans(k, p, n);
+  const boxes = spans.map((span) => cellBox(lattice, a, span));
   const cells: AxisCells = {
     spans,
     extraction: spans.map((span) => spanExtraction(k, p, span)),
     scale: spans.map((span) => (k[n] - k[p]) / (k[span + 1] - k[span])),
-    boxLo: spans.map((span) => cellBox(lattice, a, span)[0]),
-    boxHi: spans.map((span) => cellBox(lattice, a, span)[1]),
+    boxLo: boxes.map((box) => box[0]),
+    boxHi: boxes.map((box) => box[1]),
   };
   keptAxes.unshift({ knots: Float64Array.from(k), p, n, cells });
   if (keptAxes.length > KEPT_AXES) keptAxes.pop();

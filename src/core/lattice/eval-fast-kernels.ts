@@ -39,36 +39,37 @@ function sum2d1(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const shift = o - b * 2;
     const stop = end * 2;
     let wo = b * 2;
+    // t_j: N_1 of the pass's sample j (N_0 is not needed: P_0 + N_1 (P_1 − P_0)).
     for (; wo + 14 < stop; wo += 16) {
-      const w0 = basis[wo + 1];
-      out[shift + wo] = x0 + w0 * dx1;
-      out[shift + wo + 1] = y0 + w0 * dy1;
-      const w1 = basis[wo + 3];
-      out[shift + wo + 2] = x0 + w1 * dx1;
-      out[shift + wo + 3] = y0 + w1 * dy1;
-      const w2 = basis[wo + 5];
-      out[shift + wo + 4] = x0 + w2 * dx1;
-      out[shift + wo + 5] = y0 + w2 * dy1;
-      const w3 = basis[wo + 7];
-      out[shift + wo + 6] = x0 + w3 * dx1;
-      out[shift + wo + 7] = y0 + w3 * dy1;
-      const w4 = basis[wo + 9];
-      out[shift + wo + 8] = x0 + w4 * dx1;
-      out[shift + wo + 9] = y0 + w4 * dy1;
-      const w5 = basis[wo + 11];
-      out[shift + wo + 10] = x0 + w5 * dx1;
-      out[shift + wo + 11] = y0 + w5 * dy1;
-      const w6 = basis[wo + 13];
-      out[shift + wo + 12] = x0 + w6 * dx1;
-      out[shift + wo + 13] = y0 + w6 * dy1;
-      const w7 = basis[wo + 15];
-      out[shift + wo + 14] = x0 + w7 * dx1;
-      out[shift + wo + 15] = y0 + w7 * dy1;
+      const t0 = basis[wo + 1];
+      out[shift + wo] = x0 + t0 * dx1;
+      out[shift + wo + 1] = y0 + t0 * dy1;
+      const t1 = basis[wo + 3];
+      out[shift + wo + 2] = x0 + t1 * dx1;
+      out[shift + wo + 3] = y0 + t1 * dy1;
+      const t2 = basis[wo + 5];
+      out[shift + wo + 4] = x0 + t2 * dx1;
+      out[shift + wo + 5] = y0 + t2 * dy1;
+      const t3 = basis[wo + 7];
+      out[shift + wo + 6] = x0 + t3 * dx1;
+      out[shift + wo + 7] = y0 + t3 * dy1;
+      const t4 = basis[wo + 9];
+      out[shift + wo + 8] = x0 + t4 * dx1;
+      out[shift + wo + 9] = y0 + t4 * dy1;
+      const t5 = basis[wo + 11];
+      out[shift + wo + 10] = x0 + t5 * dx1;
+      out[shift + wo + 11] = y0 + t5 * dy1;
+      const t6 = basis[wo + 13];
+      out[shift + wo + 12] = x0 + t6 * dx1;
+      out[shift + wo + 13] = y0 + t6 * dy1;
+      const t7 = basis[wo + 15];
+      out[shift + wo + 14] = x0 + t7 * dx1;
+      out[shift + wo + 15] = y0 + t7 * dy1;
     }
     for (; wo < stop; wo += 2) {
-      const w0 = basis[wo + 1];
-      out[shift + wo] = x0 + w0 * dx1;
-      out[shift + wo + 1] = y0 + w0 * dy1;
+      const t = basis[wo + 1];
+      out[shift + wo] = x0 + t * dx1;
+      out[shift + wo + 1] = y0 + t * dy1;
     }
     o = shift + stop;
   }
@@ -85,6 +86,7 @@ function sum2d2(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const dx1 = src[k + 2] - x0, dy1 = src[k + 3] - y0;
     const dx2 = src[k + 4] - x0, dy2 = src[k + 5] - y0;
     let wo = b * 3;
+    // wj_s: N_s of the pass's sample j.
     for (; b + 3 < end; b += 4, wo += 12) {
       const w0_1 = basis[wo + 1], w0_2 = basis[wo + 2];
       out[o] = x0 + w0_1 * dx1 + w0_2 * dx2;

@@ -235,7 +235,7 @@ function sampledFoldFraction(
   const param = (a: number, i: number) => box.lo[a] + ((box.hi[a] - box.lo[a]) * i) / (counts[a] - 1);
   const grids: Float64Array[] = [];
   // With cells: one control array, whose moved control points are written again for each s.
-  const moved = [...new Set(changed.map((i) => Math.floor(i / dim)))];
+  const moved = cells ? [...new Set(changed.map((i) => Math.floor(i / dim)))] : [];
   let control: { ctrl: Float64Array; comps: number } | null = null;
   for (let j = 0; j <= dim; j++) {
     const l = place(j / dim);
