@@ -4,8 +4,10 @@
  * each output point is Σ_s N_s · row[span − q + s]. Samples are sorted, so they come in runs that share a span (the
  * basis table's `runs`): a run's q + 1 row points are loaded once into locals and stay in registers while its
  * samples are summed, two samples per pass (the loop's own work, a compare and the index updates, is then shared by
- * two points; the rest one at a time). 2D degree 1 takes eight samples per pass and 2D degree 2 four: their taps
- * are so few that the loop's own work showed (`ffd bench --degrees`, measured side by side).
+ * two points; the rest one at a time). 2D degree 1 takes eight samples per pass, and 2D degree 2 and 3D degrees 1
+ * and 2 four: their taps are so few that the loop's own work showed (`ffd bench --degrees`, measured side by side).
+ * Where a sample's basis values and its point have the same stride (2D degree 1, 3D degree 2, and 3D degree 1 with
+ * its N_1 laid out at stride 3 by spanSumBasis3D), one index walks both: fewer index updates per pass.
  *
  * The basis values of a span sum to 1 on the domain (partition of unity, docs/mathematics.md), so each sum is
  * written P_0 + Σ_{s≥1} N_s · (P_s − P_0): the differences are formed once per run, and a point costs q multiply-adds
@@ -208,30 +210,41 @@ function sum2d5(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
 function sum3d1(src: Float64Array, spans: Int32Array, basis: Float64Array, runs: Int32Array, out: Float64Array | Float32Array, o: number): number {
   const last = runs.length - 1;
   for (let r = 0; r < last; r++) {
-    let b = runs[r];
+    const b = runs[r];
     const end = runs[r + 1];
     const k = (spans[b] - 1) * 3;
     const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
     const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
-    let wo = b * 2;
-    for (; b + 1 < end; b += 2, wo += 4) {
-      const w1 = basis[wo + 1];
-      out[o] = x0 + w1 * dx1;
-      out[o + 1] = y0 + w1 * dy1;
-      out[o + 2] = z0 + w1 * dz1;
-      const v1 = basis[wo + 3];
-      out[o + 3] = x0 + v1 * dx1;
-      out[o + 4] = y0 + v1 * dy1;
-      out[o + 5] = z0 + v1 * dz1;
-      o += 6;
+    // The basis here is N_1 at stride 3 (spanSumBasis3D), a sample's point's stride: one index walks both.
+    const shift = o - b * 3;
+    const stop = end * 3;
+    let i = b * 3;
+    // t_j: N_1 of the pass's sample j (P_0 + N_1 (P_1 − P_0)).
+    for (; i + 9 < stop; i += 12) {
+      const t0 = basis[i];
+      out[shift + i] = x0 + t0 * dx1;
+      out[shift + i + 1] = y0 + t0 * dy1;
+      out[shift + i + 2] = z0 + t0 * dz1;
+      const t1 = basis[i + 3];
+      out[shift + i + 3] = x0 + t1 * dx1;
+      out[shift + i + 4] = y0 + t1 * dy1;
+      out[shift + i + 5] = z0 + t1 * dz1;
+      const t2 = basis[i + 6];
+      out[shift + i + 6] = x0 + t2 * dx1;
+      out[shift + i + 7] = y0 + t2 * dy1;
+      out[shift + i + 8] = z0 + t2 * dz1;
+      const t3 = basis[i + 9];
+      out[shift + i + 9] = x0 + t3 * dx1;
+      out[shift + i + 10] = y0 + t3 * dy1;
+      out[shift + i + 11] = z0 + t3 * dz1;
     }
-    if (b < end) {
-      const w1 = basis[wo + 1];
-      out[o] = x0 + w1 * dx1;
-      out[o + 1] = y0 + w1 * dy1;
-      out[o + 2] = z0 + w1 * dz1;
-      o += 3;
+    for (; i < stop; i += 3) {
+      const t = basis[i];
+      out[shift + i] = x0 + t * dx1;
+      out[shift + i + 1] = y0 + t * dy1;
+      out[shift + i + 2] = z0 + t * dz1;
     }
+    o = shift + stop;
   }
   return o;
 }
@@ -239,31 +252,42 @@ function sum3d1(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
 function sum3d2(src: Float64Array, spans: Int32Array, basis: Float64Array, runs: Int32Array, out: Float64Array | Float32Array, o: number): number {
   const last = runs.length - 1;
   for (let r = 0; r < last; r++) {
-    let b = runs[r];
+    const b = runs[r];
     const end = runs[r + 1];
     const k = (spans[b] - 2) * 3;
     const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
     const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
     const dx2 = src[k + 6] - x0, dy2 = src[k + 7] - y0, dz2 = src[k + 8] - z0;
-    let wo = b * 3;
-    for (; b + 1 < end; b += 2, wo += 6) {
-      const w1 = basis[wo + 1], w2 = basis[wo + 2];
-      out[o] = x0 + w1 * dx1 + w2 * dx2;
-      out[o + 1] = y0 + w1 * dy1 + w2 * dy2;
-      out[o + 2] = z0 + w1 * dz1 + w2 * dz2;
-      const v1 = basis[wo + 4], v2 = basis[wo + 5];
-      out[o + 3] = x0 + v1 * dx1 + v2 * dx2;
-      out[o + 4] = y0 + v1 * dy1 + v2 * dy2;
-      out[o + 5] = z0 + v1 * dz1 + v2 * dz2;
-      o += 6;
+    // A sample's three basis values and its point have the same stride: one index walks both.
+    const shift = o - b * 3;
+    const stop = end * 3;
+    let i = b * 3;
+    // wj_s: N_s of the pass's sample j.
+    for (; i + 9 < stop; i += 12) {
+      const w0_1 = basis[i + 1], w0_2 = basis[i + 2];
+      out[shift + i] = x0 + w0_1 * dx1 + w0_2 * dx2;
+      out[shift + i + 1] = y0 + w0_1 * dy1 + w0_2 * dy2;
+      out[shift + i + 2] = z0 + w0_1 * dz1 + w0_2 * dz2;
+      const w1_1 = basis[i + 4], w1_2 = basis[i + 5];
+      out[shift + i + 3] = x0 + w1_1 * dx1 + w1_2 * dx2;
+      out[shift + i + 4] = y0 + w1_1 * dy1 + w1_2 * dy2;
+      out[shift + i + 5] = z0 + w1_1 * dz1 + w1_2 * dz2;
+      const w2_1 = basis[i + 7], w2_2 = basis[i + 8];
+      out[shift + i + 6] = x0 + w2_1 * dx1 + w2_2 * dx2;
+      out[shift + i + 7] = y0 + w2_1 * dy1 + w2_2 * dy2;
+      out[shift + i + 8] = z0 + w2_1 * dz1 + w2_2 * dz2;
+      const w3_1 = basis[i + 10], w3_2 = basis[i + 11];
+      out[shift + i + 9] = x0 + w3_1 * dx1 + w3_2 * dx2;
+      out[shift + i + 10] = y0 + w3_1 * dy1 + w3_2 * dy2;
+      out[shift + i + 11] = z0 + w3_1 * dz1 + w3_2 * dz2;
     }
-    if (b < end) {
-      const w1 = basis[wo + 1], w2 = basis[wo + 2];
-      out[o] = x0 + w1 * dx1 + w2 * dx2;
-      out[o + 1] = y0 + w1 * dy1 + w2 * dy2;
-      out[o + 2] = z0 + w1 * dz1 + w2 * dz2;
-      o += 3;
+    for (; i < stop; i += 3) {
+      const w1 = basis[i + 1], w2 = basis[i + 2];
+      out[shift + i] = x0 + w1 * dx1 + w2 * dx2;
+      out[shift + i + 1] = y0 + w1 * dy1 + w2 * dy2;
+      out[shift + i + 2] = z0 + w1 * dz1 + w2 * dz2;
     }
+    o = shift + stop;
   }
   return o;
 }
@@ -373,3 +397,15 @@ function sum3d5(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
 export const SPAN_SUM_2D: readonly (SpanSum | undefined)[] = [undefined, sum2d1, sum2d2, sum2d3, sum2d4, sum2d5];
 export const SPAN_SUM_3D: readonly (SpanSum | undefined)[] = [undefined, sum3d1, sum3d2, sum3d3, sum3d4, sum3d5];
 
+/**
+ * The basis values in the layout SPAN_SUM_3D[degree] reads: the basis table's values (p + 1 per sample), except at
+ * degree 1, whose kernel reads N_1 alone at a point's stride, 3 (values[3c] = N_1 of sample c), so that one index
+ * walks the basis and the points. `values`: the basis table's (N_0, N_1) per sample.
+ */
+export function spanSumBasis3D(degree: number, values: Float64Array): Float64Array {
+  if (degree !== 1) return values;
+  const n = values.length / 2;
+  const strided = new Float64Array(n * 3);
+  for (let c = 0; c < n; c++) strided[c * 3] = values[c * 2 + 1];
+  return strided;
+}

@@ -7,7 +7,7 @@
  * No allocation inside the loops; writes into the caller's Float64Array or Float32Array.
  */
 import { axisBasisTable } from './basis-table';
-import { SPAN_SUM_2D, SPAN_SUM_3D } from './eval-fast-kernels';
+import { SPAN_SUM_2D, SPAN_SUM_3D, spanSumBasis3D } from './eval-fast-kernels';
 import { storePoint } from './grid';
 import type { Lattice } from './lattice';
 
@@ -202,13 +202,14 @@ function fast3(
   const line = new Float64Array(lineLen);
   const acc = new Float64Array(comps);
   const sum = comps === 3 ? SPAN_SUM_3D[r] : undefined;
+  const sumBasis = sum ? spanSumBasis3D(r, nw) : nw;
   let o = 0;
   for (let a = a0; a < a1; a++) {
     collapse(ctrl, su[a] - p, sizeV * lineLen, nu, a * (p + 1), p, plane);
     for (let b = 0; b < counts[1]; b++) {
       collapse(plane, sv[b] - q, lineLen, nv, b * (q + 1), q, line);
       if (sum) {
-        o = sum(line, sw, nw, runsW, out, o);
+        o = sum(line, sw, sumBasis, runsW, out, o);
         continue;
       }
       for (let c = 0; c < counts[2]; c++) {
