@@ -2,7 +2,8 @@
  * The CPU path's dense grids (WebGPU hidden, the cpu project only): a Lattice-mode grid above WORKER_MIN_POINTS
  * of an evaluator slower than `fast` (here pointwise) is evaluated in the page's grid workers
  * (src/ui/editor/compute/grid-workers.ts) — the status line and the pane title say so — and its numbers are the
- * core's f64 grid bit for bit, before and after a control point moves. The fast evaluator's grid of the same size
+ * core's f64 grid bit for bit, before and after a control point moves (four times: the later grids are evaluated
+ * into the arrays of earlier ones, given back). The fast evaluator's grid of the same size
  * stays on the main thread, with the same numbers.
  */
 import type { Page } from '@playwright/test';
@@ -40,11 +41,15 @@ test('a dense grid without WebGPU is evaluated in the grid workers, f64, bit for
   expect(await differing(page)).toBe(0);
 
   await handle(page, 1, 1).focus();
-  const before = await page.evaluate(() => window.ffdLab.surface()[2 * (150 * 301 + 150)]);
-  await page.keyboard.press('Shift+ArrowRight');
-  // The moved lattice's grid arrives from the workers a frame or two later.
-  await expect.poll(() => page.evaluate(() => window.ffdLab.surface()[2 * (150 * 301 + 150)])).not.toBe(before);
-  await expect(status).toContainText(/in \d+ workers?/);
-  expect(await differing(page)).toBe(0);
+  // Four moves: from the third grid on, the workers evaluate into the grids the page gave back (grid-job.ts), whose
+  // old numbers must not show.
+  for (let move = 0; move < 4; move++) {
+    const before = await page.evaluate(() => window.ffdLab.surface()[2 * (150 * 301 + 150)]);
+    await page.keyboard.press('Shift+ArrowRight');
+    // The moved lattice's grid arrives from the workers a frame or two later.
+    await expect.poll(() => page.evaluate(() => window.ffdLab.surface()[2 * (150 * 301 + 150)])).not.toBe(before);
+    await expect(status).toContainText(/in \d+ workers?/);
+    expect(await differing(page)).toBe(0);
+  }
   expect(errors).toEqual([]);
 });

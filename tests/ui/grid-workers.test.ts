@@ -7,8 +7,8 @@
 import { describe, expect, it } from 'vitest';
 import { createLattice, evaluateGrid, type Lattice, type Method, type OutputKind } from '../../src/core';
 import { computeFrame, EXACT_DISPLACEMENT_POINTS, ghostMethod, viewCounts } from '../../src/ui/editor/compute/frame-model';
-import { GpuGrid, type GridEvaluator } from '../../src/ui/editor/compute/gpu-grid';
-import { GridJobRunner, type GridJobReply, type GridMessage } from '../../src/ui/editor/compute/grid-job';
+import { GpuGrid, RECYCLE_AFTER, type GridEvaluator } from '../../src/ui/editor/compute/gpu-grid';
+import { GridJobRunner, KEPT_ARRAYS, type GridJobReply, type GridMessage } from '../../src/ui/editor/compute/grid-job';
 import { gridWorkerCount, GridWorkers, MAX_GRID_WORKERS, startGridWorkers, type JobWorkerFactory } from '../../src/ui/editor/compute/grid-workers';
 import { presetById } from '../../src/ui/state/presets';
 import { Store } from '../../src/ui/state/store';
@@ -20,16 +20,19 @@ interface FakeLog {
   readonly transferred: ArrayBuffer[];
   /** The grids the workers sent back whole. */
   readonly wholeGrids: Float64Array[];
+  /** Each worker's message handler. */
+  readonly runners: GridJobRunner[];
   fail: ((error: string) => void)[];
 }
 
 /** Workers that run GridJobRunner asynchronously and pass messages through structuredClone with their transfer lists. */
 function fakeWorkers(): { factory: JobWorkerFactory; log: FakeLog } {
-  const log: FakeLog = { posts: [], transferred: [], wholeGrids: [], fail: [] };
+  const log: FakeLog = { posts: [], transferred: [], wholeGrids: [], runners: [], fail: [] };
   let n = 0;
   const factory: JobWorkerFactory = (reply, failed) => {
     const index = n++;
     const runner = new GridJobRunner();
+    log.runners.push(runner);
     log.fail.push(failed);
     let stopped = false;
     return {
@@ -120,6 +123,43 @@ describe('GridWorkers', () => {
     expectBitForBit(b, evaluateGrid(bezier, [30, 30], { output: 'undeformed' }) as Float64Array);
   });
 
+  it('a grid given back goes to the next grid\'s assembler, transferred, and the grids evaluated into kept arrays are still bit for bit', async () => {
+    const { factory, log } = fakeWorkers();
+    const pool = new GridWorkers(2, factory, false);
+    const want = evaluateGrid(bezier, [30, 30]) as Float64Array;
+    const first = await pool.evaluate(bezier, [30, 30], 'fast', 'deformed');
+    expectBitForBit(first, want);
+    // Whatever the kept arrays held, every number of the next grids is written anew.
+    first.fill(Number.NaN);
+    pool.recycle(first);
+    expect(first.length).toBe(0); // transferred
+    // Worker 1 assembles the second grid: it was given the first one back, and it kept nothing else yet.
+    expect(log.posts.at(-1)).toEqual({ worker: 1, kind: 'recycle' });
+    await new Promise((r) => setTimeout(r, 5));
+    expect(log.runners.map((r) => r.keptArrays)).toEqual([1, 1]); // worker 0 kept worker 1's rows of the first grid
+    expectBitForBit(await pool.evaluate(bezier, [30, 30], 'fast', 'deformed'), want);
+    // Worker 1 assembled into the given-back grid; worker 0 evaluated its rows into the rows it had kept, which
+    // worker 1 now keeps, with them its own: each worker keeps what it can use for its next turn.
+    expect(log.runners.map((r) => r.keptArrays)).toEqual([0, 1]);
+    for (let k = 0; k < 4; k++) expectBitForBit(await pool.evaluate(bezier, [30, 30], 'fast', 'deformed'), want);
+    expect(Math.max(...log.runners.map((r) => r.keptArrays))).toBeLessThanOrEqual(KEPT_ARRAYS);
+    pool.terminate();
+  });
+
+  it('recycle leaves alone what it cannot take: a shared grid, a view into a larger buffer, a stopped pool', () => {
+    const { factory, log } = fakeWorkers();
+    const pool = new GridWorkers(2, factory, false);
+    const shared = new Float64Array(new SharedArrayBuffer(80));
+    const view = new Float64Array(20).subarray(5);
+    pool.recycle(shared);
+    pool.recycle(view);
+    pool.terminate();
+    const whole = new Float64Array(10);
+    pool.recycle(whole);
+    expect(log.posts).toEqual([]);
+    expect([shared.length, view.length, whole.length]).toEqual([10, 15, 10]);
+  });
+
   it('a worker that cannot run rejects the waiting grids and every later one with its reason', async () => {
     const { factory, log } = fakeWorkers();
     const pool = new GridWorkers(2, factory, false);
@@ -175,7 +215,65 @@ describe('GpuGrid over the grid workers (the page\'s CPU path for dense grids)',
   });
 });
 
+describe('GpuGrid gives CPU grids back', () => {
+  it('the deformed grid RECYCLE_AFTER results back goes to its evaluator; never the undeformed one; a reset forgets the grids shown', async () => {
+    const given: (Float32Array | Float64Array)[] = [];
+    const made: Float64Array[] = [];
+    const ev: GridEvaluator = {
+      backend: 'cpu',
+      evaluateGrid: (l, c, { output }) => {
+        const g = evaluateGrid(l, c, { output }) as Float64Array;
+        if (output === 'deformed') made.push(g);
+        return Promise.resolve(g);
+      },
+      recycle: (g) => given.push(g),
+    };
+    const grid = new GpuGrid();
+    for (let k = 0; k < 4; k++) {
+      await grid.request(ev, bezier, `k${k}`, 'g', [20, 20], null);
+      // The newest result and the one before are still the page's.
+      expect(given).not.toContain(grid.result!.surface);
+    }
+    expect(RECYCLE_AFTER).toBe(2);
+    expect(given).toEqual([made[0], made[1]]);
+    expect(given[0]).toBe(made[0]);
+    grid.reset();
+    await grid.request(ev, bezier, 'k4', 'g', [20, 20], null);
+    await grid.request(ev, bezier, 'k5', 'g', [20, 20], null);
+    expect(given).toHaveLength(2);
+    await grid.request(ev, bezier, 'k6', 'g', [20, 20], null);
+    expect(given.at(-1)).toBe(made[4]);
+  });
+});
+
 describe('GridJobRunner', () => {
+  it('evaluates into the arrays it was given back or kept, newest first, keeping at most KEPT_ARRAYS, bit for bit', () => {
+    const runner = new GridJobRunner();
+    const counts = [12, 10];
+    const n = 12 * 10 * 2;
+    const job = (id: number, rows: { start: number; end: number }, assemble: number): GridMessage => ({ kind: 'evaluate', id, lattice: bezier, counts, method: 'fast', output: 'deformed', rows, assemble, shared: null });
+    const want = evaluateGrid(bezier, counts) as Float64Array;
+    const given = [0, 1, 2].map(() => new Float64Array(n).fill(Number.NaN));
+    for (const values of given) expect(runner.handle({ kind: 'recycle', values })).toEqual([]);
+    expect(runner.keptArrays).toBe(KEPT_ARRAYS);
+    const grids = [1, 2, 3].map((id) => runner.handle(job(id, { start: 0, end: 12 }, 1))[0].values!);
+    // The newest kept first; the oldest was let go (only KEPT_ARRAYS are kept), so the third grid is new.
+    expect(grids[0]).toBe(given[2]);
+    expect(grids[1]).toBe(given[1]);
+    expect(given).not.toContain(grids[2]);
+    for (const g of grids) expectBitForBit(g, want);
+    // Assembling from two ranges: the other range's rows are kept once copied into place, and the next job for a
+    // range of their length evaluates into them.
+    expect(runner.handle(job(4, { start: 0, end: 6 }, 2))).toEqual([]);
+    const rows = new Float64Array(want.subarray(6 * 20));
+    const [whole] = runner.handle({ kind: 'place', id: 4, rows: { start: 6, end: 12 }, values: rows });
+    expectBitForBit(whole.values!, want);
+    const [again] = runner.handle(job(5, { start: 6, end: 12 }, 0));
+    expect(again.values).toBe(rows);
+    expectBitForBit(again.values!, want.subarray(6 * 20));
+  });
+
+
   it('rows for a grid it does not assemble come back as an error naming the grid and the rows', () => {
     const [r] = new GridJobRunner().handle({ kind: 'place', id: 7, rows: { start: 3, end: 5 }, values: new Float64Array(4) });
     expect(r.error).toMatch(/rows 3–5 of grid 7.*assembles no such grid/);

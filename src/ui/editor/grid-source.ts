@@ -196,6 +196,9 @@ export class GridSource {
     const ev: GridEvaluator = {
       backend: 'cpu',
       evaluateGrid: (lattice, c, { output }) => pool.evaluate(lattice, c, output === 'undeformed' ? ghostMethod(method) : method, output),
+      recycle: (grid) => {
+        if (grid instanceof Float64Array) pool.recycle(grid);
+      },
     };
     const stamp = this.host.takeInput();
     this.workerGrid

@@ -27,7 +27,19 @@ export interface GridEvaluator {
   readonly backend: AutoEvaluator['backend'];
   evaluateGrid(lattice: Lattice, counts: readonly number[], options: { output: 'deformed' | 'undeformed' }): Promise<Float32Array | Float64Array>;
   readonly gpu?: GridGpu | null;
+  /**
+   * Takes back a deformed grid it gave on the CPU that the page no longer reads (the grid workers evaluate into it
+   * again; GridWorkers.recycle). Optional.
+   */
+  recycle?(grid: Float32Array | Float64Array): void;
 }
+
+/**
+ * CPU grids shown before they are given back to their evaluator: the newest result's and the one before. A grid two
+ * results back is in no frame model the page reads (it reads only its newest model, which the result after has
+ * replaced: frame-buffers.ts).
+ */
+export const RECYCLE_AFTER = 2;
 
 /** A grid of the GPU, or of the CPU fallback, with its (lazy) CPU copy. */
 export class GpuGridResult implements GridOverride {
@@ -89,6 +101,8 @@ export class GpuGrid {
    * Chromium); the result before keeps its numbers until the next one arrives.
    */
   private readonly kept = new FrameBuffers();
+  /** The deformed CPU grids of the last results, oldest first, with their evaluators (given back past RECYCLE_AFTER). */
+  private readonly shown: { grid: Float32Array | Float64Array; ev: GridEvaluator }[] = [];
 
   /**
    * `copied`: a CPU copy read back later arrived (null) or its read failed (the error); the page draws again or
@@ -117,6 +131,7 @@ export class GpuGrid {
     this.inFlight = false;
     this.current = null;
     this.ghost = null;
+    this.shown.length = 0;
   }
 
   /**
@@ -144,6 +159,7 @@ export class GpuGrid {
       if (generation !== this.generation) return;
       this.current = next.result;
       this.ghost = next.ghost;
+      if (!next.result.resident && ev.recycle) this.giveBack(ev, next.result.surface);
     } finally {
       if (generation === this.generation) this.inFlight = false;
     }
@@ -209,6 +225,15 @@ export class GpuGrid {
     const copy = new LazyCopy(() => Promise.resolve(arrays), () => undefined, arrays);
     const result = new GpuGridResult(made.key, made.countsKey, made.stamp, performance.now() - made.t0, label, t('editor.gpu.detail'), null, copy, [0, 0]);
     return { result, ghost: { key: ghostKey, buffer: null, slot: 0, values: g } };
+  }
+
+  /** Notes the new CPU grid `grid` of `ev`; gives the grid RECYCLE_AFTER results back to its evaluator. */
+  private giveBack(ev: GridEvaluator, grid: Float32Array | Float64Array | null): void {
+    if (!grid) return;
+    this.shown.push({ grid, ev });
+    if (this.shown.length <= RECYCLE_AFTER) return;
+    const old = this.shown.shift()!;
+    old.ev.recycle?.(old.grid);
   }
 
   /**

@@ -4,9 +4,10 @@
  * evaluators, and assembled into one grid — bit for bit the numbers of one `evaluateGrid` call on the main thread
  * (docs/architecture.md#evaluating-a-grid-in-slabs). One worker per grid (in turn) assembles it: the others' rows
  * reach it through the main thread as transferred buffers, and the whole grid comes back transferred, so the main
- * thread copies nothing. On a crossOriginIsolated page every worker writes its rows straight into one
- * SharedArrayBuffer instead. The grid source (grid-source.ts) sends the CPU path's dense grids of the evaluators
- * slower than `fast` here (workersFor), so that the main thread stays free for input.
+ * thread copies nothing; the grids the page no longer reads come back to the workers for the next ones (recycle).
+ * On a crossOriginIsolated page every worker writes its rows straight into one SharedArrayBuffer instead. The grid
+ * source (grid-source.ts) sends the CPU path's dense grids of the evaluators slower than `fast` here (workersFor),
+ * so that the main thread stays free for input.
  */
 import { splitRows, type Lattice, type Method, type OutputKind } from '../../../core';
 import { t } from '../../../i18n';
@@ -27,17 +28,18 @@ export const WORKER_MIN_POINTS = 256 * 256;
 
 /**
  * The fewest logical cores on which the page uses the workers. Measured on a 2-core machine without WebGPU
- * (e2e/latency-bench.mjs, 1024², README): two workers freed the main thread (15.6 ms of JS per frame against 124)
- * but made the drag slower (330 ms pointer-to-frame against 140), the workers and the browser's own threads sharing
- * two cores. So on two cores or fewer the main thread evaluates, and the status line says why.
+ * (e2e/latency-bench.mjs, 1024², pointwise, README), with the workers evaluating into the grids given back: two
+ * workers freed the main thread (15–16 ms of JS per frame against 153–191) but made the drag slower (260–268 ms
+ * pointer-to-frame against 164–211): each worker took 88–246 ms for its half of the grid, as long as the main
+ * thread takes for all of it, the workers and the browser's own threads (its drawing) sharing two cores. So on two
+ * cores or fewer the main thread evaluates, and the status line says why.
  */
 export const MIN_WORKER_CORES = 3;
 
 /**
  * Whether a dense grid of `method` is worth the workers. The `fast` evaluator is not: on the main thread, into arrays
  * it reuses (frame-buffers.ts), it evaluated a 1024² grid in 3.1 ms and the editor's largest, 2049², in 10.5 ms in
- * Chromium (4×4 cubic lattice, medians), less than a frame, and less than a worker round trip, which allocates the
- * grid anew. The other evaluators took 114–294 ms at 1024² (Bernstein, pointwise, de Boor) and 466–1158 ms at 2049²:
+ * Chromium (4×4 cubic lattice, medians), less than a frame, and less than a worker round trip. The other evaluators took 114–294 ms at 1024² (Bernstein, pointwise, de Boor) and 466–1158 ms at 2049²:
  * those grids go to the workers, so that the main thread stays free for input.
  */
 export function workersFor(method: Method): boolean {
@@ -145,6 +147,17 @@ export class GridWorkers {
       this.pending.set(id, { assembler: worker(0), shared, waiting: ranges.length, resolve, reject });
       ranges.forEach((rows, i) => worker(i).post({ kind: 'evaluate', id, lattice, counts, method, output, rows, assemble: shared || i > 0 ? 0 : ranges.length, shared }, []));
     });
+  }
+
+  /**
+   * Gives back a grid this pool evaluated that the page no longer reads (transferred: `grid` is then empty here), to
+   * the worker that assembles the next grid, which evaluates into it instead of allocating (grid-job.ts). Anything
+   * else (a shared grid, a view into a larger buffer, a stopped pool) is left alone.
+   */
+  recycle(grid: Float64Array): void {
+    // (Only a plain ArrayBuffer can be transferred; SharedArrayBuffer is not even defined on most pages.)
+    if (this.failure !== null || !(grid.buffer instanceof ArrayBuffer) || grid.byteOffset !== 0 || grid.byteLength !== grid.buffer.byteLength || grid.length === 0) return;
+    this.workers[this.turn % this.size].post({ kind: 'recycle', values: grid }, [grid.buffer]);
   }
 
   /** Stops the workers; evaluations still waiting reject. */
