@@ -6,8 +6,9 @@
  * samples are summed, two samples per pass (the loop's own work, a compare and the index updates, is then shared by
  * two points; the rest one at a time). 2D degree 1 takes eight samples per pass, and 2D degree 2 and 3D degrees 1
  * and 2 four: their taps are so few that the loop's own work showed (`ffd bench --degrees`, measured side by side).
- * Where a sample's basis values and its point have the same stride (2D degree 1, 3D degree 2, and 3D degree 1 with
- * its N_1 laid out at stride 3 by spanSumBasis3D), one index walks both: fewer index updates per pass.
+ * Where a sample's basis values and its point have the same stride (2D degree 1, 3D degree 2, and with a shorter
+ * layout of the basis values made by spanSumBasis, 2D degree 2 and 3D degree 1), one index walks both: fewer index
+ * updates per pass.
  *
  * The basis values of a span sum to 1 on the domain (partition of unity, docs/mathematics.md), so each sum is
  * written P_0 + Σ_{s≥1} N_s · (P_s − P_0): the differences are formed once per run, and a point costs q multiply-adds
@@ -81,35 +82,37 @@ function sum2d1(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
 function sum2d2(src: Float64Array, spans: Int32Array, basis: Float64Array, runs: Int32Array, out: Float64Array | Float32Array, o: number): number {
   const last = runs.length - 1;
   for (let r = 0; r < last; r++) {
-    let b = runs[r];
+    const b = runs[r];
     const end = runs[r + 1];
     const k = (spans[b] - 2) * 2;
     const x0 = src[k], y0 = src[k + 1];
     const dx1 = src[k + 2] - x0, dy1 = src[k + 3] - y0;
     const dx2 = src[k + 4] - x0, dy2 = src[k + 5] - y0;
-    let wo = b * 3;
+    // The basis here is (N_1, N_2) per sample (spanSumBasis), a point's stride: one index walks both.
+    const shift = o - b * 2;
+    const stop = end * 2;
+    let i = b * 2;
     // wj_s: N_s of the pass's sample j.
-    for (; b + 3 < end; b += 4, wo += 12) {
-      const w0_1 = basis[wo + 1], w0_2 = basis[wo + 2];
-      out[o] = x0 + w0_1 * dx1 + w0_2 * dx2;
-      out[o + 1] = y0 + w0_1 * dy1 + w0_2 * dy2;
-      const w1_1 = basis[wo + 4], w1_2 = basis[wo + 5];
-      out[o + 2] = x0 + w1_1 * dx1 + w1_2 * dx2;
-      out[o + 3] = y0 + w1_1 * dy1 + w1_2 * dy2;
-      const w2_1 = basis[wo + 7], w2_2 = basis[wo + 8];
-      out[o + 4] = x0 + w2_1 * dx1 + w2_2 * dx2;
-      out[o + 5] = y0 + w2_1 * dy1 + w2_2 * dy2;
-      const w3_1 = basis[wo + 10], w3_2 = basis[wo + 11];
-      out[o + 6] = x0 + w3_1 * dx1 + w3_2 * dx2;
-      out[o + 7] = y0 + w3_1 * dy1 + w3_2 * dy2;
-      o += 8;
+    for (; i + 6 < stop; i += 8) {
+      const w0_1 = basis[i], w0_2 = basis[i + 1];
+      out[shift + i] = x0 + w0_1 * dx1 + w0_2 * dx2;
+      out[shift + i + 1] = y0 + w0_1 * dy1 + w0_2 * dy2;
+      const w1_1 = basis[i + 2], w1_2 = basis[i + 3];
+      out[shift + i + 2] = x0 + w1_1 * dx1 + w1_2 * dx2;
+      out[shift + i + 3] = y0 + w1_1 * dy1 + w1_2 * dy2;
+      const w2_1 = basis[i + 4], w2_2 = basis[i + 5];
+      out[shift + i + 4] = x0 + w2_1 * dx1 + w2_2 * dx2;
+      out[shift + i + 5] = y0 + w2_1 * dy1 + w2_2 * dy2;
+      const w3_1 = basis[i + 6], w3_2 = basis[i + 7];
+      out[shift + i + 6] = x0 + w3_1 * dx1 + w3_2 * dx2;
+      out[shift + i + 7] = y0 + w3_1 * dy1 + w3_2 * dy2;
     }
-    for (; b < end; b++, wo += 3) {
-      const w0_1 = basis[wo + 1], w0_2 = basis[wo + 2];
-      out[o] = x0 + w0_1 * dx1 + w0_2 * dx2;
-      out[o + 1] = y0 + w0_1 * dy1 + w0_2 * dy2;
-      o += 2;
+    for (; i < stop; i += 2) {
+      const w1 = basis[i], w2 = basis[i + 1];
+      out[shift + i] = x0 + w1 * dx1 + w2 * dx2;
+      out[shift + i + 1] = y0 + w1 * dy1 + w2 * dy2;
     }
+    o = shift + stop;
   }
   return o;
 }
@@ -215,7 +218,7 @@ function sum3d1(src: Float64Array, spans: Int32Array, basis: Float64Array, runs:
     const k = (spans[b] - 1) * 3;
     const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
     const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
-    // The basis here is N_1 at stride 3 (spanSumBasis3D), a sample's point's stride: one index walks both.
+    // The basis here is N_1 at stride 3 (spanSumBasis), a sample's point's stride: one index walks both.
     const shift = o - b * 3;
     const stop = end * 3;
     let i = b * 3;
@@ -398,14 +401,26 @@ export const SPAN_SUM_2D: readonly (SpanSum | undefined)[] = [undefined, sum2d1,
 export const SPAN_SUM_3D: readonly (SpanSum | undefined)[] = [undefined, sum3d1, sum3d2, sum3d3, sum3d4, sum3d5];
 
 /**
- * The basis values in the layout SPAN_SUM_3D[degree] reads: the basis table's values (p + 1 per sample), except at
- * degree 1, whose kernel reads N_1 alone at a point's stride, 3 (values[3c] = N_1 of sample c), so that one index
- * walks the basis and the points. `values`: the basis table's (N_0, N_1) per sample.
+ * The basis values in the layout the kernel of `dim` and `degree` reads: the basis table's values (p + 1 per sample,
+ * `values`), except where a shorter layout gives a sample's basis values a point's stride, so that one index walks
+ * the basis and the points: 2D degree 2 reads (N_1, N_2) per sample (stride 2), 3D degree 1 N_1 alone at stride 3
+ * (values[3c] = N_1 of sample c). Other degrees get `values` itself.
  */
-export function spanSumBasis3D(degree: number, values: Float64Array): Float64Array {
-  if (degree !== 1) return values;
-  const n = values.length / 2;
-  const strided = new Float64Array(n * 3);
-  for (let c = 0; c < n; c++) strided[c * 3] = values[c * 2 + 1];
-  return strided;
+export function spanSumBasis(dim: number, degree: number, values: Float64Array): Float64Array {
+  if (dim === 2 && degree === 2) {
+    const n = values.length / 3;
+    const tail = new Float64Array(n * 2);
+    for (let c = 0; c < n; c++) {
+      tail[c * 2] = values[c * 3 + 1];
+      tail[c * 2 + 1] = values[c * 3 + 2];
+    }
+    return tail;
+  }
+  if (dim === 3 && degree === 1) {
+    const n = values.length / 2;
+    const strided = new Float64Array(n * 3);
+    for (let c = 0; c < n; c++) strided[c * 3] = values[c * 2 + 1];
+    return strided;
+  }
+  return values;
 }

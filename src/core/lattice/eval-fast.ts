@@ -7,7 +7,7 @@
  * No allocation inside the loops; writes into the caller's Float64Array or Float32Array.
  */
 import { axisBasisTable } from './basis-table';
-import { SPAN_SUM_2D, SPAN_SUM_3D, spanSumBasis3D } from './eval-fast-kernels';
+import { SPAN_SUM_2D, SPAN_SUM_3D, spanSumBasis } from './eval-fast-kernels';
 import { storePoint } from './grid';
 import type { Lattice } from './lattice';
 
@@ -104,11 +104,12 @@ function fast2(
   const cv = counts[1];
   const q1 = q + 1;
   const sum = SPAN_SUM_2D[q];
+  const sumBasis = sum ? spanSumBasis(2, q, nv) : nv;
   let o = 0;
   for (let a = a0; a < a1; a++) {
     collapse(ctrl, su[a] - p, len, nu, a * (p + 1), p, row);
     if (sum) {
-      o = sum(row, sv, nv, runsV, out, o);
+      o = sum(row, sv, sumBasis, runsV, out, o);
       continue;
     }
     for (let b = 0; b < cv; b++) {
@@ -202,7 +203,7 @@ function fast3(
   const line = new Float64Array(lineLen);
   const acc = new Float64Array(comps);
   const sum = comps === 3 ? SPAN_SUM_3D[r] : undefined;
-  const sumBasis = sum ? spanSumBasis3D(r, nw) : nw;
+  const sumBasis = sum ? spanSumBasis(3, r, nw) : nw;
   let o = 0;
   for (let a = a0; a < a1; a++) {
     collapse(ctrl, su[a] - p, sizeV * lineLen, nu, a * (p + 1), p, plane);

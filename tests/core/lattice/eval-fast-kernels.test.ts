@@ -39,9 +39,9 @@ describe('fast evaluator, every degree', () => {
         it(`${dim}D, degree ${degree}, ${knots} knots: equals the Cox–de Boor tensor sum to 1e-13`, () => {
           const l = lattice(dim, degree, knots);
           // The kernels take two, four or eight samples of a span per pass: runs of many samples, of 1, 2 and 3 (the
-          // last axis has 3 spans), and a single sample. In 3D, 19 samples make runs of 6, 6, 7 and 13 runs of 4, 4, 5
-          // (a four-sample pass with every rest, 0–3).
-          for (const counts of dim === 2 ? [[23, 31], [5, 4], [4, 2], [3, 1]] : [[7, 6, 19], [2, 3, 13], [3, 3, 4], [2, 2, 2], [2, 1, 1]]) {
+          // last axis has 3 spans), and a single sample. 31 samples make runs of 10, 10, 11, 19 runs of 6, 6, 7 and 13
+          // runs of 4, 4, 5 (a four-sample pass with every rest, 0–3; eight-sample passes with rests 2, 3, 4, 5).
+          for (const counts of dim === 2 ? [[23, 31], [3, 13], [5, 4], [4, 2], [3, 1]] : [[7, 6, 19], [2, 3, 13], [3, 3, 4], [2, 2, 2], [2, 1, 1]]) {
             const got = evaluateGrid(l, counts, { method: 'fast' });
             const nw = dim === 3 ? counts[2] : 1;
             let o = 0, worst = 0;
