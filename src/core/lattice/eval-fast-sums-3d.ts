@@ -1,0 +1,192 @@
+/**
+ * The fast evaluator's innermost sums in 3D, degrees 1–5: a line of size[2] control points (x, y, z) summed at every
+ * sample of the line's runs. What they compute, how they walk the runs and the basis layouts they read: the module
+ * comment of eval-fast-kernels.ts (SPAN_SUM_3D, spanSumBasis).
+ */
+
+export function sum3d1(src: Float64Array, spans: Int32Array, basis: Float64Array, runs: Int32Array, out: Float64Array | Float32Array, o: number): number {
+  const last = runs.length - 1;
+  for (let r = 0; r < last; r++) {
+    const b = runs[r];
+    const end = runs[r + 1];
+    const k = (spans[b] - 1) * 3;
+    const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
+    const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
+    // The basis here is N_1 at stride 3 (spanSumBasis), a sample's point's stride: one index walks both.
+    const shift = o - b * 3;
+    const stop = end * 3;
+    let i = b * 3;
+    // t_j: N_1 of the pass's sample j (P_0 + N_1 (P_1 − P_0)).
+    for (; i + 9 < stop; i += 12) {
+      const t0 = basis[i];
+      out[shift + i] = x0 + t0 * dx1;
+      out[shift + i + 1] = y0 + t0 * dy1;
+      out[shift + i + 2] = z0 + t0 * dz1;
+      const t1 = basis[i + 3];
+      out[shift + i + 3] = x0 + t1 * dx1;
+      out[shift + i + 4] = y0 + t1 * dy1;
+      out[shift + i + 5] = z0 + t1 * dz1;
+      const t2 = basis[i + 6];
+      out[shift + i + 6] = x0 + t2 * dx1;
+      out[shift + i + 7] = y0 + t2 * dy1;
+      out[shift + i + 8] = z0 + t2 * dz1;
+      const t3 = basis[i + 9];
+      out[shift + i + 9] = x0 + t3 * dx1;
+      out[shift + i + 10] = y0 + t3 * dy1;
+      out[shift + i + 11] = z0 + t3 * dz1;
+    }
+    for (; i < stop; i += 3) {
+      const t = basis[i];
+      out[shift + i] = x0 + t * dx1;
+      out[shift + i + 1] = y0 + t * dy1;
+      out[shift + i + 2] = z0 + t * dz1;
+    }
+    o = shift + stop;
+  }
+  return o;
+}
+
+export function sum3d2(src: Float64Array, spans: Int32Array, basis: Float64Array, runs: Int32Array, out: Float64Array | Float32Array, o: number): number {
+  const last = runs.length - 1;
+  for (let r = 0; r < last; r++) {
+    const b = runs[r];
+    const end = runs[r + 1];
+    const k = (spans[b] - 2) * 3;
+    const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
+    const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
+    const dx2 = src[k + 6] - x0, dy2 = src[k + 7] - y0, dz2 = src[k + 8] - z0;
+    // A sample's three basis values and its point have the same stride: one index walks both.
+    const shift = o - b * 3;
+    const stop = end * 3;
+    let i = b * 3;
+    // wj_s: N_s of the pass's sample j.
+    for (; i + 9 < stop; i += 12) {
+      const w0_1 = basis[i + 1], w0_2 = basis[i + 2];
+      out[shift + i] = x0 + w0_1 * dx1 + w0_2 * dx2;
+      out[shift + i + 1] = y0 + w0_1 * dy1 + w0_2 * dy2;
+      out[shift + i + 2] = z0 + w0_1 * dz1 + w0_2 * dz2;
+      const w1_1 = basis[i + 4], w1_2 = basis[i + 5];
+      out[shift + i + 3] = x0 + w1_1 * dx1 + w1_2 * dx2;
+      out[shift + i + 4] = y0 + w1_1 * dy1 + w1_2 * dy2;
+      out[shift + i + 5] = z0 + w1_1 * dz1 + w1_2 * dz2;
+      const w2_1 = basis[i + 7], w2_2 = basis[i + 8];
+      out[shift + i + 6] = x0 + w2_1 * dx1 + w2_2 * dx2;
+      out[shift + i + 7] = y0 + w2_1 * dy1 + w2_2 * dy2;
+      out[shift + i + 8] = z0 + w2_1 * dz1 + w2_2 * dz2;
+      const w3_1 = basis[i + 10], w3_2 = basis[i + 11];
+      out[shift + i + 9] = x0 + w3_1 * dx1 + w3_2 * dx2;
+      out[shift + i + 10] = y0 + w3_1 * dy1 + w3_2 * dy2;
+      out[shift + i + 11] = z0 + w3_1 * dz1 + w3_2 * dz2;
+    }
+    for (; i < stop; i += 3) {
+      const w1 = basis[i + 1], w2 = basis[i + 2];
+      out[shift + i] = x0 + w1 * dx1 + w2 * dx2;
+      out[shift + i + 1] = y0 + w1 * dy1 + w2 * dy2;
+      out[shift + i + 2] = z0 + w1 * dz1 + w2 * dz2;
+    }
+    o = shift + stop;
+  }
+  return o;
+}
+
+export function sum3d3(src: Float64Array, spans: Int32Array, basis: Float64Array, runs: Int32Array, out: Float64Array | Float32Array, o: number): number {
+  const last = runs.length - 1;
+  for (let r = 0; r < last; r++) {
+    let b = runs[r];
+    const end = runs[r + 1];
+    const k = (spans[b] - 3) * 3;
+    const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
+    const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
+    const dx2 = src[k + 6] - x0, dy2 = src[k + 7] - y0, dz2 = src[k + 8] - z0;
+    const dx3 = src[k + 9] - x0, dy3 = src[k + 10] - y0, dz3 = src[k + 11] - z0;
+    let wo = b * 4;
+    for (; b + 1 < end; b += 2, wo += 8) {
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2 + w3 * dz3;
+      const v1 = basis[wo + 5], v2 = basis[wo + 6], v3 = basis[wo + 7];
+      out[o + 3] = x0 + v1 * dx1 + v2 * dx2 + v3 * dx3;
+      out[o + 4] = y0 + v1 * dy1 + v2 * dy2 + v3 * dy3;
+      out[o + 5] = z0 + v1 * dz1 + v2 * dz2 + v3 * dz3;
+      o += 6;
+    }
+    if (b < end) {
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2 + w3 * dz3;
+      o += 3;
+    }
+  }
+  return o;
+}
+
+export function sum3d4(src: Float64Array, spans: Int32Array, basis: Float64Array, runs: Int32Array, out: Float64Array | Float32Array, o: number): number {
+  const last = runs.length - 1;
+  for (let r = 0; r < last; r++) {
+    let b = runs[r];
+    const end = runs[r + 1];
+    const k = (spans[b] - 4) * 3;
+    const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
+    const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
+    const dx2 = src[k + 6] - x0, dy2 = src[k + 7] - y0, dz2 = src[k + 8] - z0;
+    const dx3 = src[k + 9] - x0, dy3 = src[k + 10] - y0, dz3 = src[k + 11] - z0;
+    const dx4 = src[k + 12] - x0, dy4 = src[k + 13] - y0, dz4 = src[k + 14] - z0;
+    let wo = b * 5;
+    for (; b + 1 < end; b += 2, wo += 10) {
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3 + w4 * dx4;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3 + w4 * dy4;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2 + w3 * dz3 + w4 * dz4;
+      const v1 = basis[wo + 6], v2 = basis[wo + 7], v3 = basis[wo + 8], v4 = basis[wo + 9];
+      out[o + 3] = x0 + v1 * dx1 + v2 * dx2 + v3 * dx3 + v4 * dx4;
+      out[o + 4] = y0 + v1 * dy1 + v2 * dy2 + v3 * dy3 + v4 * dy4;
+      out[o + 5] = z0 + v1 * dz1 + v2 * dz2 + v3 * dz3 + v4 * dz4;
+      o += 6;
+    }
+    if (b < end) {
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3 + w4 * dx4;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3 + w4 * dy4;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2 + w3 * dz3 + w4 * dz4;
+      o += 3;
+    }
+  }
+  return o;
+}
+
+export function sum3d5(src: Float64Array, spans: Int32Array, basis: Float64Array, runs: Int32Array, out: Float64Array | Float32Array, o: number): number {
+  const last = runs.length - 1;
+  for (let r = 0; r < last; r++) {
+    let b = runs[r];
+    const end = runs[r + 1];
+    const k = (spans[b] - 5) * 3;
+    const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
+    const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
+    const dx2 = src[k + 6] - x0, dy2 = src[k + 7] - y0, dz2 = src[k + 8] - z0;
+    const dx3 = src[k + 9] - x0, dy3 = src[k + 10] - y0, dz3 = src[k + 11] - z0;
+    const dx4 = src[k + 12] - x0, dy4 = src[k + 13] - y0, dz4 = src[k + 14] - z0;
+    const dx5 = src[k + 15] - x0, dy5 = src[k + 16] - y0, dz5 = src[k + 17] - z0;
+    let wo = b * 6;
+    for (; b + 1 < end; b += 2, wo += 12) {
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4], w5 = basis[wo + 5];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3 + w4 * dx4 + w5 * dx5;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3 + w4 * dy4 + w5 * dy5;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2 + w3 * dz3 + w4 * dz4 + w5 * dz5;
+      const v1 = basis[wo + 7], v2 = basis[wo + 8], v3 = basis[wo + 9], v4 = basis[wo + 10], v5 = basis[wo + 11];
+      out[o + 3] = x0 + v1 * dx1 + v2 * dx2 + v3 * dx3 + v4 * dx4 + v5 * dx5;
+      out[o + 4] = y0 + v1 * dy1 + v2 * dy2 + v3 * dy3 + v4 * dy4 + v5 * dy5;
+      out[o + 5] = z0 + v1 * dz1 + v2 * dz2 + v3 * dz3 + v4 * dz4 + v5 * dz5;
+      o += 6;
+    }
+    if (b < end) {
+      const w1 = basis[wo + 1], w2 = basis[wo + 2], w3 = basis[wo + 3], w4 = basis[wo + 4], w5 = basis[wo + 5];
+      out[o] = x0 + w1 * dx1 + w2 * dx2 + w3 * dx3 + w4 * dx4 + w5 * dx5;
+      out[o + 1] = y0 + w1 * dy1 + w2 * dy2 + w3 * dy3 + w4 * dy4 + w5 * dy5;
+      out[o + 2] = z0 + w1 * dz1 + w2 * dz2 + w3 * dz3 + w4 * dz4 + w5 * dz5;
+      o += 3;
+    }
+  }
+  return o;
+}
