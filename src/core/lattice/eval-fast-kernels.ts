@@ -8,8 +8,10 @@
  * two points; the rest one at a time). 2D degree 1 takes eight samples per pass, and 2D degree 2 and 3D degrees 1
  * and 2 four: their taps are so few that the loop's own work showed (`ffd bench --degrees`, measured side by side).
  * Where a sample's basis values and its point have the same stride (2D degree 1, 3D degree 2, and with a shorter
- * layout of the basis values made by spanSumBasis, 2D degree 2 and 3D degree 1), one index walks both: fewer index
- * updates per pass.
+ * layout of the basis values made by spanSumBasis, 2D degree 2), one index walks both: fewer index updates per pass.
+ * 3D degree 1 uses forward differences instead: on a span N_1 is affine in the parameter and the samples are
+ * equally spaced, so a run's points are A + j·B, and a pass of four points costs one multiply-add and three adds per
+ * coordinate, no basis value loaded (docs/mathematics.md).
  *
  * The basis values of a span sum to 1 on the domain (partition of unity, docs/mathematics.md), so each sum is
  * written P_0 + Σ_{s≥1} N_s · (P_s − P_0): the differences are formed once per run, and a point costs q multiply-adds
@@ -39,8 +41,7 @@ export const SPAN_SUM_3D: readonly (SpanSum | undefined)[] = [undefined, sum3d1,
 /**
  * The basis values in the layout the kernel of `dim` and `degree` reads: the basis table's values (p + 1 per sample,
  * `values`), except where a shorter layout gives a sample's basis values a point's stride, so that one index walks
- * the basis and the points: 2D degree 2 reads (N_1, N_2) per sample (stride 2), 3D degree 1 N_1 alone at stride 3
- * (values[3c] = N_1 of sample c). Other degrees get `values` itself.
+ * the basis and the points: 2D degree 2 reads (N_1, N_2) per sample (stride 2). Other degrees get `values` itself.
  */
 export function spanSumBasis(dim: number, degree: number, values: Float64Array): Float64Array {
   if (dim === 2 && degree === 2) {
@@ -51,12 +52,6 @@ export function spanSumBasis(dim: number, degree: number, values: Float64Array):
       tail[c * 2 + 1] = values[c * 3 + 2];
     }
     return tail;
-  }
-  if (dim === 3 && degree === 1) {
-    const n = values.length / 2;
-    const strided = new Float64Array(n * 3);
-    for (let c = 0; c < n; c++) strided[c * 3] = values[c * 2 + 1];
-    return strided;
   }
   return values;
 }

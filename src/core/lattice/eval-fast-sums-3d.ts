@@ -12,36 +12,37 @@ export function sum3d1(src: Float64Array, spans: Int32Array, basis: Float64Array
     const k = (spans[b] - 1) * 3;
     const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
     const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
-    // The basis here is N_1 at stride 3 (spanSumBasis), a sample's point's stride: one index walks both.
-    const shift = o - b * 3;
-    const stop = end * 3;
-    let i = b * 3;
-    // t_j: N_1 of the pass's sample j (P_0 + N_1 (P_1 − P_0)).
-    for (; i + 9 < stop; i += 12) {
-      const t0 = basis[i];
-      out[shift + i] = x0 + t0 * dx1;
-      out[shift + i + 1] = y0 + t0 * dy1;
-      out[shift + i + 2] = z0 + t0 * dz1;
-      const t1 = basis[i + 3];
-      out[shift + i + 3] = x0 + t1 * dx1;
-      out[shift + i + 4] = y0 + t1 * dy1;
-      out[shift + i + 5] = z0 + t1 * dz1;
-      const t2 = basis[i + 6];
-      out[shift + i + 6] = x0 + t2 * dx1;
-      out[shift + i + 7] = y0 + t2 * dy1;
-      out[shift + i + 8] = z0 + t2 * dz1;
-      const t3 = basis[i + 9];
-      out[shift + i + 9] = x0 + t3 * dx1;
-      out[shift + i + 10] = y0 + t3 * dy1;
-      out[shift + i + 11] = z0 + t3 * dz1;
+    // Forward differences: on a span N_1 is affine in the parameter, and the samples are equally spaced, so sample
+    // b + j is A + j·B, A the run's first point and B the step between two (N_1's step times P_1 − P_0).
+    const n = end - b;
+    const t0 = basis[b * 2 + 1];
+    const step = n > 1 ? (basis[(end - 1) * 2 + 1] - t0) / (n - 1) : 0;
+    const ax = x0 + t0 * dx1, ay = y0 + t0 * dy1, az = z0 + t0 * dz1;
+    const bx = step * dx1, by = step * dy1, bz = step * dz1;
+    const bx2 = 2 * bx, by2 = 2 * by, bz2 = 2 * bz;
+    const bx3 = 3 * bx, by3 = 3 * by, bz3 = 3 * bz;
+    let j = 0;
+    // Each pass starts again from A (no sum carried from pass to pass): a point is at most three additions away.
+    for (; j + 3 < n; j += 4, o += 12) {
+      const sx = ax + j * bx, sy = ay + j * by, sz = az + j * bz;
+      out[o] = sx;
+      out[o + 1] = sy;
+      out[o + 2] = sz;
+      out[o + 3] = sx + bx;
+      out[o + 4] = sy + by;
+      out[o + 5] = sz + bz;
+      out[o + 6] = sx + bx2;
+      out[o + 7] = sy + by2;
+      out[o + 8] = sz + bz2;
+      out[o + 9] = sx + bx3;
+      out[o + 10] = sy + by3;
+      out[o + 11] = sz + bz3;
     }
-    for (; i < stop; i += 3) {
-      const t = basis[i];
-      out[shift + i] = x0 + t * dx1;
-      out[shift + i + 1] = y0 + t * dy1;
-      out[shift + i + 2] = z0 + t * dz1;
+    for (; j < n; j++, o += 3) {
+      out[o] = ax + j * bx;
+      out[o + 1] = ay + j * by;
+      out[o + 2] = az + j * bz;
     }
-    o = shift + stop;
   }
   return o;
 }

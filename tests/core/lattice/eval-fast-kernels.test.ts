@@ -4,10 +4,33 @@
 import { describe, expect, it } from 'vitest';
 import { coxDeBoor, createLattice, deformedControlPoints, evaluateGrid, sampleAt, type Lattice } from '../../../src/core';
 
-function lattice(dim: 2 | 3, degree: number, knots: 'clamped' | 'uniform'): Lattice {
+/** Spans of uneven width: clamped, interior knots at 0.13 and 0.71 of the domain (size = degree + 3). */
+function unevenKnots(degree: number): number[] {
+  return [...new Array<number>(degree + 1).fill(0), 0.13, 0.71, ...new Array<number>(degree + 1).fill(1)];
+}
+
+function lattice(dim: 2 | 3, degree: number, knots: 'clamped' | 'uniform' | 'uneven'): Lattice {
   const size = new Array<number>(dim).fill(degree + 3);
   const n = size.reduce((a, b) => a * b, 1);
-  return createLattice({ dim, size, degree, knots, displacements: Array.from({ length: n * dim }, (_, i) => 0.4 * Math.sin(2.3 * i + 1)) });
+  const kv = knots === 'uneven' ? size.map(() => unevenKnots(degree)) : knots;
+  return createLattice({ dim, size, degree, knots: kv, displacements: Array.from({ length: n * dim }, (_, i) => 0.4 * Math.sin(2.3 * i + 1)) });
+}
+
+/** The largest difference between the fast grid and the Cox–de Boor sum over every sample of `counts`. */
+function worstDifference(l: Lattice, counts: number[]): number {
+  const dim = l.dim;
+  const got = evaluateGrid(l, counts, { method: 'fast' });
+  const nw = dim === 3 ? counts[2] : 1;
+  let o = 0, worst = 0;
+  for (let a = 0; a < counts[0]; a++)
+    for (let b = 0; b < counts[1]; b++)
+      for (let c = 0; c < nw; c++, o += dim) {
+        const s = [sampleAt(a, counts[0]), sampleAt(b, counts[1]), sampleAt(c, nw)].slice(0, dim);
+        const want = reference(l, s);
+        for (let k = 0; k < dim; k++) worst = Math.max(worst, Math.abs(got[o + k] - want[k]));
+      }
+  expect(o).toBe(got.length);
+  return worst;
 }
 
 /** Σ N_i(u) N_j(v) [N_k(w)] P_ijk at normalised parameters, from coxDeBoor. */
@@ -34,26 +57,21 @@ function reference(l: Lattice, s: number[]): number[] {
 
 describe('fast evaluator, every degree', () => {
   for (const dim of [2, 3] as const)
-    for (const knots of ['clamped', 'uniform'] as const)
+    for (const knots of ['clamped', 'uniform', 'uneven'] as const)
       for (let degree = 1; degree <= 6; degree++)
         it(`${dim}D, degree ${degree}, ${knots} knots: equals the Cox–de Boor tensor sum to 1e-13`, () => {
           const l = lattice(dim, degree, knots);
           // The kernels take two, four or eight samples of a span per pass: runs of many samples, of 1, 2 and 3 (the
           // last axis has 3 spans), and a single sample. 31 samples make runs of 10, 10, 11, 19 runs of 6, 6, 7 and 13
           // runs of 4, 4, 5 (a four-sample pass with every rest, 0–3; eight-sample passes with rests 2, 3, 4, 5).
-          for (const counts of dim === 2 ? [[23, 31], [3, 13], [5, 4], [4, 2], [3, 1]] : [[7, 6, 19], [2, 3, 13], [3, 3, 4], [2, 2, 2], [2, 1, 1]]) {
-            const got = evaluateGrid(l, counts, { method: 'fast' });
-            const nw = dim === 3 ? counts[2] : 1;
-            let o = 0, worst = 0;
-            for (let a = 0; a < counts[0]; a++)
-              for (let b = 0; b < counts[1]; b++)
-                for (let c = 0; c < nw; c++, o += dim) {
-                  const s = [sampleAt(a, counts[0]), sampleAt(b, counts[1]), sampleAt(c, nw)].slice(0, dim);
-                  const want = reference(l, s);
-                  for (let k = 0; k < dim; k++) worst = Math.max(worst, Math.abs(got[o + k] - want[k]));
-                }
-            expect(o).toBe(got.length);
-            expect(worst).toBeLessThan(1e-13 * (degree + 3));
-          }
+          for (const counts of dim === 2 ? [[23, 31], [3, 13], [5, 4], [4, 2], [3, 1]] : [[7, 6, 19], [2, 3, 13], [3, 3, 4], [2, 2, 2], [2, 1, 1]])
+            expect(worstDifference(l, counts)).toBeLessThan(1e-13 * (degree + 3));
         });
+
+  it('3D degree 1 (forward differences along the last axis): one span of 4097 samples, uneven spans of 1001, to 1e-13', () => {
+    // A run's points are A + j·B from its first point: on a long run the error must still not grow with j.
+    const one = createLattice({ dim: 3, size: [2, 2, 2], degree: 1, displacements: Array.from({ length: 24 }, (_, i) => 0.7 * Math.cos(1.9 * i)) });
+    expect(worstDifference(one, [2, 3, 4097])).toBeLessThan(1e-13);
+    expect(worstDifference(lattice(3, 1, 'uneven'), [2, 2, 1001])).toBeLessThan(1e-13);
+  });
 });
