@@ -5,13 +5,13 @@
  * is Σ_s N_s · row[span − q + s]. Samples are sorted, so they come in runs that share a span (the basis table's
  * `runs`): a run's q + 1 row points are loaded once into locals and stay in registers while its
  * samples are summed, two samples per pass (the loop's own work, a compare and the index updates, is then shared by
- * two points; the rest one at a time). 2D degree 1 takes eight samples per pass, and 2D degree 2 and 3D degrees 1
- * and 2 four: their taps are so few that the loop's own work showed (`ffd bench --degrees`, measured side by side).
- * Where a sample's basis values and its point have the same stride (2D degree 1, 3D degree 2, and with a shorter
- * layout of the basis values made by spanSumBasis, 2D degree 2), one index walks both: fewer index updates per pass.
- * 3D degree 1 uses forward differences instead: on a span N_1 is affine in the parameter and the samples are
- * equally spaced, so a run's points are A + j·B, and a pass of four points costs one multiply-add and three adds per
- * coordinate, no basis value loaded (docs/mathematics.md).
+ * two points; the rest one at a time). 2D degree 1 takes eight samples per pass, and 3D degree 1 and both degrees
+ * 2 four: their taps are so few that the loop's own work showed (`ffd bench --degrees`, measured side by side).
+ * Where a sample's basis values and its point have the same stride (3D degree 2, and with a shorter layout of the
+ * basis values made by spanSumBasis, 2D degree 2), one index walks both: fewer index updates per pass. Degree 1
+ * uses forward differences instead: on a span N_1 is affine in the parameter and the samples are equally spaced, so
+ * a run's points are A + j·B; a pass of eight points (2D) costs one multiply-add and seven adds per coordinate, a
+ * pass of four (3D) one and three, no basis value loaded (docs/mathematics.md).
  *
  * The basis values of a span sum to 1 on the domain (partition of unity, docs/mathematics.md), so each sum is
  * written P_0 + Σ_{s≥1} N_s · (P_s − P_0): the differences are formed once per run, and a point costs q multiply-adds

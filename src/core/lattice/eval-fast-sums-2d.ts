@@ -12,43 +12,41 @@ export function sum2d1(src: Float64Array, spans: Int32Array, basis: Float64Array
     const k = (spans[b] - 1) * 2;
     const x0 = src[k], y0 = src[k + 1];
     const dx1 = src[k + 2] - x0, dy1 = src[k + 3] - y0;
-    // Here a sample's two basis values and its point have the same stride: one index walks both.
-    const shift = o - b * 2;
-    const stop = end * 2;
-    let wo = b * 2;
-    // t_j: N_1 of the pass's sample j (N_0 is not needed: P_0 + N_1 (P_1 − P_0)).
-    for (; wo + 14 < stop; wo += 16) {
-      const t0 = basis[wo + 1];
-      out[shift + wo] = x0 + t0 * dx1;
-      out[shift + wo + 1] = y0 + t0 * dy1;
-      const t1 = basis[wo + 3];
-      out[shift + wo + 2] = x0 + t1 * dx1;
-      out[shift + wo + 3] = y0 + t1 * dy1;
-      const t2 = basis[wo + 5];
-      out[shift + wo + 4] = x0 + t2 * dx1;
-      out[shift + wo + 5] = y0 + t2 * dy1;
-      const t3 = basis[wo + 7];
-      out[shift + wo + 6] = x0 + t3 * dx1;
-      out[shift + wo + 7] = y0 + t3 * dy1;
-      const t4 = basis[wo + 9];
-      out[shift + wo + 8] = x0 + t4 * dx1;
-      out[shift + wo + 9] = y0 + t4 * dy1;
-      const t5 = basis[wo + 11];
-      out[shift + wo + 10] = x0 + t5 * dx1;
-      out[shift + wo + 11] = y0 + t5 * dy1;
-      const t6 = basis[wo + 13];
-      out[shift + wo + 12] = x0 + t6 * dx1;
-      out[shift + wo + 13] = y0 + t6 * dy1;
-      const t7 = basis[wo + 15];
-      out[shift + wo + 14] = x0 + t7 * dx1;
-      out[shift + wo + 15] = y0 + t7 * dy1;
+    // Forward differences (eval-fast-kernels.ts): sample b + j of the run is A + j·B.
+    const n = end - b;
+    const t0 = basis[b * 2 + 1];
+    const step = n > 1 ? (basis[(end - 1) * 2 + 1] - t0) / (n - 1) : 0;
+    const ax = x0 + t0 * dx1, ay = y0 + t0 * dy1;
+    const bx = step * dx1, by = step * dy1;
+    const bx2 = 2 * bx, by2 = 2 * by;
+    const bx3 = 3 * bx, by3 = 3 * by;
+    const bx4 = 4 * bx, by4 = 4 * by;
+    let j = 0;
+    // A pass of eight starts again from A: s = A + j·B and u = s + 4B, each point at most three additions away.
+    for (; j + 7 < n; j += 8, o += 16) {
+      const sx = ax + j * bx, sy = ay + j * by;
+      const ux = sx + bx4, uy = sy + by4;
+      out[o] = sx;
+      out[o + 1] = sy;
+      out[o + 2] = sx + bx;
+      out[o + 3] = sy + by;
+      out[o + 4] = sx + bx2;
+      out[o + 5] = sy + by2;
+      out[o + 6] = sx + bx3;
+      out[o + 7] = sy + by3;
+      out[o + 8] = ux;
+      out[o + 9] = uy;
+      out[o + 10] = ux + bx;
+      out[o + 11] = uy + by;
+      out[o + 12] = ux + bx2;
+      out[o + 13] = uy + by2;
+      out[o + 14] = ux + bx3;
+      out[o + 15] = uy + by3;
     }
-    for (; wo < stop; wo += 2) {
-      const t = basis[wo + 1];
-      out[shift + wo] = x0 + t * dx1;
-      out[shift + wo + 1] = y0 + t * dy1;
+    for (; j < n; j++, o += 2) {
+      out[o] = ax + j * bx;
+      out[o + 1] = ay + j * by;
     }
-    o = shift + stop;
   }
   return o;
 }

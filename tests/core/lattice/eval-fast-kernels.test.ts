@@ -63,15 +63,19 @@ describe('fast evaluator, every degree', () => {
           const l = lattice(dim, degree, knots);
           // The kernels take two, four or eight samples of a span per pass: runs of many samples, of 1, 2 and 3 (the
           // last axis has 3 spans), and a single sample. 31 samples make runs of 10, 10, 11, 19 runs of 6, 6, 7 and 13
-          // runs of 4, 4, 5 (a four-sample pass with every rest, 0–3; eight-sample passes with rests 2, 3, 4, 5).
+          // runs of 4, 4, 5 (a four-sample pass with every rest, 0–3; eight-sample passes with rests 2, 3, 4, 5); on the
+          // uneven knots 31 samples make runs of 4, 18, 9 and 19 runs of 3, 10, 6.
           for (const counts of dim === 2 ? [[23, 31], [3, 13], [5, 4], [4, 2], [3, 1]] : [[7, 6, 19], [2, 3, 13], [3, 3, 4], [2, 2, 2], [2, 1, 1]])
             expect(worstDifference(l, counts)).toBeLessThan(1e-13 * (degree + 3));
         });
 
-  it('3D degree 1 (forward differences along the last axis): one span of 4097 samples, uneven spans of 1001, to 1e-13', () => {
+  it('degree 1 (forward differences along the last axis): one span of 4097 samples, uneven spans of 1001, to 1e-13', () => {
     // A run's points are A + j·B from its first point: on a long run the error must still not grow with j.
-    const one = createLattice({ dim: 3, size: [2, 2, 2], degree: 1, displacements: Array.from({ length: 24 }, (_, i) => 0.7 * Math.cos(1.9 * i)) });
-    expect(worstDifference(one, [2, 3, 4097])).toBeLessThan(1e-13);
+    const one3 = createLattice({ dim: 3, size: [2, 2, 2], degree: 1, displacements: Array.from({ length: 24 }, (_, i) => 0.7 * Math.cos(1.9 * i)) });
+    expect(worstDifference(one3, [2, 3, 4097])).toBeLessThan(1e-13);
     expect(worstDifference(lattice(3, 1, 'uneven'), [2, 2, 1001])).toBeLessThan(1e-13);
+    const one2 = createLattice({ size: [2, 2], degree: 1, displacements: [0.3, -0.2, 0.9, 0.1, -0.4, 0.6, 0.2, 0.8] });
+    expect(worstDifference(one2, [3, 4097])).toBeLessThan(1e-13);
+    expect(worstDifference(lattice(2, 1, 'uneven'), [3, 1001])).toBeLessThan(1e-13);
   });
 });
