@@ -4,10 +4,11 @@
  * median per degree, points per second, and two ratios to cubic: points/s, and points/s per inner tap (the q + 1
  * multiply-adds of the innermost sum per output point and coordinate, eval-fast.ts; the outer axes' collapse is
  * shared by a whole row). Cubic is the reference: the common lattice, and the one the evaluator was first tuned for.
- * Per dimension, a least-squares line through the medians against the taps, time ≈ F + T·(degree + 1), splits the
- * time into what every point costs whatever its degree (F: its stores and the loop) and what a tap costs (T). Per
- * tap, degree d then runs at (F + 4T)(d + 1) / (4(F + (d + 1)T)) of cubic: it reaches 0.9 only while F is small
- * next to T (degree 1: F ≤ T/2), which the fit shows. A store loop, timed in the same rounds, writes as many
+ * Per dimension, a least-squares line through the medians of degrees 2–5 against the taps, time ≈ F + T·(degree + 1),
+ * splits the time into what every point costs whatever its degree (F: its stores and the loop) and what a tap costs
+ * (T). Degree 1 is left out of the fit: it sums by forward differences, with no basis value per tap
+ * (eval-fast-kernels.ts). Per tap, a degree d on the line runs at (F + 4T)(d + 1) / (4(F + (d + 1)T)) of cubic: it
+ * reaches 0.9 only while F is small next to T (degree 1: F ≤ T/2), which the fit shows. A store loop, timed in the same rounds, writes as many
  * numbers into the same array with nothing to compute (`storeLoop`): what storing the points costs on its own.
  */
 import { benchmarkLattice, evaluateGrid, median } from '../core';
@@ -27,7 +28,10 @@ export interface DegreeBenchRow {
 
 export const BENCH_DEGREES = [1, 2, 3, 4, 5] as const;
 
-/** time ≈ fixedMs + perTapMs · (degree + 1), least squares over one dimension's rows. */
+/** The degrees whose medians the line is fitted to: those whose innermost sum takes a basis value per tap. */
+export const FIT_DEGREES: readonly number[] = [2, 3, 4, 5];
+
+/** time ≈ fixedMs + perTapMs · (degree + 1), least squares over one dimension's rows of FIT_DEGREES. */
 export interface DegreeFit {
   dim: 2 | 3;
   fixedMs: number;
@@ -35,7 +39,7 @@ export interface DegreeFit {
 }
 
 export function fitDegreeRows(rows: readonly DegreeBenchRow[], dim: 2 | 3): DegreeFit {
-  const pts = rows.filter((r) => r.dim === dim).map((r) => [r.degree + 1, r.medianMs]);
+  const pts = rows.filter((r) => r.dim === dim && FIT_DEGREES.includes(r.degree)).map((r) => [r.degree + 1, r.medianMs]);
   const n = pts.length;
   const mx = pts.reduce((s, [x]) => s + x, 0) / n;
   const my = pts.reduce((s, [, y]) => s + y, 0) / n;

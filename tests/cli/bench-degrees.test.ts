@@ -1,7 +1,7 @@
 // `ffd bench --degrees`' arithmetic (src/cli/bench-degrees.ts): the least-squares split of the medians into a
 // per-point and a per-tap cost, and the store loop that the benchmark times beside the degrees.
 import { describe, expect, it } from 'vitest';
-import { fitDegreeRows, formatDegreeBench, storeLoop, type DegreeBenchRow } from '../../src/cli/bench-degrees';
+import { FIT_DEGREES, fitDegreeRows, formatDegreeBench, storeLoop, type DegreeBenchRow } from '../../src/cli/bench-degrees';
 
 function rows(dim: 2 | 3, time: (degree: number) => number): DegreeBenchRow[] {
   return [1, 2, 3, 4, 5].map((degree) => {
@@ -22,13 +22,23 @@ describe('fitDegreeRows', () => {
     expect(f3.perTapMs).toBeCloseTo(1.25, 12);
   });
 
-  it('is the least-squares line when the medians are off the line: residuals sum to 0 and are orthogonal to the taps', () => {
+  it('is the least-squares line of degrees 2–5 when the medians are off the line: residuals sum to 0 and are orthogonal to the taps', () => {
     const noise = [0.07, -0.11, 0.02, 0.09, -0.04];
     const all = rows(2, (d) => 1 + 0.5 * (d + 1) + noise[d - 1]);
     const { fixedMs, perTapMs } = fitDegreeRows(all, 2);
-    const res = all.map((r) => r.medianMs - fixedMs - perTapMs * (r.degree + 1));
+    const fitted = all.filter((r) => FIT_DEGREES.includes(r.degree));
+    expect(fitted.map((r) => r.degree)).toEqual([2, 3, 4, 5]);
+    const res = fitted.map((r) => r.medianMs - fixedMs - perTapMs * (r.degree + 1));
     expect(res.reduce((a, b) => a + b, 0)).toBeCloseTo(0, 12);
-    expect(res.reduce((a, r, k) => a + r * (all[k].degree + 1), 0)).toBeCloseTo(0, 12);
+    expect(res.reduce((a, r, k) => a + r * (fitted[k].degree + 1), 0)).toBeCloseTo(0, 12);
+  });
+
+  it('leaves degree 1 out (it sums by forward differences): however far it is from the line, F and T stay', () => {
+    for (const d1 of [0.2, 1.3, 9]) {
+      const f = fitDegreeRows(rows(3, (d) => (d === 1 ? d1 : 2.5 + 1.25 * (d + 1))), 3);
+      expect(f.fixedMs).toBeCloseTo(2.5, 12);
+      expect(f.perTapMs).toBeCloseTo(1.25, 12);
+    }
   });
 });
 

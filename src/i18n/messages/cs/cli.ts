@@ -233,7 +233,7 @@ export const csCli: Record<keyof typeof enCli, Message> = {
   'cli.bench.csvHeader': 'způsob            medián ms   (min–max)              MB/s   × plain loop',
   'cli.bench.degreesTitle': 'metoda fast podle stupně — medián z {runs} prokládaných běhů po zahřátí; Node {node}',
   'cli.bench.degreesHeader': 'dim  stupeň  mřížka        medián ms    Mbodů/s × kubický na člen × kubický',
-  'cli.bench.degreesFit': '{dim}D: čas ≈ F + T × členy, F = {fixed} ms za to, co stojí každý bod (jeho zápis, smyčka), T = {tap} ms za člen; F/T = {ratio} (stupeň 1 dosáhne 0,9 kubického na člen, jen když F/T ≤ 0,5)',
+  'cli.bench.degreesFit': '{dim}D: přes stupně 2–5 čas ≈ F + T × členy, F = {fixed} ms za to, co stojí každý bod (jeho zápis, smyčka), T = {tap} ms za člen; F/T = {ratio} (stupeň 1 na této přímce by dosáhl 0,9 kubického na člen, jen když F/T ≤ 0,5; stupeň 1 sčítá dopřednými diferencemi, mimo přímku)',
   'cli.bench.degreesStores': '{dim}D: smyčka, která tytéž body jen zapíše, trvá {ms} ms; stupeň 1 trvá {degree1}× tolik a 0,9 kubického na člen by trval {needed}×',
   'cli.bench.mapTitle': 'zobrazení bodů — {points} bodů, medián z {runs} prokládaných běhů po zahřátí; Node {node}',
   'cli.bench.mapHeader': 'mřížka                      cyklus ms   mapPoints ms  × cyklus    M vrcholů/s       max |rozdíl|',

@@ -233,7 +233,7 @@ export const enCli = {
   'cli.bench.csvHeader': 'way               median ms   (min–max)              MB/s   × plain loop',
   'cli.bench.degreesTitle': 'fast evaluator by degree — median of {runs} interleaved runs after a warm-up; Node {node}',
   'cli.bench.degreesHeader': 'dim  degree  grid          median ms     Mpts/s   × cubic   per tap × cubic',
-  'cli.bench.degreesFit': '{dim}D: time ≈ F + T × taps, F = {fixed} ms for what every point costs (its stores, the loop), T = {tap} ms per tap; F/T = {ratio} (degree 1 reaches 0.9 of cubic per tap only when F/T ≤ 0.5)',
+  'cli.bench.degreesFit': '{dim}D: over degrees 2–5, time ≈ F + T × taps, F = {fixed} ms for what every point costs (its stores, the loop), T = {tap} ms per tap; F/T = {ratio} (a degree 1 on this line would reach 0.9 of cubic per tap only when F/T ≤ 0.5; degree 1 sums by forward differences, off the line)',
   'cli.bench.degreesStores': '{dim}D: a loop that only stores the same points takes {ms} ms; degree 1 takes {degree1}× that, and 0.9 of cubic per tap would take {needed}×',
   'cli.bench.mapTitle': 'point mapping — {points} points, median of {runs} interleaved runs after a warm-up; Node {node}',
   'cli.bench.mapHeader': 'lattice                 plain loop ms   mapPoints ms   × plain   M vertices/s   max |difference|',
