@@ -1,15 +1,16 @@
 /**
- * `ffd bench --degrees`: the `fast` evaluator at every degree 1–5 in one run, 2D (25×25 lattice, 1024² grid) and
- * 3D (12×12×12, 128³), rounds interleaved so that a change of the machine's load hits every degree alike; the
- * median per degree, points per second, and two ratios to cubic: points/s, and points/s per inner tap (the q + 1
+ * `ffd bench --degrees`: the `fast` evaluator at every degree 1–5 in one run, 2D (25×25 lattice, 1024² grid) and 3D
+ * (12×12×12, 128³), rounds interleaved so that a change of the machine's load hits every degree alike; the median
+ * per degree, points per second, and two ratios to cubic: points/s, and points/s per inner tap (the q + 1
  * multiply-adds of the innermost sum per output point and coordinate, eval-fast.ts; the outer axes' collapse is
- * shared by a whole row). Cubic is the reference: the common lattice, and the one the evaluator was first tuned for.
- * Per dimension, a least-squares line through the medians of degrees 2–5 against the taps, time ≈ F + T·(degree + 1),
- * splits the time into what every point costs whatever its degree (F: its stores and the loop) and what a tap costs
- * (T). Degree 1 is left out of the fit: it sums by forward differences, with no basis value per tap
- * (eval-fast-kernels.ts). Per tap, a degree d on the line runs at (F + 4T)(d + 1) / (4(F + (d + 1)T)) of cubic: it
- * reaches 0.9 only while F is small next to T (degree 1: F ≤ T/2), which the fit shows. A store loop, timed in the same rounds, writes as many
- * numbers into the same array with nothing to compute (`storeLoop`): what storing the points costs on its own.
+ * shared by a whole row). Cubic is the reference: the common lattice, and the one the evaluator was first tuned
+ * for. Per dimension, a least-squares line through the medians of degrees 2–5 against the taps,
+ * time ≈ F + T·(degree + 1), splits the time into what every point costs whatever its degree (F: its stores and the loop) and
+ * what a tap costs (T). Degree 1 is left out of the fit: it sums by forward differences, with no basis value per
+ * tap (eval-fast-kernels.ts). Per tap, a degree d on the line runs at (F + 4T)(d + 1) / (4(F + (d + 1)T)) of cubic:
+ * it reaches 0.9 only while F is small next to T (degree 1: F ≤ T/2), which the fit shows. A store loop, timed in
+ * the same rounds, writes as many numbers into the same array with nothing to compute (`storeLoop`): what storing
+ * the points costs on its own.
  */
 import { benchmarkLattice, evaluateGrid, median } from '../core';
 import { t } from '../i18n';

@@ -42,16 +42,23 @@ export const SPAN_SUM_3D: readonly (SpanSum | undefined)[] = [undefined, sum3d1,
  * The basis values in the layout the kernel of `dim` and `degree` reads: the basis table's values (p + 1 per sample,
  * `values`), except where a shorter layout gives a sample's basis values a point's stride, so that one index walks
  * the basis and the points: 2D degree 2 reads (N_1, N_2) per sample (stride 2). Other degrees get `values` itself.
+ * A layout is made once per basis table (the tables are kept and read only: basis-table.ts), not once per grid or
+ * slab.
  */
 export function spanSumBasis(dim: number, degree: number, values: Float64Array): Float64Array {
-  if (dim === 2 && degree === 2) {
+  if (dim !== 2 || degree !== 2) return values;
+  let tail = tails.get(values);
+  if (!tail) {
     const n = values.length / 3;
-    const tail = new Float64Array(n * 2);
+    tail = new Float64Array(n * 2);
     for (let c = 0; c < n; c++) {
       tail[c * 2] = values[c * 3 + 1];
       tail[c * 2 + 1] = values[c * 3 + 2];
     }
-    return tail;
+    tails.set(values, tail);
   }
-  return values;
+  return tail;
 }
+
+/** 2D degree 2's (N_1, N_2) layouts, per basis table's values (gone with the table). */
+const tails = new WeakMap<Float64Array, Float64Array>();

@@ -37,10 +37,11 @@ export const WORKER_MIN_POINTS = 256 * 256;
 export const MIN_WORKER_CORES = 3;
 
 /**
- * Whether a dense grid of `method` is worth the workers. The `fast` evaluator is not: on the main thread, into arrays
- * it reuses (frame-buffers.ts), it evaluated a 1024² grid in 3.1 ms and the editor's largest, 2049², in 10.5 ms in
- * Chromium (4×4 cubic lattice, medians), less than a frame, and less than a worker round trip. The other evaluators took 114–294 ms at 1024² (Bernstein, pointwise, de Boor) and 466–1158 ms at 2049²:
- * those grids go to the workers, so that the main thread stays free for input.
+ * Whether a dense grid of `method` is worth the workers. The `fast` evaluator is not: on the main thread, into
+ * arrays it reuses (frame-buffers.ts), it evaluated a 1024² grid in 3.1 ms and the editor's largest, 2049², in 10.5
+ * ms in Chromium (4×4 cubic lattice, medians), less than a frame, and less than a worker round trip. The other
+ * evaluators took 114–294 ms at 1024² (Bernstein, pointwise, de Boor) and 466–1158 ms at 2049²: those grids go to
+ * the workers, so that the main thread stays free for input.
  */
 export function workersFor(method: Method): boolean {
   return method !== 'fast';
@@ -156,7 +157,8 @@ export class GridWorkers {
    */
   recycle(grid: Float64Array): void {
     // (Only a plain ArrayBuffer can be transferred; SharedArrayBuffer is not even defined on most pages.)
-    if (this.failure !== null || !(grid.buffer instanceof ArrayBuffer) || grid.byteOffset !== 0 || grid.byteLength !== grid.buffer.byteLength || grid.length === 0) return;
+    const whole = grid.buffer instanceof ArrayBuffer && grid.byteOffset === 0 && grid.byteLength === grid.buffer.byteLength;
+    if (this.failure !== null || !whole || grid.length === 0) return;
     this.workers[this.turn % this.size].post({ kind: 'recycle', values: grid }, [grid.buffer]);
   }
 
