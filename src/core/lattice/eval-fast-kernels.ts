@@ -11,7 +11,10 @@
  * basis values made by spanSumBasis, 2D degree 2), one index walks both: fewer index updates per pass. Degree 1
  * uses forward differences instead: on a span N_1 is affine in the parameter and the samples are equally spaced, so
  * a run's points are A + j·B; a pass of eight points (2D) costs one multiply-add and seven adds per coordinate, a
- * pass of four (3D) one and three, no basis value loaded (docs/mathematics.md).
+ * pass of four (3D) one and three, no basis value loaded (docs/mathematics.md). In 3D with degree 1 along v as
+ * well and long runs, A and B are formed from the control lines before the collapses (linearRunForm) and a plane's
+ * two lines are collapsed run by run inside the sum (sum3d1Pair): a run costs no basis value and no division, and
+ * no line is collapsed beforehand.
  *
  * The basis values of a span sum to 1 on the domain (partition of unity, docs/mathematics.md), so each sum is
  * written P_0 + Σ_{s≥1} N_s · (P_s − P_0): the differences are formed once per run, and a point costs q multiply-adds
@@ -62,3 +65,38 @@ export function spanSumBasis(dim: number, degree: number, values: Float64Array):
 
 /** 2D degree 2's (N_1, N_2) layouts, per basis table's values (gone with the table). */
 const tails = new WeakMap<Float64Array, Float64Array>();
+
+/**
+ * Puts control lines in the run form that 3D degree 1 along v and w sums (sum3d1Pair): `lines` lines
+ * of `size` control points (x, y, z; line l from ctrl[l · size · 3]) become, for each run of the last axis's basis
+ * table (spans, values, runs), the run's first point A = P_0 + N_1(w_0) (P_1 − P_0) and its step
+ * B = δ (P_1 − P_0), δ the step of N_1 between two samples of the run (from its first and last basis values):
+ * 6 numbers per run, line l from dst[l · runs · 6]. A and B are linear in the control points, so the collapses
+ * along u and v act on the run form as they would on the points, and a line's samples cost no basis value and no
+ * division (docs/mathematics.md). The run form has 6 numbers per run where the line had 3 per control point, so it
+ * pays only where runs are long (eval-fast.ts, RUN_FORM_SAMPLES).
+ */
+export function linearRunForm(
+  ctrl: Float64Array,
+  lines: number,
+  size: number,
+  spans: Int32Array,
+  values: Float64Array,
+  runs: Int32Array,
+  dst: Float64Array,
+): void {
+  const count = runs.length - 1;
+  for (let r = 0; r < count; r++) {
+    const b = runs[r];
+    const n = runs[r + 1] - b;
+    const t0 = values[b * 2 + 1];
+    const step = n > 1 ? (values[(b + n - 1) * 2 + 1] - t0) / (n - 1) : 0;
+    for (let l = 0, k = (spans[b] - 1) * 3, d = r * 6; l < lines; l++, k += size * 3, d += count * 6)
+      for (let c = 0; c < 3; c++) {
+        const p0 = ctrl[k + c];
+        const dp = ctrl[k + 3 + c] - p0;
+        dst[d + c] = p0 + t0 * dp;
+        dst[d + 3 + c] = step * dp;
+      }
+  }
+}

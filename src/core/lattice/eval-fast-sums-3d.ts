@@ -1,48 +1,79 @@
 /**
  * The fast evaluator's innermost sums in 3D, degrees 1–5: a line of size[2] control points (x, y, z) summed at every
- * sample of the line's runs. What they compute, how they walk the runs and the basis layouts they read: the module
- * comment of eval-fast-kernels.ts (SPAN_SUM_3D, spanSumBasis).
+ * sample of the line's runs (degree 1 along v and w: the plane in run form, see sum3d1Pair). What they compute, how they walk the runs
+ * and the basis layouts they read: the module comment of eval-fast-kernels.ts (SPAN_SUM_3D, spanSumBasis,
+ * linearRunForm).
  */
 
 export function sum3d1(src: Float64Array, spans: Int32Array, basis: Float64Array, runs: Int32Array, out: Float64Array | Float32Array, o: number): number {
   const last = runs.length - 1;
   for (let r = 0; r < last; r++) {
     const b = runs[r];
-    const end = runs[r + 1];
+    const n = runs[r + 1] - b;
     const k = (spans[b] - 1) * 3;
     const x0 = src[k], y0 = src[k + 1], z0 = src[k + 2];
     const dx1 = src[k + 3] - x0, dy1 = src[k + 4] - y0, dz1 = src[k + 5] - z0;
     // Forward differences: on a span N_1 is affine in the parameter, and the samples are equally spaced, so sample
     // b + j is A + j·B, A the run's first point and B the step between two (N_1's step times P_1 − P_0).
-    const n = end - b;
     const t0 = basis[b * 2 + 1];
-    const step = n > 1 ? (basis[(end - 1) * 2 + 1] - t0) / (n - 1) : 0;
-    const ax = x0 + t0 * dx1, ay = y0 + t0 * dy1, az = z0 + t0 * dz1;
-    const bx = step * dx1, by = step * dy1, bz = step * dz1;
-    const bx2 = 2 * bx, by2 = 2 * by, bz2 = 2 * bz;
-    const bx3 = 3 * bx, by3 = 3 * by, bz3 = 3 * bz;
-    let j = 0;
-    // Each pass starts again from A (no sum carried from pass to pass): a point is at most three additions away.
-    for (; j + 3 < n; j += 4, o += 12) {
-      const sx = ax + j * bx, sy = ay + j * by, sz = az + j * bz;
-      out[o] = sx;
-      out[o + 1] = sy;
-      out[o + 2] = sz;
-      out[o + 3] = sx + bx;
-      out[o + 4] = sy + by;
-      out[o + 5] = sz + bz;
-      out[o + 6] = sx + bx2;
-      out[o + 7] = sy + by2;
-      out[o + 8] = sz + bz2;
-      out[o + 9] = sx + bx3;
-      out[o + 10] = sy + by3;
-      out[o + 11] = sz + bz3;
-    }
-    for (; j < n; j++, o += 3) {
-      out[o] = ax + j * bx;
-      out[o + 1] = ay + j * by;
-      out[o + 2] = az + j * bz;
-    }
+    const step = n > 1 ? (basis[(b + n - 1) * 2 + 1] - t0) / (n - 1) : 0;
+    o = writeRun3(out, o, n, x0 + t0 * dx1, y0 + t0 * dy1, z0 + t0 * dz1, step * dx1, step * dy1, step * dz1);
+  }
+  return o;
+}
+
+/**
+ * 3D degree 1 along v and w where the runs are long enough (eval-fast.ts): reads the plane in run form
+ * (eval-fast-kernels.ts, linearRunForm: per run of the w-table, its first point A and step B, x, y, z each) and
+ * collapses the two lines of a v-span run by run as it writes them, line = w0 · src[i0 ..] + w1 · src[i1 ..]: in
+ * the run form each number of a line is read once, so this saves a pass over the line for every line of the grid.
+ */
+export function sum3d1Pair(
+  src: Float64Array,
+  i0: number,
+  i1: number,
+  w0: number,
+  w1: number,
+  runs: Int32Array,
+  out: Float64Array | Float32Array,
+  o: number,
+): number {
+  const last = runs.length - 1;
+  for (let r = 0, k0 = i0, k1 = i1; r < last; r++, k0 += 6, k1 += 6) {
+    const ax = w0 * src[k0] + w1 * src[k1], ay = w0 * src[k0 + 1] + w1 * src[k1 + 1], az = w0 * src[k0 + 2] + w1 * src[k1 + 2];
+    const bx = w0 * src[k0 + 3] + w1 * src[k1 + 3], by = w0 * src[k0 + 4] + w1 * src[k1 + 4], bz = w0 * src[k0 + 5] + w1 * src[k1 + 5];
+    o = writeRun3(out, o, runs[r + 1] - runs[r], ax, ay, az, bx, by, bz);
+  }
+  return o;
+}
+
+/**
+ * Writes the n points A + j·B of one run from out[o]; returns the next o. Four per pass, each pass starting again
+ * from A (no sum carried from pass to pass): a point is at most three additions away from A + j·B.
+ */
+function writeRun3(out: Float64Array | Float32Array, o: number, n: number, ax: number, ay: number, az: number, bx: number, by: number, bz: number): number {
+  const bx2 = 2 * bx, by2 = 2 * by, bz2 = 2 * bz;
+  const bx3 = 3 * bx, by3 = 3 * by, bz3 = 3 * bz;
+  let j = 0;
+  for (; j + 3 < n; j += 4, o += 12) {
+    const sx = ax + j * bx, sy = ay + j * by, sz = az + j * bz;
+    out[o] = sx;
+    out[o + 1] = sy;
+    out[o + 2] = sz;
+    out[o + 3] = sx + bx;
+    out[o + 4] = sy + by;
+    out[o + 5] = sz + bz;
+    out[o + 6] = sx + bx2;
+    out[o + 7] = sy + by2;
+    out[o + 8] = sz + bz2;
+    out[o + 9] = sx + bx3;
+    out[o + 10] = sy + by3;
+    out[o + 11] = sz + bz3;
+  }
+  for (; j < n; j++, o += 3) {
+    out[o] = ax + j * bx;
+    out[o + 1] = ay + j * by;
+    out[o + 2] = az + j * bz;
   }
   return o;
 }

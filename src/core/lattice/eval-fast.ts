@@ -6,10 +6,20 @@
  * generic loop otherwise.
  * No allocation inside the loops; writes into the caller's Float64Array or Float32Array.
  */
-import { axisBasisTable } from './basis-table';
-import { SPAN_SUM_2D, SPAN_SUM_3D, spanSumBasis } from './eval-fast-kernels';
+import { axisBasisTable, type AxisBasisTable } from './basis-table';
+import { linearRunForm, SPAN_SUM_2D, SPAN_SUM_3D, spanSumBasis } from './eval-fast-kernels';
+import { sum3d1Pair } from './eval-fast-sums-3d';
 import { storePoint } from './grid';
 import type { Lattice } from './lattice';
+
+/**
+ * 3D degree 1 along v and w takes the run form (fast3Linear) where the w-runs have at least this many samples on
+ * average; its plane (6 numbers per run) is up to twice fast3's, which the runs must pay for. Measured against
+ * fast3 per case (medians, side by side), by samples per run: 1 (48³ lattice, 48³ grid) 50 % slower, 2.0 (48³, 96³)
+ * 2–4 % slower; 2.55 (12³, 28³) 12–16 % faster, (48³, 120³) within the noise; 2.8 (24³, 64³) 10 %, 2.9 (12³, 32³)
+ * 17 %, 11.6 (12³, 128³) 25–30 % and 43 (4³, 128³) 15–28 % faster.
+ */
+const RUN_FORM_SAMPLES = 2.5;
 
 export function evaluateGridFast(
   lattice: Lattice,
@@ -29,6 +39,10 @@ export function evaluateGridFast(
     return;
   }
   const tw = axisBasisTable(lattice, 2, counts[2]);
+  if (comps === 3 && lattice.degree[1] === 1 && lattice.degree[2] === 1 && counts[2] >= RUN_FORM_SAMPLES * (tw.runs.length - 1)) {
+    fast3Linear(lattice, ctrl, counts, tu, tv, tw, out, a0, a1);
+    return;
+  }
   fast3(lattice, ctrl, comps, counts, tu.spans, tu.values, tv.spans, tv.values, tw.spans, tw.values, tw.runs, out, a0, a1);
 }
 
@@ -218,6 +232,42 @@ function fast3(
         storePoint(acc, 0, comps, dim, out, o);
         o += dim;
       }
+    }
+  }
+}
+
+/**
+ * fast3 for polynomial bases of degree 1 along v and w (see RUN_FORM_SAMPLES): the control lines are put in run
+ * form once (linearRunForm: per run of the last axis, its first point and step), collapsed along u into a plane as
+ * fast3 does the points, and a plane's two lines of each v-span are collapsed run by run as they are summed
+ * (sum3d1Pair).
+ */
+function fast3Linear(
+  lattice: Lattice,
+  ctrl: Float64Array,
+  counts: readonly number[],
+  tu: AxisBasisTable,
+  tv: AxisBasisTable,
+  tw: AxisBasisTable,
+  out: Float64Array | Float32Array,
+  a0: number,
+  a1: number,
+): void {
+  const p = lattice.degree[0];
+  const [sizeU, sizeV, sizeW] = lattice.size;
+  const { spans: su, values: nu } = tu;
+  const { spans: sv, values: nv } = tv;
+  const runsW = tw.runs;
+  const lineLen = (runsW.length - 1) * 6;
+  const form = new Float64Array(sizeU * sizeV * lineLen);
+  linearRunForm(ctrl, sizeU * sizeV, sizeW, tw.spans, tw.values, runsW, form);
+  const plane = new Float64Array(sizeV * lineLen);
+  let o = 0;
+  for (let a = a0; a < a1; a++) {
+    collapse(form, su[a] - p, sizeV * lineLen, nu, a * (p + 1), p, plane);
+    for (let b = 0; b < counts[1]; b++) {
+      const i0 = (sv[b] - 1) * lineLen;
+      o = sum3d1Pair(plane, i0, i0 + lineLen, nv[b * 2], nv[b * 2 + 1], runsW, out, o);
     }
   }
 }

@@ -78,4 +78,23 @@ describe('fast evaluator, every degree', () => {
     expect(worstDifference(one2, [3, 4097])).toBeLessThan(1e-13);
     expect(worstDifference(lattice(2, 1, 'uneven'), [3, 1001])).toBeLessThan(1e-13);
   });
+
+  it('3D degree 1 along w: mixed degrees equal the Cox–de Boor sum; a row range and a Float32Array output are the whole f64 grid', () => {
+    // Degree 1 along v and w with runs of 3 samples or more (23 and 29 samples on 3 spans) takes the run form
+    // (linearRunForm, sum3d1Pair), every other case the line kernel (sum3d1): degree 2–4 along v, 4 samples on 3
+    // spans, a single sample.
+    for (const degree of [[1, 1, 1], [3, 1, 1], [1, 2, 1], [2, 3, 1], [5, 4, 1]]) {
+      const size = [degree[0] + 3, degree[1] + 2, 4];
+      const n = size[0] * size[1] * size[2];
+      const l = createLattice({ dim: 3, size, degree, knots: 'clamped', displacements: Array.from({ length: n * 3 }, (_, i) => 0.5 * Math.sin(1.3 * i + 0.7)) });
+      for (const counts of [[7, 9, 23], [3, 2, 4], [2, 1, 1]]) expect(worstDifference(l, counts)).toBeLessThan(1e-13 * 6);
+      const counts = [9, 7, 29];
+      const whole = evaluateGrid(l, counts) as Float64Array;
+      const line = 7 * 29 * 3;
+      const rows = evaluateGrid(l, counts, { rows: { start: 3, end: 7 } });
+      expect(Array.from(rows)).toEqual(Array.from(whole.subarray(3 * line, 7 * line)));
+      const f32 = evaluateGrid(l, counts, { out: new Float32Array(whole.length) });
+      expect(Array.from(f32)).toEqual(Array.from(whole, Math.fround));
+    }
+  });
 });
