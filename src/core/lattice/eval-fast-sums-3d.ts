@@ -1,8 +1,8 @@
 /**
  * The fast evaluator's innermost sums in 3D, degrees 1–5: a line of size[2] control points (x, y, z) summed at every
- * sample of the line's runs (degree 1 along v and w: the plane in run form, see sum3d1Pair). What they compute, how they walk the runs
- * and the basis layouts they read: the module comment of eval-fast-kernels.ts (SPAN_SUM_3D, spanSumBasis,
- * linearRunForm).
+ * sample of the line's runs (degree 1 along v and w with long runs: the plane in run form, see sum3d1Pair). What
+ * they compute, how they walk the runs and the basis layouts they read: the module comment of eval-fast-kernels.ts
+ * (SPAN_SUM_3D, spanSumBasis, linearRunForm).
  */
 
 export function sum3d1(src: Float64Array, spans: Int32Array, basis: Float64Array, runs: Int32Array, out: Float64Array | Float32Array, o: number): number {
@@ -49,7 +49,7 @@ export function sum3d1Pair(
 
 /**
  * Writes the n points A + j·B of one run from out[o]; returns the next o. Four per pass, each pass starting again
- * from A (no sum carried from pass to pass): a point is at most three additions away from A + j·B.
+ * from A (no sum carried from pass to pass): s = A + j·B, then s + B, s + 2B, s + 3B, each one addition from s.
  */
 function writeRun3(out: Float64Array | Float32Array, o: number, n: number, ax: number, ay: number, az: number, bx: number, by: number, bz: number): number {
   const bx2 = 2 * bx, by2 = 2 * by, bz2 = 2 * bz;

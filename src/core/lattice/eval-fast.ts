@@ -15,9 +15,9 @@ import type { Lattice } from './lattice';
 /**
  * 3D degree 1 along v and w takes the run form (fast3Linear) where the w-runs have at least this many samples on
  * average; its plane (6 numbers per run) is up to twice fast3's, which the runs must pay for. Measured against
- * fast3 per case (medians, side by side), by samples per run: 1 (48³ lattice, 48³ grid) 50 % slower, 2.0 (48³, 96³)
- * 2–4 % slower; 2.55 (12³, 28³) 12–16 % faster, (48³, 120³) within the noise; 2.8 (24³, 64³) 10 %, 2.9 (12³, 32³)
- * 17 %, 11.6 (12³, 128³) 25–30 % and 43 (4³, 128³) 15–28 % faster.
+ * fast3 per case (medians, side by side), by samples per run: 1 (48³ lattice, 48³ grid) 50 % slower, 2.0 (48³,
+ * 96³) 2–4 % slower; 2.55 (12³, 28³) 12–16 % faster, (48³, 120³) within the noise; 2.8 (24³, 64³) 10 %, 2.9 (12³,
+ * 32³) 17 %, 11.6 (12³, 128³) 25–30 % and 43 (4³, 128³) 15–28 % faster.
  */
 const RUN_FORM_SAMPLES = 2.5;
 
@@ -39,7 +39,8 @@ export function evaluateGridFast(
     return;
   }
   const tw = axisBasisTable(lattice, 2, counts[2]);
-  if (comps === 3 && lattice.degree[1] === 1 && lattice.degree[2] === 1 && counts[2] >= RUN_FORM_SAMPLES * (tw.runs.length - 1)) {
+  const linear = comps === 3 && lattice.degree[1] === 1 && lattice.degree[2] === 1;
+  if (linear && counts[2] >= RUN_FORM_SAMPLES * (tw.runs.length - 1)) {
     fast3Linear(lattice, ctrl, counts, tu, tv, tw, out, a0, a1);
     return;
   }
