@@ -14,10 +14,11 @@ import type { Lattice } from './lattice';
 
 /**
  * 3D degree 1 along v and w takes the run form (fast3Linear) where the w-runs have at least this many samples on
- * average; its plane (6 numbers per run) is up to twice fast3's, which the runs must pay for. Measured against
- * fast3 per case (medians, side by side), by samples per run: 1 (48³ lattice, 48³ grid) 50 % slower, 2.0 (48³,
- * 96³) 2–4 % slower; 2.55 (12³, 28³) 12–16 % faster, (48³, 120³) within the noise; 2.8 (24³, 64³) 10 %, 2.9 (12³,
- * 32³) 17 %, 11.6 (12³, 128³) 25–30 % and 43 (4³, 128³) 15–28 % faster.
+ * average: its plane (6 numbers per run) is up to twice fast3's, which the runs must pay for. Speed-up over fast3
+ * by samples per run (both builds in one process, interleaved, medians of 15): with the run form forced, 1.0–1.1
+ * samples 0.34–0.77 (48³ lattice at 48³ samples 0.34, 64³ at 64³ 0.61, 12³ at 12³ 0.77), 1.8–2.1 samples
+ * 0.95–1.02, 2.2 (12³ at 24³) 1.06; at 2.5 and above 1.05–1.20 (48³ at 128³ 1.05, 64³ at 192³ 1.11, 12³ at 32³
+ * 1.20), 12 samples (12³ at 128³) 1.40, 43 (4³ at 128³) 1.28.
  */
 const RUN_FORM_SAMPLES = 2.5;
 
@@ -255,17 +256,21 @@ function fast3Linear(
   a1: number,
 ): void {
   const p = lattice.degree[0];
-  const [sizeU, sizeV, sizeW] = lattice.size;
+  const [, sizeV, sizeW] = lattice.size;
   const { spans: su, values: nu } = tu;
   const { spans: sv, values: nv } = tv;
   const runsW = tw.runs;
+  if (a1 <= a0) return;
   const lineLen = (runsW.length - 1) * 6;
-  const form = new Float64Array(sizeU * sizeV * lineLen);
-  linearRunForm(ctrl, sizeU * sizeV, sizeW, tw.spans, tw.values, runsW, form);
+  // Only the control slabs rows a0..a1 read (spans grow with a): a slab of a streamed grid forms its own few.
+  const first = su[a0] - p;
+  const slabs = su[a1 - 1] + 1 - first;
+  const form = new Float64Array(slabs * sizeV * lineLen);
+  linearRunForm(ctrl.subarray(first * sizeV * sizeW * 3), slabs * sizeV, sizeW, tw.spans, tw.values, runsW, form);
   const plane = new Float64Array(sizeV * lineLen);
   let o = 0;
   for (let a = a0; a < a1; a++) {
-    collapse(form, su[a] - p, sizeV * lineLen, nu, a * (p + 1), p, plane);
+    collapse(form, su[a] - p - first, sizeV * lineLen, nu, a * (p + 1), p, plane);
     for (let b = 0; b < counts[1]; b++) {
       const i0 = (sv[b] - 1) * lineLen;
       o = sum3d1Pair(plane, i0, i0 + lineLen, nv[b * 2], nv[b * 2 + 1], runsW, out, o);

@@ -91,8 +91,11 @@ describe('fast evaluator, every degree', () => {
       const counts = [9, 7, 29];
       const whole = evaluateGrid(l, counts) as Float64Array;
       const line = 7 * 29 * 3;
-      const rows = evaluateGrid(l, counts, { rows: { start: 3, end: 7 } });
-      expect(Array.from(rows)).toEqual(Array.from(whole.subarray(3 * line, 7 * line)));
+      // A row range forms only the control slabs its rows read (the first from su[start] − p).
+      for (const [start, end] of [[3, 7], [0, 1], [8, 9]]) {
+        const rows = evaluateGrid(l, counts, { rows: { start, end } });
+        expect(Array.from(rows)).toEqual(Array.from(whole.subarray(start * line, end * line)));
+      }
       const f32 = evaluateGrid(l, counts, { out: new Float32Array(whole.length) });
       expect(Array.from(f32)).toEqual(Array.from(whole, Math.fround));
     }
