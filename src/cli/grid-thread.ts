@@ -6,6 +6,7 @@
  */
 import {
   evaluateGrid,
+  evaluationControl,
   gridJsonSlabPieces,
   surfaceSlabLines,
   type GridJsonOptions,
@@ -13,6 +14,7 @@ import {
   type Method,
   type OutputKind,
   type RowRange,
+  type EvaluationControl,
   type SlabBuffers,
   type ValueExportOptions,
 } from '../core';
@@ -27,6 +29,9 @@ export type GridTask =
   /** Nothing: answers once the worker has loaded (ThreadPool.ready). */
   | { readonly kind: 'ping' };
 
+/** A task as posted to a worker: its lattice null where the worker already holds it (thread-pool.ts). */
+export type WireTask = GridTask extends infer T ? (T extends { readonly lattice: Lattice } ? Omit<T, 'lattice'> & { readonly lattice: Lattice | null } : T) : never;
+
 /** The reply: the text of a 'lines' or 'json' task; '' for a 'grid' task (its numbers are in the shared buffer). */
 export type GridReply = string;
 
@@ -39,6 +44,23 @@ function ensureBuffers(n: number): SlabBuffers {
     buffers.displacements = new Float64Array(n);
   }
   return buffers;
+}
+
+/**
+ * The control data (evaluationControl) of the last lattice this thread was given, per output. The pool sends a
+ * lattice to a worker once per stream and the worker keeps that object for the stream's later tasks
+ * (grid-thread-entry.ts), so its slabs share one control pass instead of one each.
+ */
+let kept: { lattice: Lattice; controls: Map<OutputKind, EvaluationControl> } | null = null;
+
+function controlOf(lattice: Lattice, output: OutputKind): EvaluationControl {
+  if (kept?.lattice !== lattice) kept = { lattice, controls: new Map() };
+  let control = kept.controls.get(output);
+  if (!control) {
+    control = evaluationControl(lattice, output);
+    kept.controls.set(output, control);
+  }
+  return control;
 }
 
 /** Numbers per first-axis sample of the grid: the product of the other counts, times dim. */
@@ -56,19 +78,21 @@ export function runGridTask(task: GridTask): GridReply {
   switch (task.kind) {
     case 'lines': {
       let text = '';
-      for (const line of surfaceSlabLines(lattice, counts, rows, task.options, ensureBuffers(n))) text += line + '\n';
+      const controls = { deformed: controlOf(lattice, 'deformed'), displacement: controlOf(lattice, 'displacement') };
+      for (const line of surfaceSlabLines(lattice, counts, rows, task.options, ensureBuffers(n), controls)) text += line + '\n';
       return text;
     }
     case 'json': {
       const output = task.options.output === 'displacements' ? 'displacement' : 'deformed';
-      const values = evaluateGrid(lattice, counts, { method: task.options.method, output, rows, out: ensureBuffers(n).positions.subarray(0, n) });
+      const out = ensureBuffers(n).positions.subarray(0, n);
+      const values = evaluateGrid(lattice, counts, { method: task.options.method, output, rows, out, control: controlOf(lattice, output) });
       let text = '';
       for (const piece of gridJsonSlabPieces(values, lattice.dim, rows.start === 0)) text += piece;
       return text;
     }
     case 'grid': {
       const out = new Float64Array(task.shared, rows.start * perRow(lattice, counts) * 8, n);
-      evaluateGrid(lattice, counts, { method: task.method, output: task.output, rows, out });
+      evaluateGrid(lattice, counts, { method: task.method, output: task.output, rows, out, control: controlOf(lattice, task.output) });
       return '';
     }
   }

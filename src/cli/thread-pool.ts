@@ -3,6 +3,11 @@
  * runs grid-thread.ts's tasks one at a time in the order it got them; `run` gives a task to the worker with the
  * fewest waiting and resolves with its reply. Workers start once per pool and stop with close().
  *
+ * A task's lattice is copied to a worker (structured clone) only when that worker was not sent the same lattice
+ * object last: a stream's slabs all carry one lattice, and a large one (up to a million control points, 32 MB) was
+ * copied once per slab before. A caller that changes a lattice between tasks calls resend() (runInOrder does, once
+ * per stream).
+ *
  * The CLI runs its TypeScript through tsx, which a worker thread does not inherit (and registering it in every
  * worker costs seconds). So the worker's code — grid-thread-entry.ts and the core it imports — is bundled once per
  * process with esbuild (the transpiler tsx itself uses) into one script that each worker evaluates.
@@ -11,7 +16,8 @@ import { buildSync } from 'esbuild';
 import { availableParallelism } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { Worker } from 'node:worker_threads';
-import type { GridReply, GridTask } from './grid-thread';
+import type { Lattice } from '../core';
+import type { GridReply, GridTask, WireTask } from './grid-thread';
 
 let workerCode: string | null = null;
 
@@ -53,7 +59,11 @@ export class ThreadPool {
   private readonly workers: Worker[] = [];
   private readonly waiting: number[] = [];
   private readonly pending = new Map<number, Pending>();
+  /** The lattice object each worker was sent last (null: none, or forgotten by resend()). */
+  private readonly sent: (Lattice | null)[] = [];
   private nextId = 0;
+  /** Lattices copied to workers so far (for the tests). */
+  latticesSent = 0;
 
   /**
    * Starts `size` workers. `slabPoints`, the most points one task evaluates, sizes each worker's heap: room for a
@@ -78,6 +88,7 @@ export class ThreadPool {
       w.on('error', (e) => this.failAll(e));
       this.workers.push(w);
       this.waiting.push(0);
+      this.sent.push(null);
     }
   }
 
@@ -93,12 +104,25 @@ export class ThreadPool {
     return this.runOn(best, task);
   }
 
+  /** Makes the next task of every worker carry its lattice again (after a lattice may have changed). */
+  resend(): void {
+    this.sent.fill(null);
+  }
+
   private runOn(worker: number, task: GridTask): Promise<GridReply> {
     const id = this.nextId++;
     this.waiting[worker]++;
+    let wire: WireTask = task;
+    if (task.kind !== 'ping') {
+      if (this.sent[worker] === task.lattice) wire = { ...task, lattice: null };
+      else {
+        this.sent[worker] = task.lattice;
+        this.latticesSent++;
+      }
+    }
     return new Promise<GridReply>((resolve, reject) => {
       this.pending.set(id, { resolve, reject });
-      this.workers[worker].postMessage({ id, task });
+      this.workers[worker].postMessage({ id, task: wire });
     });
   }
 
@@ -125,6 +149,7 @@ export async function runInOrder(
   window = 2 * pool.size,
 ): Promise<void> {
   const queue: Promise<GridReply>[] = [];
+  pool.resend();
   for (let i = 0; i < count; i++) {
     const reply = pool.run(taskOf(i));
     // Awaited in order below; a later slab's failure must not count as unhandled while an earlier one is awaited.

@@ -100,7 +100,7 @@ export {
 export { createFrame, defaultFrame, frameDeterminant, worldToLocal, localToWorld, type Frame } from './lattice/frame';
 
 // Evaluation: dense grids of normalised parameters, one point, the per-axis basis tables.
-export { gridCounts, validateCounts, sampleAt, gridParameters, OUTPUT_KINDS, type OutputKind } from './lattice/grid';
+export { gridCounts, validateCounts, sampleAt, gridParameters, evaluationControl, OUTPUT_KINDS, type EvaluationControl, type OutputKind } from './lattice/grid';
 export { evaluateGrid, validateRows, METHODS, type Method, type EvaluateOptions, type RowRange } from './lattice/evaluate';
 export { gridSlabs, slabRanges, slabRowCount, splitRows, type GridSlab, type GridSlabOptions } from './lattice/grid-slabs';
 export { assertBezierLattice } from './lattice/eval-bernstein';
@@ -225,6 +225,7 @@ export {
   exportFigure,
   type GridJsonOptions,
   type SlabBuffers,
+  type SurfaceControls,
   type ValueGrid,
   type ValueExportOptions,
   type FigureExportOptions,

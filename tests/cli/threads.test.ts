@@ -63,6 +63,27 @@ describe('writeGridStreamed on worker threads', () => {
       }
   });
 
+  it("copies a stream's lattice to each worker once; a lattice changed between two streams reaches the workers", async () => {
+    const lattice = wavy([5, 4], 'bspline');
+    const counts = [40, 10];
+    const stream = async () => {
+      const out = collect();
+      const before = pool.latticesSent;
+      await writeGridStreamed(lattice, counts, { kind: 'lines', options: { format: 'csv' } }, out.w, { pool, slabPoints: 40 });
+      out.w.flush();
+      return { text: out.text(), sent: pool.latticesSent - before };
+    };
+    const first = await stream();
+    // Ten slabs on three workers: one copy per worker that took a slab (before: one per slab).
+    expect(first.sent).toBeGreaterThanOrEqual(1);
+    expect(first.sent).toBeLessThanOrEqual(3);
+    lattice.displacements[3] += 0.5;
+    const second = await stream();
+    expect(second.sent).toBeGreaterThanOrEqual(1);
+    expect(second.text).toBe([...surfaceExportLines(lattice, counts, { format: 'csv' })].map((l) => l + '\n').join(''));
+    expect(second.text).not.toBe(first.text);
+  });
+
   it('waits for the sink after every slab (the backpressure of a slow pipe)', async () => {
     const lattice = wavy([5, 4], 'bspline');
     let waits = 0;

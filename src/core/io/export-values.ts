@@ -8,6 +8,7 @@
  */
 import { FfdError } from '../errors';
 import { evaluateGrid, type Method, type RowRange } from '../lattice/evaluate';
+import type { EvaluationControl } from '../lattice/grid';
 import { gridSlabs } from '../lattice/grid-slabs';
 import { deformedControlPoints, type Lattice } from '../lattice/lattice';
 import { gridCsvLines } from './export-csv';
@@ -101,10 +102,17 @@ export interface SlabBuffers {
   displacements: Float64Array;
 }
 
+/** evaluationControl of one lattice for the two outputs a surface's slab needs, made once for all its slabs. */
+export interface SurfaceControls {
+  readonly deformed: EvaluationControl;
+  readonly displacement: EvaluationControl;
+}
+
 /**
  * The lines of the first-axis samples [rows.start, rows.end) of surfaceExportLines's output in a streamed format,
  * evaluated on their own: the slabs of a grid, written in order, give exactly surfaceExportLines's lines, so that
- * workers can each evaluate and format a slab (`ffd eval --threads`). Allocates the slab's arrays unless `buffers`.
+ * workers can each evaluate and format a slab (`ffd eval --threads`). Allocates the slab's arrays unless `buffers`,
+ * and the lattice's control data unless `controls` (evaluateGrid's `control`).
  */
 export function surfaceSlabLines(
   lattice: Lattice,
@@ -112,14 +120,15 @@ export function surfaceSlabLines(
   rows: RowRange,
   options: ValueExportOptions & { readonly method?: Method },
   buffers?: SlabBuffers,
+  controls?: SurfaceControls,
 ): Generator<string> {
   let perRow = lattice.dim;
   for (let a = 1; a < counts.length; a++) perRow *= counts[a];
   const n = (rows.end - rows.start) * perRow;
   const pick = (b: Float64Array | undefined) => (b && b.length >= n ? b.subarray(0, n) : new Float64Array(n));
   const method = options.method ?? 'fast';
-  const positions = evaluateGrid(lattice, counts, { method, output: 'deformed', rows, out: pick(buffers?.positions) });
-  const displacements = evaluateGrid(lattice, counts, { method, output: 'displacement', rows, out: pick(buffers?.displacements) });
+  const positions = evaluateGrid(lattice, counts, { method, output: 'deformed', rows, out: pick(buffers?.positions), control: controls?.deformed });
+  const displacements = evaluateGrid(lattice, counts, { method, output: 'displacement', rows, out: pick(buffers?.displacements), control: controls?.displacement });
   return valueExportLines({ what: 'surface', counts: Array.from(counts), rows, positions, displacements }, options);
 }
 

@@ -7,7 +7,7 @@ import { evaluateGridBernstein } from './eval-bernstein';
 import { evaluateGridDeBoor } from './eval-deboor';
 import { evaluateGridFast } from './eval-fast';
 import { evaluateGridPointwise } from './eval-pointwise';
-import { evaluationControl, OUTPUT_KINDS, validateCounts, type OutputKind } from './grid';
+import { evaluationControl, OUTPUT_KINDS, validateCounts, type EvaluationControl, type OutputKind } from './grid';
 import type { Lattice } from './lattice';
 
 export type Method = 'deboor' | 'bernstein' | 'fast' | 'pointwise';
@@ -24,6 +24,12 @@ export interface EvaluateOptions {
    * workers split a grid by rows (docs/architecture.md#evaluating-a-grid-in-slabs). Default: every sample.
    */
   rows?: RowRange;
+  /**
+   * evaluationControl(lattice, output), made once by a caller that evaluates many row ranges of one lattice left
+   * unchanged between them (gridSlabs, the CLI's worker threads): otherwise every call makes it again, a pass over
+   * every control point per slab. Its length is checked against the lattice; its numbers are the caller's word.
+   */
+  control?: EvaluationControl;
 }
 
 /** First-axis sample range [start, end) of a grid. */
@@ -60,7 +66,8 @@ export function evaluateGrid(
   const total = (rows.end - rows.start) * counts.slice(1).reduce((x, y) => x * y, 1) * lattice.dim;
   const out = options.out ?? new Float64Array(total);
   if (out.length < total) throw new FfdError('out', out.length, `must have room for ${total} numbers`);
-  const { ctrl, comps } = evaluationControl(lattice, output);
+  if (options.control) validateControl(lattice, options.control);
+  const { ctrl, comps } = options.control ?? evaluationControl(lattice, output);
   switch (method) {
     case 'deboor':
       evaluateGridDeBoor(lattice, ctrl, comps, counts, out, rows.start, rows.end);
@@ -75,4 +82,12 @@ export function evaluateGrid(
       evaluateGridFast(lattice, ctrl, comps, counts, out, rows.start, rows.end);
   }
   return out;
+}
+
+/** Throws FfdError unless `control` has the shape of evaluationControl's for this lattice. */
+function validateControl(lattice: Lattice, control: EvaluationControl): void {
+  const comps = lattice.weights ? lattice.dim + 1 : lattice.dim;
+  const numbers = (lattice.base.length / lattice.dim) * comps;
+  if (control.comps !== comps || control.ctrl.length !== numbers)
+    throw new FfdError('control', `${control.ctrl.length} numbers, ${control.comps} per control point`, `must be evaluationControl of this lattice: ${numbers} numbers, ${comps} per control point`);
 }

@@ -7,7 +7,7 @@
 import { FfdError } from '../errors';
 import { STREAM_SLAB_POINTS } from '../limits';
 import { evaluateGrid, type Method, type RowRange } from './evaluate';
-import type { OutputKind } from './grid';
+import { evaluationControl, type OutputKind } from './grid';
 import type { Lattice } from './lattice';
 
 export interface GridSlab {
@@ -55,16 +55,19 @@ export function splitRows(count: number, parts: number): RowRange[] {
 
 /**
  * The grid's slabs in order. Each slab's `values` is a view of one buffer that the next slab overwrites: use (or
- * copy) it before asking for the next. Allocates that buffer once.
+ * copy) it before asking for the next. Allocates that buffer, and the control data the evaluators read
+ * (evaluationControl), once: the lattice is read when the first slab is asked for, and changes to it after that do
+ * not reach the later slabs.
  */
 export function* gridSlabs(lattice: Lattice, counts: readonly number[], options: GridSlabOptions = {}): Generator<GridSlab> {
   const rowsPerSlab = slabRowCount(counts, options.slabPoints);
   let perRow = lattice.dim;
   for (let a = 1; a < counts.length; a++) perRow *= counts[a];
   const buffer = new Float64Array(rowsPerSlab * perRow);
+  const control = evaluationControl(lattice, options.output ?? 'deformed');
   for (const rows of slabRanges(counts, options.slabPoints)) {
     const values = buffer.subarray(0, (rows.end - rows.start) * perRow);
-    evaluateGrid(lattice, counts, { method: options.method, output: options.output, rows, out: values });
+    evaluateGrid(lattice, counts, { method: options.method, output: options.output, rows, out: values, control });
     yield { rows, values };
   }
 }

@@ -87,13 +87,28 @@ export function axisParameters(lattice: Lattice, axis: number, n: number): Float
  * comps = dim + 1, with the weights scaled exactly by a power of two so that the largest is in [1, 2) (weights.ts).
  * Allocates the result.
  */
-export function evaluationControl(lattice: Lattice, output: OutputKind): { ctrl: Float64Array; comps: number } {
+/** What evaluationControl returns: `comps` numbers per control point, in the lattice's control point order. */
+export interface EvaluationControl {
+  readonly ctrl: Float64Array;
+  readonly comps: number;
+}
+
+export function evaluationControl(lattice: Lattice, output: OutputKind): EvaluationControl {
   const dim = lattice.dim;
   const n = lattice.base.length / dim;
   const w = lattice.weights;
   const comps = w ? dim + 1 : dim;
   const ctrl = new Float64Array(n * comps);
-  const scale = w ? powerOfTwoScale(w) : 1;
+  if (!w) {
+    // One pass over the flat arrays, the numbers writeControl writes (v · 1 = v; an absent term is + 0, as there).
+    const b = lattice.base;
+    const d = lattice.displacements;
+    if (output === 'deformed') for (let k = 0; k < ctrl.length; k++) ctrl[k] = b[k] + d[k];
+    else if (output === 'undeformed') for (let k = 0; k < ctrl.length; k++) ctrl[k] = b[k] + 0;
+    else for (let k = 0; k < ctrl.length; k++) ctrl[k] = 0 + d[k];
+    return { ctrl, comps };
+  }
+  const scale = powerOfTwoScale(w);
   for (let i = 0; i < n; i++) writeControl(lattice, output, scale, ctrl, i);
   return { ctrl, comps };
 }

@@ -6,7 +6,9 @@ import {
   assertExportFits,
   createLattice,
   evaluateGrid,
+  evaluationControl,
   exportValues,
+  FfdError,
   exportWorkEstimate,
   gridJsonChunks,
   gridSlabs,
@@ -69,6 +71,24 @@ describe('evaluateGrid rows', () => {
     expect(Array.from(shared)).toEqual(Array.from(evaluateGrid(lattice, counts)));
   });
 
+  it('a control made once (evaluationControl) gives every range the bits of a fresh one; one of another lattice is refused', () => {
+    for (const [name, lattice, counts] of cases)
+      for (const output of ['deformed', 'displacement'] as const) {
+        const control = evaluationControl(lattice, output);
+        const whole = evaluateGrid(lattice, counts, { output });
+        const perRow = whole.length / counts[0];
+        const part = evaluateGrid(lattice, counts, { output, rows: { start: 1, end: 3 }, control });
+        expect(Array.from(part), `${name} ${output}`).toEqual(Array.from(whole.subarray(perRow, 3 * perRow)));
+      }
+    const [, lattice, counts] = cases[0];
+    const other = evaluationControl(cases[1][1], 'deformed');
+    // The 2D NURBS control has the same length (20 points × 3) but three numbers per point.
+    expect(() => evaluateGrid(lattice, counts, { control: other })).toThrow(
+      'control must be evaluationControl of this lattice: 60 numbers, 2 per control point (got "60 numbers, 3 per control point")',
+    );
+    expect(() => evaluateGrid(lattice, counts, { control: { ctrl: new Float64Array(59), comps: 2 } })).toThrow(FfdError);
+  });
+
   it('refuses a range outside the grid, naming the field and the rule', () => {
     const lattice = wavy(2, 'bspline', [4, 4]);
     expect(() => evaluateGrid(lattice, [5, 5], { rows: { start: 5, end: 6 } })).toThrow(/rows\.start must be an integer from 0 to 4/);
@@ -125,6 +145,18 @@ describe('gridSlabs', () => {
     }
     expect(next).toBe(9);
     expect(buffers.size).toBe(1);
+    expect(got).toEqual(Array.from(whole));
+  });
+
+  it('read the lattice once, at the first slab: a change after it does not reach the later slabs', () => {
+    const lattice = wavy(2, 'bspline', [6, 5]);
+    const counts = [10, 7];
+    const whole = evaluateGrid(lattice, counts);
+    const got: number[] = [];
+    for (const slab of gridSlabs(lattice, counts, { slabPoints: 14 })) {
+      got.push(...slab.values);
+      lattice.displacements[7] += 1;
+    }
     expect(got).toEqual(Array.from(whole));
   });
 });

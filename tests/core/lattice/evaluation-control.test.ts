@@ -24,6 +24,23 @@ describe('evaluationControl', () => {
     }
   });
 
+  it('polynomial bases, every output: one pass over the flat arrays writes the per-point numbers, signed zeros included', () => {
+    for (let seed = 1; seed <= 30; seed++) {
+      const l = randomLattice(seed);
+      if (l.weights) continue;
+      l.base[1] = -0;
+      l.displacements[0] = -0;
+      l.displacements[1] = 0;
+      const all = Array.from({ length: controlCount(l) }, (_, i) => i);
+      for (const output of ['deformed', 'undeformed', 'displacement'] as const) {
+        const { ctrl } = evaluationControl(l, output);
+        const perPoint = new Float64Array(ctrl.length);
+        updateEvaluationControl(l, output, perPoint, all);
+        for (let k = 0; k < ctrl.length; k++) expect(Object.is(ctrl[k], perPoint[k]), `seed ${seed} ${output} [${k}]`).toBe(true);
+      }
+    }
+  });
+
   it('updateEvaluationControl after a step that moves a few control points: the bits of a fresh evaluationControl, every output', () => {
     for (let seed = 1; seed <= 40; seed++) {
       const l = randomLattice(seed);
