@@ -5,19 +5,34 @@
  * { id, error }.
  */
 import { parentPort } from 'node:worker_threads';
-import type { Lattice } from '../core';
+import { evaluationControl, type EvaluationControl, type Lattice, type OutputKind } from '../core';
 import { runGridTask, type WireTask } from './grid-thread';
 
-/** The lattice of the last task that carried one: kept as one object, so that grid-thread.ts's cache holds. */
+/** The lattice of the last task that carried one, and its control data per output (made when first asked for). */
 let lattice: Lattice | null = null;
+let controls = new Map<OutputKind, EvaluationControl>();
+
+function controlOf(output: OutputKind): EvaluationControl {
+  let control = controls.get(output);
+  if (!control) {
+    control = evaluationControl(lattice!, output);
+    controls.set(output, control);
+  }
+  return control;
+}
 
 parentPort?.on('message', ({ id, task }: { id: number; task: WireTask }) => {
   try {
-    if (task.kind !== 'ping') {
-      lattice = task.lattice ?? lattice;
-      if (!lattice) throw new Error('a task without a lattice came first');
-      parentPort?.postMessage({ id, reply: runGridTask({ ...task, lattice }) });
-    } else parentPort?.postMessage({ id, reply: runGridTask(task) });
+    if (task.kind === 'ping') {
+      parentPort?.postMessage({ id, reply: runGridTask(task) });
+      return;
+    }
+    if (task.lattice) {
+      lattice = task.lattice;
+      controls = new Map();
+    }
+    if (!lattice) throw new Error('a task without a lattice came first');
+    parentPort?.postMessage({ id, reply: runGridTask({ ...task, lattice }, controlOf) });
   } catch (e) {
     parentPort?.postMessage({ id, error: e instanceof Error ? e.message : String(e) });
   }

@@ -47,21 +47,10 @@ function ensureBuffers(n: number): SlabBuffers {
 }
 
 /**
- * The control data (evaluationControl) of the last lattice this thread was given, per output. The pool sends a
- * lattice to a worker once per stream and the worker keeps that object for the stream's later tasks
- * (grid-thread-entry.ts), so its slabs share one control pass instead of one each.
+ * The control data (evaluationControl) of a task's lattice for one output. A worker passes one that keeps it for
+ * the lattice it holds (grid-thread-entry.ts), so that a stream's slabs share one pass over the control points.
  */
-let kept: { lattice: Lattice; controls: Map<OutputKind, EvaluationControl> } | null = null;
-
-function controlOf(lattice: Lattice, output: OutputKind): EvaluationControl {
-  if (kept?.lattice !== lattice) kept = { lattice, controls: new Map() };
-  let control = kept.controls.get(output);
-  if (!control) {
-    control = evaluationControl(lattice, output);
-    kept.controls.set(output, control);
-  }
-  return control;
-}
+export type ControlOf = (output: OutputKind) => EvaluationControl;
 
 /** Numbers per first-axis sample of the grid: the product of the other counts, times dim. */
 function perRow(lattice: Lattice, counts: readonly number[]): number {
@@ -70,29 +59,33 @@ function perRow(lattice: Lattice, counts: readonly number[]): number {
   return n;
 }
 
-/** Does one task (on a worker thread, or on the main thread in tests) and returns its reply. */
-export function runGridTask(task: GridTask): GridReply {
+/**
+ * Does one task (on a worker thread, or on the main thread in tests) and returns its reply. `controlOf` gives the
+ * lattice's control data; by default it is made for this task alone.
+ */
+export function runGridTask(task: GridTask, controlOf?: ControlOf): GridReply {
   if (task.kind === 'ping') return '';
   const { lattice, counts, rows } = task;
+  const control: ControlOf = controlOf ?? ((output) => evaluationControl(lattice, output));
   const n = (rows.end - rows.start) * perRow(lattice, counts);
   switch (task.kind) {
     case 'lines': {
       let text = '';
-      const controls = { deformed: controlOf(lattice, 'deformed'), displacement: controlOf(lattice, 'displacement') };
+      const controls = { deformed: control('deformed'), displacement: control('displacement') };
       for (const line of surfaceSlabLines(lattice, counts, rows, task.options, ensureBuffers(n), controls)) text += line + '\n';
       return text;
     }
     case 'json': {
       const output = task.options.output === 'displacements' ? 'displacement' : 'deformed';
       const out = ensureBuffers(n).positions.subarray(0, n);
-      const values = evaluateGrid(lattice, counts, { method: task.options.method, output, rows, out, control: controlOf(lattice, output) });
+      const values = evaluateGrid(lattice, counts, { method: task.options.method, output, rows, out, control: control(output) });
       let text = '';
       for (const piece of gridJsonSlabPieces(values, lattice.dim, rows.start === 0)) text += piece;
       return text;
     }
     case 'grid': {
       const out = new Float64Array(task.shared, rows.start * perRow(lattice, counts) * 8, n);
-      evaluateGrid(lattice, counts, { method: task.method, output: task.output, rows, out, control: controlOf(lattice, task.output) });
+      evaluateGrid(lattice, counts, { method: task.method, output: task.output, rows, out, control: control(task.output) });
       return '';
     }
   }
