@@ -6,19 +6,22 @@
  */
 import { parentPort } from 'node:worker_threads';
 import { evaluationControl, type EvaluationControl, type Lattice, type OutputKind } from '../core';
-import { runGridTask, type WireTask } from './grid-thread';
+import { runGridTask, type ControlOf, type WireTask } from './grid-thread';
 
 /** The lattice of the last task that carried one, and its control data per output (made when first asked for). */
-let lattice: Lattice | null = null;
-let controls = new Map<OutputKind, EvaluationControl>();
+let held: { readonly lattice: Lattice; readonly controlOf: ControlOf } | null = null;
 
-function controlOf(output: OutputKind): EvaluationControl {
-  let control = controls.get(output);
-  if (!control) {
-    control = evaluationControl(lattice!, output);
-    controls.set(output, control);
-  }
-  return control;
+function hold(lattice: Lattice): { readonly lattice: Lattice; readonly controlOf: ControlOf } {
+  const controls = new Map<OutputKind, EvaluationControl>();
+  const controlOf = (output: OutputKind): EvaluationControl => {
+    let control = controls.get(output);
+    if (!control) {
+      control = evaluationControl(lattice, output);
+      controls.set(output, control);
+    }
+    return control;
+  };
+  return { lattice, controlOf };
 }
 
 parentPort?.on('message', ({ id, task }: { id: number; task: WireTask }) => {
@@ -27,12 +30,9 @@ parentPort?.on('message', ({ id, task }: { id: number; task: WireTask }) => {
       parentPort?.postMessage({ id, reply: runGridTask(task) });
       return;
     }
-    if (task.lattice) {
-      lattice = task.lattice;
-      controls = new Map();
-    }
-    if (!lattice) throw new Error('a task without a lattice came first');
-    parentPort?.postMessage({ id, reply: runGridTask({ ...task, lattice }, controlOf) });
+    if (task.lattice) held = hold(task.lattice);
+    if (!held) throw new Error('a task without a lattice came first');
+    parentPort?.postMessage({ id, reply: runGridTask({ ...task, lattice: held.lattice }, held.controlOf) });
   } catch (e) {
     parentPort?.postMessage({ id, error: e instanceof Error ? e.message : String(e) });
   }

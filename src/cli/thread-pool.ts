@@ -62,8 +62,7 @@ export class ThreadPool {
   /** The lattice object each worker was sent last (null: none, or forgotten by resend()). */
   private readonly sent: (Lattice | null)[] = [];
   private nextId = 0;
-  /** Lattices copied to workers so far (for the tests). */
-  latticesSent = 0;
+  private copies = 0;
 
   /**
    * Starts `size` workers. `slabPoints`, the most points one task evaluates, sizes each worker's heap: room for a
@@ -104,6 +103,11 @@ export class ThreadPool {
     return this.runOn(best, task);
   }
 
+  /** Lattices copied to workers so far. */
+  get latticesSent(): number {
+    return this.copies;
+  }
+
   /** Makes the next task of every worker carry its lattice again (after a lattice may have changed). */
   resend(): void {
     this.sent.fill(null);
@@ -117,7 +121,7 @@ export class ThreadPool {
       if (this.sent[worker] === task.lattice) wire = { ...task, lattice: null };
       else {
         this.sent[worker] = task.lattice;
-        this.latticesSent++;
+        this.copies++;
       }
     }
     return new Promise<GridReply>((resolve, reject) => {

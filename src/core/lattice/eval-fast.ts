@@ -260,7 +260,6 @@ function fast3Linear(
   const { spans: su, values: nu } = tu;
   const { spans: sv, values: nv } = tv;
   const runsW = tw.runs;
-  if (a1 <= a0) return;
   const lineLen = (runsW.length - 1) * 6;
   // Only the control slabs rows a0..a1 read (spans grow with a): a slab of a streamed grid forms its own few.
   const first = su[a0] - p;

@@ -80,6 +80,12 @@ export function axisParameters(lattice: Lattice, axis: number, n: number): Float
   return out;
 }
 
+/** What evaluationControl returns: `comps` numbers per control point, in the lattice's control point order. */
+export interface EvaluationControl {
+  readonly ctrl: Float64Array;
+  readonly comps: number;
+}
+
 /**
  * The control data an evaluator reads, for the requested output: `deformed` = base + ΔP, `undeformed` = base,
  * `displacement` = ΔP (the map is linear in the control points, so Σ N ΔP is deformed − undeformed; for NURBS
@@ -87,28 +93,13 @@ export function axisParameters(lattice: Lattice, axis: number, n: number): Float
  * comps = dim + 1, with the weights scaled exactly by a power of two so that the largest is in [1, 2) (weights.ts).
  * Allocates the result.
  */
-/** What evaluationControl returns: `comps` numbers per control point, in the lattice's control point order. */
-export interface EvaluationControl {
-  readonly ctrl: Float64Array;
-  readonly comps: number;
-}
-
 export function evaluationControl(lattice: Lattice, output: OutputKind): EvaluationControl {
   const dim = lattice.dim;
   const n = lattice.base.length / dim;
   const w = lattice.weights;
   const comps = w ? dim + 1 : dim;
   const ctrl = new Float64Array(n * comps);
-  if (!w) {
-    // One pass over the flat arrays, the numbers writeControl writes (v · 1 = v; an absent term is + 0, as there).
-    const b = lattice.base;
-    const d = lattice.displacements;
-    if (output === 'deformed') for (let k = 0; k < ctrl.length; k++) ctrl[k] = b[k] + d[k];
-    else if (output === 'undeformed') for (let k = 0; k < ctrl.length; k++) ctrl[k] = b[k] + 0;
-    else for (let k = 0; k < ctrl.length; k++) ctrl[k] = 0 + d[k];
-    return { ctrl, comps };
-  }
-  const scale = powerOfTwoScale(w);
+  const scale = w ? powerOfTwoScale(w) : 1;
   for (let i = 0; i < n; i++) writeControl(lattice, output, scale, ctrl, i);
   return { ctrl, comps };
 }

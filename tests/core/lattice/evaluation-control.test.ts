@@ -24,19 +24,19 @@ describe('evaluationControl', () => {
     }
   });
 
-  it('polynomial bases, every output: one pass over the flat arrays writes the per-point numbers, signed zeros included', () => {
+  it('polynomial bases, every output: base + ΔP, base, ΔP (an absent term adds +0), signed zeros included', () => {
     for (let seed = 1; seed <= 30; seed++) {
       const l = randomLattice(seed);
       if (l.weights) continue;
       l.base[1] = -0;
       l.displacements[0] = -0;
       l.displacements[1] = 0;
-      const all = Array.from({ length: controlCount(l) }, (_, i) => i);
+      const b = l.base;
+      const d = l.displacements;
+      const want = { deformed: (k: number) => b[k] + d[k], undeformed: (k: number) => b[k] + 0, displacement: (k: number) => 0 + d[k] };
       for (const output of ['deformed', 'undeformed', 'displacement'] as const) {
         const { ctrl } = evaluationControl(l, output);
-        const perPoint = new Float64Array(ctrl.length);
-        updateEvaluationControl(l, output, perPoint, all);
-        for (let k = 0; k < ctrl.length; k++) expect(Object.is(ctrl[k], perPoint[k]), `seed ${seed} ${output} [${k}]`).toBe(true);
+        for (let k = 0; k < ctrl.length; k++) expect(Object.is(ctrl[k], want[output](k)), `seed ${seed} ${output} [${k}]`).toBe(true);
       }
     }
   });
